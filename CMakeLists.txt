@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.25)
+project(shockfrac VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Instruction set: x86-64-v3 (AVX2, FMA) when the build machine has it, else the portable v2.
+set(SHOCKFRAC_ARCH "auto" CACHE STRING "Target -march (auto | x86-64-v2 | x86-64-v3 | native | none)")
+if(SHOCKFRAC_ARCH STREQUAL "auto")
+  include(CheckCXXSourceRuns)
+  check_cxx_source_runs("int main(){return (__builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\")) ? 0 : 1;}"
+                        SHOCKFRAC_HOST_HAS_AVX2)
+  if(SHOCKFRAC_HOST_HAS_AVX2)
+    set(SHOCKFRAC_ARCH_RESOLVED x86-64-v3)
+  else()
+    set(SHOCKFRAC_ARCH_RESOLVED x86-64-v2)
+  endif()
+else()
+  set(SHOCKFRAC_ARCH_RESOLVED ${SHOCKFRAC_ARCH})
+endif()
+
+find_package(OpenMP REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+
+add_library(shockfrac_warnings INTERFACE)
+target_compile_options(shockfrac_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+if(NOT SHOCKFRAC_ARCH_RESOLVED STREQUAL "none")
+  target_compile_options(shockfrac_warnings INTERFACE -march=${SHOCKFRAC_ARCH_RESOLVED})
+endif()
+
+# The library: every source under src/ (namespaces follow folders).
+file(GLOB_RECURSE SHOCKFRAC_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+add_library(shockfrac STATIC ${SHOCKFRAC_SOURCES})
+target_include_directories(shockfrac PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(shockfrac SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})
+target_link_libraries(shockfrac
+  PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp ${GMSH_LIBRARY} shockfrac_warnings)
+target_compile_definitions(shockfrac PUBLIC
+  SHOCKFRAC_VERSION="${PROJECT_VERSION}"
+  SHOCKFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The command-line program: build/bin/shockfrac.
+file(GLOB SHOCKFRAC_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cpp)
+add_executable(shockfrac_cli ${SHOCKFRAC_APP_SOURCES})
+set_target_properties(shockfrac_cli PROPERTIES OUTPUT_NAME shockfrac)
+target_link_libraries(shockfrac_cli PRIVATE shockfrac CLI11::CLI11 shockfrac_warnings)
+
+option(SHOCKFRAC_BUILD_TESTS "Build the tests" ON)
+if(SHOCKFRAC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+option(SHOCKFRAC_BUILD_BENCH "Build the benchmarks" ON)
+if(SHOCKFRAC_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,10 @@
+// The subcommands of the shockfrac program; each lives in apps/command_<name>.cpp.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace shockfrac::app {
+
+void add_version_command(CLI::App& app);
+
+} // namespace shockfrac::app

@@ -1,0 +1,28 @@
+// Error types: InputError for bad user input (names key, value, expectation), NumericalError for
+// a simulation that went non-finite or left the EOS's admissible range.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace shockfrac {
+
+/// Base of every error shockfrac throws on purpose.
+class Error : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A case file, trace or command-line value that is not what was expected.
+class InputError : public Error {
+public:
+  using Error::Error;
+};
+
+/// A state that is non-finite or outside the admissible range (rho <= 0, p + p_inf <= 0, ...).
+class NumericalError : public Error {
+public:
+  using Error::Error;
+};
+
+} // namespace shockfrac

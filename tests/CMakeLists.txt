@@ -1,0 +1,27 @@
+# One GoogleTest executable per folder: tests/<tier>/<module>/*.cpp -> test_<tier>_<module>.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(shockfrac_add_test_folder tier folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${folder}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  get_filename_component(module ${folder} NAME)
+  set(target test_${tier}_${module})
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE shockfrac GTest::gtest GTest::gtest_main GTest::gmock shockfrac_warnings)
+  target_compile_definitions(${target} PRIVATE SHOCKFRAC_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+                                               SHOCKFRAC_BINARY="$<TARGET_FILE:shockfrac_cli>")
+  add_dependencies(${target} shockfrac_cli)
+  gtest_discover_tests(${target} PROPERTIES LABELS ${tier} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(tier unit verification regression)
+  file(GLOB folders LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${tier}/*)
+  foreach(folder ${folders})
+    if(IS_DIRECTORY ${folder})
+      shockfrac_add_test_folder(${tier} ${folder})
+    endif()
+  endforeach()
+endforeach()
