@@ -1,0 +1,83 @@
+// Options of the fluid solver (case file `fluid:` and `shock:` blocks); defaults from physics.md.
+#pragma once
+
+#include "core/geometry.hpp"
+#include "waveform/waveform_spec.hpp"
+
+#include <vector>
+
+namespace shockfrac::fluid {
+
+struct EosOptions {
+  double gamma = 6.12;   // stiffened-gas ratio (water)
+  double p_inf = 343e6;  // Pa
+};
+
+struct AmbientOptions {
+  double rho = 1000.0;  // kg/m3
+  double p = 1e5;       // Pa
+};
+
+/// Cell-centred Cartesian grid: uniform spacing h inside the refine box (everywhere without one),
+/// geometrically stretched by `stretch` per cell outside it. One coordinate per dimension.
+struct GridOptions {
+  std::vector<double> min;          // m
+  std::vector<double> max;          // m
+  double h = 0.05e-3;               // m
+  bool refine = false;              // a refine box is given
+  std::vector<double> refine_min;   // m
+  std::vector<double> refine_max;   // m
+  double stretch = 1.08;            // growth ratio of consecutive cells outside the box
+};
+
+enum class FluxScheme { hllc, exact, roe };
+enum class Limiter { none, minmod, van_leer, mc };
+enum class Integrator { rk4, ssprk3 };
+
+struct SchemeOptions {
+  FluxScheme flux = FluxScheme::hllc;
+  Limiter limiter = Limiter::van_leer;
+  Integrator integrator = Integrator::rk4;
+};
+
+enum class FarField { non_reflecting, outflow };
+
+struct BoundaryOptions {
+  FarField far_field = FarField::non_reflecting;
+};
+
+struct PrimitiveOptions {
+  double rho = 1000.0;  // kg/m3
+  double u = 0.0;       // m/s, along x
+  double p = 1e5;       // Pa
+};
+
+enum class InitialType { ambient, incident_shock, riemann };
+
+struct InitialOptions {
+  InitialType type = InitialType::incident_shock;
+  double x0 = 0.0;             // m, split position of a riemann initial state
+  PrimitiveOptions left{};
+  PrimitiveOptions right{};
+};
+
+/// The incident wave (physics.md 2.2): waveform, front position at t = 0, radial profile.
+struct ShockOptions {
+  waveform::WaveformSpec waveform{};
+  double front = -3e-3;  // m
+  waveform::RadialProfile radial_profile = waveform::RadialProfile::none;
+  waveform::IncidentVelocity incident_velocity = waveform::IncidentVelocity::simple_wave;
+};
+
+struct FluidOptions {
+  Geometry geometry = Geometry::axisymmetric;
+  EosOptions eos{};
+  AmbientOptions ambient{};
+  GridOptions grid{};
+  SchemeOptions scheme{};
+  BoundaryOptions boundary{};
+  InitialOptions initial{};
+  double cfl = 0.5;
+};
+
+} // namespace shockfrac::fluid
