@@ -1,0 +1,420 @@
+// The case schema: YAML blocks -> the option structs of each module, defaults from physics.md.
+#include "io/case.hpp"
+
+#include "core/error.hpp"
+#include "io/case_reader.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+
+namespace shockfrac::io {
+namespace {
+
+using detail::MapReader;
+namespace dim = core::dim;
+
+// ---- --set overrides -------------------------------------------------------------------------
+
+void apply_override(YAML::Node& root, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(fmt::format("--set '{}': expected key.path=value", assignment));
+  const std::string path = assignment.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("--set '{}': the value is not valid YAML: {}", assignment, e.msg));
+  }
+  std::vector<std::string> keys;
+  std::stringstream parts(path);
+  for (std::string key; std::getline(parts, key, '.');) {
+    if (key.empty()) throw InputError(fmt::format("--set '{}': empty key in '{}'", assignment, path));
+    keys.push_back(key);
+  }
+  // yaml-cpp nodes are handles: walk down by re-assigning a handle to each child map.
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+    YAML::Node parent = chain.back();
+    if (!parent[keys[i]] || !parent[keys[i]].IsMap()) parent[keys[i]] = YAML::Node(YAML::NodeType::Map);
+    chain.push_back(parent[keys[i]]);
+  }
+  chain.back()[keys.back()] = value;
+}
+
+// ---- module blocks ---------------------------------------------------------------------------
+
+waveform::WaveformSpec read_waveform(MapReader m, const std::filesystem::path& base_dir) {
+  waveform::WaveformSpec w;
+  const bool has_preset = m.has("preset"), has_trace = m.has("trace");
+  const bool has_model = m.has("model") || m.has("alpha") || m.has("beta") || m.has("t1") ||
+                         m.has("duration") || m.has("p_max");
+  if (int(has_preset) + int(has_trace) + int(has_model) > 1)
+    m.fail("", "give one source: preset, trace, or the Eq. 22 parameters (model: eq22)");
+  w.preset = m.text("preset", "");
+  w.trace = m.text("trace", "");
+  if (!w.trace.empty() && std::filesystem::path(w.trace).is_relative() && !base_dir.empty())
+    w.trace = (base_dir / w.trace).lexically_normal().string();
+  if (m.text("model", "eq22") != "eq22") m.fail("model", "expected 'eq22' (the only model)");
+  w.interpolation = m.choice("interpolation", {{"spline", waveform::Interpolation::spline},
+                                               {"linear", waveform::Interpolation::linear}},
+                             w.interpolation);
+  w.alpha = m.number("alpha", w.alpha);
+  w.beta = m.number("beta", w.beta);
+  w.t1 = m.number("t1", w.t1);
+  w.duration = m.quantity("duration", dim::time, w.duration);
+  w.p_max = m.quantity("p_max", dim::pressure, w.p_max);
+  w.scale = m.number("scale", w.scale);
+  w.truncate_tensile = m.boolean("truncate_tensile", w.truncate_tensile);
+  if (w.beta < 1.0) m.fail("beta", fmt::format("expected beta >= 1, got {}", w.beta));
+  if (w.t1 <= 0.0) m.fail("t1", fmt::format("expected t1 > 0, got {}", w.t1));
+  if (w.duration <= 0.0) m.fail("duration", "expected a positive duration");
+  if (w.p_max <= 0.0) m.fail("p_max", "expected a positive peak pressure");
+  if (w.scale <= 0.0) m.fail("scale", fmt::format("expected a positive factor, got {}", w.scale));
+  m.refuse_unknown_keys();
+  return w;
+}
+
+fluid::ShockOptions read_shock(MapReader m, const std::filesystem::path& base_dir) {
+  fluid::ShockOptions s;
+  s.waveform = read_waveform(m.map("waveform"), base_dir);
+  s.front = m.quantity("front", dim::length, s.front);
+  s.radial_profile = m.choice("radial_profile", {{"none", waveform::RadialProfile::none},
+                                                 {"lithotripter_focal", waveform::RadialProfile::lithotripter_focal}},
+                              s.radial_profile);
+  s.incident_velocity = m.choice("incident_velocity", {{"simple_wave", waveform::IncidentVelocity::simple_wave},
+                                                       {"linear", waveform::IncidentVelocity::linear}},
+                                 s.incident_velocity);
+  m.refuse_unknown_keys();
+  return s;
+}
+
+// The validation case's grid (issue 2 example), per geometry: x, then r (or y, z).
+fluid::GridOptions default_grid(Geometry g) {
+  fluid::GridOptions grid;
+  const int n = dimensions(g);
+  const std::vector<double> lo{-20e-3, 0.0, 0.0}, hi{16e-3, 12e-3, 12e-3};
+  const std::vector<double> rlo{-18e-3, 0.0, 0.0}, rhi{11.5e-3, 5.5e-3, 5.5e-3};
+  grid.min.assign(lo.begin(), lo.begin() + n);
+  grid.max.assign(hi.begin(), hi.begin() + n);
+  grid.refine = true;
+  grid.refine_min.assign(rlo.begin(), rlo.begin() + n);
+  grid.refine_max.assign(rhi.begin(), rhi.begin() + n);
+  return grid;
+}
+
+void check_box(MapReader& m, const std::vector<double>& lo, const std::vector<double>& hi, int n,
+               const char* lo_key, const char* hi_key) {
+  if (static_cast<int>(lo.size()) != n)
+    m.fail(lo_key, fmt::format("expected {} coordinate(s) for this geometry, got {}", n, lo.size()));
+  if (static_cast<int>(hi.size()) != n)
+    m.fail(hi_key, fmt::format("expected {} coordinate(s) for this geometry, got {}", n, hi.size()));
+  for (int i = 0; i < n; ++i)
+    if (hi[i] <= lo[i])
+      m.fail(hi_key, fmt::format("expected {} > {} in coordinate {}, got {} <= {}", hi_key, lo_key,
+                                 i, hi[i], lo[i]));
+}
+
+fluid::GridOptions read_grid(MapReader m, Geometry g) {
+  const int n = dimensions(g);
+  fluid::GridOptions grid = default_grid(g);
+  const bool custom = m.has("min") || m.has("max");
+  grid.min = m.quantities("min", dim::length, grid.min);
+  grid.max = m.quantities("max", dim::length, grid.max);
+  grid.h = m.quantity("h", dim::length, grid.h);
+  grid.stretch = m.number("stretch", grid.stretch);
+  check_box(m, grid.min, grid.max, n, "min", "max");
+  if (grid.h <= 0.0) m.fail("h", fmt::format("expected a positive spacing, got {} m", grid.h));
+  if (grid.stretch < 1.0) m.fail("stretch", fmt::format("expected a ratio >= 1, got {}", grid.stretch));
+  MapReader refine = m.map("refine");
+  if (m.has("refine")) {
+    grid.refine = true;
+    grid.refine_min = refine.quantities("min", dim::length, grid.min);
+    grid.refine_max = refine.quantities("max", dim::length, grid.max);
+    check_box(refine, grid.refine_min, grid.refine_max, n, "min", "max");
+    for (int i = 0; i < n; ++i)
+      if (grid.refine_min[i] < grid.min[i] || grid.refine_max[i] > grid.max[i])
+        refine.fail("", "the refine box must lie inside the grid's min..max");
+    refine.refuse_unknown_keys();
+  } else if (custom) {
+    grid.refine = false;
+  }
+  if ((g == Geometry::axisymmetric || g == Geometry::three_d) && grid.min[1] != 0.0)
+    m.fail("min", "the lower radial (y) bound must be 0: it is the axis or a symmetry plane");
+  if (g == Geometry::three_d && grid.min[2] != 0.0)
+    m.fail("min", "the lower z bound must be 0: it is a symmetry plane");
+  m.refuse_unknown_keys();
+  return grid;
+}
+
+fluid::PrimitiveOptions read_primitive(MapReader m, fluid::PrimitiveOptions s) {
+  s.rho = m.quantity("rho", dim::density, s.rho);
+  s.u = m.quantity("u", dim::velocity, s.u);
+  s.p = m.quantity("p", dim::pressure, s.p);
+  if (s.rho <= 0.0) m.fail("rho", "expected a positive density");
+  m.refuse_unknown_keys();
+  return s;
+}
+
+fluid::FluidOptions read_fluid(MapReader m, Geometry g, bool has_shock) {
+  fluid::FluidOptions f;
+  f.geometry = g;
+  MapReader eos = m.map("eos");
+  f.eos.gamma = eos.number("gamma", f.eos.gamma);
+  f.eos.p_inf = eos.quantity("p_inf", dim::pressure, f.eos.p_inf);
+  if (f.eos.gamma <= 1.0) eos.fail("gamma", fmt::format("expected gamma > 1, got {}", f.eos.gamma));
+  if (f.eos.p_inf < 0.0) eos.fail("p_inf", "expected p_inf >= 0");
+  eos.refuse_unknown_keys();
+  MapReader ambient = m.map("ambient");
+  f.ambient.rho = ambient.quantity("rho", dim::density, f.ambient.rho);
+  f.ambient.p = ambient.quantity("p", dim::pressure, f.ambient.p);
+  if (f.ambient.rho <= 0.0) ambient.fail("rho", "expected a positive density");
+  if (f.ambient.p + f.eos.p_inf <= 0.0) ambient.fail("p", "expected p + p_inf > 0");
+  ambient.refuse_unknown_keys();
+  f.grid = read_grid(m.map("grid"), g);
+  MapReader scheme = m.map("scheme");
+  f.scheme.flux = scheme.choice("flux", {{"hllc", fluid::FluxScheme::hllc}, {"exact", fluid::FluxScheme::exact},
+                                         {"roe", fluid::FluxScheme::roe}}, f.scheme.flux);
+  f.scheme.limiter = scheme.choice("limiter", {{"none", fluid::Limiter::none}, {"minmod", fluid::Limiter::minmod},
+                                               {"van_leer", fluid::Limiter::van_leer}, {"mc", fluid::Limiter::mc}},
+                                   f.scheme.limiter);
+  f.scheme.integrator = scheme.choice("integrator", {{"rk4", fluid::Integrator::rk4},
+                                                     {"ssprk3", fluid::Integrator::ssprk3}},
+                                      f.scheme.integrator);
+  scheme.refuse_unknown_keys();
+  MapReader boundary = m.map("boundary");
+  f.boundary.far_field = boundary.choice("far_field", {{"non_reflecting", fluid::FarField::non_reflecting},
+                                                       {"outflow", fluid::FarField::outflow}},
+                                         f.boundary.far_field);
+  boundary.refuse_unknown_keys();
+  MapReader initial = m.map("initial");
+  f.initial.type = initial.choice("type", {{"ambient", fluid::InitialType::ambient},
+                                           {"incident_shock", fluid::InitialType::incident_shock},
+                                           {"riemann", fluid::InitialType::riemann}},
+                                  has_shock ? fluid::InitialType::incident_shock : fluid::InitialType::ambient);
+  f.initial.x0 = initial.quantity("x0", dim::length, f.initial.x0);
+  fluid::PrimitiveOptions ambient_state{f.ambient.rho, 0.0, f.ambient.p};
+  f.initial.left = read_primitive(initial.map("left"), ambient_state);
+  f.initial.right = read_primitive(initial.map("right"), ambient_state);
+  if (f.initial.type == fluid::InitialType::riemann && !(initial.has("left") && initial.has("right")))
+    initial.fail("type", "a riemann initial state needs both 'left' and 'right' states");
+  if (f.initial.type == fluid::InitialType::incident_shock && !has_shock)
+    initial.fail("type", "incident_shock needs a 'shock' block at the top level");
+  initial.refuse_unknown_keys();
+  m.refuse_unknown_keys();
+  return f;
+}
+
+solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::path& base_dir) {
+  solid::SolidOptions s;
+  MapReader body = m.map("body");
+  s.body.shape = body.choice("shape", {{"cylinder", solid::BodyShape::cylinder}, {"gmsh", solid::BodyShape::gmsh}},
+                             s.body.shape);
+  s.body.length = body.quantity("length", dim::length, s.body.length);
+  s.body.diameter = body.quantity("diameter", dim::length, s.body.diameter);
+  s.body.file = body.text("file", "");
+  if (s.body.length <= 0.0) body.fail("length", "expected a positive length");
+  if (s.body.diameter <= 0.0) body.fail("diameter", "expected a positive diameter");
+  if (s.body.shape == solid::BodyShape::gmsh) {
+    if (s.body.file.empty()) body.fail("file", "shape: gmsh needs a .msh file");
+    if (std::filesystem::path(s.body.file).is_relative() && !base_dir.empty())
+      s.body.file = (base_dir / s.body.file).lexically_normal().string();
+  }
+  body.refuse_unknown_keys();
+  s.h = m.quantity("h", dim::length, s.h);
+  if (s.h <= 0.0) m.fail("h", fmt::format("expected a positive element size, got {} m", s.h));
+  s.element = m.choice("element", {{"tri3", solid::AxisymmetricElement::tri3}, {"quad4", solid::AxisymmetricElement::quad4}},
+                       s.element);
+  MapReader material = m.map("material");
+  s.material.E = material.quantity("E", dim::pressure, s.material.E);
+  s.material.nu = material.number("nu", s.material.nu);
+  s.material.rho = material.quantity("rho", dim::density, s.material.rho);
+  if (s.material.E <= 0.0) material.fail("E", "expected a positive Young's modulus");
+  if (s.material.nu <= -1.0 || s.material.nu >= 0.5)
+    material.fail("nu", fmt::format("expected -1 < nu < 0.5, got {}", s.material.nu));
+  if (s.material.rho <= 0.0) material.fail("rho", "expected a positive density");
+  material.refuse_unknown_keys();
+  MapReader damage = m.map("damage");
+  s.damage.model = damage.choice("model", {{"tuler_butcher", solid::DamageModel::tuler_butcher},
+                                           {"none", solid::DamageModel::none}},
+                                 s.damage.model);
+  s.damage.sigma_star = damage.quantity("sigma_star", dim::pressure, s.damage.sigma_star);
+  s.damage.s = damage.number("s", s.damage.s);
+  s.damage.alpha = damage.number("alpha", s.damage.alpha);
+  s.damage.D_c = damage.number("D_c", s.damage.D_c);
+  if (s.damage.s <= 0.0) damage.fail("s", "expected a positive exponent");
+  if (s.damage.alpha <= 0.0) damage.fail("alpha", "expected a positive rate coefficient (Pa^-1 s^(-1/s))");
+  if (s.damage.D_c <= 0.0 || s.damage.D_c > 1.0) damage.fail("D_c", "expected 0 < D_c <= 1");
+  damage.refuse_unknown_keys();
+  MapReader load = m.map("load");
+  s.load.type = load.choice("type", {{"none", solid::LoadType::none}, {"surface_pressure", solid::LoadType::surface_pressure}},
+                            m.has("load") ? solid::LoadType::surface_pressure : solid::LoadType::none);
+  s.load.faces = load.choice<std::string>("faces", {{"proximal", "proximal"}, {"distal", "distal"},
+                                                    {"lateral", "lateral"}, {"wetted", "wetted"}},
+                                          s.load.faces);
+  s.load.waveform = read_waveform(load.map("waveform"), base_dir);
+  load.refuse_unknown_keys();
+  s.dt_safety = m.number("dt_safety", s.dt_safety);
+  if (s.dt_safety <= 0.0 || s.dt_safety > 1.0) m.fail("dt_safety", "expected 0 < dt_safety <= 1");
+  s.fracture_elements = m.integer("fracture_elements", s.fracture_elements);
+  if (s.fracture_elements < 1) m.fail("fracture_elements", "expected at least 1");
+  (void)g;
+  m.refuse_unknown_keys();
+  return s;
+}
+
+const std::vector<std::string> fluid_probe_fields{"rho", "u", "v", "w", "p"};
+const std::vector<std::string> solid_probe_fields{"ux", "uy", "uz", "sigma_xx", "sigma_yy", "sigma_zz",
+                                                  "sigma_xy", "sigma_tt", "sigma1", "D"};
+
+ProbeOptions read_probe(MapReader m, int n_dims) {
+  ProbeOptions p;
+  p.name = m.text("name", "");
+  if (p.name.empty()) m.fail("name", "every probe needs a name (it names probes/NAME.csv)");
+  if (p.name.find_first_of("/\\ ") != std::string::npos) m.fail("name", "use a plain file name");
+  p.from = m.quantities("from", dim::length, {});
+  p.to = m.quantities("to", dim::length, p.from);
+  if (static_cast<int>(p.from.size()) != n_dims)
+    m.fail("from", fmt::format("expected {} coordinate(s) for this geometry", n_dims));
+  if (static_cast<int>(p.to.size()) != n_dims)
+    m.fail("to", fmt::format("expected {} coordinate(s) for this geometry", n_dims));
+  p.n = m.integer("n", p.from == p.to ? 1 : 100);
+  if (p.n < 1) m.fail("n", "expected at least one point");
+  p.fields = m.texts("fields", {});
+  if (p.fields.empty()) m.fail("fields", "name at least one field");
+  for (const auto& f : p.fields) {
+    const bool known = std::find(fluid_probe_fields.begin(), fluid_probe_fields.end(), f) != fluid_probe_fields.end() ||
+                       std::find(solid_probe_fields.begin(), solid_probe_fields.end(), f) != solid_probe_fields.end();
+    if (!known) {
+      std::vector<std::string> all = fluid_probe_fields;
+      all.insert(all.end(), solid_probe_fields.begin(), solid_probe_fields.end());
+      std::string guess = closest_key(f, all);
+      m.fail("fields", fmt::format("unknown field '{}'{}; known: {}", f,
+                                   guess.empty() ? "" : fmt::format(" (did you mean '{}'?)", guess),
+                                   fmt::join(all, ", ")));
+    }
+  }
+  p.every = m.quantity("every", dim::time, 0.0);
+  p.at = m.quantities("at", dim::time, {});
+  if (p.every < 0.0) m.fail("every", "expected a non-negative interval");
+  if (p.every == 0.0 && p.at.empty()) m.fail("every", "give 'every' or 'at' (when to sample)");
+  m.refuse_unknown_keys();
+  return p;
+}
+
+OutputOptions read_output(MapReader m, const std::string& name, int n_dims) {
+  OutputOptions o;
+  o.dir = m.text("dir", "out/" + name);
+  o.every = m.quantity("every", dim::time, o.every);
+  o.at = m.quantities("at", dim::time, {});
+  o.history_every = m.quantity("history_every", dim::time, o.history_every);
+  if (o.every < 0.0) m.fail("every", "expected a non-negative interval (0 = no periodic snapshots)");
+  std::sort(o.at.begin(), o.at.end());
+  for (auto& probe : m.list_of_maps("probes")) o.probes.push_back(read_probe(probe, n_dims));
+  for (std::size_t i = 0; i < o.probes.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (o.probes[i].name == o.probes[j].name)
+        m.fail("probes", fmt::format("two probes are named '{}'", o.probes[i].name));
+  m.refuse_unknown_keys();
+  return o;
+}
+
+CaseOptions read_case(MapReader top, const std::filesystem::path& base_dir) {
+  CaseOptions c;
+  c.name = top.text("name", c.name);
+  c.geometry = top.choice("geometry", {{"1d", Geometry::one_d}, {"2d", Geometry::two_d},
+                                       {"axisymmetric", Geometry::axisymmetric}, {"3d", Geometry::three_d}},
+                          c.geometry);
+  MapReader time = top.map("time");
+  c.time.end = time.quantity("end", dim::time, c.time.end);
+  c.time.cfl = time.quantity("cfl", dim::none, c.time.cfl);
+  c.time.dt = time.quantity("dt", dim::time, c.time.dt);
+  if (c.time.end <= 0.0) time.fail("end", "expected a positive end time");
+  if (c.time.cfl <= 0.0 || c.time.cfl > 1.0)
+    time.fail("cfl", fmt::format("expected 0 < cfl <= 1 (RK4 and SSP-RK3 are unstable above 1), got {}", c.time.cfl));
+  if (c.time.dt < 0.0) time.fail("dt", "expected a positive step (or leave it out for the CFL step)");
+  time.refuse_unknown_keys();
+
+  const bool has_solid = top.has("solid"), has_fluid_block = top.has("fluid"), has_shock = top.has("shock");
+  c.has_fluid = has_fluid_block || has_shock || !has_solid;
+  if (has_shock) c.shock = read_shock(top.map("shock"), base_dir);
+  c.fluid = read_fluid(top.map("fluid"), c.geometry, has_shock);
+  c.fluid.cfl = c.time.cfl;
+  if (has_solid) {
+    if (c.geometry == Geometry::one_d || c.geometry == Geometry::two_d)
+      top.fail("solid", "a solid body needs geometry axisymmetric or 3d");
+    c.solid = read_solid(top.map("solid"), c.geometry, base_dir);
+    if (!c.has_fluid && c.solid->load.type == solid::LoadType::none)
+      top.fail("solid", "a solid-only case needs solid.load (a prescribed surface pressure)");
+  }
+  MapReader coupling = top.map("coupling");
+  c.coupling.flux = coupling.choice("flux", {{"first_order", InterfaceFlux::first_order},
+                                             {"second_order", InterfaceFlux::second_order}},
+                                    c.coupling.flux);
+  c.coupling.research_fraction = coupling.number("research_fraction", c.coupling.research_fraction);
+  coupling.refuse_unknown_keys();
+  c.output = read_output(top.map("output"), c.name, dimensions(c.geometry));
+  top.refuse_unknown_keys();
+  return c;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+} // namespace
+
+std::string closest_key(std::string_view word, std::span<const std::string> candidates) {
+  std::string best;
+  std::size_t best_distance = std::max<std::size_t>(2, word.size() / 3) + 1;
+  for (const auto& c : candidates) {
+    const std::size_t d = edit_distance(word, c);
+    if (d < best_distance) {
+      best_distance = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+CaseOptions parse_case(std::string_view yaml, std::string_view source, std::span<const std::string> overrides,
+                       const std::filesystem::path& base_dir) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(yaml));
+  } catch (const YAML::ParserException& e) {
+    throw InputError(fmt::format("{}:{}: not valid YAML: {}", source, e.mark.line + 1, e.msg));
+  }
+  if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) throw InputError(fmt::format("{}: expected a map of keys at the top level", source));
+  for (const auto& assignment : overrides) apply_override(root, assignment);
+  auto name = std::make_shared<const std::string>(source);
+  try {
+    return read_case(MapReader(root, "", name), base_dir);
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("{}:{}: {}", source, e.mark.line + 1, e.msg));
+  }
+}
+
+CaseOptions load_case(const std::filesystem::path& file, std::span<const std::string> overrides) {
+  std::ifstream in(file);
+  if (!in) throw InputError(fmt::format("cannot open case file '{}'", file.string()));
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_case(text.str(), file.string(), overrides, file.parent_path());
+}
+
+} // namespace shockfrac::io

@@ -1,0 +1,163 @@
+// MapReader: typed, located reads of a YAML map (see case_reader.hpp).
+#include "io/case_reader.hpp"
+
+#include "core/error.hpp"
+#include "io/case.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+
+namespace shockfrac::io::detail {
+
+MapReader::MapReader(YAML::Node node, std::string path, std::shared_ptr<const std::string> source)
+    : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)) {
+  if (node_ && !node_.IsNull() && !node_.IsMap())
+    fail("", "expected a block of keys (a map)");
+}
+
+std::string MapReader::key_path(const std::string& key) const {
+  if (key.empty()) return path_.empty() ? "(top level)" : path_;
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+std::string MapReader::where(const YAML::Node& node) const {
+  const YAML::Mark mark = node.IsDefined() ? node.Mark() : node_.Mark();
+  if (mark.line >= 0) return fmt::format("{}:{}", *source_, mark.line + 1);
+  // A node without a position came from --set; an absent block has no position either.
+  return node_.IsNull() && !node.IsDefined() ? *source_ : fmt::format("{} (--set)", *source_);
+}
+
+void MapReader::fail(const std::string& key, const std::string& message) const {
+  // (yaml-cpp's Node::operator= assigns content, so pick the node without re-assigning one.)
+  const YAML::Node value = key.empty() ? YAML::Node(YAML::NodeType::Undefined) : child(key);
+  throw InputError(fmt::format("{}: {}: {}", where(value.IsDefined() ? value : node_), key_path(key), message));
+}
+
+// yaml-cpp's non-const operator[] inserts missing keys: every lookup goes through this.
+YAML::Node MapReader::child(const std::string& key) const {
+  const YAML::Node& map = node_;
+  if (!map || !map.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  return map[key];
+}
+
+bool MapReader::has(const std::string& key) {
+  if (std::find(known_.begin(), known_.end(), key) == known_.end()) known_.push_back(key);
+  const YAML::Node value = child(key);
+  return value.IsDefined() && !value.IsNull();
+}
+
+MapReader MapReader::map(const std::string& key) {
+  return MapReader(has(key) ? child(key) : YAML::Node(), key_path(key), source_);
+}
+
+std::vector<MapReader> MapReader::list_of_maps(const std::string& key) {
+  std::vector<MapReader> items;
+  if (!has(key)) return items;
+  YAML::Node list = child(key);
+  if (!list.IsSequence()) fail(key, "expected a list");
+  for (std::size_t i = 0; i < list.size(); ++i)
+    items.emplace_back(list[i], fmt::format("{}[{}]", key_path(key), i), source_);
+  return items;
+}
+
+YAML::Node MapReader::scalar(const std::string& key) {
+  if (!has(key)) return YAML::Node(YAML::NodeType::Undefined);
+  YAML::Node value = child(key);
+  if (!value.IsScalar()) fail(key, "expected a single value, got a list or a block");
+  return value;
+}
+
+double MapReader::quantity(const std::string& key, core::Dimension d, double fallback) {
+  YAML::Node value = scalar(key);
+  if (!value.IsDefined()) return fallback;
+  try {
+    return core::parse_quantity(value.Scalar(), d, key_path(key));
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", where(value), e.what()));
+  }
+}
+
+double MapReader::number(const std::string& key, double fallback) {
+  return quantity(key, core::dim::none, fallback);
+}
+
+int MapReader::integer(const std::string& key, int fallback) {
+  const double value = number(key, fallback);
+  if (value != static_cast<double>(static_cast<int>(value)))
+    fail(key, fmt::format("expected a whole number, got {}", value));
+  return static_cast<int>(value);
+}
+
+bool MapReader::boolean(const std::string& key, bool fallback) {
+  YAML::Node value = scalar(key);
+  if (!value.IsDefined()) return fallback;
+  const std::string& s = value.Scalar();
+  if (s == "true" || s == "yes" || s == "on") return true;
+  if (s == "false" || s == "no" || s == "off") return false;
+  fail(key, fmt::format("expected true or false, got '{}'", s));
+}
+
+std::string MapReader::text(const std::string& key, const std::string& fallback) {
+  YAML::Node value = scalar(key);
+  return value.IsDefined() ? value.Scalar() : fallback;
+}
+
+std::vector<double> MapReader::quantities(const std::string& key, core::Dimension d,
+                                          const std::vector<double>& fallback) {
+  if (!has(key)) return fallback;
+  YAML::Node list = child(key);
+  if (list.IsScalar()) {
+    return {quantity(key, d, 0.0)};
+  }
+  if (!list.IsSequence()) fail(key, fmt::format("expected a list of {}s", core::dimension_name(d)));
+  std::vector<double> values;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    if (!list[i].IsScalar()) fail(key, "expected a list of values");
+    try {
+      values.push_back(core::parse_quantity(list[i].Scalar(), d, fmt::format("{}[{}]", key_path(key), i)));
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: {}", where(list[i]), e.what()));
+    }
+  }
+  return values;
+}
+
+std::vector<std::string> MapReader::texts(const std::string& key, const std::vector<std::string>& fallback) {
+  if (!has(key)) return fallback;
+  YAML::Node list = child(key);
+  if (list.IsScalar()) return {list.Scalar()};
+  if (!list.IsSequence()) fail(key, "expected a list of names");
+  std::vector<std::string> values;
+  for (const auto& item : list) {
+    if (!item.IsScalar()) fail(key, "expected a list of names");
+    values.push_back(item.Scalar());
+  }
+  return values;
+}
+
+int MapReader::choice_index(const std::string& key, const std::vector<std::string>& names) {
+  YAML::Node value = scalar(key);
+  if (!value.IsDefined()) return -1;
+  const std::string& s = value.Scalar();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == s) return static_cast<int>(i);
+  std::string message = fmt::format("expected one of {}, got '{}'", fmt::join(names, " | "), s);
+  const std::string guess = closest_key(s, names);
+  if (!guess.empty()) message += fmt::format(" (did you mean '{}'?)", guess);
+  fail(key, message);
+}
+
+void MapReader::refuse_unknown_keys() const {
+  if (!node_ || !node_.IsMap()) return;
+  for (const auto& item : node_) {
+    const std::string key = item.first.Scalar();
+    if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
+    std::string message = fmt::format("unknown key '{}'", key);
+    const std::string guess = closest_key(key, known_);
+    if (!guess.empty()) message += fmt::format(" (did you mean '{}'?)", guess);
+    else message += fmt::format("; known keys here: {}", fmt::join(known_, ", "));
+    throw InputError(fmt::format("{}: {}: {}", where(item.first), key_path(key), message));
+  }
+}
+
+} // namespace shockfrac::io::detail

@@ -1,0 +1,61 @@
+// Internal to io/case*: a YAML map node read key by key, with its key path for messages and
+// a record of the keys asked for, so that unknown keys can be refused with a suggestion.
+#pragma once
+
+#include "core/units.hpp"
+
+#include <initializer_list>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+#include <yaml-cpp/yaml.h>
+
+namespace shockfrac::io::detail {
+
+class MapReader {
+public:
+  MapReader(YAML::Node node, std::string path, std::shared_ptr<const std::string> source);
+
+  const std::string& path() const { return path_; }
+  bool has(const std::string& key);
+  MapReader map(const std::string& key);
+  std::vector<MapReader> list_of_maps(const std::string& key);
+
+  double quantity(const std::string& key, core::Dimension d, double fallback);
+  double number(const std::string& key, double fallback);
+  int integer(const std::string& key, int fallback);
+  bool boolean(const std::string& key, bool fallback);
+  std::string text(const std::string& key, const std::string& fallback);
+  std::vector<double> quantities(const std::string& key, core::Dimension d,
+                                 const std::vector<double>& fallback);
+  std::vector<std::string> texts(const std::string& key, const std::vector<std::string>& fallback);
+
+  template <class E>
+  E choice(const std::string& key, std::initializer_list<std::pair<const char*, E>> options, E fallback) {
+    std::vector<std::string> names;
+    for (const auto& o : options) names.emplace_back(o.first);
+    const int index = choice_index(key, names);
+    return index < 0 ? fallback : std::data(options)[index].second;
+  }
+
+  /// Throws for the first key of the map that no call asked for ("did you mean ...").
+  void refuse_unknown_keys() const;
+
+  /// Throws an InputError located at `key` (or at the map itself when key is empty).
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+
+private:
+  YAML::Node child(const std::string& key) const;
+  YAML::Node scalar(const std::string& key);
+  int choice_index(const std::string& key, const std::vector<std::string>& names);
+  std::string where(const YAML::Node& node) const;
+  std::string key_path(const std::string& key) const;
+
+  YAML::Node node_;
+  std::string path_;
+  std::shared_ptr<const std::string> source_;
+  std::vector<std::string> known_;
+};
+
+} // namespace shockfrac::io::detail

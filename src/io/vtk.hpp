@@ -1,0 +1,55 @@
+// VTK XML writers for ParaView: rectilinear grids (.vtr, fluid), unstructured grids (.vtu, solid)
+// and time collections (.pvd). Binary appended data, little endian, UInt64 headers.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace shockfrac::io {
+
+/// A named field: `components` values per point or cell, interleaved. Stored as Float32.
+struct VtkField {
+  std::string name;
+  int components = 1;
+  std::span<const double> values;
+};
+
+/// Rectilinear grid with node coordinates per axis (sizes nx+1, ny+1, nz+1; an unused axis gets
+/// one node at 0) and cell fields in x-fastest order.
+void write_vtr(const std::filesystem::path& path, std::span<const double> x_nodes,
+               std::span<const double> y_nodes, std::span<const double> z_nodes,
+               std::span<const VtkField> cell_fields);
+
+/// Unstructured grid: points as xyz triples; cells as connectivity + end offsets + VTK cell types
+/// (5 triangle, 9 quad, 10 tetra).
+struct VtuMesh {
+  std::span<const double> points;
+  std::span<const std::int64_t> connectivity;
+  std::span<const std::int64_t> offsets;
+  std::span<const std::uint8_t> types;
+};
+
+void write_vtu(const std::filesystem::path& path, const VtuMesh& mesh,
+               std::span<const VtkField> point_fields, std::span<const VtkField> cell_fields);
+
+/// A .pvd collection rewritten (atomically) every time a dataset is added.
+class PvdCollection {
+public:
+  explicit PvdCollection(std::filesystem::path path);
+  /// `file` relative to the .pvd's folder.
+  void add(double time, const std::string& file);
+  std::size_t size() const { return entries_.size(); }
+
+private:
+  struct Entry {
+    double time;
+    std::string file;
+  };
+  std::filesystem::path path_;
+  std::vector<Entry> entries_;
+};
+
+} // namespace shockfrac::io
