@@ -1,0 +1,35 @@
+// Progress of a long run: a live line on a terminal, plain periodic lines otherwise.
+#pragma once
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+namespace shockfrac::core {
+
+class Progress {
+public:
+  enum class Mode { automatic, terminal, plain, quiet };
+  /// `end` in the simulation's time unit (s); writes to `out` (stderr by default).
+  Progress(double end, Mode mode = Mode::automatic, std::FILE* out = stderr);
+
+  /// Reports simulated time t after `steps` steps (rate-limited internally).
+  void update(double t, long steps);
+  /// Final line.
+  void finish(double t, long steps);
+
+  /// "12 s", "3 min 20 s", "1 h 05 min".
+  static std::string format_duration(double seconds);
+
+private:
+  std::string line(double t, long steps) const;
+  double elapsed() const;
+
+  double end_;
+  Mode mode_;
+  std::FILE* out_;
+  std::chrono::steady_clock::time_point start_;
+  double last_report_ = -1e30;
+};
+
+} // namespace shockfrac::core

@@ -1,0 +1,40 @@
+// The simulation driver: owns the time loop of a run and its outputs (design.md 5): summary.json,
+// history.csv, probes/*.csv, fields/ (VTK + .pvd), case.resolved.yaml, log.txt.
+#pragma once
+
+#include "core/progress.hpp"
+#include "io/case_options.hpp"
+#include "run/physics_model.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace shockfrac::run {
+
+struct RunControl {
+  std::filesystem::path out_dir;  // overrides output.dir when not empty
+  bool overwrite = false;         // replace a folder that already holds a run
+  core::Progress::Mode progress = core::Progress::Mode::automatic;
+  bool echo_log = true;           // log lines also on stderr
+};
+
+struct RunResult {
+  bool completed = false;  // false: stopped by a numerical failure (message says where and when)
+  std::string message;
+  std::filesystem::path dir;
+  nlohmann::json summary;
+};
+
+/// Builds the model a case asks for (fluid only, solid only, or coupled).
+std::unique_ptr<PhysicsModel> make_model(const io::CaseOptions& options);
+
+/// Runs `model` to options.time.end, writing every output. Throws InputError for a bad output
+/// folder; a NumericalError during the run ends it with completed = false and the outputs kept.
+RunResult run_model(const io::CaseOptions& options, PhysicsModel& model, const RunControl& control);
+
+/// make_model + run_model.
+RunResult run_case(const io::CaseOptions& options, const RunControl& control);
+
+} // namespace shockfrac::run

@@ -1,0 +1,54 @@
+// What the driver needs of a simulated system (fluid only, solid only, or coupled): step it,
+// sample it, write its fields, summarise it. Adapters in src/run/*_model.cpp implement it.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace shockfrac::run {
+
+/// One written field file, to be listed in the .pvd collection `collection`.
+struct WrittenField {
+  std::string collection;  // e.g. "fluid", "solid" -> fields/fluid.pvd
+  std::string file;        // relative to the fields/ folder
+};
+
+/// Wall-clock seconds spent per part of a step, for the summary's performance block.
+struct TimeShares {
+  double fluid = 0, solid = 0, intersector = 0, load_transfer = 0;
+};
+
+class PhysicsModel {
+public:
+  virtual ~PhysicsModel() = default;
+
+  virtual double time() const = 0;
+  /// Largest stable step from the current state (s).
+  virtual double stable_dt() const = 0;
+  /// Advances by dt; throws NumericalError (where, when, which field) if the state goes bad.
+  virtual void advance(double dt) = 0;
+
+  /// Scalar history columns (after t and dt) and their current values.
+  virtual std::vector<std::string> history_columns() const = 0;
+  virtual std::vector<double> history_values() const = 0;
+
+  /// A probe field at a point (m); NaN where the field does not exist (outside the body, ...).
+  virtual double probe(std::string_view field, const std::array<double, 3>& x) const = 0;
+
+  /// Writes the field files of snapshot `index` into `dir`.
+  virtual std::vector<WrittenField> write_fields(const std::filesystem::path& dir, int index) const = 0;
+
+  /// Adds the model's blocks (fluid, solid, damage, stress, fracture, energy, ...) to the summary.
+  virtual void summarize(nlohmann::json& summary) const = 0;
+
+  /// Work counters: fluid cell-stages and solid element-steps done so far, and time per part.
+  virtual double fluid_cell_stages() const { return 0; }
+  virtual double solid_element_steps() const { return 0; }
+  virtual TimeShares time_shares() const { return {}; }
+};
+
+} // namespace shockfrac::run
