@@ -1,0 +1,33 @@
+// case_report: derived quantities of physics.md 1.1-1.2 and the run's sizes.
+#include "run/case_report.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+namespace shockfrac::run {
+
+std::string case_report(const io::CaseOptions& c) {
+  std::string r = "# derived\n";
+  if (c.has_fluid) {
+    const auto& eos = c.fluid.eos;
+    const double c0 = std::sqrt(eos.gamma * (c.fluid.ambient.p + eos.p_inf) / c.fluid.ambient.rho);
+    r += fmt::format("water sound speed c0: {:.2f} m/s\n", c0);
+    r += fmt::format("water impedance Z1: {:.5g} kg/(m2 s)\n", c.fluid.ambient.rho * c0);
+    if (c.shock) {
+      r += fmt::format("pulse length c0 T: {:.3f} mm\n", c0 * c.shock->waveform.duration * 1e3);
+      if (c.solid) r += fmt::format("front reaches x = 0 at: {:.3f} us\n", -c.shock->front / c0 * 1e6);
+    }
+  }
+  if (c.solid) {
+    const auto& m = c.solid->material;
+    const double lambda = m.E * m.nu / ((1 + m.nu) * (1 - 2 * m.nu)), mu = m.E / (2 * (1 + m.nu));
+    const double cl = std::sqrt((lambda + 2 * mu) / m.rho), ct = std::sqrt(mu / m.rho);
+    r += fmt::format("solid C_L: {:.1f} m/s, C_T: {:.1f} m/s, bar speed: {:.1f} m/s\n", cl, ct,
+                     std::sqrt(m.E / m.rho));
+    r += fmt::format("solid impedance Z2: {:.5g} kg/(m2 s)\n", m.rho * cl);
+    r += fmt::format("P-wave transit L / C_L: {:.3f} us\n", c.solid->body.length / cl * 1e6);
+  }
+  return r;
+}
+
+} // namespace shockfrac::run
