@@ -1,0 +1,24 @@
+# The validation experiment as a 3D 90-degree slice (symmetry planes y = 0 and z = 0), coarser
+# than the axisymmetric case by default: solid h = 0.1 mm, fluid h = 0.1 mm near the body.
+name: validation-3d
+geometry: 3d
+time: {end: 10 us, cfl: 0.5}
+fluid:
+  grid:
+    min: [-20 mm, 0 mm, 0 mm]
+    max: [14 mm, 9 mm, 9 mm]
+    h: 0.1 mm
+    refine: {min: [-18 mm, 0 mm, 0 mm], max: [11 mm, 5.2 mm, 5.2 mm]}
+    stretch: 1.1
+solid:
+  body: {shape: cylinder, length: 10.34 mm, diameter: 9.43 mm}
+  h: 0.1 mm
+shock:
+  waveform: {preset: em-lithotripter}
+  front: -3 mm
+  radial_profile: lithotripter_focal
+output:
+  dir: out/validation-3d
+  every: 1 us
+  probes:
+    - {name: L3, from: [0 mm, 0 mm, 0 mm], to: [10.34 mm, 0 mm, 0 mm], n: 104, fields: [sigma1, D], every: 0.1 us}

@@ -1,0 +1,43 @@
+#!/usr/bin/env python3
+"""Prints the fracture, damage and performance summary of a run's summary.json."""
+import json
+import sys
+
+
+def fmt(value, scale=1.0, unit="", digits=4):
+    if value is None:
+        return "-"
+    return f"{value * scale:.{digits}g}{(' ' + unit) if unit else ''}"
+
+
+def main(path):
+    with open(path) as f:
+        s = json.load(f)
+    print(f"case {s.get('case')} ({s.get('geometry')}): {s.get('status')}, "
+          f"t = {fmt(s['time'].get('reached'), 1e6, 'us')}, {s['time'].get('steps')} steps")
+    if "damage" in s:
+        print(f"  D_avg = {fmt(s['damage']['D_avg'])}, D_max = {fmt(s['damage']['D_max'])}")
+    if "stress" in s:
+        sm = s["stress"]["sigma_max"]
+        pos = ", ".join(fmt(x, 1e3, digits=3) for x in sm["position"])
+        print(f"  sigma_max = {fmt(sm['value'], 1e-6, 'MPa')} at ({pos}) mm, t = {fmt(sm['time'], 1e6, 'us')}")
+    if "fracture" in s:
+        fr = s["fracture"]
+        if fr.get("occurred"):
+            print(f"  fracture: first at t = {fmt(fr['first_time'], 1e6, 'us')}, predicted location "
+                  f"x = {fmt(fr['location_x'], 1e3, 'mm')} (experiment 7.6 +- 0.34 mm), "
+                  f"{fr['eroded']} eroded elements, {fr['cracks']} crack(s), area {fmt(fr['area'], 1e6, 'mm2')}")
+        else:
+            print("  fracture: none")
+    if "energy" in s:
+        e = s["energy"]
+        print(f"  energy: E_p = {fmt(e.get('E_p'), 1e3, 'mJ')}, E_T = {fmt(e.get('E_T'), 1e3, 'mJ')}, "
+              f"E_fr = {fmt(e.get('E_fr'), 1e3, 'mJ')}, efficiency = {fmt(e.get('efficiency'))}")
+    p = s.get("performance", {})
+    print(f"  wall {fmt(p.get('wall_s'), 1, 's')}, {p.get('threads')} threads, "
+          f"{fmt(p.get('ns_per_cell_stage'), 1, 'ns/cell/stage', 3)}, "
+          f"{fmt(p.get('ns_per_element_step'), 1, 'ns/element/step', 3)}, peak RSS {fmt(p.get('peak_rss_mb'), 1, 'MB', 4)}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else "summary.json")

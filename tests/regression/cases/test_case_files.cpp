@@ -1,0 +1,21 @@
+// Every shipped case in cases/ is a valid case file, and its resolved form loads back unchanged.
+#include "io/case.hpp"
+
+#include <filesystem>
+#include <gtest/gtest.h>
+
+using namespace shockfrac;
+namespace fs = std::filesystem;
+
+TEST(ShippedCases, EveryCaseLoadsAndResolvesStably) {
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(SHOCKFRAC_SOURCE_DIR) / "cases")) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    io::CaseOptions c = io::load_case(entry.path());
+    const std::string resolved = io::resolved_case_yaml(c);
+    EXPECT_EQ(io::resolved_case_yaml(io::parse_case(resolved, "resolved")), resolved);
+    ++count;
+  }
+  EXPECT_GE(count, 5);
+}
