@@ -8,5 +8,6 @@ namespace shockfrac::app {
 void add_version_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_check_command(CLI::App& app);
+void add_study_command(CLI::App& app);
 
 } // namespace shockfrac::app

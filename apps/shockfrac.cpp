@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   shockfrac::app::add_version_command(app);
   shockfrac::app::add_run_command(app);
   shockfrac::app::add_check_command(app);
+  shockfrac::app::add_study_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,92 @@
+// load_study: the study schema over the same located YAML reader as case files.
+#include "io/study_file.hpp"
+
+#include "core/error.hpp"
+#include "io/case_reader.hpp"
+
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+
+namespace shockfrac::io {
+namespace {
+
+// A YAML value as one line of flow-style text, usable on the right of --set key=value.
+std::string flow_text(const YAML::Node& node) {
+  if (node.IsScalar()) return node.Scalar();
+  YAML::Emitter out;
+  out << YAML::Flow << node;
+  return out.c_str();
+}
+
+} // namespace
+
+study::StudyOptions load_study(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(fmt::format("cannot open study file '{}'", file.string()));
+  std::stringstream text;
+  text << in.rdbuf();
+  YAML::Node root;
+  try {
+    root = YAML::Load(text.str());
+  } catch (const YAML::ParserException& e) {
+    throw InputError(fmt::format("{}:{}: not valid YAML: {}", file.string(), e.mark.line + 1, e.msg));
+  }
+  if (!root.IsMap()) throw InputError(fmt::format("{}: expected a map of keys", file.string()));
+  detail::MapReader top(root, "", std::make_shared<const std::string>(file.string()));
+  const auto folder = file.parent_path();
+
+  study::StudyOptions s;
+  s.name = top.text("name", file.stem().string());
+  const std::string base = top.text("base", "");
+  if (base.empty()) top.fail("base", "a study needs a base case file");
+  s.base = (folder / base).lexically_normal();
+  if (!std::filesystem::exists(s.base)) top.fail("base", fmt::format("no case file '{}'", s.base.string()));
+  const YAML::Node& const_root = root;
+  if (top.has("set")) {
+    const YAML::Node set = const_root["set"];
+    if (!set.IsMap()) top.fail("set", "expected a map of key.path: value");
+    for (const auto& item : set) s.set.push_back(item.first.Scalar() + "=" + flow_text(item.second));
+  }
+  if (top.has("vary")) {
+    const YAML::Node vary = const_root["vary"];
+    if (!vary.IsMap()) top.fail("vary", "expected a map of key.path: [values]");
+    for (const auto& item : vary) {
+      study::Variation v{item.first.Scalar(), {}};
+      if (!item.second.IsSequence() || item.second.size() == 0)
+        top.fail("vary", fmt::format("'{}' needs a non-empty list of values", v.key));
+      for (const auto& value : item.second) v.values.push_back(flow_text(value));
+      s.vary.push_back(std::move(v));
+    }
+  }
+  if (s.vary.empty()) top.fail("vary", "a study varies at least one key");
+  s.zip = top.boolean("zip", false);
+  if (s.zip)
+    for (const auto& v : s.vary)
+      if (v.values.size() != s.vary.front().values.size())
+        top.fail("zip", "zipped lists must have the same length");
+  auto read_plot = [&](detail::MapReader p) {
+    study::PlotOptions plot;
+    plot.x = p.text("x", "");
+    plot.y = p.texts("y", {});
+    if (plot.x.empty() || plot.y.empty()) p.fail("", "a plot needs x and y");
+    p.refuse_unknown_keys();
+    return plot;
+  };
+  if (top.has("plot")) {
+    const YAML::Node plot = const_root["plot"];
+    if (plot.IsSequence()) {
+      for (auto& p : top.list_of_maps("plot")) s.plots.push_back(read_plot(p));
+    } else {
+      s.plots.push_back(read_plot(top.map("plot")));
+    }
+  }
+  const std::string dir = top.text("dir", "");
+  s.dir = dir.empty() ? std::filesystem::path("out/studies") / s.name : std::filesystem::path(dir);
+  s.jobs = top.integer("jobs", 0);
+  if (s.jobs < 0) top.fail("jobs", "expected a non-negative number of concurrent runs");
+  top.refuse_unknown_keys();
+  return s;
+}
+
+} // namespace shockfrac::io

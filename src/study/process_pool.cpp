@@ -1,0 +1,74 @@
+// run_commands: posix_spawn with redirected output, waitpid for completions.
+#include "study/process_pool.hpp"
+
+#include "core/error.hpp"
+
+#include <cstring>
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <map>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
+
+namespace shockfrac::study {
+namespace {
+
+pid_t spawn(const Command& c) {
+  std::vector<char*> argv;
+  for (const auto& a : c.argv) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  std::vector<std::string> env_storage;
+  for (char** e = environ; *e; ++e) env_storage.emplace_back(*e);
+  for (const auto& extra : c.environment) {
+    const std::string name = extra.substr(0, extra.find('=') + 1);
+    std::erase_if(env_storage, [&](const std::string& e) { return e.starts_with(name); });
+    env_storage.push_back(extra);
+  }
+  std::vector<char*> envp;
+  for (auto& e : env_storage) envp.push_back(e.data());
+  envp.push_back(nullptr);
+
+  std::filesystem::create_directories(c.log.parent_path());
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, c.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
+  posix_spawn_file_actions_destroy(&actions);
+  return rc == 0 ? pid : -1;
+}
+
+} // namespace
+
+void run_commands(const std::vector<Command>& commands, int jobs,
+                  const std::function<void(std::size_t, int)>& done) {
+  std::map<pid_t, std::size_t> running;
+  std::size_t next = 0;
+  while (next < commands.size() || !running.empty()) {
+    while (next < commands.size() && static_cast<int>(running.size()) < std::max(jobs, 1)) {
+      const pid_t pid = spawn(commands[next]);
+      if (pid < 0) done(next, -127);
+      else running[pid] = next;
+      ++next;
+    }
+    if (running.empty()) continue;
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      throw Error(fmt::format("waitpid failed: {}", std::strerror(errno)));
+    }
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const std::size_t index = it->second;
+    running.erase(it);
+    done(index, WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status));
+  }
+}
+
+} // namespace shockfrac::study

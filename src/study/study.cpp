@@ -1,0 +1,198 @@
+// run_study: resolve every point, skip finished ones, run the rest in parallel, collect the CSV.
+#include "study/study.hpp"
+
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/case.hpp"
+#include "study/process_pool.hpp"
+
+#include <fmt/format.h>
+#include <fstream>
+#include <sstream>
+#include <algorithm>
+#include <cstdlib>
+#include <thread>
+
+namespace shockfrac::study {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string csv_cell(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+std::string csv_value(const nlohmann::json& v) {
+  if (v.is_null()) return "";
+  if (v.is_boolean()) return v.get<bool>() ? "1" : "0";
+  if (v.is_number()) return fmt::format("{:.10g}", v.get<double>());
+  if (v.is_string()) return csv_cell(v.get<std::string>());
+  return csv_cell(v.dump());
+}
+
+const char* status_name(RunStatus s) {
+  return s == RunStatus::skipped ? "skipped" : s == RunStatus::completed ? "completed" : "failed";
+}
+
+void write_csv(const StudyOptions& options, const StudyReport& report) {
+  io::write_atomically(report.csv, [&](std::ostream& out) {
+    out << "run,status";
+    for (const auto& v : options.vary) out << ',' << csv_cell(v.key);
+    for (const auto& c : summary_columns()) out << ',' << c;
+    out << ",message\n";
+    for (const auto& r : report.runs) {
+      out << r.point.index << ',' << (r.status == RunStatus::failed ? "failed" : "completed");
+      for (const auto& [key, value] : r.point.values) out << ',' << csv_cell(value);
+      for (const auto& c : summary_columns()) out << ',' << csv_value(summary_value(r.summary, c));
+      out << ',' << csv_cell(r.message) << '\n';
+    }
+  });
+}
+
+void write_plots(const StudyOptions& options, const StudyReport& report, std::FILE* log) {
+  for (std::size_t i = 0; i < options.plots.size(); ++i) {
+    const auto& plot = options.plots[i];
+    const fs::path png = report.csv.parent_path() / fmt::format("plot_{}.png", i + 1);
+    std::string command = fmt::format("/usr/bin/python3 '{}/scripts/plot_study.py' '{}' --x '{}' --out '{}'",
+                                      SHOCKFRAC_SOURCE_DIR, report.csv.string(), plot.x, png.string());
+    for (const auto& y : plot.y) command += fmt::format(" --y '{}'", y);
+    if (std::system(command.c_str()) == 0) std::fprintf(log, "study: plot %s\n", png.c_str());
+    else std::fprintf(log, "study: the plot %s failed (see the message above)\n", png.c_str());
+  }
+}
+
+} // namespace
+
+const std::vector<std::string>& summary_columns() {
+  static const std::vector<std::string> columns{
+      "damage.D_avg",       "damage.D_max",        "stress.sigma_max.value", "stress.sigma_max.time",
+      "fracture.occurred",  "fracture.first_time", "fracture.location_x",    "fracture.eroded",
+      "fracture.area",      "energy.E_p",          "energy.E_p_tensile",     "energy.E_T",
+      "energy.efficiency",  "performance.wall_s"};
+  return columns;
+}
+
+nlohmann::json summary_value(const nlohmann::json& summary, const std::string& path) {
+  const nlohmann::json* node = &summary;
+  std::stringstream parts(path);
+  for (std::string key; std::getline(parts, key, '.');) {
+    if (!node->is_object() || !node->contains(key)) return nullptr;
+    node = &(*node)[key];
+  }
+  return *node;
+}
+
+std::vector<StudyPoint> study_points(const StudyOptions& options) {
+  std::size_t count = options.zip ? options.vary.front().values.size() : 1;
+  if (!options.zip)
+    for (const auto& v : options.vary) count *= v.values.size();
+  std::vector<StudyPoint> points;
+  for (std::size_t n = 0; n < count; ++n) {
+    StudyPoint p;
+    p.index = static_cast<int>(n);
+    std::size_t rest = n;
+    std::vector<std::size_t> pick(options.vary.size());
+    for (std::size_t k = options.vary.size(); k-- > 0;) {
+      const std::size_t size = options.vary[k].values.size();
+      pick[k] = options.zip ? n : rest % size;
+      rest /= options.zip ? 1 : size;
+    }
+    p.overrides = options.set;
+    for (std::size_t k = 0; k < options.vary.size(); ++k) {
+      const auto& value = options.vary[k].values[pick[k]];
+      p.values.emplace_back(options.vary[k].key, value);
+      p.overrides.push_back(options.vary[k].key + "=" + value);
+    }
+    p.folder = options.dir / "runs" / fmt::format("{:03d}", n);
+    p.overrides.push_back("output.dir=" + p.folder.string());
+    points.push_back(std::move(p));
+  }
+  return points;
+}
+
+StudyReport run_study(const StudyOptions& options, const fs::path& program, std::FILE* log) {
+  StudyReport report;
+  report.csv = options.dir / "study.csv";
+  fs::create_directories(options.dir / "runs");
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = options.jobs > 0 ? options.jobs : cores;
+  const int threads_per_run = std::max(1, cores / jobs);
+
+  std::vector<Command> commands;
+  std::vector<std::size_t> command_run;
+  for (const auto& point : study_points(options)) {
+    RunOutcome outcome{point, RunStatus::failed, "", nullptr};
+    std::string resolved;
+    try {
+      resolved = io::resolved_case_yaml(io::load_case(options.base, point.overrides));
+    } catch (const InputError& e) {
+      outcome.message = e.what();
+      std::fprintf(log, "study: run %03d refused: %s\n", point.index, e.what());
+      report.runs.push_back(outcome);
+      continue;
+    }
+    const fs::path summary = point.folder / "summary.json";
+    if (fs::exists(summary) && read_file(point.folder / "case.resolved.yaml") == resolved) {
+      auto json = nlohmann::json::parse(read_file(summary), nullptr, false);
+      if (!json.is_discarded() && json.value("status", "") == "completed") {
+        outcome.status = RunStatus::skipped;
+        outcome.summary = json;
+        report.runs.push_back(outcome);
+        continue;
+      }
+    }
+    Command c;
+    c.argv = {program.string(), "run", options.base.string(), "--out", point.folder.string(), "--overwrite",
+              "--quiet"};
+    for (const auto& o : point.overrides) {
+      c.argv.push_back("--set");
+      c.argv.push_back(o);
+    }
+    c.log = options.dir / "runs" / fmt::format("{:03d}.log", point.index);
+    c.environment = {fmt::format("OMP_NUM_THREADS={}", threads_per_run)};
+    commands.push_back(std::move(c));
+    command_run.push_back(report.runs.size());
+    report.runs.push_back(outcome);
+  }
+  std::fprintf(log, "study '%s': %zu runs, %zu to run (%d at a time), %zu already done\n", options.name.c_str(),
+               report.runs.size(), commands.size(), jobs,
+               static_cast<std::size_t>(std::count_if(report.runs.begin(), report.runs.end(),
+                                                      [](const RunOutcome& r) { return r.status == RunStatus::skipped; })));
+  run_commands(commands, jobs, [&](std::size_t i, int exit_code) {
+    RunOutcome& r = report.runs[command_run[i]];
+    const fs::path summary = r.point.folder / "summary.json";
+    if (fs::exists(summary)) r.summary = nlohmann::json::parse(read_file(summary), nullptr, false);
+    if (exit_code == 0 && r.summary.is_object() && r.summary.value("status", "") == "completed") {
+      r.status = RunStatus::completed;
+    } else {
+      r.status = RunStatus::failed;
+      r.message = exit_code == -127 ? "could not start " + program.string()
+                                    : fmt::format("exit code {}; see {}", exit_code, commands[i].log.string());
+      if (!r.summary.is_object()) r.summary = nullptr;
+    }
+    std::fprintf(log, "study: run %03d %s\n", r.point.index, status_name(r.status));
+    std::fflush(log);
+  });
+  for (const auto& r : report.runs) {
+    if (r.status == RunStatus::completed) ++report.completed;
+    else if (r.status == RunStatus::skipped) ++report.skipped;
+    else ++report.failed;
+  }
+  write_csv(options, report);
+  write_plots(options, report, log);
+  std::fprintf(log, "study: %d completed, %d skipped (unchanged), %d failed; %s\n", report.completed,
+               report.skipped, report.failed, report.csv.c_str());
+  return report;
+}
+
+} // namespace shockfrac::study
