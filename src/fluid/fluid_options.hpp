@@ -4,6 +4,8 @@
 #include "core/geometry.hpp"
 #include "waveform/waveform_spec.hpp"
 
+#include <array>
+#include <optional>
 #include <vector>
 
 namespace shockfrac::fluid {
@@ -42,8 +44,16 @@ struct SchemeOptions {
 
 enum class FarField { non_reflecting, outflow };
 
+/// The condition on one side of the box: slip wall (also symmetry), zero-gradient outflow, or the
+/// non-reflecting characteristic far field.
+enum class SideCondition { slip_wall, outflow, non_reflecting };
+
+/// Defaults: symmetry (slip wall) on the axis r = 0 (axisymmetric) and on the cut planes y = 0,
+/// z = 0 (3D lower bounds), `far_field` on every other side. `sides` overrides single sides
+/// (order x-, x+, y-, y+, z-, z+); the case file need not expose it.
 struct BoundaryOptions {
   FarField far_field = FarField::non_reflecting;
+  std::array<std::optional<SideCondition>, 6> sides{};
 };
 
 struct PrimitiveOptions {

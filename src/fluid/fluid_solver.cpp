@@ -1,0 +1,345 @@
+// FluidSolver: options checks, initial state, CFL step, Runge-Kutta stages, probes and totals.
+#include "fluid/fluid_solver.hpp"
+
+#include "core/error.hpp"
+#include "fluid/initial_conditions.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+
+namespace shockfrac::fluid {
+namespace {
+
+const FluidOptions& validated(const FluidOptions& o) {
+  if (!(o.cfl > 0.0 && o.cfl <= 1.0))
+    throw InputError(fmt::format("time.cfl: {} is unstable for {}; expected 0 < cfl <= 1", o.cfl,
+                                 o.scheme.integrator == Integrator::rk4 ? "RK4" : "SSP-RK3"));
+  if (!(o.eos.gamma > 1.0) || !std::isfinite(o.eos.gamma))
+    throw InputError(fmt::format("fluid.eos.gamma: expected > 1, got {}", o.eos.gamma));
+  if (!(o.eos.p_inf >= 0.0) || !std::isfinite(o.eos.p_inf))
+    throw InputError(fmt::format("fluid.eos.p_inf: expected >= 0 Pa, got {}", o.eos.p_inf));
+  if (!(o.ambient.rho > 0.0) || !(o.ambient.p + o.eos.p_inf > 0.0))
+    throw InputError(fmt::format("fluid.ambient: inadmissible state rho {} kg/m3, p {} Pa",
+                                 o.ambient.rho, o.ambient.p));
+  return o;
+}
+
+std::size_t bytes(const Fields& f) {
+  std::size_t b = 0;
+  for (const auto& v : f) b += v.capacity() * sizeof(double);
+  return b;
+}
+
+} // namespace
+
+double estimated_bytes_per_cell(const Grid& grid) {
+  // U0, stage, RK4 accumulator, primitives, residual (coupled runs): 5 doubles each; masks.
+  const double per_storage = 5 * 5 * sizeof(double) + sizeof(double) + 1;
+  return per_storage * double(grid.storage_cells()) / double(grid.interior_cells());
+}
+
+FluidSolver::FluidSolver(const FluidOptions& options, const std::optional<ShockOptions>& shock)
+    : options_(validated(options)), grid_(options.geometry, options.grid),
+      eos_{options.eos.gamma, options.eos.p_inf},
+      ambient_{options.ambient.rho, 0.0, 0.0, 0.0, options.ambient.p},
+      op_(grid_, eos_, options.scheme, resolve_sides(options.geometry, options.boundary), ambient_),
+      u0_(make_fields(grid_.storage_cells())), stage_(make_fields(grid_.storage_cells())),
+      acc_(make_fields(options.scheme.integrator == Integrator::rk4 ? grid_.storage_cells() : 0)),
+      active_(grid_.storage_cells(), 1) {
+  set_state([&](const std::array<double, 3>&) { return ambient_; });
+  set_state(make_initial_state(options, shock));
+}
+
+int FluidSolver::stages_per_step() const {
+  return options_.scheme.integrator == Integrator::rk4 ? 4 : 3;
+}
+
+void FluidSolver::set_state(const std::function<Primitive(const std::array<double, 3>&)>& f) {
+  const IndexBox b = grid_.interior();
+  for (int k = b.lo[2]; k < b.hi[2]; ++k)
+    for (int j = b.lo[1]; j < b.hi[1]; ++j)
+      for (int i = b.lo[0]; i < b.hi[0]; ++i) {
+        const std::size_t c = grid_.index(i, j, k);
+        set_cell(c, f(grid_.centre(c)));
+      }
+}
+
+void FluidSolver::set_cell(std::size_t cell, const Primitive& q) {
+  if (!eos_.admissible(q.rho, q.p))
+    throw NumericalError(fmt::format("fluid initial state inadmissible at x = ({:.6g}, {:.6g}, {:.6g}) m: "
+                                     "rho {} kg/m3, p {} Pa",
+                                     grid_.centre(cell)[0], grid_.centre(cell)[1],
+                                     grid_.centre(cell)[2], q.rho, q.p));
+  const Conserved c = to_conserved(q, eos_);
+  u0_[0][cell] = c.rho;
+  u0_[1][cell] = c.mx;
+  u0_[2][cell] = c.my;
+  u0_[3][cell] = c.mz;
+  u0_[4][cell] = c.E;
+  prepared_ = false;
+}
+
+Primitive FluidSolver::cell_state(std::size_t c) const {
+  return to_primitive({u0_[0][c], u0_[1][c], u0_[2][c], u0_[3][c], u0_[4][c]}, eos_);
+}
+
+double FluidSolver::stable_dt() const {
+  const IndexBox b = grid_.interior();
+  const int dims = grid_.dimensions();
+  double rate = 0.0;
+  bool bad = false;
+#pragma omp parallel for collapse(2) reduction(max : rate) reduction(|| : bad)
+  for (int k = b.lo[2]; k < b.hi[2]; ++k)
+    for (int j = b.lo[1]; j < b.hi[1]; ++j)
+      for (int i = b.lo[0]; i < b.hi[0]; ++i) {
+        const std::size_t c = grid_.index(i, j, k);
+        if (!active_[c]) continue;
+        const Primitive q = cell_state(c);
+        if (!eos_.admissible(q.rho, q.p)) {
+          bad = true;
+          continue;
+        }
+        const double cs = eos_.sound_speed(q.rho, q.p);
+        const double v[3] = {q.u, q.v, q.w};
+        const int s[3] = {i, j, k};
+        double r = 0.0;
+        for (int a = 0; a < dims; ++a) r += (std::abs(v[a]) + cs) / grid_.width(a, s[a]);
+        rate = std::max(rate, r);
+      }
+  if (bad || !std::isfinite(rate))
+    throw NumericalError(fmt::format("fluid state inadmissible at t = {} s (stable_dt)", time_));
+  return options_.cfl / rate;
+}
+
+void FluidSolver::check_state(std::size_t bad, double t) const {
+  if (bad == npos_cell) return;
+  const auto x = grid_.centre(bad);
+  const auto ijk = grid_.coordinates(bad);
+  const auto g = grid_.ghosts();
+  const Fields& w = op_.primitive();
+  const double rho = w[0][bad], p = w[4][bad];
+  std::string field;
+  if (!std::isfinite(rho) || !std::isfinite(p) || !std::isfinite(w[1][bad]) ||
+      !std::isfinite(w[2][bad]) || !std::isfinite(w[3][bad]))
+    field = fmt::format("non-finite state (rho {}, u ({}, {}, {}), p {})", rho, w[1][bad], w[2][bad],
+                        w[3][bad], p);
+  else if (!(rho > 0.0))
+    field = fmt::format("density rho = {} kg/m3 <= 0", rho);
+  else
+    field = fmt::format("pressure p = {} Pa with p + p_inf = {} Pa <= 0", p, p + eos_.p_inf);
+  throw NumericalError(fmt::format("fluid: {} in cell ({}, {}, {}) at x = ({:.6g}, {:.6g}, {:.6g}) m, "
+                                   "t = {:.6g} s",
+                                   field, ijk[0] - g[0], ijk[1] - g[1], ijk[2] - g[2], x[0], x[1],
+                                   x[2], t));
+}
+
+void FluidSolver::advance(double dt, InterfaceFluxes* hooks) {
+  if (!(dt > 0.0) || !std::isfinite(dt))
+    throw NumericalError(fmt::format("fluid: time step {} s at t = {} s", dt, time_));
+  struct Stage {
+    StageKind kind;
+    double a, b, d, e, t;
+  };
+  std::array<Stage, 4> stages{};
+  const double t = time_;
+  if (options_.scheme.integrator == Integrator::rk4) {
+    stages = {Stage{StageKind::rk4_first, 0, 0, dt / 2, dt / 6, t},
+              Stage{StageKind::rk4_mid, 0, 0, dt / 2, dt / 3, t + dt / 2},
+              Stage{StageKind::rk4_mid, 0, 0, dt, dt / 3, t + dt / 2},
+              Stage{StageKind::rk4_last, 0, 0, dt / 6, 0, t + dt}};
+  } else {
+    stages = {Stage{StageKind::ssp_first, 0, 0, dt, 0, t},
+              Stage{StageKind::ssp_stage, 0.75, 0.25, dt / 4, 0, t + dt},
+              Stage{StageKind::ssp_last, 1.0 / 3.0, 2.0 / 3.0, 2 * dt / 3, 0, t + dt / 2}};
+  }
+  const int n = stages_per_step();
+  for (int s = 0; s < n; ++s) {
+    const Stage& st = stages[std::size_t(s)];
+    if (s > 0 || !prepared_) check_state(op_.prepare(s == 0 ? u0_ : stage_), st.t);
+    const StageUpdate up{st.kind, st.a, st.b, st.d, st.e, &u0_, &stage_, &acc_};
+    if (hooks) {
+      if (residual_[0].size() != grid_.storage_cells()) residual_ = make_fields(grid_.storage_cells());
+      op_.residual(residual_);
+      const Fields& w = op_.primitive();
+      const FluidState state{grid_, eos_, {w[0], w[1], w[2], w[3], w[4]}, active_};
+      Residual r{{residual_[0], residual_[1], residual_[2], residual_[3], residual_[4]}};
+      hooks->add_fluxes(state, st.t, r);
+      op_.update(up, residual_);
+    } else {
+      op_.residual_and_update(up);
+    }
+  }
+  time_ = t + dt;
+  // Check the new state now (and keep its primitives for the next step's first stage).
+  check_state(op_.prepare(u0_), time_);
+  prepared_ = true;
+}
+
+std::size_t FluidSolver::active_cells() const {
+  const IndexBox b = grid_.interior();
+  std::size_t n = 0;
+  for (int k = b.lo[2]; k < b.hi[2]; ++k)
+    for (int j = b.lo[1]; j < b.hi[1]; ++j)
+      for (int i = b.lo[0]; i < b.hi[0]; ++i) n += active_[grid_.index(i, j, k)] ? 1 : 0;
+  return n;
+}
+
+std::size_t FluidSolver::memory_bytes() const {
+  return bytes(u0_) + bytes(stage_) + bytes(acc_) + bytes(residual_) + bytes(op_.primitive()) +
+         active_.capacity() + grid_.storage_cells() * sizeof(double);
+}
+
+Primitive FluidSolver::sample(std::array<double, 3> x) const {
+  const auto g = grid_.ghosts();
+  const auto n = grid_.cells_per_axis();
+  std::array<int, 3> lo{}, hi{};
+  std::array<double, 3> t{};
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = hi[a] = g[a];
+    if (a >= grid_.dimensions()) continue;
+    const int first = g[a], last = g[a] + n[a] - 1;
+    if (x[a] <= grid_.centre(a, first)) {
+      lo[a] = hi[a] = first;
+    } else if (x[a] >= grid_.centre(a, last)) {
+      lo[a] = hi[a] = last;
+    } else {
+      int l = first, h = last;
+      while (h - l > 1) {
+        const int m = (l + h) / 2;
+        (grid_.centre(a, m) <= x[a] ? l : h) = m;
+      }
+      lo[a] = l;
+      hi[a] = h;
+      t[a] = (x[a] - grid_.centre(a, l)) / (grid_.centre(a, h) - grid_.centre(a, l));
+    }
+  }
+  Primitive sum{};
+  double wsum = 0.0;
+  for (int corner = 0; corner < 8; ++corner) {
+    std::array<int, 3> s{};
+    double w = 1.0;
+    for (int a = 0; a < 3; ++a) {
+      const bool up = (corner >> a) & 1;
+      if (up && hi[a] == lo[a]) {
+        w = 0.0;
+        break;
+      }
+      s[a] = up ? hi[a] : lo[a];
+      w *= up ? t[a] : 1.0 - t[a];
+    }
+    const std::size_t c = grid_.index(s[0], s[1], s[2]);
+    if (w == 0.0 || !active_[c]) continue;
+    const Primitive q = cell_state(c);
+    sum = {sum.rho + w * q.rho, sum.u + w * q.u, sum.v + w * q.v, sum.w + w * q.w, sum.p + w * q.p};
+    wsum += w;
+  }
+  if (wsum == 0.0) {
+    const double nan = std::nan("");
+    return {nan, nan, nan, nan, nan};
+  }
+  return {sum.rho / wsum, sum.u / wsum, sum.v / wsum, sum.w / wsum, sum.p / wsum};
+}
+
+Totals FluidSolver::totals() const {
+  const IndexBox b = grid_.interior();
+  double mass = 0.0, energy = 0.0, dp = 0.0, speed = 0.0;
+#pragma omp parallel for collapse(2) reduction(+ : mass, energy) reduction(max : dp, speed)
+  for (int k = b.lo[2]; k < b.hi[2]; ++k)
+    for (int j = b.lo[1]; j < b.hi[1]; ++j)
+      for (int i = b.lo[0]; i < b.hi[0]; ++i) {
+        const std::size_t c = grid_.index(i, j, k);
+        if (!active_[c]) continue;
+        const double v = grid_.volume(c);
+        mass += v * u0_[0][c];
+        energy += v * u0_[4][c];
+        const Primitive q = cell_state(c);
+        dp = std::max(dp, std::abs(q.p - ambient_.p));
+        speed = std::max(speed, std::sqrt(q.u * q.u + q.v * q.v + q.w * q.w));
+      }
+  const double f = grid_.full_domain_factor();
+  return {f * mass, f * energy, dp, speed};
+}
+
+void FluidSolver::cell_fields(CellFields& out) const {
+  const std::size_t n = grid_.interior_cells();
+  out.rho.resize(n);
+  out.p.resize(n);
+  out.velocity.resize(3 * n);
+  out.active.resize(n);
+  const IndexBox b = grid_.interior();
+  std::size_t m = 0;
+  for (int k = b.lo[2]; k < b.hi[2]; ++k)
+    for (int j = b.lo[1]; j < b.hi[1]; ++j)
+      for (int i = b.lo[0]; i < b.hi[0]; ++i, ++m) {
+        const std::size_t c = grid_.index(i, j, k);
+        const Primitive q = cell_state(c);
+        out.rho[m] = q.rho;
+        out.p[m] = q.p;
+        out.velocity[3 * m] = q.u;
+        out.velocity[3 * m + 1] = q.v;
+        out.velocity[3 * m + 2] = q.w;
+        out.active[m] = active_[c];
+      }
+}
+
+std::vector<std::size_t> FluidSolver::set_active(std::span<const std::uint8_t> active) {
+  if (active.size() != grid_.storage_cells())
+    throw InputError(fmt::format("fluid: set_active needs {} flags (storage cells), got {}",
+                                 grid_.storage_cells(), active.size()));
+  const IndexBox b = grid_.interior();
+  const auto st = grid_.strides();
+  std::vector<std::size_t> swept;
+  std::vector<std::uint8_t> next(active_);
+  for (int k = b.lo[2]; k < b.hi[2]; ++k)
+    for (int j = b.lo[1]; j < b.hi[1]; ++j)
+      for (int i = b.lo[0]; i < b.hi[0]; ++i) {
+        const std::size_t c = grid_.index(i, j, k);
+        next[c] = active[c] ? 1 : 0;
+        if (next[c] && !active_[c]) swept.push_back(c);
+      }
+  for (const std::size_t c : swept) {
+    Conserved sum{};
+    int count = 0;
+    for (int a = 0; a < grid_.dimensions(); ++a)
+      for (const int side : {-1, 1}) {
+        const std::size_t nb = std::size_t(std::ptrdiff_t(c) + side * st[a]);
+        if (!grid_.is_interior(nb) || !active_[nb] || !next[nb]) continue;
+        sum = {sum.rho + u0_[0][nb], sum.mx + u0_[1][nb], sum.my + u0_[2][nb], sum.mz + u0_[3][nb],
+               sum.E + u0_[4][nb]};
+        ++count;
+      }
+    const Conserved q = count > 0 ? Conserved{sum.rho / count, sum.mx / count, sum.my / count,
+                                              sum.mz / count, sum.E / count}
+                                  : to_conserved(ambient_, eos_);
+    u0_[0][c] = q.rho;
+    u0_[1][c] = q.mx;
+    u0_[2][c] = q.my;
+    u0_[3][c] = q.mz;
+    u0_[4][c] = q.E;
+  }
+  active_ = std::move(next);
+  op_.set_active(active_);
+  prepared_ = false;
+  return swept;
+}
+
+std::vector<InterfaceFace> FluidSolver::interface_faces() const {
+  const IndexBox b = grid_.interior();
+  const auto st = grid_.strides();
+  std::vector<InterfaceFace> faces;
+  for (int k = b.lo[2]; k < b.hi[2]; ++k)
+    for (int j = b.lo[1]; j < b.hi[1]; ++j)
+      for (int i = b.lo[0]; i < b.hi[0]; ++i) {
+        const std::size_t c = grid_.index(i, j, k);
+        if (!active_[c]) continue;
+        for (int a = 0; a < grid_.dimensions(); ++a)
+          for (const int side : {-1, 1}) {
+            const std::size_t nb = std::size_t(std::ptrdiff_t(c) + side * st[a]);
+            if (grid_.is_interior(nb) && !active_[nb]) faces.push_back({c, nb, a, side});
+          }
+      }
+  return faces;
+}
+
+} // namespace shockfrac::fluid

@@ -1,0 +1,99 @@
+// The fluid solver the driver and the coupling use (physics.md 1.1, 2.2, 3.1): grid, state,
+// initial condition, CFL step, RK4/SSP-RK3 stepping with embedded-boundary hooks, probes, totals
+// and the views VTK output needs.
+#pragma once
+
+#include "fluid/fields.hpp"
+#include "fluid/fluid_options.hpp"
+#include "fluid/fv_operator.hpp"
+#include "fluid/grid.hpp"
+#include "fluid/interface_fluxes.hpp"
+#include "fluid/stiffened_gas.hpp"
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace shockfrac::fluid {
+
+/// Scalars over the full domain (axisymmetric: times 2 pi; 3D slice: times 4).
+struct Totals {
+  double mass = 0.0;            // kg (1D: per m2, 2D: per m)
+  double energy = 0.0;          // J, total (internal + kinetic)
+  double max_overpressure = 0;  // Pa, max |p - p_ambient| over active cells
+  double max_speed = 0.0;       // m/s, max |V|
+};
+
+/// Interior cell fields in x-fastest order (resized by the call).
+struct CellFields {
+  std::vector<double> rho;          // kg/m3
+  std::vector<double> p;            // Pa
+  std::vector<double> velocity;     // m/s, (u, v, w) interleaved
+  std::vector<std::uint8_t> active; // 1 fluid, 0 inside the body
+};
+
+/// Bytes of solver storage per interior cell for a grid (for `shockfrac check`).
+double estimated_bytes_per_cell(const Grid& grid);
+
+class FluidSolver {
+public:
+  /// Validates the options (InputError naming the key) and sets the initial condition.
+  FluidSolver(const FluidOptions& options, const std::optional<ShockOptions>& shock);
+
+  /// CFL step (s): cfl / max over active cells of sum_d (|u_d| + c) / dx_d.
+  double stable_dt() const;
+  /// One step of the chosen Runge-Kutta scheme; `hooks` adds interface fluxes every stage.
+  /// Throws NumericalError (cell position, time, field) on a non-finite or inadmissible state.
+  void advance(double dt, InterfaceFluxes* hooks = nullptr);
+  double time() const { return time_; }
+  void set_time(double t) { time_ = t; }
+  int stages_per_step() const;
+  std::size_t cells() const { return grid_.interior_cells(); }
+  std::size_t active_cells() const;
+  std::size_t memory_bytes() const;
+
+  /// Multilinear interpolation of cell-centre primitives (rho, u, v, w, p; p absolute) at x (m),
+  /// over active cells; points outside the centres are clamped to the nearest centre.
+  Primitive sample(std::array<double, 3> x) const;
+  Totals totals() const;
+
+  /// Node coordinates of an axis (interior cells + 1; a single 0 on an inactive axis).
+  std::span<const double> node_coordinates(int axis) const { return grid_.nodes(axis); }
+  void cell_fields(CellFields& out) const;
+
+  const Grid& grid() const { return grid_; }
+  const StiffenedGas& eos() const { return eos_; }
+  const FluidOptions& options() const { return options_; }
+
+  /// Cell access by storage index (interior cells).
+  Primitive cell_state(std::size_t cell) const;
+  void set_cell(std::size_t cell, const Primitive& q);
+  /// Sets every interior cell from f(cell centre).
+  void set_state(const std::function<Primitive(const std::array<double, 3>&)>& f);
+
+  /// Embedded boundary: active flags per storage cell (interior ones are used; ghosts stay
+  /// active). Cells that turn active are initialised from the mean of their previously active
+  /// face neighbours (ambient if none); their storage indices are returned.
+  std::vector<std::size_t> set_active(std::span<const std::uint8_t> active);
+  std::span<const std::uint8_t> active() const { return active_; }
+  /// Faces between an active interior cell and an inactive interior neighbour.
+  std::vector<InterfaceFace> interface_faces() const;
+
+private:
+  void check_state(std::size_t bad, double t_stage) const;
+
+  FluidOptions options_;
+  Grid grid_;
+  StiffenedGas eos_;
+  Primitive ambient_;
+  FvOperator op_;
+  Fields u0_, stage_, acc_, residual_;
+  std::vector<std::uint8_t> active_;
+  double time_ = 0.0;
+  bool prepared_ = false;  // the operator's primitives match u0_
+};
+
+} // namespace shockfrac::fluid

@@ -1,0 +1,79 @@
+// The finite-volume operator (physics.md 3.1): primitives and admissibility, ghost states, and the
+// residual dU/dt of MUSCL + Riemann-flux faces with the axisymmetric source, computed slab by
+// slab (a slab: one x-row in 2D, one z-plane in 3D) with the Runge-Kutta stage update fused in.
+// Faces between an active and an inactive cell carry no flux; inactive cells do not change.
+#pragma once
+
+#include "fluid/boundary.hpp"
+#include "fluid/fields.hpp"
+#include "fluid/fluid_options.hpp"
+#include "fluid/grid.hpp"
+#include "fluid/stiffened_gas.hpp"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace shockfrac::fluid {
+
+/// "No cell": returned by FvOperator::prepare when every active cell is admissible.
+inline constexpr std::size_t npos_cell = std::size_t(-1);
+
+/// One Runge-Kutta stage update, with d and e already multiplied by dt:
+///   rk4_first: acc = U0 + e R, stage = U0 + d R      rk4_mid: acc += e R, stage = U0 + d R
+///   rk4_last:  U0 = acc + d R                          ssp_first: stage = U0 + d R
+///   ssp_stage: stage = a U0 + b stage + d R           ssp_last: U0 = a U0 + b stage + d R
+enum class StageKind { rk4_first, rk4_mid, rk4_last, ssp_first, ssp_stage, ssp_last };
+struct StageUpdate {
+  StageKind kind = StageKind::rk4_first;
+  double a = 0.0, b = 0.0, d = 0.0, e = 0.0;
+  Fields* u0 = nullptr;
+  Fields* stage = nullptr;
+  Fields* acc = nullptr;
+};
+
+class FvOperator {
+public:
+  FvOperator(const Grid& grid, const StiffenedGas& eos, const SchemeOptions& scheme,
+             const SideConditions& sides, const Primitive& ambient);
+
+  /// Active flags per storage cell (1 fluid, 0 inactive); ghosts count as active.
+  void set_active(std::span<const std::uint8_t> active);
+
+  /// Primitives of `u` on the interior, then the ghost layers. Returns the storage index of the
+  /// first active interior cell that is non-finite or has rho <= 0 or p + p_inf <= 0, or npos.
+  std::size_t prepare(const Fields& u);
+  /// The primitive fields of the last prepare() (ghosts filled).
+  const Fields& primitive() const { return w_; }
+
+  /// Residual into `r` (storage-indexed; inactive cells get 0).
+  void residual(Fields& r);
+  /// Residual and the stage update in one pass (no residual array).
+  void residual_and_update(const StageUpdate& update);
+  /// The stage update from a stored residual.
+  void update(const StageUpdate& update, const Fields& r);
+
+private:
+  struct Workspace {
+    std::vector<double> data;
+  };
+  template <class Sink>
+  void sweep(Sink&& sink);
+  template <class Sink>
+  void slab_range(int s_begin, int s_end, Workspace& ws, Sink& sink);
+  void face_fluxes(std::size_t c0, std::ptrdiff_t off, int n, int axis, std::array<double*, 5> f) const;
+  void ensure_workspaces();
+
+  const Grid& grid_;
+  StiffenedGas eos_;
+  SchemeOptions scheme_;
+  SideConditions sides_;
+  Primitive ambient_;
+  Fields w_;
+  std::vector<double> act_;
+  std::vector<Workspace> workspaces_;
+  int slabs_ = 1, rows_ = 1, outer_ = -1;
+  std::size_t slab_cells_ = 1;
+};
+
+} // namespace shockfrac::fluid

@@ -1,0 +1,93 @@
+// Cell-centred Cartesian grid (physics.md 3.1): per axis uniform inside the refine box and
+// geometrically stretched outside it, two ghost layers per active axis, x-fastest SoA indexing.
+// The metrics (volumes, face areas, the axisymmetric source weight) are the only place that knows
+// the geometry.
+#pragma once
+
+#include "core/geometry.hpp"
+#include "fluid/fluid_options.hpp"
+
+#include <array>
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace shockfrac::fluid {
+
+/// A half-open box of storage indices [lo, hi) per axis; every loop runs over one.
+struct IndexBox {
+  std::array<int, 3> lo{0, 0, 0};
+  std::array<int, 3> hi{1, 1, 1};
+};
+
+/// Node positions of one axis: uniform h inside [refine_lo, refine_hi], cells growing by
+/// `stretch` outward. The stretched part is scaled by one common factor (<= 1) so that the last
+/// node lands exactly on the bound; the uniform part uses h' = length / ceil(length / h) <= h.
+/// Throws InputError naming `key` (e.g. "fluid.grid") for h <= 0, max <= min, stretch < 1.
+std::vector<double> axis_nodes(double min, double max, double h, bool refine, double refine_lo,
+                               double refine_hi, double stretch, int axis);
+
+class Grid {
+public:
+  static constexpr int ghost_layers = 2;
+
+  Grid(Geometry geometry, const GridOptions& options);
+
+  Geometry geometry() const { return geometry_; }
+  int dimensions() const { return dims_; }
+  /// Interior cells per axis (1 on inactive axes) and ghost layers per axis (2 or 0).
+  std::array<int, 3> cells_per_axis() const { return n_; }
+  std::array<int, 3> ghosts() const { return g_; }
+  /// Storage extents (interior + ghosts) and strides (x fastest).
+  std::array<int, 3> storage_extent() const { return {n_[0] + 2 * g_[0], n_[1] + 2 * g_[1], n_[2] + 2 * g_[2]}; }
+  std::array<std::ptrdiff_t, 3> strides() const { return stride_; }
+  std::size_t interior_cells() const { return std::size_t(n_[0]) * n_[1] * n_[2]; }
+  std::size_t storage_cells() const { return storage_; }
+  /// The interior as a box of storage indices.
+  IndexBox interior() const;
+
+  /// Storage index of the cell with storage coordinates (i, j, k) (interior starts at ghosts()).
+  std::size_t index(int i, int j, int k) const {
+    return std::size_t(i + stride_[1] * j + stride_[2] * k);
+  }
+  std::array<int, 3> coordinates(std::size_t cell) const;
+  bool is_interior(std::size_t cell) const;
+
+  /// Interior node coordinates of one axis (m): n + 1 values; a single 0 on an inactive axis.
+  std::span<const double> nodes(int axis) const { return nodes_[axis]; }
+  /// Cell centre, width (m) along an axis, by storage coordinate along that axis (ghosts too).
+  double centre(int axis, int s) const { return centre_[axis][s]; }
+  double width(int axis, int s) const { return width_[axis][s]; }
+  std::array<double, 3> centre(std::size_t cell) const;
+  /// Volume of a cell (m3; axisymmetric: per radian, r dx dr; 1D/2D per unit area/depth).
+  double volume(std::size_t cell) const;
+  /// Face area over cell volume (1/m) of the lower (side -1) or upper (side +1) face along axis.
+  double face_weight(int axis, int s, int side) const {
+    return side < 0 ? lo_weight_[axis][s] : hi_weight_[axis][s];
+  }
+  /// Face area of a cell's face (m2; per radian in axisymmetric).
+  double face_area(std::size_t cell, int axis, int side) const;
+  /// Axisymmetric source weight dx dr / V = 1/r of radial cell s (0 otherwise).
+  double source_weight(int s) const { return source_[s]; }
+  /// Per-axis metric arrays (by storage coordinate along the axis) for the operator's loops.
+  std::span<const double> lo_weights(int axis) const { return lo_weight_[axis]; }
+  std::span<const double> hi_weights(int axis) const { return hi_weight_[axis]; }
+  std::span<const double> widths(int axis) const { return width_[axis]; }
+  std::span<const double> source_weights() const { return source_; }
+  /// Factor from the computed domain to the full body: 2 pi (axisymmetric), 4 (3D 90-degree
+  /// slice), 1 otherwise.
+  double full_domain_factor() const;
+  /// Smallest interior cell width over the active axes (m).
+  double min_width() const;
+
+private:
+  Geometry geometry_;
+  int dims_ = 1;
+  std::array<int, 3> n_{1, 1, 1}, g_{0, 0, 0};
+  std::array<std::ptrdiff_t, 3> stride_{1, 1, 1};
+  std::size_t storage_ = 1;
+  std::array<std::vector<double>, 3> nodes_, centre_, width_, lo_weight_, hi_weight_, volume_;
+  std::vector<double> source_;
+};
+
+} // namespace shockfrac::fluid

@@ -1,0 +1,49 @@
+// Initial states as functions of position.
+#include "fluid/initial_conditions.hpp"
+
+#include "core/error.hpp"
+
+#include <cmath>
+
+#if __has_include("waveform/incident_shock.hpp")
+#include "waveform/incident_shock.hpp"
+#define SHOCKFRAC_HAVE_INCIDENT_SHOCK 1
+#endif
+
+namespace shockfrac::fluid {
+
+InitialState make_initial_state(const FluidOptions& o, const std::optional<ShockOptions>& shock) {
+  const Primitive ambient{o.ambient.rho, 0.0, 0.0, 0.0, o.ambient.p};
+  switch (o.initial.type) {
+  case InitialType::ambient:
+    return [ambient](const std::array<double, 3>&) { return ambient; };
+  case InitialType::riemann: {
+    const Primitive l{o.initial.left.rho, o.initial.left.u, 0.0, 0.0, o.initial.left.p};
+    const Primitive r{o.initial.right.rho, o.initial.right.u, 0.0, 0.0, o.initial.right.p};
+    const double x0 = o.initial.x0;
+    return [l, r, x0](const std::array<double, 3>& x) { return x[0] < x0 ? l : r; };
+  }
+  case InitialType::incident_shock: {
+    if (!shock)
+      throw InputError("fluid.initial: type incident_shock needs a `shock:` block (waveform, front)");
+#ifdef SHOCKFRAC_HAVE_INCIDENT_SHOCK
+    waveform::IncidentShock inc{waveform::make_waveform(shock->waveform), shock->front,
+                                shock->radial_profile, shock->incident_velocity,
+                                o.eos.gamma, o.eos.p_inf, o.ambient.rho, o.ambient.p};
+    const Geometry g = o.geometry;
+    return [inc, g](const std::array<double, 3>& x) {
+      const double r = g == Geometry::three_d ? std::hypot(x[1], x[2])
+                       : g == Geometry::one_d ? 0.0
+                                              : std::abs(x[1]);
+      const waveform::PrimitiveState s = waveform::incident_state(inc, x[0], r);
+      return Primitive{s.rho, s.u, 0.0, 0.0, s.p};
+    };
+#else
+    throw InputError("fluid.initial: incident_shock needs the waveform toolkit");
+#endif
+  }
+  }
+  return [ambient](const std::array<double, 3>&) { return ambient; };
+}
+
+} // namespace shockfrac::fluid

@@ -1,0 +1,20 @@
+// Initial conditions (physics.md 2.2): uniform ambient, a Riemann split at x0 along x, and the
+// incident shock built from the waveform toolkit with the radial profile g(r).
+#pragma once
+
+#include "fluid/fluid_options.hpp"
+#include "fluid/stiffened_gas.hpp"
+
+#include <array>
+#include <functional>
+#include <optional>
+
+namespace shockfrac::fluid {
+
+using InitialState = std::function<Primitive(const std::array<double, 3>&)>;
+
+/// The state of `initial` as a function of position (m). r = sqrt(y^2 + z^2) in 3D, y in
+/// axisymmetric and 2D, 0 in 1D. Throws InputError if incident_shock has no shock options.
+InitialState make_initial_state(const FluidOptions& options, const std::optional<ShockOptions>& shock);
+
+} // namespace shockfrac::fluid

@@ -1,0 +1,76 @@
+// Embedded-boundary hooks (physics.md 3.2): the views of the stage state and residual that the
+// coupling sees, the faces between active and inactive cells, and the InterfaceFluxes interface
+// the stepper calls once per Runge-Kutta stage after the regular residual.
+#pragma once
+
+#include "fluid/grid.hpp"
+#include "fluid/stiffened_gas.hpp"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+namespace shockfrac::fluid {
+
+/// The fluid state of one RK stage: primitives (rho, u, v, w, p) at every storage index, ghost
+/// layers filled by the boundary conditions, and the active flag (1 fluid, 0 inside the body).
+struct FluidState {
+  const Grid& grid;
+  const StiffenedGas& eos;
+  std::array<std::span<const double>, 5> primitive;
+  std::span<const std::uint8_t> active;
+
+  Primitive at(std::size_t cell) const {
+    return {primitive[0][cell], primitive[1][cell], primitive[2][cell], primitive[3][cell],
+            primitive[4][cell]};
+  }
+};
+
+/// dU/dt (conserved per volume and time) at every storage index; inactive cells are ignored.
+struct Residual {
+  std::array<std::span<double>, 5> r;
+
+  void add(std::size_t cell, const Conserved& dudt) {
+    r[0][cell] += dudt.rho;
+    r[1][cell] += dudt.mx;
+    r[2][cell] += dudt.my;
+    r[3][cell] += dudt.mz;
+    r[4][cell] += dudt.E;
+  }
+  /// Adds the contribution of `flux` (global frame, per area and time, along +axis) through the
+  /// lower (side -1) or upper (side +1) face of `cell`: dU/dt -= side * flux * A / V.
+  void add_face_flux(const Grid& grid, std::size_t cell, int axis, int side, const Conserved& flux) {
+    const double w = -double(side) * grid.face_weight(axis, grid.coordinates(cell)[axis], side);
+    add(cell, {w * flux.rho, w * flux.mx, w * flux.my, w * flux.mz, w * flux.E});
+  }
+};
+
+/// A face between an active (fluid) cell and an inactive neighbour along `axis`; `side` is +1 if
+/// the inactive cell is the upper neighbour, -1 if the lower.
+struct InterfaceFace {
+  std::size_t fluid_cell = 0;
+  std::size_t inactive_cell = 0;
+  int axis = 0;
+  int side = 1;
+};
+
+/// Rotates a face-frame vector (normal, tangential 1, tangential 2 = the axes after `axis`
+/// cyclically) into the global frame.
+inline Conserved from_face_frame(const Conserved& f, int axis) {
+  std::array<double, 3> m{};
+  m[axis] = f.mx;
+  m[(axis + 1) % 3] = f.my;
+  m[(axis + 2) % 3] = f.mz;
+  return {f.rho, m[0], m[1], m[2], f.E};
+}
+
+/// Implemented by the coupling: adds the fluxes through the faces between active and inactive
+/// cells (no regular flux crosses them) to the stage residual.
+class InterfaceFluxes {
+public:
+  virtual ~InterfaceFluxes() = default;
+  virtual void add_fluxes(const FluidState& state, double t_stage, Residual& residual) = 0;
+};
+
+} // namespace shockfrac::fluid

@@ -1,0 +1,70 @@
+// Stiffened-gas equation of state (physics.md 1.1): p = (gamma - 1) rho e - gamma p_inf,
+// c^2 = gamma (p + p_inf) / rho; primitive <-> conservative conversions. Pointwise, SI units.
+#pragma once
+
+#include <cmath>
+
+namespace shockfrac::fluid {
+
+/// Stiffened gas: gamma (dimensionless) and p_inf (Pa). Water: 6.12, 343 MPa.
+struct StiffenedGas {
+  double gamma = 6.12;
+  double p_inf = 343e6;
+
+  /// Sound speed (m/s) of density rho (kg/m3) and pressure p (Pa).
+  double sound_speed(double rho, double p) const { return std::sqrt(gamma * (p + p_inf) / rho); }
+  /// Internal energy per volume rho e (J/m3).
+  double internal_energy(double p) const { return (p + gamma * p_inf) / (gamma - 1.0); }
+  /// Pressure (Pa) from internal energy per volume rho e (J/m3).
+  double pressure(double rho_e) const { return (gamma - 1.0) * rho_e - gamma * p_inf; }
+  /// Admissible state: finite, rho > 0 and p + p_inf > 0.
+  bool admissible(double rho, double p) const {
+    return std::isfinite(rho) && std::isfinite(p) && rho > 0.0 && p + p_inf > 0.0;
+  }
+};
+
+/// One-dimensional primitive state in a face-normal frame: density, normal velocity, pressure.
+struct State1D {
+  double rho = 0.0;  // kg/m3
+  double u = 0.0;    // m/s
+  double p = 0.0;    // Pa
+};
+
+/// Primitive state: density (kg/m3), velocity (m/s; x, y/r, z), pressure (Pa, absolute).
+struct Primitive {
+  double rho = 0.0;
+  double u = 0.0;
+  double v = 0.0;
+  double w = 0.0;
+  double p = 0.0;
+};
+
+/// Conserved state per volume: rho, momentum rho V, total energy rho E (J/m3).
+/// Also used for fluxes (per area and time) and residuals (per volume and time).
+struct Conserved {
+  double rho = 0.0;
+  double mx = 0.0;
+  double my = 0.0;
+  double mz = 0.0;
+  double E = 0.0;
+};
+
+inline Conserved to_conserved(const Primitive& q, const StiffenedGas& eos) {
+  const double kinetic = 0.5 * q.rho * (q.u * q.u + q.v * q.v + q.w * q.w);
+  return {q.rho, q.rho * q.u, q.rho * q.v, q.rho * q.w, eos.internal_energy(q.p) + kinetic};
+}
+
+inline Primitive to_primitive(const Conserved& c, const StiffenedGas& eos) {
+  const double inv = 1.0 / c.rho;
+  const double u = c.mx * inv, v = c.my * inv, w = c.mz * inv;
+  const double kinetic = 0.5 * (c.mx * u + c.my * v + c.mz * w);
+  return {c.rho, u, v, w, eos.pressure(c.E - kinetic)};
+}
+
+/// Euler flux along +x of a primitive state (the face frame: u normal, v and w tangential).
+inline Conserved physical_flux(const Primitive& q, const StiffenedGas& eos) {
+  const Conserved c = to_conserved(q, eos);
+  return {c.mx, c.mx * q.u + q.p, c.my * q.u, c.mz * q.u, (c.E + q.p) * q.u};
+}
+
+} // namespace shockfrac::fluid

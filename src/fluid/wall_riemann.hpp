@@ -1,0 +1,21 @@
+// One-sided (wall) Riemann problem of physics.md 3.2: fluid on the left of a wall moving with
+// normal velocity u_w; closed-form reflected shock or rarefaction. Pointwise, SI units.
+#pragma once
+
+#include "fluid/stiffened_gas.hpp"
+
+namespace shockfrac::fluid {
+
+/// The state at the wall: pressure and density behind the reflected wave (velocity = u_w).
+struct WallStar {
+  double p = 0.0;           // Pa
+  double rho = 0.0;         // kg/m3
+  double wave_speed = 0.0;  // m/s: reflected shock speed, or the rarefaction's head speed
+  bool shock = false;       // compression (u > u_w): shock; else rarefaction
+};
+
+/// `state.u` is the fluid velocity along the normal pointing from the fluid into the wall,
+/// `u_w` the wall's velocity along the same normal. Throws NumericalError on vacuum.
+WallStar wall_riemann(const State1D& state, double u_w, const StiffenedGas& eos);
+
+} // namespace shockfrac::fluid
