@@ -14,7 +14,9 @@ function(shockfrac_add_test_folder tier folder)
   target_compile_definitions(${target} PRIVATE SHOCKFRAC_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
                                                SHOCKFRAC_BINARY="$<TARGET_FILE:shockfrac_cli>")
   add_dependencies(${target} shockfrac_cli)
-  gtest_discover_tests(${target} PROPERTIES LABELS ${tier} DISCOVERY_TIMEOUT 60)
+  # One thread per test process: ctest runs several at once, and spinning OpenMP teams on an
+  # oversubscribed machine slow down by orders of magnitude.
+  gtest_discover_tests(${target} PROPERTIES LABELS ${tier} ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 foreach(tier unit verification regression)

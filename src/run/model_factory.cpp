@@ -1,13 +1,16 @@
 // make_model: the physics model a case asks for.
 #include "core/error.hpp"
 #include "run/driver.hpp"
+#include "run/fluid_model.hpp"
 
 #include <fmt/format.h>
 
 namespace shockfrac::run {
 
 std::unique_ptr<PhysicsModel> make_model(const io::CaseOptions& options) {
-  throw InputError(fmt::format("case '{}': the solvers are not built into this version yet", options.name));
+  if (options.has_fluid && !options.solid) return std::make_unique<FluidModel>(options);
+  throw InputError(fmt::format("case '{}': {} runs are not available in this version yet", options.name,
+                               options.has_fluid ? "coupled fluid-solid" : "solid-only"));
 }
 
 } // namespace shockfrac::run
