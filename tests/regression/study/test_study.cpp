@@ -1,0 +1,98 @@
+// A tiny study of two coarse 1D runs: the CSV has the right rows and columns, a second invocation
+// skips both, a changed case reruns, and an invalid point is reported without stopping the others.
+#include "io/study_file.hpp"
+#include "study/study.hpp"
+
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+
+using namespace shockfrac;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path root = fs::temp_directory_path() / "shockfrac_tests" / "study";
+
+void write(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+
+std::vector<std::string> lines_of(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  return lines;
+}
+
+study::StudyReport run(const std::string& study_yaml) {
+  write(root / "study.yaml", study_yaml);
+  study::StudyOptions options = io::load_study(root / "study.yaml");
+  options.dir = root / "out";
+  std::FILE* log = std::fopen((root / "study.log").c_str(), "w");
+  auto report = study::run_study(options, SHOCKFRAC_BINARY, log);
+  std::fclose(log);
+  return report;
+}
+
+const char* base_case = R"(name: tube
+geometry: 1d
+time: {end: 0.2 us}
+fluid:
+  grid: {min: [-1 mm], max: [1 mm], h: 0.1 mm}
+  boundary: {far_field: outflow}
+  initial: {type: riemann, left: {p: 10 MPa}, right: {p: 0.1 MPa}}
+output: {every: 0 us}
+)";
+
+} // namespace
+
+TEST(Study, RunsSkipsRerunsAndReportsFailures) {
+  fs::remove_all(root);
+  write(root / "base.yaml", base_case);
+  const std::string study = "base: base.yaml\nvary:\n  fluid.grid.h: [0.1 mm, 0.05 mm]\n";
+  auto first = run(study);
+  EXPECT_EQ(first.completed, 2);
+  EXPECT_EQ(first.failed, 0);
+  auto csv = lines_of(first.csv);
+  ASSERT_EQ(csv.size(), 3u);
+  EXPECT_EQ(csv[0].substr(0, 33), "run,status,fluid.grid.h,damage.D_");
+  EXPECT_EQ(csv[1].substr(0, 21), "0,completed,0.1 mm,,,");
+  EXPECT_EQ(csv[2].substr(0, 22), "1,completed,0.05 mm,,,");
+  EXPECT_NE(csv[1].find(",,"), std::string::npos);  // no damage in a fluid-only run
+
+  auto second = run(study);
+  EXPECT_EQ(second.skipped, 2);
+  EXPECT_EQ(second.completed, 0);
+  EXPECT_EQ(lines_of(second.csv).size(), 3u);
+
+  auto changed = run("base: base.yaml\nset: {time.end: 0.1 us}\nvary:\n  fluid.grid.h: [0.1 mm, 0.05 mm]\n");
+  EXPECT_EQ(changed.completed, 2);
+  EXPECT_EQ(changed.skipped, 0);
+
+  auto failing = run("base: base.yaml\nvary:\n  fluid.grid.h: [0.1 mm, -1 mm, 0.05 mm]\n");
+  EXPECT_EQ(failing.failed, 1);
+  EXPECT_EQ(failing.completed + failing.skipped, 2);
+  auto rows = lines_of(failing.csv);
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[2].substr(0, 9), "1,failed,");
+  EXPECT_NE(rows[2].find("fluid.grid.h: expected a positive spacing"), std::string::npos);
+}
+
+TEST(Study, PointsAreTheProductOrTheZip) {
+  study::StudyOptions o;
+  o.dir = "d";
+  o.vary = {{"a", {"1", "2"}}, {"b", {"x", "y", "z"}}};
+  auto product = study::study_points(o);
+  ASSERT_EQ(product.size(), 6u);
+  EXPECT_EQ(product[1].values[0].second, "1");
+  EXPECT_EQ(product[1].values[1].second, "y");
+  EXPECT_EQ(product[3].values[0].second, "2");
+  o.vary[1].values.pop_back();
+  o.zip = true;
+  auto zipped = study::study_points(o);
+  ASSERT_EQ(zipped.size(), 2u);
+  EXPECT_EQ(zipped[1].values[1].second, "y");
+  EXPECT_EQ(zipped[1].overrides.back(), "output.dir=d/runs/001");
+}
