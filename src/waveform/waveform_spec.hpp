@@ -20,6 +20,8 @@ struct WaveformSpec {
   double p_max = 52e6;       // Pa
   double scale = 1.0;        // factor on pressure
   bool truncate_tensile = false;  // p clipped at 0 from the first zero crossing on
+  std::string trace_time_unit;      // units of a trace whose header has none: s | ms | us | ns
+  std::string trace_pressure_unit;  // Pa | kPa | MPa | bar ("" = SI)
 };
 
 /// Radial amplitude profile g(r) of the incident wave (physics.md 2.2).

@@ -1,0 +1,37 @@
+// The incident shock as an initial fluid state (physics.md 2.2): the pressure history mapped to
+// space by t = (x_f - x)/c0, times g(r); density on the ambient isentrope; velocity from the simple
+// wave u = 2 (c - c0)/(gamma - 1) (default) or the linear Eq. 7 u = (p - p0)/(rho0 c0).
+#pragma once
+
+#include "waveform/waveform.hpp"
+
+namespace shockfrac::waveform {
+
+struct IncidentShock {
+  Waveform waveform;
+  double front = -3e-3;  // m, x_f: shock front position at t = 0
+  RadialProfile radial = RadialProfile::none;
+  IncidentVelocity velocity = IncidentVelocity::simple_wave;
+  double gamma = 6.12;   // water stiffened gas
+  double p_inf = 343e6;  // Pa
+  double rho0 = 1000.0;  // kg/m^3, ambient
+  double p0 = 1e5;       // Pa, ambient
+};
+
+struct PrimitiveState {
+  double rho;  // kg/m^3
+  double u;    // m/s, along +x
+  double p;    // Pa
+};
+
+/// Ambient sound speed sqrt(gamma (p0 + p_inf) / rho0) of the shock's water, m/s.
+double ambient_sound_speed(const IncidentShock& shock);
+
+/// The pulse occupies [tail, front] with tail = x_f - c0 T (m).
+double pulse_tail(const IncidentShock& shock);
+
+/// State at axial position x (m) and distance r (m) from the axis; ambient outside the pulse.
+/// Throws NumericalError if the pulse drives p + p_inf <= 0.
+PrimitiveState incident_state(const IncidentShock& shock, double x, double r);
+
+} // namespace shockfrac::waveform

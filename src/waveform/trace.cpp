@@ -1,0 +1,125 @@
+// Trace CSV reader (see trace.hpp for the format).
+#include "waveform/trace.hpp"
+
+#include "core/error.hpp"
+
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <span>
+#include <fmt/format.h>
+#include <fstream>
+#include <optional>
+#include <string_view>
+#include <utility>
+
+namespace shockfrac::waveform {
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+  return s;
+}
+
+std::optional<double> to_number(std::string_view s) {
+  s = trim(s);
+  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (s.empty() || ec != std::errc{} || ptr != s.data() + s.size() || !std::isfinite(v))
+    return std::nullopt;
+  return v;
+}
+
+// The unit of a header column: "time_us" -> "us", "t [s]" -> "s", "p (MPa)" -> "MPa", "t" -> "".
+std::string column_unit(std::string_view name) {
+  name = trim(name);
+  if (!name.empty() && (name.back() == ']' || name.back() == ')')) {
+    const char open = name.back() == ']' ? '[' : '(';
+    const auto pos = name.rfind(open);
+    if (pos != std::string_view::npos)
+      return std::string(trim(name.substr(pos + 1, name.size() - pos - 2)));
+  }
+  const auto pos = name.rfind('_');
+  if (pos != std::string_view::npos) return std::string(name.substr(pos + 1));
+  return {};
+}
+
+double lookup(const std::string& unit, std::span<const std::pair<std::string_view, double>> table,
+              std::string_view what) {
+  for (const auto& [name, factor] : table)
+    if (unit == name) return factor;
+  std::string known;
+  for (const auto& [name, factor] : table) known += (known.empty() ? "" : ", ") + std::string(name);
+  throw InputError(fmt::format("unknown {} unit '{}' (expected one of {})", what, unit, known));
+}
+
+std::pair<std::string_view, std::string_view> split_row(std::string_view line, bool& ok) {
+  const auto comma = line.find(',');
+  ok = comma != std::string_view::npos && line.find(',', comma + 1) == std::string_view::npos;
+  if (!ok) return {};
+  return {line.substr(0, comma), line.substr(comma + 1)};
+}
+
+} // namespace
+
+double time_unit_factor(const std::string& unit) {
+  static constexpr std::array<std::pair<std::string_view, double>, 5> table{
+      {{"s", 1.0}, {"ms", 1e-3}, {"us", 1e-6}, {"\xC2\xB5s", 1e-6}, {"ns", 1e-9}}};
+  return unit.empty() ? 1.0 : lookup(unit, table, "time");
+}
+
+double pressure_unit_factor(const std::string& unit) {
+  static constexpr std::array<std::pair<std::string_view, double>, 4> table{
+      {{"Pa", 1.0}, {"kPa", 1e3}, {"MPa", 1e6}, {"bar", 1e5}}};
+  return unit.empty() ? 1.0 : lookup(unit, table, "pressure");
+}
+
+TraceSamples read_trace_csv(const std::string& path, const TraceUnits& units) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("trace '{}': cannot open the file", path));
+  const auto fail = [&](int line, const std::string& why) {
+    throw InputError(fmt::format("trace '{}', line {}: {}", path, line, why));
+  };
+  double tf = 1.0, pf = 1.0;
+  try {
+    tf = time_unit_factor(units.time), pf = pressure_unit_factor(units.pressure);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("trace '{}': {}", path, e.what()));
+  }
+  TraceSamples s;
+  std::string raw;
+  bool first_row = true;
+  for (int line = 1; std::getline(in, raw); ++line) {
+    const std::string_view row = trim(raw);
+    if (row.empty() || row.front() == '#') continue;
+    bool ok = false;
+    const auto [a, b] = split_row(row, ok);
+    if (!ok) fail(line, fmt::format("expected two comma-separated columns (time, pressure), got '{}'", row));
+    const auto t = to_number(a), p = to_number(b);
+    if (first_row && !t && !p) {  // header
+      first_row = false;
+      try {
+        if (auto u = column_unit(a); !u.empty()) tf = time_unit_factor(u);
+        if (auto u = column_unit(b); !u.empty()) pf = pressure_unit_factor(u);
+      } catch (const InputError& e) {
+        fail(line, e.what());
+      }
+      continue;
+    }
+    first_row = false;
+    if (!t || !p) fail(line, fmt::format("cannot read '{}' as two numbers (time, pressure)", row));
+    const double ts = *t * tf;
+    if (!s.t.empty() && !(ts > s.t.back()))
+      fail(line, fmt::format("time {} s does not increase (previous {} s)", ts, s.t.back()));
+    s.t.push_back(ts);
+    s.p.push_back(*p * pf);
+  }
+  if (s.t.size() < 2)
+    throw InputError(fmt::format("trace '{}': expected at least 2 samples, got {}", path, s.t.size()));
+  return s;
+}
+
+} // namespace shockfrac::waveform
