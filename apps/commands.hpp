@@ -6,5 +6,6 @@
 namespace shockfrac::app {
 
 void add_version_command(CLI::App& app);
+void add_waveform_command(CLI::App& app);
 
 } // namespace shockfrac::app

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", SHOCKFRAC_VERSION);
   shockfrac::app::add_version_command(app);
+  shockfrac::app::add_waveform_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

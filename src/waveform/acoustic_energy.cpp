@@ -12,8 +12,12 @@
 
 namespace shockfrac::waveform {
 
-double Water::c0() const { return std::sqrt(gamma * (p0 + p_inf) / rho0); }
-double Water::impedance() const { return rho0 * c0(); }
+double Water::c0() const {
+  return std::sqrt(gamma * (p0 + p_inf) / rho0);
+}
+double Water::impedance() const {
+  return rho0 * c0();
+}
 
 double weighted_area(double diameter, RadialProfile profile) {
   if (!(diameter > 0.0) || !std::isfinite(diameter))

@@ -10,11 +10,11 @@ namespace shockfrac::waveform {
 /// Water (stiffened gas) of physics.md 1.1: c0 = sqrt(gamma (p0 + p_inf) / rho0).
 struct Water {
   double gamma = 6.12;
-  double p_inf = 343e6;  // Pa
-  double rho0 = 1000.0;  // kg/m^3
-  double p0 = 1e5;       // Pa
-  double c0() const;         // m/s
-  double impedance() const;  // rho0 c0, kg/(m^2 s)
+  double p_inf = 343e6;     // Pa
+  double rho0 = 1000.0;     // kg/m^3
+  double p0 = 1e5;          // Pa
+  double c0() const;        // m/s
+  double impedance() const; // rho0 c0, kg/(m^2 s)
 };
 
 /// integral of g(r)^2 over a disc of diameter d (m): pi d^2 / 4 without a profile. m^2.
@@ -26,14 +26,15 @@ enum class Phase { all, tensile, compressive };
 double pressure_squared_integral(const Waveform& w, Phase phase = Phase::all);
 
 struct AcousticEnergy {
-  double E_p = 0.0;            // J
-  double E_p_tensile = 0.0;    // J, tensile phase alone
-  double area = 0.0;           // m^2, pi d^2 / 4
-  double weighted_area = 0.0;  // m^2, integral of g^2 dA (= area without a profile)
+  double E_p = 0.0;           // J
+  double E_p_tensile = 0.0;   // J, tensile phase alone
+  double area = 0.0;          // m^2, pi d^2 / 4
+  double weighted_area = 0.0; // m^2, integral of g^2 dA (= area without a profile)
 };
 
 /// Eq. 20 over a disc of diameter d (m), weighted by g(r)^2 when a profile is given.
 AcousticEnergy acoustic_energy(const Waveform& w, double diameter,
-                               RadialProfile profile = RadialProfile::none, const Water& water = {});
+                               RadialProfile profile = RadialProfile::none,
+                               const Water& water = {});
 
 } // namespace shockfrac::waveform

@@ -31,11 +31,12 @@ const std::vector<double>& sample_grid() {
 
 void validate(const Eq22Params& params) {
   if (!std::isfinite(params.alpha))
-    throw InputError(fmt::format("waveform.alpha: expected a finite number, got {}", params.alpha));
+    throw InputError(
+        fmt::format("waveform.alpha: expected a finite number, got {:g}", params.alpha));
   if (!(params.beta >= 1.0) || !std::isfinite(params.beta))
-    throw InputError(fmt::format("waveform.beta: expected beta >= 1, got {}", params.beta));
+    throw InputError(fmt::format("waveform.beta: expected beta >= 1, got {:g}", params.beta));
   if (!(params.t1 > 0.0) || !std::isfinite(params.t1))
-    throw InputError(fmt::format("waveform.t1: expected t1_bar > 0, got {}", params.t1));
+    throw InputError(fmt::format("waveform.t1: expected t1_bar > 0, got {:g}", params.t1));
 }
 
 double eq22_bracket(const Eq22Params& params, double tau) {
@@ -59,8 +60,9 @@ double eq22_rise_time_bar(const Eq22Params& params) {
 double eq22_K(const Eq22Params& params) {
   const double peak = eq22_bracket(params, eq22_rise_time_bar(params));
   if (!(peak > 0.0))
-    throw InputError(fmt::format("waveform: Eq. 22 with alpha {}, beta {}, t1 {} has no positive peak",
-                                 params.alpha, params.beta, params.t1));
+    throw InputError(
+        fmt::format("waveform: Eq. 22 with alpha {}, beta {}, t1 {} has no positive peak",
+                    params.alpha, params.beta, params.t1));
   return 1.0 / peak;
 }
 

@@ -14,7 +14,8 @@ struct Eq22Params {
 /// Throws InputError unless alpha is finite, beta >= 1 and t1 > 0 (all finite).
 void validate(const Eq22Params& params);
 
-/// The bracket of Eq. 22 without K: (1 - exp(-tau/t1)) exp(-alpha tau) ((beta-1) tau^2 - beta tau + 1).
+/// The bracket of Eq. 22 without K: (1 - exp(-tau/t1)) exp(-alpha tau) ((beta-1) tau^2 - beta tau +
+/// 1).
 double eq22_bracket(const Eq22Params& params, double tau);
 
 /// K = 1 / max over [0, 1) of the bracket (dense sampling, then golden-section refinement).
@@ -26,7 +27,8 @@ double eq22_rise_time_bar(const Eq22Params& params);
 /// Eq. 24: t_r_bar ~= -t1 ln(t1 (alpha+beta) / (t1 (alpha+beta) + 1)).
 double eq22_rise_time_bar_approx(const Eq22Params& params);
 
-/// First zero of p_bar inside (0, 1): 1/(beta-1) when beta > 2, else none (returns a negative value).
+/// First zero of p_bar inside (0, 1): 1/(beta-1) when beta > 2, else none (returns a negative
+/// value).
 double eq22_zero_crossing_bar(const Eq22Params& params);
 
 /// p_bar(tau) = K * bracket(tau) for tau in [0, 1], 0 outside (K passed to avoid recomputing it).

@@ -1,5 +1,6 @@
 // Peak, rise time, tensile peak: sampling at the breakpoints, 20000 uniform points and 4000 in the
-// first 2 % of T (the rise), then golden-section refinement between the neighbours of the best sample.
+// first 2 % of T (the rise), then golden-section refinement between the neighbours of the best
+// sample.
 #include "waveform/features.hpp"
 
 #include "waveform/numerics.hpp"

@@ -62,7 +62,9 @@ Solution minimize(int n, int m, Residuals residuals, Eigen::VectorXd x) {
   return {x, std::sqrt(f.squaredNorm() / m), static_cast<int>(lm.nfev), ok};
 }
 
-Eq22Params unmap(double alpha, double b, double log_t1) { return {alpha, 1.0 + b * b, std::exp(log_t1)}; }
+Eq22Params unmap(double alpha, double b, double log_t1) {
+  return {alpha, 1.0 + b * b, std::exp(log_t1)};
+}
 
 // t1 such that Eq. 24 gives rise time tr_bar for alpha + beta = s (bisection in log t1).
 double t1_from_rise(double tr_bar, double s) {
@@ -78,7 +80,7 @@ double t1_from_rise(double tr_bar, double s) {
 } // namespace
 
 FitResult fit_trace(const TraceSamples& samples, const TraceFitOptions& options) {
-  const Waveform trace = Waveform::trace(samples, Interpolation::linear);  // validates
+  const Waveform trace = Waveform::trace(samples, Interpolation::linear); // validates
   const double T = options.duration.value_or(trace.duration());
   if (!(T > 0.0)) throw InputError(fmt::format("fit: expected a positive duration, got {}", T));
   const auto& p = samples.p;
@@ -153,14 +155,14 @@ FitResult fit_features(const FeatureTargets& targets) {
   const auto sol = minimize(
       n, m,
       [&](const Eigen::VectorXd& v, Eigen::VectorXd& f) {
-        const Eq22Params q =
-            unmap(v[0], v[1], free_t1 ? v[2] : std::log(targets.initial.t1));
+        const Eq22Params q = unmap(v[0], v[1], free_t1 ? v[2] : std::log(targets.initial.t1));
         const Waveform w = Waveform::model(q, T, targets.p_max);
         const WaveformFeatures ft = features(w);
         int k = 0;
         if (targets.p_min) f[k++] = (ft.p_min - *targets.p_min) / targets.p_max;
         if (targets.t_r) f[k++] = (ft.t_r - *targets.t_r) / *targets.t_r;
-        if (targets.zero_crossing) f[k++] = (ft.zero_crossing.value_or(T) - *targets.zero_crossing) / T;
+        if (targets.zero_crossing)
+          f[k++] = (ft.zero_crossing.value_or(T) - *targets.zero_crossing) / T;
         if (targets.E_p) {
           const auto e = acoustic_energy(w, targets.diameter, targets.profile, targets.water);
           f[k++] = (e.E_p - *targets.E_p) / *targets.E_p;

@@ -11,15 +11,15 @@
 namespace shockfrac::waveform {
 
 struct TraceFitOptions {
-  std::optional<double> duration;  // T (s); default: the trace's span (first to last sample)
-  std::optional<double> p_max;     // Pa; given: held fixed; default: fitted with the shape
+  std::optional<double> duration; // T (s); default: the trace's span (first to last sample)
+  std::optional<double> p_max;    // Pa; given: held fixed; default: fitted with the shape
 };
 
 struct FitResult {
   Eq22Params params;
-  double duration = 0.0;  // s
-  double p_max = 0.0;     // Pa
-  double rms = 0.0;       // root-mean-square residual / p_max (trace fit) or of the feature misfits
+  double duration = 0.0; // s
+  double p_max = 0.0;    // Pa
+  double rms = 0.0;      // root-mean-square residual / p_max (trace fit) or of the feature misfits
   int evaluations = 0;
   bool converged = false;
 };
@@ -31,13 +31,13 @@ FitResult fit_trace(const TraceSamples& samples, const TraceFitOptions& options 
 /// Target features; each given one adds an equation. alpha and beta are always free, t1 only when
 /// t_r is given (else held at initial.t1). Needs at least as many targets as free parameters.
 struct FeatureTargets {
-  double p_max = 20e6;      // Pa
-  double duration = 10e-6;  // s
-  std::optional<double> p_min;          // Pa, tensile peak (negative)
-  std::optional<double> t_r;            // s, rise time (Eq. 25)
-  std::optional<double> zero_crossing;  // s
-  std::optional<double> E_p;            // J, over `diameter` with `profile`
-  double diameter = 9.43e-3;            // m
+  double p_max = 20e6;                 // Pa
+  double duration = 10e-6;             // s
+  std::optional<double> p_min;         // Pa, tensile peak (negative)
+  std::optional<double> t_r;           // s, rise time (Eq. 25)
+  std::optional<double> zero_crossing; // s
+  std::optional<double> E_p;           // J, over `diameter` with `profile`
+  double diameter = 9.43e-3;           // m
   RadialProfile profile = RadialProfile::none;
   Water water{};
   Eq22Params initial{2.0, 5.0, 0.00217};

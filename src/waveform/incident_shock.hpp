@@ -9,19 +9,19 @@ namespace shockfrac::waveform {
 
 struct IncidentShock {
   Waveform waveform;
-  double front = -3e-3;  // m, x_f: shock front position at t = 0
+  double front = -3e-3; // m, x_f: shock front position at t = 0
   RadialProfile radial = RadialProfile::none;
   IncidentVelocity velocity = IncidentVelocity::simple_wave;
-  double gamma = 6.12;   // water stiffened gas
-  double p_inf = 343e6;  // Pa
-  double rho0 = 1000.0;  // kg/m^3, ambient
-  double p0 = 1e5;       // Pa, ambient
+  double gamma = 6.12;  // water stiffened gas
+  double p_inf = 343e6; // Pa
+  double rho0 = 1000.0; // kg/m^3, ambient
+  double p0 = 1e5;      // Pa, ambient
 };
 
 struct PrimitiveState {
-  double rho;  // kg/m^3
-  double u;    // m/s, along +x
-  double p;    // Pa
+  double rho; // kg/m^3
+  double u;   // m/s, along +x
+  double p;   // Pa
 };
 
 /// Ambient sound speed sqrt(gamma (p0 + p_inf) / rho0) of the shock's water, m/s.

@@ -9,20 +9,21 @@ namespace shockfrac::waveform {
 namespace {
 
 // Second derivatives M_i of the not-a-knot spline. Interior rows:
-//   h_{i-1} M_{i-1} + 2 (h_{i-1} + h_i) M_i + h_i M_{i+1} = 6 (d_i - d_{i-1}),  d_i = slope of piece i;
-// not-a-knot (third derivative continuous at x_1 and x_{n-2}) gives M_0 and M_{n-1} in terms of their
-// neighbours, which are substituted into the first and last interior rows.
+//   h_{i-1} M_{i-1} + 2 (h_{i-1} + h_i) M_i + h_i M_{i+1} = 6 (d_i - d_{i-1}),  d_i = slope of
+//   piece i;
+// not-a-knot (third derivative continuous at x_1 and x_{n-2}) gives M_0 and M_{n-1} in terms of
+// their neighbours, which are substituted into the first and last interior rows.
 std::vector<double> not_a_knot_moments(const std::vector<double>& x, const std::vector<double>& y) {
   const std::size_t n = x.size();
   std::vector<double> m(n, 0.0);
   if (n < 3) return m;
   std::vector<double> h(n - 1), d(n - 1);
   for (std::size_t i = 0; i + 1 < n; ++i) h[i] = x[i + 1] - x[i], d[i] = (y[i + 1] - y[i]) / h[i];
-  if (n == 3) {  // one parabola: constant second derivative
+  if (n == 3) { // one parabola: constant second derivative
     const double c = 2.0 * (d[1] - d[0]) / (h[0] + h[1]);
     return {c, c, c};
   }
-  const std::size_t k = n - 2;  // unknowns M_1 .. M_{n-2}
+  const std::size_t k = n - 2; // unknowns M_1 .. M_{n-2}
   std::vector<double> lower(k, 0.0), diag(k), upper(k, 0.0), rhs(k);
   for (std::size_t j = 0; j < k; ++j) {
     const std::size_t i = j + 1;

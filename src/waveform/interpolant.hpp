@@ -26,7 +26,7 @@ public:
 
 private:
   std::vector<double> x_, y_;
-  std::vector<double> m_;  // second derivatives at the knots (spline only)
+  std::vector<double> m_; // second derivatives at the knots (spline only)
   Interpolation kind_;
 };
 

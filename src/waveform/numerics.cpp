@@ -1,8 +1,8 @@
 // Golden-section search and adaptive Gauss-Kronrod quadrature (see numerics.hpp).
 #include "waveform/numerics.hpp"
 
-#include <array>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -11,26 +11,19 @@ namespace {
 
 // Kronrod nodes on [-1, 1] (positive half, descending) and weights; odd entries (1, 3, 5, 7) are
 // the 7-point Gauss-Legendre nodes, with Gauss weights below.
-constexpr std::array<double, 8> xk{0.991455371120812639206854697526329,
-                                   0.949107912342758524526189684047851,
-                                   0.864864423359769072789712788640926,
-                                   0.741531185599394439863864773280788,
-                                   0.586087235467691130294144845693013,
-                                   0.405845151377397166906606412076961,
-                                   0.207784955007898467600689403773245,
-                                   0.0};
-constexpr std::array<double, 8> wk{0.022935322010529224963732008058970,
-                                   0.063092092629978553290700663189204,
-                                   0.104790010322250183839876322541518,
-                                   0.140653259715525918745189590510238,
-                                   0.169004726639267902826583426598550,
-                                   0.190350578064785409913256402421014,
-                                   0.204432940075298892414161999234649,
-                                   0.209482141084727828012999174891714};
-constexpr std::array<double, 4> wg{0.129484966168869693270611432679082,
-                                   0.279705391489276667901467771423780,
-                                   0.381830050505118944950369775488975,
-                                   0.417959183673469387755102040816327};
+constexpr std::array<double, 8> xk{
+    0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
+    0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
+    0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
+    0.207784955007898467600689403773245, 0.0};
+constexpr std::array<double, 8> wk{
+    0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
+    0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
+    0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
+    0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
+constexpr std::array<double, 4> wg{
+    0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
+    0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
 
 struct Estimate {
   double kronrod;
@@ -49,8 +42,8 @@ Estimate gk15(const std::function<double(double)>& f, double a, double b) {
   return {k * h, g * h};
 }
 
-double adapt(const std::function<double(double)>& f, double a, double b, Estimate whole,
-             double tol, int depth) {
+double adapt(const std::function<double(double)>& f, double a, double b, Estimate whole, double tol,
+             int depth) {
   if (std::abs(whole.kronrod - whole.gauss) <= tol || depth >= 40 || b - a <= 1e-15 * std::abs(b))
     return whole.kronrod;
   const double c = 0.5 * (a + b);
@@ -110,9 +103,9 @@ double integrate_piecewise(const std::function<double(double)>& f, std::span<con
     if (!(hi > lo)) continue;
     for (std::size_t k = 0; k < split; ++k) {
       const double a = lo + (hi - lo) * static_cast<double>(k) / static_cast<double>(split);
-      const double b = k + 1 == split
-                           ? hi
-                           : lo + (hi - lo) * static_cast<double>(k + 1) / static_cast<double>(split);
+      const double b =
+          k + 1 == split ? hi
+                         : lo + (hi - lo) * static_cast<double>(k + 1) / static_cast<double>(split);
       panels.push_back({a, b, gk15(f, a, b)});
       total_abs += std::abs(panels.back().e.kronrod);
     }

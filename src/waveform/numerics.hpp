@@ -12,8 +12,8 @@ double golden_max(const std::function<double(double)>& f, double a, double b);
 
 /// Integral of f over [a, b] by adaptive Gauss-Kronrod 7-15 with relative tolerance rel_tol
 /// (and absolute tolerance abs_tol); each subinterval is bisected until its estimate converges.
-double integrate(const std::function<double(double)>& f, double a, double b,
-                 double rel_tol = 1e-11, double abs_tol = 0.0);
+double integrate(const std::function<double(double)>& f, double a, double b, double rel_tol = 1e-11,
+                 double abs_tol = 0.0);
 
 /// Integral of f over [points.front(), points.back()], split at every point (sorted ascending).
 double integrate_piecewise(const std::function<double(double)>& f, std::span<const double> points,

@@ -11,15 +11,15 @@ struct Preset {
   double alpha, beta, p_max, scale;
 };
 
-constexpr double series_p_max = 20e6;  // Pa, Table 2
+constexpr double series_p_max = 20e6; // Pa, Table 2
 constexpr std::array presets{
-    Preset{"SW-A1", 6.0, 1.0, series_p_max, 1.0},   Preset{"SW-A2", 2.25, 4.0, series_p_max, 1.0},
-    Preset{"SW-A3", 2.0, 4.8, series_p_max, 1.0},   Preset{"SW-A4", 2.3, 5.8, series_p_max, 1.0},
-    Preset{"SW-A5", 3.0, 7.4, series_p_max, 1.0},   Preset{"SW-B1", 2.3, 5.8, series_p_max, 1.5},
-    Preset{"SW-B2", 2.3, 5.8, series_p_max, 1.25},  Preset{"SW-B3", 2.3, 5.8, series_p_max, 0.75},
-    Preset{"SW-B4", 2.3, 5.8, series_p_max, 0.5},   Preset{"SW-B5", 6.0, 1.0, series_p_max, 1.5},
-    Preset{"SW-B6", 6.0, 1.0, series_p_max, 1.25},  Preset{"SW-B7", 6.0, 1.0, series_p_max, 0.75},
-    Preset{"SW-B8", 6.0, 1.0, series_p_max, 0.5},   Preset{"em-lithotripter", 1.45, 4.6, 52e6, 1.0},
+    Preset{"SW-A1", 6.0, 1.0, series_p_max, 1.0},  Preset{"SW-A2", 2.25, 4.0, series_p_max, 1.0},
+    Preset{"SW-A3", 2.0, 4.8, series_p_max, 1.0},  Preset{"SW-A4", 2.3, 5.8, series_p_max, 1.0},
+    Preset{"SW-A5", 3.0, 7.4, series_p_max, 1.0},  Preset{"SW-B1", 2.3, 5.8, series_p_max, 1.5},
+    Preset{"SW-B2", 2.3, 5.8, series_p_max, 1.25}, Preset{"SW-B3", 2.3, 5.8, series_p_max, 0.75},
+    Preset{"SW-B4", 2.3, 5.8, series_p_max, 0.5},  Preset{"SW-B5", 6.0, 1.0, series_p_max, 1.5},
+    Preset{"SW-B6", 6.0, 1.0, series_p_max, 1.25}, Preset{"SW-B7", 6.0, 1.0, series_p_max, 0.75},
+    Preset{"SW-B8", 6.0, 1.0, series_p_max, 0.5},  Preset{"em-lithotripter", 1.45, 4.6, 52e6, 1.0},
 };
 
 } // namespace

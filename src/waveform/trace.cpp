@@ -7,10 +7,10 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <span>
 #include <fmt/format.h>
 #include <fstream>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <utility>
 
@@ -97,9 +97,11 @@ TraceSamples read_trace_csv(const std::string& path, const TraceUnits& units) {
     if (row.empty() || row.front() == '#') continue;
     bool ok = false;
     const auto [a, b] = split_row(row, ok);
-    if (!ok) fail(line, fmt::format("expected two comma-separated columns (time, pressure), got '{}'", row));
+    if (!ok)
+      fail(line,
+           fmt::format("expected two comma-separated columns (time, pressure), got '{}'", row));
     const auto t = to_number(a), p = to_number(b);
-    if (first_row && !t && !p) {  // header
+    if (first_row && !t && !p) { // header
       first_row = false;
       try {
         if (auto u = column_unit(a); !u.empty()) tf = time_unit_factor(u);
@@ -118,7 +120,8 @@ TraceSamples read_trace_csv(const std::string& path, const TraceUnits& units) {
     s.p.push_back(*p * pf);
   }
   if (s.t.size() < 2)
-    throw InputError(fmt::format("trace '{}': expected at least 2 samples, got {}", path, s.t.size()));
+    throw InputError(
+        fmt::format("trace '{}': expected at least 2 samples, got {}", path, s.t.size()));
   return s;
 }
 

@@ -13,14 +13,14 @@
 namespace shockfrac::waveform {
 
 struct TraceSamples {
-  std::vector<double> t;  // s
-  std::vector<double> p;  // Pa (gauge)
+  std::vector<double> t; // s
+  std::vector<double> p; // Pa (gauge)
 };
 
 /// Units for files whose header carries none ("" = s and Pa); a header's units take precedence.
 struct TraceUnits {
-  std::string time;      // "s" | "ms" | "us" | "ns"
-  std::string pressure;  // "Pa" | "kPa" | "MPa" | "bar"
+  std::string time;     // "s" | "ms" | "us" | "ns"
+  std::string pressure; // "Pa" | "kPa" | "MPa" | "bar"
 };
 
 /// Reads a trace CSV. Throws InputError naming the file and line (bad row, non-increasing time,

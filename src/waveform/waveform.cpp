@@ -13,7 +13,7 @@ namespace {
 
 void positive(double v, std::string_view key, std::string_view what) {
   if (!(v > 0.0) || !std::isfinite(v))
-    throw InputError(fmt::format("waveform.{}: expected a positive {}, got {}", key, what, v));
+    throw InputError(fmt::format("waveform.{}: expected a positive {}, got {:g}", key, what, v));
 }
 
 std::vector<double> sorted_unique(std::vector<double> v, double lo, double hi) {
@@ -48,8 +48,9 @@ Waveform Waveform::trace(const TraceSamples& samples, Interpolation interpolatio
   const auto& t = samples.t;
   const auto& p = samples.p;
   if (t.size() != p.size() || t.size() < 2)
-    throw InputError(fmt::format("waveform.trace: expected at least 2 (time, pressure) samples, got {}",
-                                 std::min(t.size(), p.size())));
+    throw InputError(
+        fmt::format("waveform.trace: expected at least 2 (time, pressure) samples, got {}",
+                    std::min(t.size(), p.size())));
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (!std::isfinite(t[i]) || !std::isfinite(p[i]))
       throw InputError(fmt::format("waveform.trace: sample {} is not finite", i + 1));
@@ -107,22 +108,23 @@ double Waveform::pressure(double t) const {
 
 Waveform make_waveform(const WaveformSpec& spec) {
   if (!spec.preset.empty() && !spec.trace.empty())
-    throw InputError(fmt::format("waveform: give either a preset ('{}') or a trace ('{}'), not both",
-                                 spec.preset, spec.trace));
+    throw InputError(
+        fmt::format("waveform: give either a preset ('{}') or a trace ('{}'), not both",
+                    spec.preset, spec.trace));
   Waveform w = [&] {
     if (!spec.trace.empty())
       return Waveform::trace(
           read_trace_csv(spec.trace, {spec.trace_time_unit, spec.trace_pressure_unit}),
           spec.interpolation);
     WaveformSpec base = spec;
-    base.scale = 1.0;  // the spec's own scale is applied below, once
+    base.scale = 1.0; // the spec's own scale is applied below, once
     if (!spec.preset.empty()) {
       const auto p = preset_spec(spec.preset);
       if (!p) {
         std::string known;
         for (const auto& n : preset_names()) known += (known.empty() ? "" : ", ") + n;
-        throw InputError(fmt::format("waveform.preset: unknown preset '{}' (known: {})",
-                                     spec.preset, known));
+        throw InputError(
+            fmt::format("waveform.preset: unknown preset '{}' (known: {})", spec.preset, known));
       }
       base = *p;
     }

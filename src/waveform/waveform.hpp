@@ -27,7 +27,7 @@ public:
   /// The same waveform clipped at 0 from its first zero crossing on (unchanged if it has none).
   Waveform truncated_tensile() const;
 
-  double pressure(double t) const;  // Pa, t in s
+  double pressure(double t) const; // Pa, t in s
   double duration() const { return duration_; }
   double scale() const { return scale_; }
   bool is_truncated() const { return truncated_; }

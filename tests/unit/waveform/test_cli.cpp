@@ -1,0 +1,84 @@
+// Smoke tests of `shockfrac waveform` (the built program, SHOCKFRAC_BINARY).
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+struct Run {
+  int status;
+  std::string out;
+};
+
+Run run(const std::string& args) {
+  const std::string cmd = std::string(SHOCKFRAC_BINARY) + " waveform " + args + " 2>/dev/null";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe)) out.append(buf.data(), n);
+  return {pclose(pipe), out};
+}
+
+} // namespace
+
+TEST(WaveformCli, PresetJsonHasTheDocumentedKeys) {
+  const auto r = run("--preset SW-A4 --diameter 9.43mm --json");
+  ASSERT_EQ(r.status, 0);
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"alpha", "beta", "t1", "duration", "p_max", "K", "p_min", "t_r",
+                          "t_r_approx", "zero_crossing", "E_p", "E_p_tensile", "area"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_NEAR(j["p_min"].get<double>(), -4.96e6, 1e4); // Table 2
+  EXPECT_NEAR(j["E_p"].get<double>(), 15.3e-3, 0.01 * 15.3e-3);
+  EXPECT_NEAR(j["area"].get<double>(), M_PI * 9.43e-3 * 9.43e-3 / 4, 1e-12);
+}
+
+TEST(WaveformCli, ParametersScaleAndTruncation) {
+  const auto r =
+      run("--alpha 2.3 --beta 5.8 --t1 0.00217 --duration 10us --p-max 20MPa --scale 1.5 "
+          "--truncate-tensile --json");
+  ASSERT_EQ(r.status, 0);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["p_max"].get<double>(), 30e6, 1.0);
+  EXPECT_EQ(j["p_min"].get<double>(), 0.0);
+  EXPECT_EQ(j["E_p_tensile"].get<double>(), 0.0);
+}
+
+TEST(WaveformCli, TableAndCsv) {
+  const auto t = run("--table --json");
+  ASSERT_EQ(t.status, 0);
+  EXPECT_EQ(nlohmann::json::parse(t.out).size(), 14u);
+  const auto csv = (std::filesystem::temp_directory_path() / "shockfrac_cli_test.csv").string();
+  ASSERT_EQ(run("--preset SW-A1 --csv " + csv + " --samples 101").status, 0);
+  std::ifstream in(csv);
+  std::string line;
+  int lines = 0;
+  std::getline(in, line);
+  EXPECT_EQ(line, "t_s,SW-A1_Pa");
+  while (std::getline(in, line)) ++lines;
+  EXPECT_EQ(lines, 101);
+  std::filesystem::remove(csv);
+}
+
+TEST(WaveformCli, FitOfATraceFixture) {
+  const auto r = run(std::string("fit ") + SHOCKFRAC_TEST_DATA + "/sw_a4_2ns.csv --json");
+  ASSERT_EQ(r.status, 0);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["alpha"].get<double>(), 2.3, 1e-3);
+  EXPECT_NEAR(j["beta"].get<double>(), 5.8, 1e-3);
+  EXPECT_NEAR(j["t1"].get<double>(), 0.00217, 1e-6);
+}
+
+TEST(WaveformCli, BadArgumentsExitNonZero) {
+  for (const char* args :
+       {"--duration -10us", "--beta 0.5", "--t1 0", "--p-max 20",
+        "--trace " SHOCKFRAC_TEST_DATA "/trace_one_sample.csv",
+        "--trace " SHOCKFRAC_TEST_DATA "/trace_nonincreasing.csv", "--preset SW-A1 --alpha 3"}) {
+    SCOPED_TRACE(args);
+    EXPECT_NE(run(args).status, 0);
+  }
+}
