@@ -100,7 +100,7 @@ double Waveform::base_pressure(double t) const {
 }
 
 double Waveform::pressure(double t) const {
-  if (!(t >= 0.0 && t <= duration_)) return 0.0;
+  if (!(t >= 0.0 && t <= duration_) || (!params_ && !interpolant_)) return 0.0;
   const double p = scale_ * base_pressure(t);
   if (truncated_ && zero_crossing_ && t >= *zero_crossing_) return std::max(p, 0.0);
   return p;

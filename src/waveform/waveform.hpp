@@ -17,6 +17,8 @@ namespace shockfrac::waveform {
 /// Gauge pressure history p_inc(t) in Pa, zero outside [0, duration]. A copyable value.
 class Waveform {
 public:
+  /// No wave: p = 0 everywhere, duration 0.
+  Waveform() = default;
   /// Eq. 22 with duration T (s) and peak p_max (Pa); validates (InputError).
   static Waveform model(const Eq22Params& params, double duration, double p_max);
   /// A sampled trace; the time origin moves to the first sample. Validates (InputError).
@@ -45,7 +47,6 @@ public:
   std::span<const double> breakpoints() const { return breakpoints_; }
 
 private:
-  Waveform() = default;
   double base_pressure(double t) const;
 
   std::optional<Eq22Params> params_;

@@ -223,6 +223,13 @@ TEST(MakeWaveform, RejectsBadSpecs) {
   }
 }
 
+TEST(MakeWaveform, DefaultWaveformIsNoWave) {
+  const sw::Waveform none;
+  EXPECT_EQ(none.duration(), 0.0);
+  EXPECT_EQ(none.pressure(0.0), 0.0);
+  EXPECT_EQ(none.pressure(1e-6), 0.0);
+}
+
 TEST(MakeWaveform, SpecScaleAppliesOnceAndComposesWithPresets) {
   sw::WaveformSpec spec;
   spec.scale = 2.0;

@@ -41,6 +41,21 @@ TEST(FitTrace, RecoversParametersFromANoisyTrace) {
   }
 }
 
+TEST(FitTrace, NoTensilePhaseLeavesBetaLooseButTheFeaturesRight) {
+  // For beta in [1, 2] the polynomial has no root inside (0, 1) and the tail is exp(-6
+  // t_bar)-small, so 1 % noise leaves beta ill-determined (1.0-1.2 over seeds); the fitted wave
+  // still matches.
+  const sw::Eq22Params q{6.0, 1.0, 0.00217};
+  const auto r = sw::fit_trace(synthetic(q, 0.01, 12345));
+  const auto truth = sw::Waveform::model(q, 10e-6, 20e6);
+  const auto fitted = sw::Waveform::model(r.params, r.duration, r.p_max);
+  const double e = sw::acoustic_energy(truth, 9.43e-3).E_p;
+  EXPECT_NEAR(sw::acoustic_energy(fitted, 9.43e-3).E_p, e, 0.01 * e);
+  EXPECT_NEAR(sw::features(fitted).t_r, sw::features(truth).t_r, 1e-9);
+  EXPECT_GT(sw::features(fitted).p_min, -0.01 * 20e6);
+  EXPECT_NEAR(r.params.t1, q.t1, 0.02 * q.t1);
+}
+
 TEST(FitTrace, ExactTraceWithGivenPmaxAndDuration) {
   const sw::Eq22Params q{6.0, 1.0, 0.00217};
   const auto r = sw::fit_trace(synthetic(q, 0.0, 1), {10e-6, 20e6});
