@@ -31,6 +31,7 @@ struct DamageOptions {
   double s = 3.5;              // exponent
   double alpha = 4.05e-6;      // Pa^-1 s^(-1/s)
   double D_c = 0.5;            // critical damage
+  bool degrade_stiffness = true;  // E = E0 (1 - D); false: passive damage (verification only)
 };
 
 enum class LoadType { none, surface_pressure };

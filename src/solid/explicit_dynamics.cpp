@@ -1,0 +1,227 @@
+// Explicit central difference (physics.md 3.4): M a = f_ext - f_int, v(n+1/2) = v(n-1/2) + dt a,
+// u(n+1) = u(n) + dt v(n+1/2); then Tuler-Butcher damage and erosion (physics.md 1.4). The hot
+// loops are OpenMP-parallel over contiguous element ranges with per-thread force buffers.
+#include "core/error.hpp"
+#include "solid/solid_model_impl.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <omp.h>
+
+namespace shockfrac::solid {
+
+namespace {
+
+double contract(const Sym6& s, const Sym6& e) {
+  return s[0] * e[0] + s[1] * e[1] + s[2] * e[2] + 2.0 * (s[3] * e[3] + s[4] * e[4] + s[5] * e[5]);
+}
+
+/// Strain, stress and internal force of element e of type T; returns the stress, writes the force.
+template <ElementType T>
+struct Kernel;
+
+template <>
+struct Kernel<ElementType::tet4> {
+  static constexpr int npe = 4, nc = 3;
+  static Sym6 stress(const SolidModel::Impl& m, std::size_t e, const std::uint32_t* n, double lam,
+                     double mu, double& energy, std::array<double, 12>& f, bool want_force) {
+    std::array<double, 12> u;
+    for (int a = 0; a < 4; ++a)
+      for (int k = 0; k < 3; ++k) u[3 * a + k] = m.u[3 * n[a] + k];
+    const auto& g = m.tet[e];
+    const Sym6 eps = tet4_strain(g.g, u);
+    const Sym6 s = hooke(eps, lam, mu);
+    energy += 0.5 * g.volume * contract(s, eps);
+    if (want_force) f = tet4_force(g.g, g.volume, s);
+    return s;
+  }
+  static double sigma1(const Sym6& s) { return max_principal(s); }
+};
+
+template <>
+struct Kernel<ElementType::tri3> {
+  static constexpr int npe = 3, nc = 2;
+  static Sym6 stress(const SolidModel::Impl& m, std::size_t e, const std::uint32_t* n, double lam,
+                     double mu, double& energy, std::array<double, 12>& f, bool want_force) {
+    std::array<double, 6> u;
+    for (int a = 0; a < 3; ++a)
+      for (int k = 0; k < 2; ++k) u[2 * a + k] = m.u[2 * n[a] + k];
+    const auto& g = m.tri[e];
+    const Sym6 eps = axi_tri3_strain(g, u);
+    const Sym6 s = hooke(eps, lam, mu);
+    energy += 0.5 * g.weight * contract(s, eps);
+    if (want_force) {
+      const auto fe = axi_tri3_force(g, s);
+      std::copy(fe.begin(), fe.end(), f.begin());
+    }
+    return s;
+  }
+  static double sigma1(const Sym6& s) { return max_principal_axi(s); }
+};
+
+template <>
+struct Kernel<ElementType::bar2> {
+  static constexpr int npe = 2, nc = 1;
+  static Sym6 stress(const SolidModel::Impl& m, std::size_t e, const std::uint32_t* n, double lam,
+                     double mu, double& energy, std::array<double, 12>& f, bool want_force) {
+    const double inv_h = m.bar_inv_length[e];
+    const double eps = (m.u[n[1]] - m.u[n[0]]) * inv_h;
+    const double sxx = (lam + 2.0 * mu) * eps;
+    energy += 0.5 * sxx * eps / inv_h;
+    if (want_force) f[0] = -sxx, f[1] = sxx;
+    return {sxx, lam * eps, lam * eps, 0.0, 0.0, 0.0};
+  }
+  static double sigma1(const Sym6& s) { return std::max(s[0], s[1]); }
+};
+
+template <ElementType T>
+void element_loop(SolidModel::Impl& m, double dt) {
+  using K = Kernel<T>;
+  const double lam0 = m.material.lambda0(), mu0 = m.material.mu0();
+  const bool damage = m.material.damage.enabled && dt > 0.0;
+  const double threshold = damage ? m.material.damage.sigma_star
+                                  : std::numeric_limits<double>::infinity();
+  const double t_end = m.time;
+  const auto ne = static_cast<std::ptrdiff_t>(m.mesh.elements());
+  const int nt = static_cast<int>(m.fint.size());
+  const std::uint32_t* conn = m.mesh.connectivity.data();
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num();
+    double* f = m.fint[t].data();
+    auto& sc = m.scratch[t];
+    double energy = 0.0, s1max = -std::numeric_limits<double>::infinity();
+    std::uint32_t s1e = 0;
+    std::array<double, 12> fe{};
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t e = 0; e < ne; ++e) {
+      auto& st = m.states[e];
+      if (st.eroded) continue;
+      const std::uint32_t* n = conn + e * K::npe;
+      const double k = m.material.stiffness_factor(st);
+      const Sym6 s = K::stress(m, e, n, k * lam0, k * mu0, energy, fe, true);
+      if (max_principal_may_exceed(s, std::min(threshold, s1max))) {
+        const double s1 = K::sigma1(s);
+        if (s1 > s1max) s1max = s1, s1e = static_cast<std::uint32_t>(e);
+        if (damage && m.material.advance_damage(st, s1, dt, t_end)) {
+          sc.eroded.push_back(static_cast<std::uint32_t>(e));
+          continue;
+        }
+      }
+      for (int a = 0; a < K::npe; ++a)
+        for (int c = 0; c < K::nc; ++c) f[n[a] * K::nc + c] += fe[a * K::nc + c];
+    }
+    sc.energy = energy;
+    sc.s1max = s1max;
+    sc.s1element = s1e;
+  }
+}
+
+} // namespace
+
+void SolidModel::Impl::element_pass(double dt) {
+  for (auto& sc : scratch) sc.eroded.clear();
+  switch (mesh.type) {
+  case ElementType::tet4: element_loop<ElementType::tet4>(*this, dt); break;
+  case ElementType::tri3: element_loop<ElementType::tri3>(*this, dt); break;
+  case ElementType::bar2: element_loop<ElementType::bar2>(*this, dt); break;
+  }
+  strain_energy = 0.0;
+  current = PeakStress{-std::numeric_limits<double>::infinity(), {}, time, 0};
+  for (const auto& sc : scratch) {
+    strain_energy += sc.energy;
+    if (sc.s1max > current.value) current.value = sc.s1max, current.element = sc.s1element;
+  }
+  if (!std::isfinite(strain_energy))
+    throw NumericalError(fmt::format("solid: the strain energy is not finite at t = {:.6g} s "
+                                     "(step {}); the step or the load is unstable",
+                                     time, steps));
+  if (!std::isfinite(current.value)) current.value = 0.0;  // every element eroded
+  current.position = centroid(current.element);
+  if (current.value > peak.value) peak = current;
+}
+
+void SolidModel::Impl::node_pass(double dt, double dt_mid) {
+  const auto ndof = static_cast<std::ptrdiff_t>(u.size());
+  const int nt = static_cast<int>(fint.size());
+  double* pu = u.data();
+  double* pv = v.data();
+  const double* pm = inv_mass.data();
+  const double* pe = fext.data();
+  if (nt == 1) {
+    double* f = fint[0].data();
+#pragma omp simd
+    for (std::ptrdiff_t d = 0; d < ndof; ++d) {
+      pv[d] += dt_mid * (pe[d] - f[d]) * pm[d];
+      pu[d] += dt * pv[d];
+      f[d] = 0.0;
+    }
+    return;
+  }
+#pragma omp parallel for num_threads(nt) schedule(static)
+  for (std::ptrdiff_t d = 0; d < ndof; ++d) {
+    double f = 0.0;
+    for (int t = 0; t < nt; ++t) {
+      f += fint[t][d];
+      fint[t][d] = 0.0;
+    }
+    pv[d] += dt_mid * (pe[d] - f) * pm[d];
+    pu[d] += dt * pv[d];
+  }
+}
+
+void SolidModel::Impl::process_erosions() {
+  std::vector<std::uint32_t> eroded;
+  for (const auto& sc : scratch) eroded.insert(eroded.end(), sc.eroded.begin(), sc.eroded.end());
+  std::sort(eroded.begin(), eroded.end());
+  const int npe = nodes_per_element(mesh.type);
+  for (const auto e : eroded) {
+    ErosionEvent ev;
+    ev.time = time;
+    ev.element = e;
+    ev.position = centroid(e);
+    for (int a = 0; a < npe; ++a) {
+      const auto n = mesh.node(e, a);
+      const double dm = element_mass[e * npe + a];
+      ev.mass_removed += dm;
+      for (int c = 0; c < nc; ++c) ev.momentum_removed[c] += dm * v[n * nc + c];
+      if (--intact[n] == 0) {
+        mass[n] = 0.0;
+        for (int c = 0; c < nc; ++c) inv_mass[n * nc + c] = 0.0, v[n * nc + c] = 0.0;
+      } else {
+        mass[n] -= dm;
+        for (int c = 0; c < nc; ++c)
+          if (inv_mass[n * nc + c] != 0.0) inv_mass[n * nc + c] = 1.0 / mass[n];
+      }
+    }
+    events.push_back(ev);
+  }
+  rebuild_surface();
+}
+
+StepReport SolidModel::step(double dt) {
+  auto& m = *impl_;
+  if (!(dt > 0.0) || dt > stable_dt() * (1.0 + 1e-12))
+    throw InputError(fmt::format("solid: time step {:.6g} s refused: the stable step is {:.6g} s "
+                                 "(dt_safety {} x critical {:.6g} s, smallest element {:.4g} m, "
+                                 "C_L = {:.1f} m/s)",
+                                 dt, stable_dt(), m.options.dt_safety, m.critical_dt, m.h_min,
+                                 m.material.C_L()));
+  if (static_cast<int>(m.fint.size()) != omp_get_max_threads()) m.set_threads(omp_get_max_threads());
+  m.node_pass(dt, 0.5 * (m.dt_prev + dt));
+  m.dt_prev = m.dt_last = dt;
+  m.time += dt;
+  m.element_pass(dt);
+  ++m.steps;
+  StepReport report;
+  for (const auto& sc : m.scratch) report.eroded += sc.eroded.size();
+  if (report.eroded > 0) {
+    m.process_erosions();
+    report.topology_changed = true;
+  }
+  return report;
+}
+
+} // namespace shockfrac::solid

@@ -1,0 +1,23 @@
+// Solid meshes from and to Gmsh .msh files (format 4.1), through the Gmsh C++ API.
+// Physical groups name the boundaries: wetted (or proximal / distal / lateral), symmetry_y and
+// symmetry_z (3d), axis (axisymmetric); the body's elements are the top-dimensional ones.
+#pragma once
+
+#include "solid/mesh.hpp"
+
+#include <filesystem>
+
+namespace shockfrac::solid {
+
+/// Reads tet4 (3d) or tri3 (axisymmetric, (x, r) in the file's (x, y)) elements. InputError when
+/// the file cannot be read, a required group is missing, a boundary face is in no group, a
+/// symmetry face is off its plane, or an element is inverted or degenerate.
+Mesh read_msh(const std::filesystem::path& path, Geometry geometry);
+
+/// Writes nodes, elements and the tagged boundary faces (one physical group per tag in use).
+void write_msh(const Mesh& mesh, const std::filesystem::path& path);
+
+/// Generates the 3D 90-degree cylinder slice (tetrahedra) with Gmsh's OpenCASCADE kernel.
+Mesh gmsh_cylinder_slice(double length, double radius, double h);
+
+} // namespace shockfrac::solid

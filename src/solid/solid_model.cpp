@@ -1,0 +1,340 @@
+// SolidModel construction (mesh, element operators, lumped mass, symmetry, stable step), loads,
+// state access, probes and output views.
+#include "solid/solid_model.hpp"
+
+#include "core/error.hpp"
+#include "solid/gmsh_io.hpp"
+#include "solid/mesh_generation.hpp"
+#include "solid/solid_model_impl.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <map>
+#include <omp.h>
+
+namespace shockfrac::solid {
+
+namespace {
+
+void validate(const SolidOptions& o) {
+  auto need = [](bool ok, std::string_view key, double value, std::string_view expected) {
+    if (!ok) throw InputError(fmt::format("solid.{}: {} is invalid; expected {}", key, value, expected));
+  };
+  need(o.material.E > 0, "material.E", o.material.E, "a positive modulus");
+  need(o.material.nu > -1.0 && o.material.nu < 0.5, "material.nu", o.material.nu, "-1 < nu < 0.5");
+  need(o.material.rho > 0, "material.rho", o.material.rho, "a positive density");
+  need(o.damage.sigma_star >= 0, "damage.sigma_star", o.damage.sigma_star, "a threshold >= 0");
+  need(o.damage.s > 0, "damage.s", o.damage.s, "a positive exponent");
+  need(o.damage.alpha > 0, "damage.alpha", o.damage.alpha, "a positive rate coefficient");
+  need(o.damage.D_c > 0 && o.damage.D_c <= 1, "damage.D_c", o.damage.D_c, "0 < D_c <= 1");
+  need(o.dt_safety > 0 && o.dt_safety <= 1, "dt_safety", o.dt_safety, "0 < dt_safety <= 1");
+  need(o.fracture_elements >= 1, "fracture_elements", o.fracture_elements, "at least 1");
+  need(o.h > 0, "h", o.h, "a positive element size");
+}
+
+Mesh build_mesh(const SolidOptions& o, Geometry g) {
+  if (g == Geometry::axisymmetric && o.element == AxisymmetricElement::quad4)
+    throw InputError("solid.element: quad4 is not implemented; use tri3");
+  if (o.body.shape == BodyShape::gmsh) return read_msh(o.body.file, g);
+  return cylinder_mesh(g, o.body.length, o.body.diameter, o.h);
+}
+
+} // namespace
+
+SolidModel::SolidModel(const SolidOptions& options, Geometry geometry)
+    : SolidModel((validate(options), build_mesh(options, geometry)), options) {}
+
+SolidModel::SolidModel(Mesh mesh, const SolidOptions& options) : impl_(std::make_unique<Impl>()) {
+  validate(options);
+  auto& m = *impl_;
+  m.options = options;
+  m.mesh = std::move(mesh);
+  if (m.mesh.adjacency.empty()) build_adjacency(m.mesh);
+  check_elements(m.mesh, "solid mesh");
+  m.material.E0 = options.material.E;
+  m.material.nu = options.material.nu;
+  m.material.rho = options.material.rho;
+  m.material.damage = {options.damage.model == DamageModel::tuler_butcher, options.damage.sigma_star,
+                       options.damage.s, options.damage.alpha, options.damage.D_c};
+  m.material.degrade_stiffness = options.damage.degrade_stiffness;
+  m.nc = solid::components(m.mesh.type);
+
+  const std::size_t ne = m.mesh.elements(), nn = m.mesh.nodes.size();
+  const int npe = nodes_per_element(m.mesh.type);
+  const double rho = m.material.rho, lam = m.material.lambda0(), mu = m.material.mu0();
+  m.element_mass.assign(ne * npe, 0.0);
+  m.element_volume.assign(ne, 0.0);
+  m.states.assign(ne, {});
+  std::vector<double> omega2(ne), size(ne);
+  auto xs = [&](std::size_t e, int a) { return m.mesh.nodes[m.mesh.node(e, a)]; };
+  switch (m.mesh.type) {
+  case ElementType::tet4: m.tet.resize(ne); break;
+  case ElementType::tri3: m.tri.resize(ne); break;
+  case ElementType::bar2: m.bar_inv_length.resize(ne); break;
+  }
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t ei = 0; ei < static_cast<std::ptrdiff_t>(ne); ++ei) {
+    const auto e = static_cast<std::size_t>(ei);
+    switch (m.mesh.type) {
+    case ElementType::tet4: {
+      const std::array<Vec3, 4> x{xs(e, 0), xs(e, 1), xs(e, 2), xs(e, 3)};
+      m.tet[e] = tet4_geometry(x);
+      const double V = m.tet[e].volume;
+      m.element_volume[e] = V;
+      for (int a = 0; a < 4; ++a) m.element_mass[4 * e + a] = rho * V / 4.0;
+      omega2[e] = tet4_max_omega2(m.tet[e], lam, mu, rho);
+      double gmax = 0.0;  // |grad N_a| = area_a / (3 V): smallest altitude = 1 / max |grad N|
+      for (int a = 0; a < 4; ++a)
+        gmax = std::max(gmax, std::hypot(m.tet[e].g[3 * a], m.tet[e].g[3 * a + 1], m.tet[e].g[3 * a + 2]));
+      size[e] = 1.0 / gmax;
+      break;
+    }
+    case ElementType::tri3: {
+      const std::array<Vec3, 3> x{xs(e, 0), xs(e, 1), xs(e, 2)};
+      m.tri[e] = axi_tri3_geometry(x);
+      m.element_volume[e] = m.tri[e].weight;
+      const auto ms = axi_tri3_lumped_mass(m.tri[e], x, rho);
+      for (int a = 0; a < 3; ++a) m.element_mass[3 * e + a] = ms[a];
+      omega2[e] = axi_tri3_max_omega2(m.tri[e], ms, lam, mu);
+      double gmax = 0.0;
+      for (int a = 0; a < 3; ++a) gmax = std::max(gmax, std::hypot(m.tri[e].b[a], m.tri[e].c[a]));
+      size[e] = 1.0 / gmax;
+      break;
+    }
+    case ElementType::bar2: {
+      const double h = xs(e, 1)[0] - xs(e, 0)[0];
+      m.bar_inv_length[e] = 1.0 / h;
+      m.element_volume[e] = h;
+      m.element_mass[2 * e] = m.element_mass[2 * e + 1] = 0.5 * rho * h;
+      omega2[e] = 4.0 * (lam + 2.0 * mu) / (rho * h * h);
+      size[e] = h;
+      break;
+    }
+    }
+  }
+  m.critical_dt = 2.0 / std::sqrt(*std::max_element(omega2.begin(), omega2.end()));
+  m.h_min = *std::min_element(size.begin(), size.end());
+
+  m.mass.assign(nn, 0.0);
+  m.intact.assign(nn, 0);
+  for (std::size_t e = 0; e < ne; ++e)
+    for (int a = 0; a < npe; ++a) {
+      m.mass[m.mesh.node(e, a)] += m.element_mass[e * npe + a];
+      ++m.intact[m.mesh.node(e, a)];
+    }
+  const std::size_t ndof = nn * m.nc;
+  m.inv_mass.assign(ndof, 0.0);
+  for (std::size_t i = 0; i < nn; ++i)
+    for (int c = 0; c < m.nc; ++c) m.inv_mass[i * m.nc + c] = m.mass[i] > 0 ? 1.0 / m.mass[i] : 0.0;
+  // Symmetry: u_y = 0 on y = 0, u_z = 0 on z = 0, u_r = 0 on the axis.
+  for (const auto& f : m.mesh.faces) {
+    const int c = f.tag == FaceTag::symmetry_z ? 2 : 1;
+    if (f.tag == FaceTag::symmetry_y || f.tag == FaceTag::symmetry_z || f.tag == FaceTag::axis)
+      for (int a = 0; a < nodes_per_face(m.mesh.type); ++a) m.inv_mass[f.nodes[a] * m.nc + c] = 0.0;
+  }
+  if (m.mesh.type == ElementType::tri3) {
+    double rmax = 0.0;
+    for (const auto& x : m.mesh.nodes) rmax = std::max(rmax, x[1]);
+    for (std::size_t i = 0; i < nn; ++i)
+      if (m.mesh.nodes[i][1] <= 1e-9 * rmax) m.inv_mass[2 * i + 1] = 0.0;
+  }
+  m.u.assign(ndof, 0.0);
+  m.v.assign(ndof, 0.0);
+  m.fext.assign(ndof, 0.0);
+  m.set_threads(omp_get_max_threads());
+  m.rebuild_surface();
+  m.element_pass(0.0);
+  m.peak = m.current;
+  m.locator = std::make_unique<PointLocator>(m.mesh);
+}
+
+SolidModel::~SolidModel() = default;
+SolidModel::SolidModel(SolidModel&&) noexcept = default;
+SolidModel& SolidModel::operator=(SolidModel&&) noexcept = default;
+
+void SolidModel::Impl::set_threads(int n) {
+  n = std::max(1, n);
+  std::vector<double> total(u.size(), 0.0);
+  for (const auto& f : fint)
+    for (std::size_t d = 0; d < total.size(); ++d) total[d] += f[d];
+  fint.assign(n, std::vector<double>(u.size(), 0.0));
+  fint[0] = std::move(total);
+  scratch.resize(n);
+}
+
+double SolidModel::Impl::internal_force(std::size_t d) const {
+  double f = 0.0;
+  for (const auto& b : fint) f += b[d];
+  return f;
+}
+
+Vec3 SolidModel::Impl::centroid(std::size_t e) const {
+  const int npe = nodes_per_element(mesh.type);
+  Vec3 c{0, 0, 0};
+  for (int a = 0; a < npe; ++a)
+    for (int k = 0; k < 3; ++k) c[k] += mesh.nodes[mesh.node(e, a)][k] / npe;
+  return c;
+}
+
+Sym6 SolidModel::Impl::element_stress(std::size_t e) const {
+  if (states[e].eroded) return {};
+  const double k = material.stiffness_factor(states[e]);
+  const double lam = k * material.lambda0(), mu = k * material.mu0();
+  switch (mesh.type) {
+  case ElementType::tet4: {
+    std::array<double, 12> ue;
+    for (int a = 0; a < 4; ++a)
+      for (int c = 0; c < 3; ++c) ue[3 * a + c] = u[3 * mesh.node(e, a) + c];
+    return hooke(tet4_strain(tet[e].g, ue), lam, mu);
+  }
+  case ElementType::tri3: {
+    std::array<double, 6> ue;
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 2; ++c) ue[2 * a + c] = u[2 * mesh.node(e, a) + c];
+    return hooke(axi_tri3_strain(tri[e], ue), lam, mu);
+  }
+  case ElementType::bar2: {
+    const double eps = (u[mesh.node(e, 1)] - u[mesh.node(e, 0)]) * bar_inv_length[e];
+    return {(lam + 2 * mu) * eps, lam * eps, lam * eps, 0, 0, 0};
+  }
+  }
+  return {};
+}
+
+void SolidModel::Impl::rebuild_surface() {
+  std::vector<std::uint8_t> eroded(states.size());
+  for (std::size_t e = 0; e < states.size(); ++e) eroded[e] = states[e].eroded;
+  auto faces = wetted_surface(mesh, eroded);
+  std::vector<double> p(faces.empty() ? 0 : faces.back().first_gauss + faces.back().n_gauss, 0.0);
+  if (!surface.empty()) {
+    std::map<std::pair<std::uint32_t, std::uint8_t>, std::size_t> old;
+    for (std::size_t i = 0; i < surface.size(); ++i) old[{surface[i].element, surface[i].local}] = i;
+    for (const auto& f : faces)
+      if (auto it = old.find({f.element, f.local}); it != old.end())
+        for (int g = 0; g < f.n_gauss; ++g)
+          p[f.first_gauss + g] = pressure[surface[it->second].first_gauss + g];
+  }
+  surface = std::move(faces);
+  pressure = std::move(p);
+  if (uniform) apply_uniform(uniform->first, uniform->second);
+  assemble_external_force();
+}
+
+void SolidModel::Impl::assemble_external_force() {
+  std::fill(fext.begin(), fext.end(), 0.0);
+  add_pressure_forces(surface, pressure, nc, fext);
+}
+
+void SolidModel::Impl::apply_uniform(std::string_view tag, double p) {
+  const auto t = parse_face_tag(tag);
+  if (!t || !is_wetted(*t))
+    throw InputError(fmt::format("solid.load.faces: '{}' is not a loadable face set; expected "
+                                 "proximal, distal, lateral or wetted",
+                                 tag));
+  for (const auto& f : surface) {
+    const double value = (*t == FaceTag::wetted || f.tag == *t) ? p : 0.0;
+    for (int g = 0; g < f.n_gauss; ++g) pressure[f.first_gauss + g] = value;
+  }
+}
+
+double SolidModel::critical_dt() const { return impl_->critical_dt; }
+double SolidModel::stable_dt() const { return impl_->options.dt_safety * impl_->critical_dt; }
+double SolidModel::min_element_size() const { return impl_->h_min; }
+double SolidModel::time() const { return impl_->time; }
+std::size_t SolidModel::steps() const { return impl_->steps; }
+
+std::span<const SurfaceFace> SolidModel::wetted_faces() const { return impl_->surface; }
+std::size_t SolidModel::gauss_points() const { return impl_->pressure.size(); }
+
+void SolidModel::set_face_pressure(std::span<const double> p) {
+  auto& m = *impl_;
+  if (p.size() != m.pressure.size())
+    throw InputError(fmt::format("solid: {} face pressures given for {} Gauss points", p.size(),
+                                 m.pressure.size()));
+  std::copy(p.begin(), p.end(), m.pressure.begin());
+  m.uniform.reset();
+  m.assemble_external_force();
+}
+
+void SolidModel::set_uniform_pressure(std::string_view face_tag, double p) {
+  auto& m = *impl_;
+  m.apply_uniform(face_tag, p);
+  m.uniform = {std::string(face_tag), p};
+  m.assemble_external_force();
+}
+
+std::span<const double> SolidModel::external_force() const { return impl_->fext; }
+Geometry SolidModel::geometry() const { return impl_->mesh.geometry; }
+const Mesh& SolidModel::mesh() const { return impl_->mesh; }
+const ElasticDamageMaterial& SolidModel::material() const { return impl_->material; }
+const SolidOptions& SolidModel::options() const { return impl_->options; }
+int SolidModel::components() const { return impl_->nc; }
+std::size_t SolidModel::nodes() const { return impl_->mesh.nodes.size(); }
+std::size_t SolidModel::elements() const { return impl_->mesh.elements(); }
+std::span<const double> SolidModel::displacements() const { return impl_->u; }
+std::span<const double> SolidModel::velocities() const { return impl_->v; }
+std::span<const double> SolidModel::nodal_masses() const { return impl_->mass; }
+std::span<const ElasticDamageMaterial::State> SolidModel::states() const { return impl_->states; }
+std::span<const ErosionEvent> SolidModel::erosion_events() const { return impl_->events; }
+std::size_t SolidModel::eroded_count() const { return impl_->events.size(); }
+double SolidModel::body_factor() const { return geometry() == Geometry::three_d ? 4.0 : 1.0; }
+double SolidModel::element_volume(std::size_t e) const { return impl_->element_volume[e]; }
+Vec3 SolidModel::centroid(std::size_t e) const { return impl_->centroid(e); }
+Sym6 SolidModel::stress(std::size_t e) const { return impl_->element_stress(e); }
+PeakStress SolidModel::max_sigma1() const { return impl_->current; }
+PeakStress SolidModel::peak_sigma1() const { return impl_->peak; }
+double SolidModel::strain_energy() const { return body_factor() * impl_->strain_energy; }
+
+double SolidModel::sigma1(std::size_t e) const {
+  const Sym6 s = impl_->element_stress(e);
+  switch (impl_->mesh.type) {
+  case ElementType::tet4: return max_principal(s);
+  case ElementType::tri3: return max_principal_axi(s);
+  case ElementType::bar2: return std::max(s[0], s[1]);
+  }
+  return 0.0;
+}
+
+double SolidModel::volume() const {
+  double v = 0.0;
+  for (double x : impl_->element_volume) v += x;
+  return body_factor() * v;
+}
+
+std::vector<double> SolidModel::positions() const {
+  const auto& m = *impl_;
+  std::vector<double> x(3 * nodes());
+  for (std::size_t i = 0; i < nodes(); ++i)
+    for (int k = 0; k < 3; ++k) x[3 * i + k] = m.mesh.nodes[i][k] + (k < m.nc ? m.u[i * m.nc + k] : 0.0);
+  return x;
+}
+
+double SolidModel::kinetic_energy() const {
+  const auto& m = *impl_;
+  double ke = 0.0;
+  for (std::size_t d = 0; d < m.u.size(); ++d) {
+    const double vn = m.v[d] + 0.5 * m.dt_last * (m.fext[d] - m.internal_force(d)) * m.inv_mass[d];
+    ke += 0.5 * m.mass[d / m.nc] * vn * vn;
+  }
+  return body_factor() * ke;
+}
+
+void SolidModel::set_velocity(std::span<const double> v) {
+  auto& m = *impl_;
+  if (v.size() != m.v.size())
+    throw InputError(fmt::format("solid: {} velocities given for {} dofs", v.size(), m.v.size()));
+  for (std::size_t d = 0; d < v.size(); ++d) m.v[d] = m.inv_mass[d] != 0.0 ? v[d] : 0.0;
+}
+
+void SolidModel::set_displacement(std::span<const double> u) {
+  auto& m = *impl_;
+  if (u.size() != m.u.size())
+    throw InputError(fmt::format("solid: {} displacements given for {} dofs", u.size(), m.u.size()));
+  std::copy(u.begin(), u.end(), m.u.begin());
+  for (auto& f : m.fint) std::fill(f.begin(), f.end(), 0.0);
+  m.element_pass(0.0);
+}
+
+} // namespace shockfrac::solid

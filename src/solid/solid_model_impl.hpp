@@ -1,0 +1,64 @@
+// Internal: the data behind SolidModel (precomputed element operators, nodal arrays, surface).
+#pragma once
+
+#include "solid/solid_model.hpp"
+
+#include <optional>
+
+namespace shockfrac::solid {
+
+struct SolidModel::Impl {
+  SolidOptions options;
+  Mesh mesh;
+  ElasticDamageMaterial material;
+  int nc = 3;  // components per node
+
+  // Per element (only the vector of the mesh's type is filled).
+  std::vector<Tet4Geometry> tet;
+  std::vector<AxiTri3Geometry> tri;
+  std::vector<double> bar_inv_length;  // 1/m
+  std::vector<double> element_mass;    // kg per element node (nodes_per_element per element)
+  std::vector<double> element_volume;  // m^3 of the modelled part
+  std::vector<ElasticDamageMaterial::State> states;
+
+  // Per node / dof.
+  std::vector<double> mass;            // kg per node
+  std::vector<double> inv_mass;        // 1/kg per dof, 0 on constrained or frozen dofs
+  std::vector<std::uint32_t> intact;   // intact elements holding each node
+  std::vector<double> u, v, fext;      // per dof
+  std::vector<std::vector<double>> fint;  // internal force per thread (summed on use)
+
+  // Wetted surface and its load.
+  std::vector<SurfaceFace> surface;
+  std::vector<double> pressure;  // Pa per Gauss point
+  std::optional<std::pair<std::string, double>> uniform;  // last set_uniform_pressure
+
+  double time = 0.0, dt_prev = 0.0, dt_last = 0.0;
+  std::size_t steps = 0;
+  double critical_dt = 0.0, h_min = 0.0;
+
+  struct alignas(64) ThreadScratch {
+    double energy = 0.0;
+    double s1max = 0.0;
+    std::uint32_t s1element = 0;
+    std::vector<std::uint32_t> eroded;
+  };
+  std::vector<ThreadScratch> scratch;
+  double strain_energy = 0.0;  // modelled part, at `time`
+  PeakStress current{}, peak{};
+  std::vector<ErosionEvent> events;
+  std::unique_ptr<PointLocator> locator;
+
+  void set_threads(int n);
+  double internal_force(std::size_t dof) const;
+  Sym6 element_stress(std::size_t e) const;
+  Vec3 centroid(std::size_t e) const;
+  void rebuild_surface();
+  void assemble_external_force();
+  void apply_uniform(std::string_view tag, double p);
+  void element_pass(double dt);  // internal force, energy, sigma_1, damage at u(time)
+  void node_pass(double dt, double dt_mid);
+  void process_erosions();
+};
+
+} // namespace shockfrac::solid
