@@ -11,7 +11,7 @@ Tet4Geometry tet4_geometry(const std::array<Vec3, 4>& x) {
   for (int a = 0; a < 3; ++a)
     for (int k = 0; k < 3; ++k) J(k, a) = x[a + 1][k] - x[0][k];
   const double det = J.determinant();
-  const Eigen::Matrix3d inv = J.inverse();  // row a: grad of N_{a+1}
+  const Eigen::Matrix3d inv = J.inverse(); // row a: grad of N_{a+1}
   Tet4Geometry g;
   g.volume = det / 6.0;
   for (int k = 0; k < 3; ++k) {
@@ -55,7 +55,7 @@ Eigen::Matrix<double, 6, 6> voigt_elasticity(double lambda, double mu) {
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) D(i, j) = lambda;
     D(i, i) += 2 * mu;
-    D(i + 3, i + 3) = mu;  // engineering shear
+    D(i + 3, i + 3) = mu; // engineering shear
   }
   return D;
 }

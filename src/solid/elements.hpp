@@ -68,7 +68,8 @@ inline std::array<double, 12> tet4_force(const std::array<double, 12>& g, double
   return f;
 }
 
-/// Axisymmetric tri3 strain (xx, rr, tt, xr) from u = (u_x, u_r) per node; hoop u_r(centroid)/r_bar.
+/// Axisymmetric tri3 strain (xx, rr, tt, xr) from u = (u_x, u_r) per node; hoop
+/// u_r(centroid)/r_bar.
 inline Sym6 axi_tri3_strain(const AxiTri3Geometry& g, const std::array<double, 6>& u) {
   Sym6 e{};
   for (int a = 0; a < 3; ++a) {
@@ -99,8 +100,8 @@ inline double max_principal(const Sym6& s) {
   const double off = s[3] * s[3] + s[4] * s[4] + s[5] * s[5];
   const double p = (a * a + b * b + c * c + 2.0 * off) / 6.0;
   if (p <= 1e-30 * (m * m) || p == 0.0) return m;
-  const double det = a * (b * c - s[4] * s[4]) - s[3] * (s[3] * c - s[4] * s[5]) +
-                     s[5] * (s[3] * s[4] - b * s[5]);
+  const double det =
+      a * (b * c - s[4] * s[4]) - s[3] * (s[3] * c - s[4] * s[5]) + s[5] * (s[3] * s[4] - b * s[5]);
   const double q = 0.5 * det / (p * std::sqrt(p));
   const double phi = std::acos(q <= -1.0 ? -1.0 : (q >= 1.0 ? 1.0 : q)) / 3.0;
   return m + 2.0 * std::sqrt(p) * std::cos(phi);

@@ -81,8 +81,8 @@ void element_loop(SolidModel::Impl& m, double dt) {
   using K = Kernel<T>;
   const double lam0 = m.material.lambda0(), mu0 = m.material.mu0();
   const bool damage = m.material.damage.enabled && dt > 0.0;
-  const double threshold = damage ? m.material.damage.sigma_star
-                                  : std::numeric_limits<double>::infinity();
+  const double threshold =
+      damage ? m.material.damage.sigma_star : std::numeric_limits<double>::infinity();
   const double t_end = m.time;
   const auto ne = static_cast<std::ptrdiff_t>(m.mesh.elements());
   const int nt = static_cast<int>(m.fint.size());
@@ -124,9 +124,15 @@ void element_loop(SolidModel::Impl& m, double dt) {
 void SolidModel::Impl::element_pass(double dt) {
   for (auto& sc : scratch) sc.eroded.clear();
   switch (mesh.type) {
-  case ElementType::tet4: element_loop<ElementType::tet4>(*this, dt); break;
-  case ElementType::tri3: element_loop<ElementType::tri3>(*this, dt); break;
-  case ElementType::bar2: element_loop<ElementType::bar2>(*this, dt); break;
+  case ElementType::tet4:
+    element_loop<ElementType::tet4>(*this, dt);
+    break;
+  case ElementType::tri3:
+    element_loop<ElementType::tri3>(*this, dt);
+    break;
+  case ElementType::bar2:
+    element_loop<ElementType::bar2>(*this, dt);
+    break;
   }
   strain_energy = 0.0;
   current = PeakStress{-std::numeric_limits<double>::infinity(), {}, time, 0};
@@ -138,7 +144,7 @@ void SolidModel::Impl::element_pass(double dt) {
     throw NumericalError(fmt::format("solid: the strain energy is not finite at t = {:.6g} s "
                                      "(step {}); the step or the load is unstable",
                                      time, steps));
-  if (!std::isfinite(current.value)) current.value = 0.0;  // every element eroded
+  if (!std::isfinite(current.value)) current.value = 0.0; // every element eroded
   current.position = centroid(current.element);
   if (current.value > peak.value) peak = current;
 }
@@ -209,7 +215,8 @@ StepReport SolidModel::step(double dt) {
                                  "C_L = {:.1f} m/s)",
                                  dt, stable_dt(), m.options.dt_safety, m.critical_dt, m.h_min,
                                  m.material.C_L()));
-  if (static_cast<int>(m.fint.size()) != omp_get_max_threads()) m.set_threads(omp_get_max_threads());
+  if (static_cast<int>(m.fint.size()) != omp_get_max_threads())
+    m.set_threads(omp_get_max_threads());
   m.node_pass(dt, 0.5 * (m.dt_prev + dt));
   m.dt_prev = m.dt_last = dt;
   m.time += dt;

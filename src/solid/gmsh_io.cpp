@@ -65,7 +65,7 @@ Key sorted_key(std::array<std::uint32_t, 3> k, int n) {
 /// Nodes and elements of type `etype` (all entities of dimension dim), node tags -> indices.
 struct RawMesh {
   std::vector<std::array<double, 3>> nodes;
-  std::map<std::size_t, std::uint32_t> index;  // gmsh node tag -> index
+  std::map<std::size_t, std::uint32_t> index; // gmsh node tag -> index
   std::vector<std::uint32_t> elements;
 };
 
@@ -218,15 +218,16 @@ Mesh read_msh(const std::filesystem::path& path, Geometry geometry) {
     throw InputError(gmsh_message(fmt::format("{}: Gmsh cannot read the mesh", src)));
   }
   if (raw.elements.empty())
-    throw InputError(fmt::format("{}: no {} in the file", src, three_d ? "tetrahedra" : "triangles"));
+    throw InputError(
+        fmt::format("{}: no {} in the file", src, three_d ? "tetrahedra" : "triangles"));
   const bool any_wetted = present.count(FaceTag::wetted) || present.count(FaceTag::proximal) ||
                           present.count(FaceTag::distal) || present.count(FaceTag::lateral);
   if (!any_wetted)
     throw InputError(fmt::format("{}: no physical group names the wetted boundary (wetted, "
                                  "proximal, distal or lateral)",
                                  src));
-  for (auto need : three_d ? std::vector{FaceTag::symmetry_y, FaceTag::symmetry_z}
-                           : std::vector{FaceTag::axis})
+  for (auto need :
+       three_d ? std::vector{FaceTag::symmetry_y, FaceTag::symmetry_z} : std::vector{FaceTag::axis})
     if (!present.count(need))
       throw InputError(fmt::format("{}: the physical group '{}' is missing: the {} body needs its "
                                    "{} tagged",
@@ -235,7 +236,8 @@ Mesh read_msh(const std::filesystem::path& path, Geometry geometry) {
   m.nodes = std::move(raw.nodes);
   m.connectivity = std::move(raw.elements);
   double size = 0.0;
-  for (const auto& x : m.nodes) size = std::max({size, std::abs(x[0]), std::abs(x[1]), std::abs(x[2])});
+  for (const auto& x : m.nodes)
+    size = std::max({size, std::abs(x[0]), std::abs(x[1]), std::abs(x[2])});
   const double tol = 1e-7 * size;
   if (!three_d)
     for (const auto& x : m.nodes)
@@ -313,7 +315,8 @@ void write_msh(const Mesh& mesh, const std::filesystem::path& path) {
       std::vector<std::size_t> ftags(nodes.size() / npf);
       for (auto& t : ftags) t = next++;
       gmsh::model::mesh::addElementsByType(ent, three_d ? gmsh_triangle : gmsh_line, ftags, nodes);
-      const auto name = tag == FaceTag::exposed ? std::string("wetted") : std::string(to_string(tag));
+      const auto name =
+          tag == FaceTag::exposed ? std::string("wetted") : std::string(to_string(tag));
       gmsh::model::setPhysicalName(dim - 1, gmsh::model::addPhysicalGroup(dim - 1, {ent}), name);
     }
     gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
@@ -321,8 +324,8 @@ void write_msh(const Mesh& mesh, const std::filesystem::path& path) {
     gmsh::option::setNumber("Mesh.SaveAll", 0);
     gmsh::write(path.string());
   } catch (const std::exception& e) {
-    throw InputError(gmsh_message(fmt::format("{}: Gmsh cannot write the mesh: {}", path.string(),
-                                              e.what())));
+    throw InputError(
+        gmsh_message(fmt::format("{}: Gmsh cannot write the mesh: {}", path.string(), e.what())));
   } catch (...) {
     throw InputError(gmsh_message(fmt::format("{}: Gmsh cannot write the mesh", path.string())));
   }

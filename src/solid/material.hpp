@@ -12,10 +12,10 @@ namespace shockfrac::solid {
 /// integral (sigma_1 - sigma_star)_+^s dt >= K_f with K_f = D_c / alpha^s (Pa^s s).
 struct TulerButcher {
   bool enabled = true;
-  double sigma_star = 16.3e6;  // Pa, threshold
-  double s = 3.5;              // exponent
-  double alpha = 4.05e-6;      // Pa^-1 s^(-1/s)
-  double D_c = 0.5;            // critical damage (erosion)
+  double sigma_star = 16.3e6; // Pa, threshold
+  double s = 3.5;             // exponent
+  double alpha = 4.05e-6;     // Pa^-1 s^(-1/s)
+  double D_c = 0.5;           // critical damage (erosion)
 
   /// 1/s at maximum principal stress sigma1 (Pa).
   double rate(double sigma1) const {
@@ -27,25 +27,23 @@ struct TulerButcher {
 };
 
 struct ElasticDamageMaterial {
-  double E0 = 27.4e9;   // Pa
-  double nu = 0.27;     // -
-  double rho = 1995.0;  // kg/m3
+  double E0 = 27.4e9;  // Pa
+  double nu = 0.27;    // -
+  double rho = 1995.0; // kg/m3
   TulerButcher damage{};
-  bool degrade_stiffness = true;  // E = E0 (1 - D); false: damage is passive (verification)
+  bool degrade_stiffness = true; // E = E0 (1 - D); false: damage is passive (verification)
 
   /// Per-element state.
   struct State {
-    double D = 0.0;       // damage in [0, 1]
-    bool eroded = false;  // removed from the model (D reached D_c)
-    double eroded_time = 0.0;  // s, when it eroded
+    double D = 0.0;           // damage in [0, 1]
+    bool eroded = false;      // removed from the model (D reached D_c)
+    double eroded_time = 0.0; // s, when it eroded
   };
 
   double lambda0() const { return E0 * nu / ((1.0 + nu) * (1.0 - 2.0 * nu)); }
   double mu0() const { return E0 / (2.0 * (1.0 + nu)); }
   /// Factor on (lambda, mu) for a state: 1 - D (or 1 without stiffness feedback).
-  double stiffness_factor(const State& st) const {
-    return degrade_stiffness ? 1.0 - st.D : 1.0;
-  }
+  double stiffness_factor(const State& st) const { return degrade_stiffness ? 1.0 - st.D : 1.0; }
   /// P-wave speed C_L = sqrt(E (1-nu) / ((1+nu)(1-2nu)) / rho), m/s.
   double C_L() const { return std::sqrt((lambda0() + 2.0 * mu0()) / rho); }
   /// Shear-wave speed, m/s.

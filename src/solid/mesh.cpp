@@ -16,16 +16,22 @@ namespace {
 
 using Vec3 = std::array<double, 3>;
 
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3 sub(const Vec3& a, const Vec3& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
 Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double norm2(const Vec3& a) { return dot(a, a); }
+double dot(const Vec3& a, const Vec3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+double norm2(const Vec3& a) {
+  return dot(a, a);
+}
 
 constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
 
-std::uint64_t spread_bits(std::uint64_t v) {  // 21 bits -> every third bit
+std::uint64_t spread_bits(std::uint64_t v) { // 21 bits -> every third bit
   v &= 0x1fffff;
   v = (v | v << 32) & 0x1f00000000ffffULL;
   v = (v | v << 16) & 0x1f0000ff0000ffULL;
@@ -39,14 +45,22 @@ std::uint64_t spread_bits(std::uint64_t v) {  // 21 bits -> every third bit
 
 std::string_view to_string(FaceTag t) {
   switch (t) {
-  case FaceTag::wetted: return "wetted";
-  case FaceTag::proximal: return "proximal";
-  case FaceTag::distal: return "distal";
-  case FaceTag::lateral: return "lateral";
-  case FaceTag::exposed: return "exposed";
-  case FaceTag::symmetry_y: return "symmetry_y";
-  case FaceTag::symmetry_z: return "symmetry_z";
-  case FaceTag::axis: return "axis";
+  case FaceTag::wetted:
+    return "wetted";
+  case FaceTag::proximal:
+    return "proximal";
+  case FaceTag::distal:
+    return "distal";
+  case FaceTag::lateral:
+    return "lateral";
+  case FaceTag::exposed:
+    return "exposed";
+  case FaceTag::symmetry_y:
+    return "symmetry_y";
+  case FaceTag::symmetry_z:
+    return "symmetry_z";
+  case FaceTag::axis:
+    return "axis";
   }
   return "?";
 }
@@ -60,8 +74,10 @@ std::optional<FaceTag> parse_face_tag(std::string_view name) {
 
 std::array<std::uint32_t, 3> element_face(const Mesh& m, std::size_t e, int f) {
   switch (m.type) {
-  case ElementType::bar2: return {m.node(e, f), none, none};
-  case ElementType::tri3: return {m.node(e, f), m.node(e, (f + 1) % 3), none};
+  case ElementType::bar2:
+    return {m.node(e, f), none, none};
+  case ElementType::tri3:
+    return {m.node(e, f), m.node(e, (f + 1) % 3), none};
   case ElementType::tet4: {
     static constexpr int local[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
     return {m.node(e, local[f][0]), m.node(e, local[f][1]), m.node(e, local[f][2])};
@@ -74,7 +90,8 @@ double signed_measure(const Mesh& m, std::size_t e) {
   const auto& x0 = m.nodes[m.node(e, 0)];
   const auto& x1 = m.nodes[m.node(e, 1)];
   switch (m.type) {
-  case ElementType::bar2: return x1[0] - x0[0];
+  case ElementType::bar2:
+    return x1[0] - x0[0];
   case ElementType::tri3: {
     const auto& x2 = m.nodes[m.node(e, 2)];
     return 0.5 * ((x1[0] - x0[0]) * (x2[1] - x0[1]) - (x2[0] - x0[0]) * (x1[1] - x0[1]));
@@ -93,7 +110,8 @@ double element_quality(const Mesh& m, std::size_t e) {
   if (m.type == ElementType::bar2) return 1.0;
   double sum_l2 = 0.0;
   for (int a = 0; a < n; ++a)
-    for (int b = a + 1; b < n; ++b) sum_l2 += norm2(sub(m.nodes[m.node(e, a)], m.nodes[m.node(e, b)]));
+    for (int b = a + 1; b < n; ++b)
+      sum_l2 += norm2(sub(m.nodes[m.node(e, a)], m.nodes[m.node(e, b)]));
   const double v = signed_measure(m, e);
   if (v <= 0.0 || sum_l2 <= 0.0) return 0.0;
   if (m.type == ElementType::tri3) return 4.0 * std::sqrt(3.0) * v / sum_l2;
@@ -179,8 +197,9 @@ std::vector<std::uint32_t> reorder_for_locality(Mesh& m) {
   }
   std::vector<std::uint32_t> eorder(ne);
   std::iota(eorder.begin(), eorder.end(), 0u);
-  std::stable_sort(eorder.begin(), eorder.end(),
-                   [&](std::uint32_t a, std::uint32_t b) { return element_key[a] < element_key[b]; });
+  std::stable_sort(eorder.begin(), eorder.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return element_key[a] < element_key[b];
+  });
   std::vector<std::uint32_t> conn(m.connectivity.size());
   for (std::size_t e = 0; e < ne; ++e)
     for (int a = 0; a < npe; ++a) conn[e * npe + a] = m.connectivity[eorder[e] * npe + a];
@@ -199,17 +218,19 @@ void check_elements(const Mesh& m, std::string_view source) {
     const double v = signed_measure(m, e);
     if (!(v > 1e-12 * scale)) {
       const auto& x = m.nodes[m.node(e, 0)];
-      throw InputError(fmt::format("{}: element {} (first node at ({:.6g}, {:.6g}, {:.6g}) m) is {} "
-                                   "(signed {} {:.3e}); elements must be positively oriented",
-                                   source, e, x[0], x[1], x[2], v < 0 ? "inverted" : "degenerate",
-                                   m.type == ElementType::tet4 ? "volume" : "measure", v));
+      throw InputError(
+          fmt::format("{}: element {} (first node at ({:.6g}, {:.6g}, {:.6g}) m) is {} "
+                      "(signed {} {:.3e}); elements must be positively oriented",
+                      source, e, x[0], x[1], x[2], v < 0 ? "inverted" : "degenerate",
+                      m.type == ElementType::tet4 ? "volume" : "measure", v));
     }
   }
 }
 
 double face_area(const Mesh& m, const std::array<std::uint32_t, 3>& n) {
   switch (m.type) {
-  case ElementType::bar2: return 1.0;
+  case ElementType::bar2:
+    return 1.0;
   case ElementType::tri3: {
     const auto& a = m.nodes[n[0]];
     const auto& b = m.nodes[n[1]];

@@ -17,17 +17,32 @@ enum class ElementType : std::uint8_t { bar2, tri3, tet4 };
 
 /// Boundary tags. wetted, proximal, distal, lateral and exposed (opened by erosion) are loaded by
 /// the fluid; symmetry_y (y = 0), symmetry_z (z = 0) and axis (r = 0) are not.
-enum class FaceTag : std::uint8_t { wetted, proximal, distal, lateral, exposed, symmetry_y, symmetry_z, axis };
+enum class FaceTag : std::uint8_t {
+  wetted,
+  proximal,
+  distal,
+  lateral,
+  exposed,
+  symmetry_y,
+  symmetry_z,
+  axis
+};
 
 std::string_view to_string(FaceTag t);
 std::optional<FaceTag> parse_face_tag(std::string_view name);
-constexpr bool is_wetted(FaceTag t) { return t <= FaceTag::exposed; }
+constexpr bool is_wetted(FaceTag t) {
+  return t <= FaceTag::exposed;
+}
 
 constexpr int nodes_per_element(ElementType t) {
   return t == ElementType::bar2 ? 2 : (t == ElementType::tri3 ? 3 : 4);
 }
-constexpr int faces_per_element(ElementType t) { return nodes_per_element(t); }
-constexpr int nodes_per_face(ElementType t) { return nodes_per_element(t) - 1; }
+constexpr int faces_per_element(ElementType t) {
+  return nodes_per_element(t);
+}
+constexpr int nodes_per_face(ElementType t) {
+  return nodes_per_element(t) - 1;
+}
 /// Displacement components per node: 1 (bar2), 2 (x, r) or 3.
 constexpr int components(ElementType t) {
   return t == ElementType::bar2 ? 1 : (t == ElementType::tri3 ? 2 : 3);
@@ -35,18 +50,18 @@ constexpr int components(ElementType t) {
 
 /// A boundary face: its nodes ordered so that the normal points out of `element`.
 struct BoundaryFace {
-  std::array<std::uint32_t, 3> nodes{};  // nodes_per_face used
+  std::array<std::uint32_t, 3> nodes{}; // nodes_per_face used
   std::uint32_t element = 0;
-  std::uint8_t local = 0;  // local face index in the element
+  std::uint8_t local = 0; // local face index in the element
   FaceTag tag = FaceTag::wetted;
 };
 
 struct Mesh {
   Geometry geometry = Geometry::three_d;
   ElementType type = ElementType::tet4;
-  std::vector<std::array<double, 3>> nodes;  // m; axisymmetric: (x, r, 0); 1D: (x, 0, 0)
-  std::vector<std::uint32_t> connectivity;    // nodes_per_element(type) per element
-  std::vector<BoundaryFace> faces;            // every boundary face, tagged
+  std::vector<std::array<double, 3>> nodes; // m; axisymmetric: (x, r, 0); 1D: (x, 0, 0)
+  std::vector<std::uint32_t> connectivity;  // nodes_per_element(type) per element
+  std::vector<BoundaryFace> faces;          // every boundary face, tagged
   /// Per element and local face: the neighbour element (>= 0) or -(1 + index into `faces`).
   std::vector<std::int32_t> adjacency;
 

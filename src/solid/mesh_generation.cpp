@@ -54,7 +54,8 @@ void tag_cylinder_faces(Mesh& m, double length, double radius) {
         if (!pred(m.nodes[f.nodes[a]])) return false;
       return true;
     };
-    if (all([&](const auto& x) { return std::abs(x[0]) < tol; })) f.tag = FaceTag::proximal;
+    if (all([&](const auto& x) { return std::abs(x[0]) < tol; }))
+      f.tag = FaceTag::proximal;
     else if (all([&](const auto& x) { return std::abs(x[0] - length) < tol; }))
       f.tag = FaceTag::distal;
     else if (m.geometry == Geometry::axisymmetric && all([&](const auto& x) { return x[1] < tol; }))
@@ -63,7 +64,8 @@ void tag_cylinder_faces(Mesh& m, double length, double radius) {
       f.tag = FaceTag::symmetry_y;
     else if (m.geometry == Geometry::three_d && all([&](const auto& x) { return x[2] < tol; }))
       f.tag = FaceTag::symmetry_z;
-    else f.tag = FaceTag::lateral;
+    else
+      f.tag = FaceTag::lateral;
   }
 }
 
@@ -75,17 +77,20 @@ Mesh cylinder_mesh(Geometry geometry, double length, double diameter, double h) 
   auto cells = [h](double extent, const char* what) {
     const double n = std::max(1.0, std::round(extent / h));
     if (n > 2e6)
-      throw InputError(fmt::format("solid.h: {} m gives {:.3g} elements along the {}; too many", h,
-                                   n, what));
+      throw InputError(
+          fmt::format("solid.h: {} m gives {:.3g} elements along the {}; too many", h, n, what));
     return static_cast<int>(n);
   };
   switch (geometry) {
-  case Geometry::one_d: return bar_mesh(length, cells(length, "length"));
+  case Geometry::one_d:
+    return bar_mesh(length, cells(length, "length"));
   case Geometry::axisymmetric:
     return axisymmetric_rectangle(length, 0.5 * diameter, cells(length, "length"),
                                   cells(0.5 * diameter, "radius"));
-  case Geometry::three_d: return gmsh_cylinder_slice(length, 0.5 * diameter, h);
-  case Geometry::two_d: break;
+  case Geometry::three_d:
+    return gmsh_cylinder_slice(length, 0.5 * diameter, h);
+  case Geometry::two_d:
+    break;
   }
   throw InputError("solid: the 2d (planar) geometry is not supported; use 1d, axisymmetric or 3d");
 }

@@ -40,7 +40,8 @@ PointLocator::PointLocator(const Mesh& mesh) : mesh_(&mesh) {
           visit((static_cast<std::size_t>(k) * n_[1] + j) * n_[0] + i);
   };
   start_.assign(nbins + 1, 0);
-  for (std::size_t e = 0; e < mesh.elements(); ++e) range(e, [&](std::size_t bin) { ++start_[bin + 1]; });
+  for (std::size_t e = 0; e < mesh.elements(); ++e)
+    range(e, [&](std::size_t bin) { ++start_[bin + 1]; });
   for (std::size_t b = 0; b < nbins; ++b) start_[b + 1] += start_[b];
   items_.resize(start_[nbins]);
   auto fill = start_;

@@ -20,7 +20,8 @@ namespace {
 
 void validate(const SolidOptions& o) {
   auto need = [](bool ok, std::string_view key, double value, std::string_view expected) {
-    if (!ok) throw InputError(fmt::format("solid.{}: {} is invalid; expected {}", key, value, expected));
+    if (!ok)
+      throw InputError(fmt::format("solid.{}: {} is invalid; expected {}", key, value, expected));
   };
   need(o.material.E > 0, "material.E", o.material.E, "a positive modulus");
   need(o.material.nu > -1.0 && o.material.nu < 0.5, "material.nu", o.material.nu, "-1 < nu < 0.5");
@@ -56,8 +57,9 @@ SolidModel::SolidModel(Mesh mesh, const SolidOptions& options) : impl_(std::make
   m.material.E0 = options.material.E;
   m.material.nu = options.material.nu;
   m.material.rho = options.material.rho;
-  m.material.damage = {options.damage.model == DamageModel::tuler_butcher, options.damage.sigma_star,
-                       options.damage.s, options.damage.alpha, options.damage.D_c};
+  m.material.damage = {options.damage.model == DamageModel::tuler_butcher,
+                       options.damage.sigma_star, options.damage.s, options.damage.alpha,
+                       options.damage.D_c};
   m.material.degrade_stiffness = options.damage.degrade_stiffness;
   m.nc = solid::components(m.mesh.type);
 
@@ -70,9 +72,15 @@ SolidModel::SolidModel(Mesh mesh, const SolidOptions& options) : impl_(std::make
   std::vector<double> omega2(ne), size(ne);
   auto xs = [&](std::size_t e, int a) { return m.mesh.nodes[m.mesh.node(e, a)]; };
   switch (m.mesh.type) {
-  case ElementType::tet4: m.tet.resize(ne); break;
-  case ElementType::tri3: m.tri.resize(ne); break;
-  case ElementType::bar2: m.bar_inv_length.resize(ne); break;
+  case ElementType::tet4:
+    m.tet.resize(ne);
+    break;
+  case ElementType::tri3:
+    m.tri.resize(ne);
+    break;
+  case ElementType::bar2:
+    m.bar_inv_length.resize(ne);
+    break;
   }
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t ei = 0; ei < static_cast<std::ptrdiff_t>(ne); ++ei) {
@@ -85,9 +93,10 @@ SolidModel::SolidModel(Mesh mesh, const SolidOptions& options) : impl_(std::make
       m.element_volume[e] = V;
       for (int a = 0; a < 4; ++a) m.element_mass[4 * e + a] = rho * V / 4.0;
       omega2[e] = tet4_max_omega2(m.tet[e], lam, mu, rho);
-      double gmax = 0.0;  // |grad N_a| = area_a / (3 V): smallest altitude = 1 / max |grad N|
+      double gmax = 0.0; // |grad N_a| = area_a / (3 V): smallest altitude = 1 / max |grad N|
       for (int a = 0; a < 4; ++a)
-        gmax = std::max(gmax, std::hypot(m.tet[e].g[3 * a], m.tet[e].g[3 * a + 1], m.tet[e].g[3 * a + 2]));
+        gmax = std::max(
+            gmax, std::hypot(m.tet[e].g[3 * a], m.tet[e].g[3 * a + 1], m.tet[e].g[3 * a + 2]));
       size[e] = 1.0 / gmax;
       break;
     }
@@ -210,7 +219,8 @@ void SolidModel::Impl::rebuild_surface() {
   std::vector<double> p(faces.empty() ? 0 : faces.back().first_gauss + faces.back().n_gauss, 0.0);
   if (!surface.empty()) {
     std::map<std::pair<std::uint32_t, std::uint8_t>, std::size_t> old;
-    for (std::size_t i = 0; i < surface.size(); ++i) old[{surface[i].element, surface[i].local}] = i;
+    for (std::size_t i = 0; i < surface.size(); ++i)
+      old[{surface[i].element, surface[i].local}] = i;
     for (const auto& f : faces)
       if (auto it = old.find({f.element, f.local}); it != old.end())
         for (int g = 0; g < f.n_gauss; ++g)
@@ -239,14 +249,28 @@ void SolidModel::Impl::apply_uniform(std::string_view tag, double p) {
   }
 }
 
-double SolidModel::critical_dt() const { return impl_->critical_dt; }
-double SolidModel::stable_dt() const { return impl_->options.dt_safety * impl_->critical_dt; }
-double SolidModel::min_element_size() const { return impl_->h_min; }
-double SolidModel::time() const { return impl_->time; }
-std::size_t SolidModel::steps() const { return impl_->steps; }
+double SolidModel::critical_dt() const {
+  return impl_->critical_dt;
+}
+double SolidModel::stable_dt() const {
+  return impl_->options.dt_safety * impl_->critical_dt;
+}
+double SolidModel::min_element_size() const {
+  return impl_->h_min;
+}
+double SolidModel::time() const {
+  return impl_->time;
+}
+std::size_t SolidModel::steps() const {
+  return impl_->steps;
+}
 
-std::span<const SurfaceFace> SolidModel::wetted_faces() const { return impl_->surface; }
-std::size_t SolidModel::gauss_points() const { return impl_->pressure.size(); }
+std::span<const SurfaceFace> SolidModel::wetted_faces() const {
+  return impl_->surface;
+}
+std::size_t SolidModel::gauss_points() const {
+  return impl_->pressure.size();
+}
 
 void SolidModel::set_face_pressure(std::span<const double> p) {
   auto& m = *impl_;
@@ -265,34 +289,79 @@ void SolidModel::set_uniform_pressure(std::string_view face_tag, double p) {
   m.assemble_external_force();
 }
 
-std::span<const double> SolidModel::external_force() const { return impl_->fext; }
-Geometry SolidModel::geometry() const { return impl_->mesh.geometry; }
-const Mesh& SolidModel::mesh() const { return impl_->mesh; }
-const ElasticDamageMaterial& SolidModel::material() const { return impl_->material; }
-const SolidOptions& SolidModel::options() const { return impl_->options; }
-int SolidModel::components() const { return impl_->nc; }
-std::size_t SolidModel::nodes() const { return impl_->mesh.nodes.size(); }
-std::size_t SolidModel::elements() const { return impl_->mesh.elements(); }
-std::span<const double> SolidModel::displacements() const { return impl_->u; }
-std::span<const double> SolidModel::velocities() const { return impl_->v; }
-std::span<const double> SolidModel::nodal_masses() const { return impl_->mass; }
-std::span<const ElasticDamageMaterial::State> SolidModel::states() const { return impl_->states; }
-std::span<const ErosionEvent> SolidModel::erosion_events() const { return impl_->events; }
-std::size_t SolidModel::eroded_count() const { return impl_->events.size(); }
-double SolidModel::body_factor() const { return geometry() == Geometry::three_d ? 4.0 : 1.0; }
-double SolidModel::element_volume(std::size_t e) const { return impl_->element_volume[e]; }
-Vec3 SolidModel::centroid(std::size_t e) const { return impl_->centroid(e); }
-Sym6 SolidModel::stress(std::size_t e) const { return impl_->element_stress(e); }
-PeakStress SolidModel::max_sigma1() const { return impl_->current; }
-PeakStress SolidModel::peak_sigma1() const { return impl_->peak; }
-double SolidModel::strain_energy() const { return body_factor() * impl_->strain_energy; }
+std::span<const double> SolidModel::external_force() const {
+  return impl_->fext;
+}
+Geometry SolidModel::geometry() const {
+  return impl_->mesh.geometry;
+}
+const Mesh& SolidModel::mesh() const {
+  return impl_->mesh;
+}
+const ElasticDamageMaterial& SolidModel::material() const {
+  return impl_->material;
+}
+const SolidOptions& SolidModel::options() const {
+  return impl_->options;
+}
+int SolidModel::components() const {
+  return impl_->nc;
+}
+std::size_t SolidModel::nodes() const {
+  return impl_->mesh.nodes.size();
+}
+std::size_t SolidModel::elements() const {
+  return impl_->mesh.elements();
+}
+std::span<const double> SolidModel::displacements() const {
+  return impl_->u;
+}
+std::span<const double> SolidModel::velocities() const {
+  return impl_->v;
+}
+std::span<const double> SolidModel::nodal_masses() const {
+  return impl_->mass;
+}
+std::span<const ElasticDamageMaterial::State> SolidModel::states() const {
+  return impl_->states;
+}
+std::span<const ErosionEvent> SolidModel::erosion_events() const {
+  return impl_->events;
+}
+std::size_t SolidModel::eroded_count() const {
+  return impl_->events.size();
+}
+double SolidModel::body_factor() const {
+  return geometry() == Geometry::three_d ? 4.0 : 1.0;
+}
+double SolidModel::element_volume(std::size_t e) const {
+  return impl_->element_volume[e];
+}
+Vec3 SolidModel::centroid(std::size_t e) const {
+  return impl_->centroid(e);
+}
+Sym6 SolidModel::stress(std::size_t e) const {
+  return impl_->element_stress(e);
+}
+PeakStress SolidModel::max_sigma1() const {
+  return impl_->current;
+}
+PeakStress SolidModel::peak_sigma1() const {
+  return impl_->peak;
+}
+double SolidModel::strain_energy() const {
+  return body_factor() * impl_->strain_energy;
+}
 
 double SolidModel::sigma1(std::size_t e) const {
   const Sym6 s = impl_->element_stress(e);
   switch (impl_->mesh.type) {
-  case ElementType::tet4: return max_principal(s);
-  case ElementType::tri3: return max_principal_axi(s);
-  case ElementType::bar2: return std::max(s[0], s[1]);
+  case ElementType::tet4:
+    return max_principal(s);
+  case ElementType::tri3:
+    return max_principal_axi(s);
+  case ElementType::bar2:
+    return std::max(s[0], s[1]);
   }
   return 0.0;
 }
@@ -307,7 +376,8 @@ std::vector<double> SolidModel::positions() const {
   const auto& m = *impl_;
   std::vector<double> x(3 * nodes());
   for (std::size_t i = 0; i < nodes(); ++i)
-    for (int k = 0; k < 3; ++k) x[3 * i + k] = m.mesh.nodes[i][k] + (k < m.nc ? m.u[i * m.nc + k] : 0.0);
+    for (int k = 0; k < 3; ++k)
+      x[3 * i + k] = m.mesh.nodes[i][k] + (k < m.nc ? m.u[i * m.nc + k] : 0.0);
   return x;
 }
 
@@ -331,7 +401,8 @@ void SolidModel::set_velocity(std::span<const double> v) {
 void SolidModel::set_displacement(std::span<const double> u) {
   auto& m = *impl_;
   if (u.size() != m.u.size())
-    throw InputError(fmt::format("solid: {} displacements given for {} dofs", u.size(), m.u.size()));
+    throw InputError(
+        fmt::format("solid: {} displacements given for {} dofs", u.size(), m.u.size()));
   std::copy(u.begin(), u.end(), m.u.begin());
   for (auto& f : m.fint) std::fill(f.begin(), f.end(), 0.0);
   m.element_pass(0.0);

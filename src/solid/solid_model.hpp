@@ -27,15 +27,15 @@ struct ErosionEvent {
 };
 
 struct StepReport {
-  bool topology_changed = false;  // elements eroded: the wetted surface was rebuilt
-  std::size_t eroded = 0;         // elements eroded in this step
+  bool topology_changed = false; // elements eroded: the wetted surface was rebuilt
+  std::size_t eroded = 0;        // elements eroded in this step
 };
 
 /// Maximum principal stress with where (element centroid) and when.
 struct PeakStress {
-  double value = 0.0;  // Pa
-  Vec3 position{};     // m
-  double time = 0.0;   // s
+  double value = 0.0; // Pa
+  Vec3 position{};    // m
+  double time = 0.0;  // s
   std::uint32_t element = 0;
 };
 
@@ -50,9 +50,9 @@ public:
   SolidModel& operator=(SolidModel&&) noexcept;
 
   // Time stepping. Displacements live at time(), velocities at time() - dt/2.
-  double critical_dt() const;  // s: 2 / max element omega (element-wise eigenvalue bound)
-  double stable_dt() const;    // s: dt_safety * critical_dt()
-  double min_element_size() const;  // m (smallest altitude), for reporting
+  double critical_dt() const;      // s: 2 / max element omega (element-wise eigenvalue bound)
+  double stable_dt() const;        // s: dt_safety * critical_dt()
+  double min_element_size() const; // m (smallest altitude), for reporting
   /// One central-difference step with the load currently set (read as the load at time()), then
   /// damage and erosion. InputError if dt > stable_dt() or dt <= 0.
   StepReport step(double dt);
@@ -62,34 +62,34 @@ public:
   // Loads on the wetted surface (rebuilt after erosion; pressures of surviving faces are kept,
   // newly exposed faces start at 0 unless the last call was set_uniform_pressure).
   std::span<const SurfaceFace> wetted_faces() const;
-  std::size_t gauss_points() const;  // size of the span set_face_pressure takes
+  std::size_t gauss_points() const; // size of the span set_face_pressure takes
   /// Pa at every Gauss point (face.first_gauss + g). InputError on a size mismatch.
   void set_face_pressure(std::span<const double> p_at_gauss_points);
   /// Pa on the faces tagged `face_tag` (proximal | distal | lateral | wetted = all), 0 elsewhere.
   void set_uniform_pressure(std::string_view face_tag, double p);
-  std::span<const double> external_force() const;  // N per dof (components() per node)
+  std::span<const double> external_force() const; // N per dof (components() per node)
 
   // Mesh, material, state.
   Geometry geometry() const;
   const Mesh& mesh() const;
   const ElasticDamageMaterial& material() const;
   const SolidOptions& options() const;
-  int components() const;  // displacement components per node: 1, 2 (x, r) or 3
+  int components() const; // displacement components per node: 1, 2 (x, r) or 3
   std::size_t nodes() const;
   std::size_t elements() const;
-  std::span<const double> displacements() const;  // m, components() per node
-  std::span<const double> velocities() const;     // m/s, at time() - dt/2
-  std::vector<double> positions() const;          // m, current x + u, 3 per node
-  std::span<const double> nodal_masses() const;   // kg (0: frozen node)
+  std::span<const double> displacements() const; // m, components() per node
+  std::span<const double> velocities() const;    // m/s, at time() - dt/2
+  std::vector<double> positions() const;         // m, current x + u, 3 per node
+  std::span<const double> nodal_masses() const;  // kg (0: frozen node)
   std::span<const ElasticDamageMaterial::State> states() const;
   std::span<const ErosionEvent> erosion_events() const;
   std::size_t eroded_count() const;
   /// Factor from the modelled part to the full body: 4 for the 90-degree slice, else 1.
   double body_factor() const;
-  double volume() const;  // m^3, full body
-  double element_volume(std::size_t e) const;  // m^3 of the modelled part (axi: revolved)
+  double volume() const;                      // m^3, full body
+  double element_volume(std::size_t e) const; // m^3 of the modelled part (axi: revolved)
   Vec3 centroid(std::size_t e) const;
-  Sym6 stress(std::size_t e) const;  // Pa, zero when eroded
+  Sym6 stress(std::size_t e) const; // Pa, zero when eroded
   double sigma1(std::size_t e) const;
 
   /// Probe: ux uy uz sigma_xx sigma_yy sigma_zz sigma_xy sigma_tt sigma1 D at a point of the full
@@ -100,14 +100,14 @@ public:
   double kinetic_energy() const;  // J, full body, velocities estimated at time()
   double strain_energy() const;   // J, full body, at time()
   PeakStress max_sigma1() const;  // over intact elements at time()
-  PeakStress peak_sigma1() const;  // running maximum over space and time
+  PeakStress peak_sigma1() const; // running maximum over space and time
 
   /// Initial conditions (components() per node): velocities (m/s; constrained components are
   /// zeroed) and displacements (m, taken as given; internal forces and stresses recomputed).
   void set_velocity(std::span<const double> v);
   void set_displacement(std::span<const double> u);
 
-  struct Impl;  // implementation detail (solid_model_impl.hpp)
+  struct Impl; // implementation detail (solid_model_impl.hpp)
 
 private:
   std::unique_ptr<Impl> impl_;

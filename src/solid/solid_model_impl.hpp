@@ -11,27 +11,27 @@ struct SolidModel::Impl {
   SolidOptions options;
   Mesh mesh;
   ElasticDamageMaterial material;
-  int nc = 3;  // components per node
+  int nc = 3; // components per node
 
   // Per element (only the vector of the mesh's type is filled).
   std::vector<Tet4Geometry> tet;
   std::vector<AxiTri3Geometry> tri;
-  std::vector<double> bar_inv_length;  // 1/m
-  std::vector<double> element_mass;    // kg per element node (nodes_per_element per element)
-  std::vector<double> element_volume;  // m^3 of the modelled part
+  std::vector<double> bar_inv_length; // 1/m
+  std::vector<double> element_mass;   // kg per element node (nodes_per_element per element)
+  std::vector<double> element_volume; // m^3 of the modelled part
   std::vector<ElasticDamageMaterial::State> states;
 
   // Per node / dof.
-  std::vector<double> mass;            // kg per node
-  std::vector<double> inv_mass;        // 1/kg per dof, 0 on constrained or frozen dofs
-  std::vector<std::uint32_t> intact;   // intact elements holding each node
-  std::vector<double> u, v, fext;      // per dof
-  std::vector<std::vector<double>> fint;  // internal force per thread (summed on use)
+  std::vector<double> mass;              // kg per node
+  std::vector<double> inv_mass;          // 1/kg per dof, 0 on constrained or frozen dofs
+  std::vector<std::uint32_t> intact;     // intact elements holding each node
+  std::vector<double> u, v, fext;        // per dof
+  std::vector<std::vector<double>> fint; // internal force per thread (summed on use)
 
   // Wetted surface and its load.
   std::vector<SurfaceFace> surface;
-  std::vector<double> pressure;  // Pa per Gauss point
-  std::optional<std::pair<std::string, double>> uniform;  // last set_uniform_pressure
+  std::vector<double> pressure;                          // Pa per Gauss point
+  std::optional<std::pair<std::string, double>> uniform; // last set_uniform_pressure
 
   double time = 0.0, dt_prev = 0.0, dt_last = 0.0;
   std::size_t steps = 0;
@@ -44,7 +44,7 @@ struct SolidModel::Impl {
     std::vector<std::uint32_t> eroded;
   };
   std::vector<ThreadScratch> scratch;
-  double strain_energy = 0.0;  // modelled part, at `time`
+  double strain_energy = 0.0; // modelled part, at `time`
   PeakStress current{}, peak{};
   std::vector<ErosionEvent> events;
   std::unique_ptr<PointLocator> locator;
@@ -56,7 +56,7 @@ struct SolidModel::Impl {
   void rebuild_surface();
   void assemble_external_force();
   void apply_uniform(std::string_view tag, double p);
-  void element_pass(double dt);  // internal force, energy, sigma_1, damage at u(time)
+  void element_pass(double dt); // internal force, energy, sigma_1, damage at u(time)
   void node_pass(double dt, double dt_mid);
   void process_erosions();
 };

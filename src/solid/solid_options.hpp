@@ -11,15 +11,15 @@ enum class BodyShape { cylinder, gmsh };
 
 struct BodyOptions {
   BodyShape shape = BodyShape::cylinder;
-  double length = 10.34e-3;   // m, along x, proximal face at x = 0
-  double diameter = 9.43e-3;  // m
-  std::string file;           // Gmsh .msh (format 4.1) when shape = gmsh
+  double length = 10.34e-3;  // m, along x, proximal face at x = 0
+  double diameter = 9.43e-3; // m
+  std::string file;          // Gmsh .msh (format 4.1) when shape = gmsh
 };
 
 struct MaterialOptions {
-  double E = 27.4e9;    // Pa, undamaged Young's modulus E0
-  double nu = 0.27;     // Poisson's ratio
-  double rho = 1995.0;  // kg/m3
+  double E = 27.4e9;   // Pa, undamaged Young's modulus E0
+  double nu = 0.27;    // Poisson's ratio
+  double rho = 1995.0; // kg/m3
 };
 
 enum class DamageModel { none, tuler_butcher };
@@ -27,11 +27,11 @@ enum class DamageModel { none, tuler_butcher };
 /// Tuler-Butcher (physics.md 1.4): dD/dt = (alpha max(sigma_1 - sigma_star, 0))^s, erosion at D_c.
 struct DamageOptions {
   DamageModel model = DamageModel::tuler_butcher;
-  double sigma_star = 16.3e6;  // Pa
-  double s = 3.5;              // exponent
-  double alpha = 4.05e-6;      // Pa^-1 s^(-1/s)
-  double D_c = 0.5;            // critical damage
-  bool degrade_stiffness = true;  // E = E0 (1 - D); false: passive damage (verification only)
+  double sigma_star = 16.3e6;    // Pa
+  double s = 3.5;                // exponent
+  double alpha = 4.05e-6;        // Pa^-1 s^(-1/s)
+  double D_c = 0.5;              // critical damage
+  bool degrade_stiffness = true; // E = E0 (1 - D); false: passive damage (verification only)
 };
 
 enum class LoadType { none, surface_pressure };
@@ -39,7 +39,7 @@ enum class LoadType { none, surface_pressure };
 /// Solid-only runs: a prescribed pressure history on named boundary faces.
 struct LoadOptions {
   LoadType type = LoadType::none;
-  std::string faces = "proximal";  // proximal | distal | lateral | wetted
+  std::string faces = "proximal"; // proximal | distal | lateral | wetted
   waveform::WaveformSpec waveform{};
 };
 
@@ -47,13 +47,13 @@ enum class AxisymmetricElement { tri3, quad4 };
 
 struct SolidOptions {
   BodyOptions body{};
-  double h = 0.03e-3;  // m, target element size
+  double h = 0.03e-3; // m, target element size
   AxisymmetricElement element = AxisymmetricElement::tri3;
   MaterialOptions material{};
   DamageOptions damage{};
   LoadOptions load{};
-  double dt_safety = 0.9;      // fraction of the element-wise stable step
-  int fracture_elements = 5;   // first eroded elements averaged for the fracture location
+  double dt_safety = 0.9;    // fraction of the element-wise stable step
+  int fracture_elements = 5; // first eroded elements averaged for the fracture location
 };
 
 } // namespace shockfrac::solid

@@ -9,9 +9,8 @@
 namespace shockfrac::solid {
 
 double SolidModel::sample(std::string_view field, Vec3 x) const {
-  static constexpr std::string_view names[] = {"ux",       "uy",       "uz",       "sigma_xx",
-                                               "sigma_yy", "sigma_zz", "sigma_xy", "sigma_tt",
-                                               "sigma1",   "D"};
+  static constexpr std::string_view names[] = {
+      "ux", "uy", "uz", "sigma_xx", "sigma_yy", "sigma_zz", "sigma_xy", "sigma_tt", "sigma1", "D"};
   int which = -1;
   for (int i = 0; i < 10; ++i)
     if (names[i] == field) which = i;
@@ -52,21 +51,30 @@ double SolidModel::sample(std::string_view field, Vec3 x) const {
   if (which == 8) return sigma1(e);
   if (which == 9) return m.states[e].D;
   const Sym6 s = m.element_stress(e);
-  if (axi) {  // (xx, rr, tt, xr) rotated by the angle of the point about x
+  if (axi) { // (xx, rr, tt, xr) rotated by the angle of the point about x
     switch (which) {
-    case 3: return s[0];
-    case 4: return s[1] * cs * cs + s[2] * sn * sn;
-    case 5: return s[1] * sn * sn + s[2] * cs * cs;
-    case 6: return s[3] * cs;
-    default: return s[2];
+    case 3:
+      return s[0];
+    case 4:
+      return s[1] * cs * cs + s[2] * sn * sn;
+    case 5:
+      return s[1] * sn * sn + s[2] * cs * cs;
+    case 6:
+      return s[3] * cs;
+    default:
+      return s[2];
     }
   }
   switch (which) {
-  case 3: return s[0];
-  case 4: return s[1];
-  case 5: return s[2];
-  case 6: return sy * s[3];
-  default: {  // hoop direction (0, -z, y) / r in the mesh frame; sigma_zz on the axis
+  case 3:
+    return s[0];
+  case 4:
+    return s[1];
+  case 5:
+    return s[2];
+  case 6:
+    return sy * s[3];
+  default: { // hoop direction (0, -z, y) / r in the mesh frame; sigma_zz on the axis
     const double r = std::hypot(p[1], p[2]);
     if (m.mesh.geometry != Geometry::three_d || r == 0.0) return s[2];
     const double ty = -p[2] / r, tz = p[1] / r;
@@ -91,7 +99,8 @@ SolidFields SolidModel::fields() const {
         out.velocity[3 * i + k] = m.v[i * m.nc + k];
       }
     }
-  const std::uint8_t type = m.mesh.type == ElementType::tet4 ? 10 : (m.mesh.type == ElementType::tri3 ? 5 : 3);
+  const std::uint8_t type =
+      m.mesh.type == ElementType::tet4 ? 10 : (m.mesh.type == ElementType::tri3 ? 5 : 3);
   out.connectivity.assign(m.mesh.connectivity.begin(), m.mesh.connectivity.end());
   out.offsets.resize(ne);
   out.types.assign(ne, type);

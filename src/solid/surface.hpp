@@ -24,13 +24,13 @@ struct GaussPoint {
 struct SurfaceFace {
   std::array<std::uint32_t, 3> nodes{};
   int n_nodes = 0;
-  Vec3 normal{};      // outward unit normal in the reference configuration ((x, r, 0) in axisymmetry)
-  double area = 0.0;  // m^2 (axisymmetric: revolved; 1D: unit cross-section)
+  Vec3 normal{}; // outward unit normal in the reference configuration ((x, r, 0) in axisymmetry)
+  double area = 0.0; // m^2 (axisymmetric: revolved; 1D: unit cross-section)
   std::array<GaussPoint, 3> gauss{};
   int n_gauss = 0;
   std::uint32_t first_gauss = 0;
-  std::uint32_t element = 0;  // the intact element it bounds
-  std::uint8_t local = 0;     // its local face index
+  std::uint32_t element = 0; // the intact element it bounds
+  std::uint8_t local = 0;    // its local face index
   FaceTag tag = FaceTag::wetted;
 };
 
