@@ -8,14 +8,16 @@
 namespace shockfrac::app {
 
 void add_check_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("check", "Validate a case and print its resolved parameters, sizes and time step");
+  auto* cmd = app.add_subcommand(
+      "check", "Validate a case and print its resolved parameters, sizes and time step");
   auto case_file = std::make_shared<std::string>();
   auto set = std::make_shared<std::vector<std::string>>();
   cmd->add_option("case", *case_file, "Case file (YAML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--set", *set, "Override a case key: key.path=value (repeatable)");
   cmd->callback([case_file, set] {
     const io::CaseOptions options = io::load_case(*case_file, *set);
-    std::printf("%s\n%s", io::resolved_case_yaml(options).c_str(), run::case_report(options).c_str());
+    std::printf("%s\n%s", io::resolved_case_yaml(options).c_str(),
+                run::case_report(options).c_str());
     std::printf("\n%s: OK\n", case_file->c_str());
   });
 }

@@ -1,8 +1,8 @@
 // `shockfrac run CASE [--out DIR] [--set key=value ...] [--overwrite] [--quiet]`.
 #include "commands.hpp"
+#include "core/error.hpp"
 #include "io/case.hpp"
 #include "run/driver.hpp"
-#include "core/error.hpp"
 
 #include <cstdio>
 #include <fmt/format.h>
@@ -17,10 +17,13 @@ void add_run_command(CLI::App& app) {
     bool overwrite = false, quiet = false, plain = false;
   };
   auto args = std::make_shared<Args>();
-  cmd->add_option("case", args->case_file, "Case file (YAML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("case", args->case_file, "Case file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("--out", args->out, "Output folder (default: the case's output.dir)");
   cmd->add_option("--set", args->set, "Override a case key: key.path=value (repeatable)");
-  cmd->add_flag("--overwrite", args->overwrite, "Replace an output folder that already holds a run");
+  cmd->add_flag("--overwrite", args->overwrite,
+                "Replace an output folder that already holds a run");
   cmd->add_flag("--quiet", args->quiet, "No progress line or log on the terminal");
   cmd->add_flag("--plain-progress", args->plain, "Periodic progress lines even on a terminal");
   cmd->callback([args] {
@@ -34,7 +37,8 @@ void add_run_command(CLI::App& app) {
     control.echo_log = !args->quiet;
     const run::RunResult result = run::run_case(options, control);
     if (!result.completed)
-      throw NumericalError(fmt::format("{} (outputs so far are in {})", result.message, result.dir.string()));
+      throw NumericalError(
+          fmt::format("{} (outputs so far are in {})", result.message, result.dir.string()));
     std::printf("%s\n", (result.dir / "summary.json").c_str());
   });
 }

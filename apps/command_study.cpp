@@ -14,15 +14,16 @@ void add_study_command(CLI::App& app) {
   auto file = std::make_shared<std::string>();
   auto jobs = std::make_shared<int>(0);
   cmd->add_option("study", *file, "Study file (YAML)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--jobs", *jobs, "Concurrent runs (default: the study's jobs, else the core count)");
+  cmd->add_option("--jobs", *jobs,
+                  "Concurrent runs (default: the study's jobs, else the core count)");
   cmd->callback([file, jobs] {
     study::StudyOptions options = io::load_study(*file);
     if (*jobs > 0) options.jobs = *jobs;
     const auto report = study::run_study(options, "/proc/self/exe", stderr);
     std::printf("%s\n", report.csv.c_str());
     if (report.failed > 0)
-      throw Error(fmt::format("{} of {} runs failed (listed in {})", report.failed, report.runs.size(),
-                              report.csv.string()));
+      throw Error(fmt::format("{} of {} runs failed (listed in {})", report.failed,
+                              report.runs.size(), report.csv.string()));
   });
 }
 

@@ -1,4 +1,5 @@
-// The problem's geometry, a runtime value (design.md rule 4): only metrics and sources depend on it.
+// The problem's geometry, a runtime value (design.md rule 4): only metrics and sources depend on
+// it.
 #pragma once
 
 #include <string_view>
@@ -16,10 +17,14 @@ constexpr int dimensions(Geometry g) {
 
 constexpr std::string_view to_string(Geometry g) {
   switch (g) {
-  case Geometry::one_d: return "1d";
-  case Geometry::two_d: return "2d";
-  case Geometry::axisymmetric: return "axisymmetric";
-  case Geometry::three_d: return "3d";
+  case Geometry::one_d:
+    return "1d";
+  case Geometry::two_d:
+    return "2d";
+  case Geometry::axisymmetric:
+    return "axisymmetric";
+  case Geometry::three_d:
+    return "3d";
   }
   return "?";
 }

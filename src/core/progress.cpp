@@ -26,9 +26,9 @@ std::string Progress::line(double t, long steps) const {
   const double wall = elapsed();
   const double fraction = end_ > 0 ? t / end_ : 1.0;
   std::string eta = fraction > 1e-6 ? format_duration(wall * (1 - fraction) / fraction) : "?";
-  return fmt::format("t = {:.4g} us / {:.4g} us ({:3.0f} %), step {}, {:.0f} steps/s, elapsed {}, ETA {}",
-                     t * 1e6, end_ * 1e6, 100 * fraction, steps, wall > 0 ? steps / wall : 0.0,
-                     format_duration(wall), eta);
+  return fmt::format(
+      "t = {:.4g} us / {:.4g} us ({:3.0f} %), step {}, {:.0f} steps/s, elapsed {}, ETA {}", t * 1e6,
+      end_ * 1e6, 100 * fraction, steps, wall > 0 ? steps / wall : 0.0, format_duration(wall), eta);
 }
 
 void Progress::update(double t, long steps) {
@@ -37,8 +37,10 @@ void Progress::update(double t, long steps) {
   const double interval = mode_ == Mode::terminal ? 0.2 : 10.0;
   if (wall - last_report_ < interval) return;
   last_report_ = wall;
-  if (mode_ == Mode::terminal) fmt::print(out_, "\r{}\x1b[K", line(t, steps));
-  else fmt::print(out_, "{}\n", line(t, steps));
+  if (mode_ == Mode::terminal)
+    fmt::print(out_, "\r{}\x1b[K", line(t, steps));
+  else
+    fmt::print(out_, "{}\n", line(t, steps));
   std::fflush(out_);
 }
 

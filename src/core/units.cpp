@@ -21,7 +21,9 @@ struct Unit {
 Dimension operator+(Dimension a, Dimension b) {
   return {a.length + b.length, a.mass + b.mass, a.time + b.time};
 }
-Dimension scaled(Dimension a, int k) { return {a.length * k, a.mass * k, a.time * k}; }
+Dimension scaled(Dimension a, int k) {
+  return {a.length * k, a.mass * k, a.time * k};
+}
 
 struct Symbol {
   std::string_view name;
@@ -29,11 +31,11 @@ struct Symbol {
 };
 
 constexpr std::array base_symbols{
-    Symbol{"m", {1.0, dim::length}},       Symbol{"s", {1.0, dim::time}},
-    Symbol{"g", {1e-3, {0, 1, 0}}},        Symbol{"Pa", {1.0, dim::pressure}},
-    Symbol{"bar", {1e5, dim::pressure}},   Symbol{"J", {1.0, dim::energy}},
-    Symbol{"N", {1.0, {1, 1, -2}}},        Symbol{"Hz", {1.0, dim::frequency}},
-    Symbol{"W", {1.0, {2, 1, -3}}},        Symbol{"l", {1e-3, {3, 0, 0}}},
+    Symbol{"m", {1.0, dim::length}},     Symbol{"s", {1.0, dim::time}},
+    Symbol{"g", {1e-3, {0, 1, 0}}},      Symbol{"Pa", {1.0, dim::pressure}},
+    Symbol{"bar", {1e5, dim::pressure}}, Symbol{"J", {1.0, dim::energy}},
+    Symbol{"N", {1.0, {1, 1, -2}}},      Symbol{"Hz", {1.0, dim::frequency}},
+    Symbol{"W", {1.0, {2, 1, -3}}},      Symbol{"l", {1e-3, {3, 0, 0}}},
 };
 
 struct Prefix {
@@ -41,8 +43,8 @@ struct Prefix {
   double factor;
 };
 
-constexpr std::array prefixes{Prefix{"G", 1e9}, Prefix{"M", 1e6}, Prefix{"k", 1e3},
-                              Prefix{"c", 1e-2}, Prefix{"m", 1e-3}, Prefix{"u", 1e-6},
+constexpr std::array prefixes{Prefix{"G", 1e9},         Prefix{"M", 1e6},  Prefix{"k", 1e3},
+                              Prefix{"c", 1e-2},        Prefix{"m", 1e-3}, Prefix{"u", 1e-6},
                               Prefix{"\xC2\xB5", 1e-6}, Prefix{"n", 1e-9}, Prefix{"p", 1e-12}};
 
 std::optional<Unit> base_unit(std::string_view symbol) {
@@ -55,7 +57,8 @@ std::optional<Unit> prefixed_unit(std::string_view symbol) {
   if (auto u = base_unit(symbol)) return u;
   for (const auto& p : prefixes) {
     if (symbol.size() > p.name.size() && symbol.starts_with(p.name)) {
-      if (auto u = base_unit(symbol.substr(p.name.size()))) return Unit{u->factor * p.factor, u->dimension};
+      if (auto u = base_unit(symbol.substr(p.name.size())))
+        return Unit{u->factor * p.factor, u->dimension};
     }
   }
   return std::nullopt;
@@ -68,8 +71,8 @@ std::optional<Unit> prefixed_unit(std::string_view symbol) {
 // One factor such as "m3", "m^-3", "kg", "us".
 Unit parse_factor(std::string_view term, std::string_view whole) {
   std::size_t end = term.size();
-  while (end > 0 && (std::isdigit(static_cast<unsigned char>(term[end - 1])) || term[end - 1] == '-' ||
-                     term[end - 1] == '^'))
+  while (end > 0 && (std::isdigit(static_cast<unsigned char>(term[end - 1])) ||
+                     term[end - 1] == '-' || term[end - 1] == '^'))
     --end;
   std::string_view symbol = term.substr(0, end);
   std::string_view power = term.substr(end);
@@ -91,7 +94,8 @@ Unit parse_unit(std::string_view unit_text, std::string_view whole) {
   std::size_t pos = 0;
   while (pos < unit_text.size()) {
     std::size_t next = unit_text.find_first_of("*/.", pos);
-    std::string_view term = unit_text.substr(pos, next == std::string_view::npos ? std::string_view::npos : next - pos);
+    std::string_view term =
+        unit_text.substr(pos, next == std::string_view::npos ? std::string_view::npos : next - pos);
     if (term.empty()) bad_unit(whole, "empty unit factor");
     Unit f = parse_factor(term, whole);
     result.factor *= sign > 0 ? f.factor : 1.0 / f.factor;
@@ -149,11 +153,11 @@ std::string dimension_name(Dimension d) {
     const char* name;
   };
   static constexpr std::array names{
-      Named{dim::none, "a plain number"},     Named{dim::length, "a length"},
-      Named{dim::time, "a time"},             Named{dim::pressure, "a pressure"},
-      Named{dim::density, "a density"},       Named{dim::velocity, "a velocity"},
-      Named{dim::energy, "an energy"},        Named{dim::area, "an area"},
-      Named{dim::frequency, "a frequency"},   Named{dim::surface_energy, "an energy per area"},
+      Named{dim::none, "a plain number"},   Named{dim::length, "a length"},
+      Named{dim::time, "a time"},           Named{dim::pressure, "a pressure"},
+      Named{dim::density, "a density"},     Named{dim::velocity, "a velocity"},
+      Named{dim::energy, "an energy"},      Named{dim::area, "an area"},
+      Named{dim::frequency, "a frequency"}, Named{dim::surface_energy, "an energy per area"},
   };
   for (const auto& n : names)
     if (n.d == d) return n.name;

@@ -22,7 +22,9 @@ void write_atomically(const std::filesystem::path& path,
   }
   std::error_code ec;
   std::filesystem::rename(partial, path, ec);
-  if (ec) throw Error(fmt::format("cannot rename '{}' to '{}': {}", partial.string(), path.string(), ec.message()));
+  if (ec)
+    throw Error(fmt::format("cannot rename '{}' to '{}': {}", partial.string(), path.string(),
+                            ec.message()));
 }
 
 void write_text_atomically(const std::filesystem::path& path, std::string_view text) {

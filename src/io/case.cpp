@@ -31,14 +31,16 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
   std::vector<std::string> keys;
   std::stringstream parts(path);
   for (std::string key; std::getline(parts, key, '.');) {
-    if (key.empty()) throw InputError(fmt::format("--set '{}': empty key in '{}'", assignment, path));
+    if (key.empty())
+      throw InputError(fmt::format("--set '{}': empty key in '{}'", assignment, path));
     keys.push_back(key);
   }
   // yaml-cpp nodes are handles: walk down by re-assigning a handle to each child map.
   std::vector<YAML::Node> chain{root};
   for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
     YAML::Node parent = chain.back();
-    if (!parent[keys[i]] || !parent[keys[i]].IsMap()) parent[keys[i]] = YAML::Node(YAML::NodeType::Map);
+    if (!parent[keys[i]] || !parent[keys[i]].IsMap())
+      parent[keys[i]] = YAML::Node(YAML::NodeType::Map);
     chain.push_back(parent[keys[i]]);
   }
   chain.back()[keys.back()] = value;
@@ -58,9 +60,10 @@ waveform::WaveformSpec read_waveform(MapReader m, const std::filesystem::path& b
   if (!w.trace.empty() && std::filesystem::path(w.trace).is_relative() && !base_dir.empty())
     w.trace = (base_dir / w.trace).lexically_normal().string();
   if (m.text("model", "eq22") != "eq22") m.fail("model", "expected 'eq22' (the only model)");
-  w.interpolation = m.choice("interpolation", {{"spline", waveform::Interpolation::spline},
-                                               {"linear", waveform::Interpolation::linear}},
-                             w.interpolation);
+  w.interpolation = m.choice(
+      "interpolation",
+      {{"spline", waveform::Interpolation::spline}, {"linear", waveform::Interpolation::linear}},
+      w.interpolation);
   w.alpha = m.number("alpha", w.alpha);
   w.beta = m.number("beta", w.beta);
   w.t1 = m.number("t1", w.t1);
@@ -81,11 +84,13 @@ fluid::ShockOptions read_shock(MapReader m, const std::filesystem::path& base_di
   fluid::ShockOptions s;
   s.waveform = read_waveform(m.map("waveform"), base_dir);
   s.front = m.quantity("front", dim::length, s.front);
-  s.radial_profile = m.choice("radial_profile", {{"none", waveform::RadialProfile::none},
-                                                 {"lithotripter_focal", waveform::RadialProfile::lithotripter_focal}},
+  s.radial_profile = m.choice("radial_profile",
+                              {{"none", waveform::RadialProfile::none},
+                               {"lithotripter_focal", waveform::RadialProfile::lithotripter_focal}},
                               s.radial_profile);
-  s.incident_velocity = m.choice("incident_velocity", {{"simple_wave", waveform::IncidentVelocity::simple_wave},
-                                                       {"linear", waveform::IncidentVelocity::linear}},
+  s.incident_velocity = m.choice("incident_velocity",
+                                 {{"simple_wave", waveform::IncidentVelocity::simple_wave},
+                                  {"linear", waveform::IncidentVelocity::linear}},
                                  s.incident_velocity);
   m.refuse_unknown_keys();
   return s;
@@ -108,9 +113,11 @@ fluid::GridOptions default_grid(Geometry g) {
 void check_box(MapReader& m, const std::vector<double>& lo, const std::vector<double>& hi, int n,
                const char* lo_key, const char* hi_key) {
   if (static_cast<int>(lo.size()) != n)
-    m.fail(lo_key, fmt::format("expected {} coordinate(s) for this geometry, got {}", n, lo.size()));
+    m.fail(lo_key,
+           fmt::format("expected {} coordinate(s) for this geometry, got {}", n, lo.size()));
   if (static_cast<int>(hi.size()) != n)
-    m.fail(hi_key, fmt::format("expected {} coordinate(s) for this geometry, got {}", n, hi.size()));
+    m.fail(hi_key,
+           fmt::format("expected {} coordinate(s) for this geometry, got {}", n, hi.size()));
   for (int i = 0; i < n; ++i)
     if (hi[i] <= lo[i])
       m.fail(hi_key, fmt::format("expected {} > {} in coordinate {}, got {} <= {}", hi_key, lo_key,
@@ -127,7 +134,8 @@ fluid::GridOptions read_grid(MapReader m, Geometry g) {
   grid.stretch = m.number("stretch", grid.stretch);
   check_box(m, grid.min, grid.max, n, "min", "max");
   if (grid.h <= 0.0) m.fail("h", fmt::format("expected a positive spacing, got {} m", grid.h));
-  if (grid.stretch < 1.0) m.fail("stretch", fmt::format("expected a ratio >= 1, got {}", grid.stretch));
+  if (grid.stretch < 1.0)
+    m.fail("stretch", fmt::format("expected a ratio >= 1, got {}", grid.stretch));
   MapReader refine = m.map("refine");
   if (m.has("refine")) {
     grid.refine = true;
@@ -175,30 +183,40 @@ fluid::FluidOptions read_fluid(MapReader m, Geometry g, bool has_shock) {
   ambient.refuse_unknown_keys();
   f.grid = read_grid(m.map("grid"), g);
   MapReader scheme = m.map("scheme");
-  f.scheme.flux = scheme.choice("flux", {{"hllc", fluid::FluxScheme::hllc}, {"exact", fluid::FluxScheme::exact},
-                                         {"roe", fluid::FluxScheme::roe}}, f.scheme.flux);
-  f.scheme.limiter = scheme.choice("limiter", {{"none", fluid::Limiter::none}, {"minmod", fluid::Limiter::minmod},
-                                               {"van_leer", fluid::Limiter::van_leer}, {"mc", fluid::Limiter::mc}},
+  f.scheme.flux = scheme.choice("flux",
+                                {{"hllc", fluid::FluxScheme::hllc},
+                                 {"exact", fluid::FluxScheme::exact},
+                                 {"roe", fluid::FluxScheme::roe}},
+                                f.scheme.flux);
+  f.scheme.limiter = scheme.choice("limiter",
+                                   {{"none", fluid::Limiter::none},
+                                    {"minmod", fluid::Limiter::minmod},
+                                    {"van_leer", fluid::Limiter::van_leer},
+                                    {"mc", fluid::Limiter::mc}},
                                    f.scheme.limiter);
-  f.scheme.integrator = scheme.choice("integrator", {{"rk4", fluid::Integrator::rk4},
-                                                     {"ssprk3", fluid::Integrator::ssprk3}},
-                                      f.scheme.integrator);
+  f.scheme.integrator = scheme.choice(
+      "integrator", {{"rk4", fluid::Integrator::rk4}, {"ssprk3", fluid::Integrator::ssprk3}},
+      f.scheme.integrator);
   scheme.refuse_unknown_keys();
   MapReader boundary = m.map("boundary");
-  f.boundary.far_field = boundary.choice("far_field", {{"non_reflecting", fluid::FarField::non_reflecting},
-                                                       {"outflow", fluid::FarField::outflow}},
-                                         f.boundary.far_field);
+  f.boundary.far_field = boundary.choice(
+      "far_field",
+      {{"non_reflecting", fluid::FarField::non_reflecting}, {"outflow", fluid::FarField::outflow}},
+      f.boundary.far_field);
   boundary.refuse_unknown_keys();
   MapReader initial = m.map("initial");
-  f.initial.type = initial.choice("type", {{"ambient", fluid::InitialType::ambient},
-                                           {"incident_shock", fluid::InitialType::incident_shock},
-                                           {"riemann", fluid::InitialType::riemann}},
-                                  has_shock ? fluid::InitialType::incident_shock : fluid::InitialType::ambient);
+  f.initial.type =
+      initial.choice("type",
+                     {{"ambient", fluid::InitialType::ambient},
+                      {"incident_shock", fluid::InitialType::incident_shock},
+                      {"riemann", fluid::InitialType::riemann}},
+                     has_shock ? fluid::InitialType::incident_shock : fluid::InitialType::ambient);
   f.initial.x0 = initial.quantity("x0", dim::length, f.initial.x0);
   fluid::PrimitiveOptions ambient_state{f.ambient.rho, 0.0, f.ambient.p};
   f.initial.left = read_primitive(initial.map("left"), ambient_state);
   f.initial.right = read_primitive(initial.map("right"), ambient_state);
-  if (f.initial.type == fluid::InitialType::riemann && !(initial.has("left") && initial.has("right")))
+  if (f.initial.type == fluid::InitialType::riemann &&
+      !(initial.has("left") && initial.has("right")))
     initial.fail("type", "a riemann initial state needs both 'left' and 'right' states");
   if (f.initial.type == fluid::InitialType::incident_shock && !has_shock)
     initial.fail("type", "incident_shock needs a 'shock' block at the top level");
@@ -210,8 +228,9 @@ fluid::FluidOptions read_fluid(MapReader m, Geometry g, bool has_shock) {
 solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::path& base_dir) {
   solid::SolidOptions s;
   MapReader body = m.map("body");
-  s.body.shape = body.choice("shape", {{"cylinder", solid::BodyShape::cylinder}, {"gmsh", solid::BodyShape::gmsh}},
-                             s.body.shape);
+  s.body.shape = body.choice(
+      "shape", {{"cylinder", solid::BodyShape::cylinder}, {"gmsh", solid::BodyShape::gmsh}},
+      s.body.shape);
   s.body.length = body.quantity("length", dim::length, s.body.length);
   s.body.diameter = body.quantity("diameter", dim::length, s.body.diameter);
   s.body.file = body.text("file", "");
@@ -225,8 +244,10 @@ solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::p
   body.refuse_unknown_keys();
   s.h = m.quantity("h", dim::length, s.h);
   if (s.h <= 0.0) m.fail("h", fmt::format("expected a positive element size, got {} m", s.h));
-  s.element = m.choice("element", {{"tri3", solid::AxisymmetricElement::tri3}, {"quad4", solid::AxisymmetricElement::quad4}},
-                       s.element);
+  s.element = m.choice(
+      "element",
+      {{"tri3", solid::AxisymmetricElement::tri3}, {"quad4", solid::AxisymmetricElement::quad4}},
+      s.element);
   MapReader material = m.map("material");
   s.material.E = material.quantity("E", dim::pressure, s.material.E);
   s.material.nu = material.number("nu", s.material.nu);
@@ -237,22 +258,29 @@ solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::p
   if (s.material.rho <= 0.0) material.fail("rho", "expected a positive density");
   material.refuse_unknown_keys();
   MapReader damage = m.map("damage");
-  s.damage.model = damage.choice("model", {{"tuler_butcher", solid::DamageModel::tuler_butcher},
-                                           {"none", solid::DamageModel::none}},
-                                 s.damage.model);
+  s.damage.model = damage.choice(
+      "model",
+      {{"tuler_butcher", solid::DamageModel::tuler_butcher}, {"none", solid::DamageModel::none}},
+      s.damage.model);
   s.damage.sigma_star = damage.quantity("sigma_star", dim::pressure, s.damage.sigma_star);
   s.damage.s = damage.number("s", s.damage.s);
   s.damage.alpha = damage.number("alpha", s.damage.alpha);
   s.damage.D_c = damage.number("D_c", s.damage.D_c);
   if (s.damage.s <= 0.0) damage.fail("s", "expected a positive exponent");
-  if (s.damage.alpha <= 0.0) damage.fail("alpha", "expected a positive rate coefficient (Pa^-1 s^(-1/s))");
+  if (s.damage.alpha <= 0.0)
+    damage.fail("alpha", "expected a positive rate coefficient (Pa^-1 s^(-1/s))");
   if (s.damage.D_c <= 0.0 || s.damage.D_c > 1.0) damage.fail("D_c", "expected 0 < D_c <= 1");
   damage.refuse_unknown_keys();
   MapReader load = m.map("load");
-  s.load.type = load.choice("type", {{"none", solid::LoadType::none}, {"surface_pressure", solid::LoadType::surface_pressure}},
-                            m.has("load") ? solid::LoadType::surface_pressure : solid::LoadType::none);
-  s.load.faces = load.choice<std::string>("faces", {{"proximal", "proximal"}, {"distal", "distal"},
-                                                    {"lateral", "lateral"}, {"wetted", "wetted"}},
+  s.load.type = load.choice(
+      "type",
+      {{"none", solid::LoadType::none}, {"surface_pressure", solid::LoadType::surface_pressure}},
+      m.has("load") ? solid::LoadType::surface_pressure : solid::LoadType::none);
+  s.load.faces = load.choice<std::string>("faces",
+                                          {{"proximal", "proximal"},
+                                           {"distal", "distal"},
+                                           {"lateral", "lateral"},
+                                           {"wetted", "wetted"}},
                                           s.load.faces);
   s.load.waveform = read_waveform(load.map("waveform"), base_dir);
   load.refuse_unknown_keys();
@@ -266,8 +294,8 @@ solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::p
 }
 
 const std::vector<std::string> fluid_probe_fields{"rho", "u", "v", "w", "p"};
-const std::vector<std::string> solid_probe_fields{"ux", "uy", "uz", "sigma_xx", "sigma_yy", "sigma_zz",
-                                                  "sigma_xy", "sigma_tt", "sigma1", "D"};
+const std::vector<std::string> solid_probe_fields{
+    "ux", "uy", "uz", "sigma_xx", "sigma_yy", "sigma_zz", "sigma_xy", "sigma_tt", "sigma1", "D"};
 
 ProbeOptions read_probe(MapReader m, int n_dims) {
   ProbeOptions p;
@@ -285,8 +313,10 @@ ProbeOptions read_probe(MapReader m, int n_dims) {
   p.fields = m.texts("fields", {});
   if (p.fields.empty()) m.fail("fields", "name at least one field");
   for (const auto& f : p.fields) {
-    const bool known = std::find(fluid_probe_fields.begin(), fluid_probe_fields.end(), f) != fluid_probe_fields.end() ||
-                       std::find(solid_probe_fields.begin(), solid_probe_fields.end(), f) != solid_probe_fields.end();
+    const bool known = std::find(fluid_probe_fields.begin(), fluid_probe_fields.end(), f) !=
+                           fluid_probe_fields.end() ||
+                       std::find(solid_probe_fields.begin(), solid_probe_fields.end(), f) !=
+                           solid_probe_fields.end();
     if (!known) {
       std::vector<std::string> all = fluid_probe_fields;
       all.insert(all.end(), solid_probe_fields.begin(), solid_probe_fields.end());
@@ -310,7 +340,8 @@ OutputOptions read_output(MapReader m, const std::string& name, int n_dims) {
   o.every = m.quantity("every", dim::time, o.every);
   o.at = m.quantities("at", dim::time, {});
   o.history_every = m.quantity("history_every", dim::time, o.history_every);
-  if (o.every < 0.0) m.fail("every", "expected a non-negative interval (0 = no periodic snapshots)");
+  if (o.every < 0.0)
+    m.fail("every", "expected a non-negative interval (0 = no periodic snapshots)");
   std::sort(o.at.begin(), o.at.end());
   for (auto& probe : m.list_of_maps("probes")) o.probes.push_back(read_probe(probe, n_dims));
   for (std::size_t i = 0; i < o.probes.size(); ++i)
@@ -324,8 +355,11 @@ OutputOptions read_output(MapReader m, const std::string& name, int n_dims) {
 CaseOptions read_case(MapReader top, const std::filesystem::path& base_dir) {
   CaseOptions c;
   c.name = top.text("name", c.name);
-  c.geometry = top.choice("geometry", {{"1d", Geometry::one_d}, {"2d", Geometry::two_d},
-                                       {"axisymmetric", Geometry::axisymmetric}, {"3d", Geometry::three_d}},
+  c.geometry = top.choice("geometry",
+                          {{"1d", Geometry::one_d},
+                           {"2d", Geometry::two_d},
+                           {"axisymmetric", Geometry::axisymmetric},
+                           {"3d", Geometry::three_d}},
                           c.geometry);
   MapReader time = top.map("time");
   c.time.end = time.quantity("end", dim::time, c.time.end);
@@ -333,11 +367,15 @@ CaseOptions read_case(MapReader top, const std::filesystem::path& base_dir) {
   c.time.dt = time.quantity("dt", dim::time, c.time.dt);
   if (c.time.end <= 0.0) time.fail("end", "expected a positive end time");
   if (c.time.cfl <= 0.0 || c.time.cfl > 1.0)
-    time.fail("cfl", fmt::format("expected 0 < cfl <= 1 (RK4 and SSP-RK3 are unstable above 1), got {}", c.time.cfl));
-  if (c.time.dt < 0.0) time.fail("dt", "expected a positive step (or leave it out for the CFL step)");
+    time.fail("cfl",
+              fmt::format("expected 0 < cfl <= 1 (RK4 and SSP-RK3 are unstable above 1), got {}",
+                          c.time.cfl));
+  if (c.time.dt < 0.0)
+    time.fail("dt", "expected a positive step (or leave it out for the CFL step)");
   time.refuse_unknown_keys();
 
-  const bool has_solid = top.has("solid"), has_fluid_block = top.has("fluid"), has_shock = top.has("shock");
+  const bool has_solid = top.has("solid"), has_fluid_block = top.has("fluid"),
+             has_shock = top.has("shock");
   c.has_fluid = has_fluid_block || has_shock || !has_solid;
   if (has_shock) c.shock = read_shock(top.map("shock"), base_dir);
   c.fluid = read_fluid(top.map("fluid"), c.geometry, has_shock);
@@ -350,9 +388,10 @@ CaseOptions read_case(MapReader top, const std::filesystem::path& base_dir) {
       top.fail("solid", "a solid-only case needs solid.load (a prescribed surface pressure)");
   }
   MapReader coupling = top.map("coupling");
-  c.coupling.flux = coupling.choice("flux", {{"first_order", InterfaceFlux::first_order},
-                                             {"second_order", InterfaceFlux::second_order}},
-                                    c.coupling.flux);
+  c.coupling.flux = coupling.choice(
+      "flux",
+      {{"first_order", InterfaceFlux::first_order}, {"second_order", InterfaceFlux::second_order}},
+      c.coupling.flux);
   c.coupling.research_fraction = coupling.number("research_fraction", c.coupling.research_fraction);
   coupling.refuse_unknown_keys();
   c.output = read_output(top.map("output"), c.name, dimensions(c.geometry));
@@ -390,7 +429,8 @@ std::string closest_key(std::string_view word, std::span<const std::string> cand
   return best;
 }
 
-CaseOptions parse_case(std::string_view yaml, std::string_view source, std::span<const std::string> overrides,
+CaseOptions parse_case(std::string_view yaml, std::string_view source,
+                       std::span<const std::string> overrides,
                        const std::filesystem::path& base_dir) {
   YAML::Node root;
   try {
@@ -399,7 +439,8 @@ CaseOptions parse_case(std::string_view yaml, std::string_view source, std::span
     throw InputError(fmt::format("{}:{}: not valid YAML: {}", source, e.mark.line + 1, e.msg));
   }
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  if (!root.IsMap()) throw InputError(fmt::format("{}: expected a map of keys at the top level", source));
+  if (!root.IsMap())
+    throw InputError(fmt::format("{}: expected a map of keys at the top level", source));
   for (const auto& assignment : overrides) apply_override(root, assignment);
   auto name = std::make_shared<const std::string>(source);
   try {

@@ -13,8 +13,10 @@
 namespace shockfrac::io {
 
 /// Reads a case file; `overrides` are "key.path=value" strings (value in YAML syntax) applied
-/// before validation. Relative paths inside (traces, meshes) are resolved against the file's folder.
-CaseOptions load_case(const std::filesystem::path& file, std::span<const std::string> overrides = {});
+/// before validation. Relative paths inside (traces, meshes) are resolved against the file's
+/// folder.
+CaseOptions load_case(const std::filesystem::path& file,
+                      std::span<const std::string> overrides = {});
 
 /// The same from text; `source` names it in messages and `base_dir` resolves relative paths.
 CaseOptions parse_case(std::string_view yaml, std::string_view source,

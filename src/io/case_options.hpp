@@ -12,27 +12,27 @@
 namespace shockfrac::io {
 
 struct TimeOptions {
-  double end = 10e-6;  // s
-  double cfl = 0.5;    // fluid CFL number
-  double dt = 0.0;     // s; > 0 forces a fixed step (checked against stability)
+  double end = 10e-6; // s
+  double cfl = 0.5;   // fluid CFL number
+  double dt = 0.0;    // s; > 0 forces a fixed step (checked against stability)
 };
 
 /// A line probe: n points from `from` to `to` (one point if n = 1), sampled `every` or `at`.
 struct ProbeOptions {
   std::string name;
-  std::vector<double> from;  // m, one coordinate per dimension
-  std::vector<double> to;    // m
+  std::vector<double> from; // m, one coordinate per dimension
+  std::vector<double> to;   // m
   int n = 1;
   std::vector<std::string> fields;
-  double every = 0.0;        // s; 0 = only at `at`
-  std::vector<double> at;    // s
+  double every = 0.0;     // s; 0 = only at `at`
+  std::vector<double> at; // s
 };
 
 struct OutputOptions {
-  std::string dir;             // default: out/<name>
-  double every = 0.5e-6;       // s between field snapshots; 0 = none
-  std::vector<double> at;      // s, extra snapshot times
-  double history_every = 0.0;  // s between history rows; 0 = every step
+  std::string dir;            // default: out/<name>
+  double every = 0.5e-6;      // s between field snapshots; 0 = none
+  std::vector<double> at;     // s, extra snapshot times
+  double history_every = 0.0; // s between history rows; 0 = every step
   std::vector<ProbeOptions> probes;
 };
 
@@ -41,7 +41,7 @@ enum class InterfaceFlux { first_order, second_order };
 
 struct CouplingOptions {
   InterfaceFlux flux = InterfaceFlux::second_order;
-  double research_fraction = 0.25;  // full re-intersection when the body moved this fraction of h
+  double research_fraction = 0.25; // full re-intersection when the body moved this fraction of h
 };
 
 struct CaseOptions {
@@ -49,9 +49,9 @@ struct CaseOptions {
   Geometry geometry = Geometry::axisymmetric;
   TimeOptions time{};
   fluid::FluidOptions fluid{};
-  bool has_fluid = true;                       // false: a solid-only run (no fluid block)
-  std::optional<solid::SolidOptions> solid;    // none: a fluid-only run
-  std::optional<fluid::ShockOptions> shock;    // none: no incident wave
+  bool has_fluid = true;                    // false: a solid-only run (no fluid block)
+  std::optional<solid::SolidOptions> solid; // none: a fluid-only run
+  std::optional<fluid::ShockOptions> shock; // none: no incident wave
   CouplingOptions coupling{};
   OutputOptions output{};
 };

@@ -11,8 +11,7 @@ namespace shockfrac::io::detail {
 
 MapReader::MapReader(YAML::Node node, std::string path, std::shared_ptr<const std::string> source)
     : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)) {
-  if (node_ && !node_.IsNull() && !node_.IsMap())
-    fail("", "expected a block of keys (a map)");
+  if (node_ && !node_.IsNull() && !node_.IsMap()) fail("", "expected a block of keys (a map)");
 }
 
 std::string MapReader::key_path(const std::string& key) const {
@@ -30,7 +29,8 @@ std::string MapReader::where(const YAML::Node& node) const {
 void MapReader::fail(const std::string& key, const std::string& message) const {
   // (yaml-cpp's Node::operator= assigns content, so pick the node without re-assigning one.)
   const YAML::Node value = key.empty() ? YAML::Node(YAML::NodeType::Undefined) : child(key);
-  throw InputError(fmt::format("{}: {}: {}", where(value.IsDefined() ? value : node_), key_path(key), message));
+  throw InputError(
+      fmt::format("{}: {}: {}", where(value.IsDefined() ? value : node_), key_path(key), message));
 }
 
 // yaml-cpp's non-const operator[] inserts missing keys: every lookup goes through this.
@@ -114,7 +114,8 @@ std::vector<double> MapReader::quantities(const std::string& key, core::Dimensio
   for (std::size_t i = 0; i < list.size(); ++i) {
     if (!list[i].IsScalar()) fail(key, "expected a list of values");
     try {
-      values.push_back(core::parse_quantity(list[i].Scalar(), d, fmt::format("{}[{}]", key_path(key), i)));
+      values.push_back(
+          core::parse_quantity(list[i].Scalar(), d, fmt::format("{}[{}]", key_path(key), i)));
     } catch (const InputError& e) {
       throw InputError(fmt::format("{}: {}", where(list[i]), e.what()));
     }
@@ -122,7 +123,8 @@ std::vector<double> MapReader::quantities(const std::string& key, core::Dimensio
   return values;
 }
 
-std::vector<std::string> MapReader::texts(const std::string& key, const std::vector<std::string>& fallback) {
+std::vector<std::string> MapReader::texts(const std::string& key,
+                                          const std::vector<std::string>& fallback) {
   if (!has(key)) return fallback;
   YAML::Node list = child(key);
   if (list.IsScalar()) return {list.Scalar()};
@@ -154,8 +156,10 @@ void MapReader::refuse_unknown_keys() const {
     if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
     std::string message = fmt::format("unknown key '{}'", key);
     const std::string guess = closest_key(key, known_);
-    if (!guess.empty()) message += fmt::format(" (did you mean '{}'?)", guess);
-    else message += fmt::format("; known keys here: {}", fmt::join(known_, ", "));
+    if (!guess.empty())
+      message += fmt::format(" (did you mean '{}'?)", guess);
+    else
+      message += fmt::format("; known keys here: {}", fmt::join(known_, ", "));
     throw InputError(fmt::format("{}: {}: {}", where(item.first), key_path(key), message));
   }
 }

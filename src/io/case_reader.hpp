@@ -32,7 +32,8 @@ public:
   std::vector<std::string> texts(const std::string& key, const std::vector<std::string>& fallback);
 
   template <class E>
-  E choice(const std::string& key, std::initializer_list<std::pair<const char*, E>> options, E fallback) {
+  E choice(const std::string& key, std::initializer_list<std::pair<const char*, E>> options,
+           E fallback) {
     std::vector<std::string> names;
     for (const auto& o : options) names.emplace_back(o.first);
     const int index = choice_index(key, names);

@@ -11,8 +11,12 @@ namespace {
 namespace dim = core::dim;
 
 // Shortest text that reads back to the same double.
-std::string exact(double v) { return fmt::format("{}", v); }
-std::string with_unit(double v, core::Dimension d) { return core::format_quantity(v, d); }
+std::string exact(double v) {
+  return fmt::format("{}", v);
+}
+std::string with_unit(double v, core::Dimension d) {
+  return core::format_quantity(v, d);
+}
 
 YAML::Node list(const std::vector<double>& values, core::Dimension d) {
   YAML::Node n(YAML::NodeType::Sequence);
@@ -55,16 +59,21 @@ const char* name_of(fluid::FluxScheme f) {
 }
 const char* name_of(fluid::Limiter l) {
   switch (l) {
-  case fluid::Limiter::none: return "none";
-  case fluid::Limiter::minmod: return "minmod";
-  case fluid::Limiter::van_leer: return "van_leer";
-  case fluid::Limiter::mc: return "mc";
+  case fluid::Limiter::none:
+    return "none";
+  case fluid::Limiter::minmod:
+    return "minmod";
+  case fluid::Limiter::van_leer:
+    return "van_leer";
+  case fluid::Limiter::mc:
+    return "mc";
   }
   return "?";
 }
 const char* name_of(fluid::InitialType t) {
-  return t == fluid::InitialType::ambient ? "ambient"
-         : t == fluid::InitialType::riemann ? "riemann" : "incident_shock";
+  return t == fluid::InitialType::ambient   ? "ambient"
+         : t == fluid::InitialType::riemann ? "riemann"
+                                            : "incident_shock";
 }
 
 YAML::Node fluid_node(const fluid::FluidOptions& f) {
@@ -84,7 +93,8 @@ YAML::Node fluid_node(const fluid::FluidOptions& f) {
   n["scheme"]["flux"] = name_of(f.scheme.flux);
   n["scheme"]["limiter"] = name_of(f.scheme.limiter);
   n["scheme"]["integrator"] = f.scheme.integrator == fluid::Integrator::rk4 ? "rk4" : "ssprk3";
-  n["boundary"]["far_field"] = f.boundary.far_field == fluid::FarField::non_reflecting ? "non_reflecting" : "outflow";
+  n["boundary"]["far_field"] =
+      f.boundary.far_field == fluid::FarField::non_reflecting ? "non_reflecting" : "outflow";
   n["initial"]["type"] = name_of(f.initial.type);
   if (f.initial.type == fluid::InitialType::riemann) {
     n["initial"]["x0"] = with_unit(f.initial.x0, dim::length);
@@ -162,16 +172,19 @@ std::string resolved_case_yaml(const CaseOptions& c) {
     root["shock"]["radial_profile"] =
         c.shock->radial_profile == waveform::RadialProfile::none ? "none" : "lithotripter_focal";
     root["shock"]["incident_velocity"] =
-        c.shock->incident_velocity == waveform::IncidentVelocity::simple_wave ? "simple_wave" : "linear";
+        c.shock->incident_velocity == waveform::IncidentVelocity::simple_wave ? "simple_wave"
+                                                                              : "linear";
   }
   if (c.solid && c.has_fluid) {
-    root["coupling"]["flux"] = c.coupling.flux == InterfaceFlux::first_order ? "first_order" : "second_order";
+    root["coupling"]["flux"] =
+        c.coupling.flux == InterfaceFlux::first_order ? "first_order" : "second_order";
     root["coupling"]["research_fraction"] = exact(c.coupling.research_fraction);
   }
   root["output"] = output_node(c.output);
   YAML::Emitter out;
   out << root;
-  return std::string("# shockfrac resolved case: every parameter used, SI units\n") + out.c_str() + "\n";
+  return std::string("# shockfrac resolved case: every parameter used, SI units\n") + out.c_str() +
+         "\n";
 }
 
 } // namespace shockfrac::io

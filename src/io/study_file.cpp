@@ -30,7 +30,8 @@ study::StudyOptions load_study(const std::filesystem::path& file) {
   try {
     root = YAML::Load(text.str());
   } catch (const YAML::ParserException& e) {
-    throw InputError(fmt::format("{}:{}: not valid YAML: {}", file.string(), e.mark.line + 1, e.msg));
+    throw InputError(
+        fmt::format("{}:{}: not valid YAML: {}", file.string(), e.mark.line + 1, e.msg));
   }
   if (!root.IsMap()) throw InputError(fmt::format("{}: expected a map of keys", file.string()));
   detail::MapReader top(root, "", std::make_shared<const std::string>(file.string()));
@@ -41,12 +42,14 @@ study::StudyOptions load_study(const std::filesystem::path& file) {
   const std::string base = top.text("base", "");
   if (base.empty()) top.fail("base", "a study needs a base case file");
   s.base = (folder / base).lexically_normal();
-  if (!std::filesystem::exists(s.base)) top.fail("base", fmt::format("no case file '{}'", s.base.string()));
+  if (!std::filesystem::exists(s.base))
+    top.fail("base", fmt::format("no case file '{}'", s.base.string()));
   const YAML::Node& const_root = root;
   if (top.has("set")) {
     const YAML::Node set = const_root["set"];
     if (!set.IsMap()) top.fail("set", "expected a map of key.path: value");
-    for (const auto& item : set) s.set.push_back(item.first.Scalar() + "=" + flow_text(item.second));
+    for (const auto& item : set)
+      s.set.push_back(item.first.Scalar() + "=" + flow_text(item.second));
   }
   if (top.has("vary")) {
     const YAML::Node vary = const_root["vary"];

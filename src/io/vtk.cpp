@@ -68,19 +68,26 @@ void write_vtr(const std::filesystem::path& path, std::span<const double> x_node
                std::span<const double> y_nodes, std::span<const double> z_nodes,
                std::span<const VtkField> cell_fields) {
   const std::size_t nx = x_nodes.size() - 1, ny = y_nodes.size() - 1, nz = z_nodes.size() - 1;
-  const std::size_t cells = std::max<std::size_t>(nx, 1) * std::max<std::size_t>(ny, 1) *
-                            std::max<std::size_t>(nz, 1);
+  const std::size_t cells =
+      std::max<std::size_t>(nx, 1) * std::max<std::size_t>(ny, 1) * std::max<std::size_t>(nz, 1);
   AppendedData data;
   std::string extent = fmt::format("0 {} 0 {} 0 {}", nx, ny, nz);
   std::string xml = fmt::format(vtk_header, "RectilinearGrid");
-  xml += fmt::format("  <RectilinearGrid WholeExtent=\"{0}\">\n    <Piece Extent=\"{0}\">\n", extent);
+  xml +=
+      fmt::format("  <RectilinearGrid WholeExtent=\"{0}\">\n    <Piece Extent=\"{0}\">\n", extent);
   xml += field_block("CellData", cell_fields, cells, data);
   xml += "      <Coordinates>\n";
   xml += "        " + data.array<double>("x", "Float64", 1, x_nodes) + "\n";
   xml += "        " + data.array<double>("y", "Float64", 1, y_nodes) + "\n";
   xml += "        " + data.array<double>("z", "Float64", 1, z_nodes) + "\n";
   xml += "      </Coordinates>\n    </Piece>\n  </RectilinearGrid>\n";
-  write_atomically(path, [&](std::ostream& out) { out << xml; data.write(out); }, true);
+  write_atomically(
+      path,
+      [&](std::ostream& out) {
+        out << xml;
+        data.write(out);
+      },
+      true);
 }
 
 void write_vtu(const std::filesystem::path& path, const VtuMesh& mesh,
@@ -90,26 +97,36 @@ void write_vtu(const std::filesystem::path& path, const VtuMesh& mesh,
     throw Error(fmt::format("VTU mesh: {} offsets for {} cells", mesh.offsets.size(), cells));
   AppendedData data;
   std::string xml = fmt::format(vtk_header, "UnstructuredGrid");
-  xml += fmt::format("  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n",
-                     points, cells);
+  xml +=
+      fmt::format("  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n",
+                  points, cells);
   xml += field_block("PointData", point_fields, points, data);
   xml += field_block("CellData", cell_fields, cells, data);
   xml += "      <Points>\n        " + data.array<double>("Points", "Float64", 3, mesh.points) +
          "\n      </Points>\n      <Cells>\n";
-  xml += "        " + data.array<std::int64_t>("connectivity", "Int64", 1, mesh.connectivity) + "\n";
+  xml +=
+      "        " + data.array<std::int64_t>("connectivity", "Int64", 1, mesh.connectivity) + "\n";
   xml += "        " + data.array<std::int64_t>("offsets", "Int64", 1, mesh.offsets) + "\n";
   xml += "        " + data.array<std::uint8_t>("types", "UInt8", 1, mesh.types) + "\n";
   xml += "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n";
-  write_atomically(path, [&](std::ostream& out) { out << xml; data.write(out); }, true);
+  write_atomically(
+      path,
+      [&](std::ostream& out) {
+        out << xml;
+        data.write(out);
+      },
+      true);
 }
 
 PvdCollection::PvdCollection(std::filesystem::path path) : path_(std::move(path)) {}
 
 void PvdCollection::add(double time, const std::string& file) {
   entries_.push_back({time, file});
-  std::string xml = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
+  std::string xml =
+      "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
   for (const auto& e : entries_)
-    xml += fmt::format("    <DataSet timestep=\"{:.9g}\" group=\"\" part=\"0\" file=\"{}\"/>\n", e.time, e.file);
+    xml += fmt::format("    <DataSet timestep=\"{:.9g}\" group=\"\" part=\"0\" file=\"{}\"/>\n",
+                       e.time, e.file);
   xml += "  </Collection>\n</VTKFile>\n";
   write_text_atomically(path_, xml);
 }

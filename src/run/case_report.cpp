@@ -18,17 +18,19 @@ std::string case_report(const io::CaseOptions& c) {
     r += fmt::format("water impedance Z1: {:.5g} kg/(m2 s)\n", c.fluid.ambient.rho * c0);
     const fluid::Grid grid(c.geometry, c.fluid.grid);
     const auto n = grid.cells_per_axis();
-    r += fmt::format("fluid cells: {} ({} x {} x {}), smallest spacing {:.4g} mm\n", grid.interior_cells(),
-                     n[0], n[1], n[2], grid.min_width() * 1e3);
+    r += fmt::format("fluid cells: {} ({} x {} x {}), smallest spacing {:.4g} mm\n",
+                     grid.interior_cells(), n[0], n[1], n[2], grid.min_width() * 1e3);
     r += fmt::format("fluid memory: {:.1f} MB ({:.0f} bytes per cell)\n",
                      fluid::estimated_bytes_per_cell(grid) * grid.interior_cells() / 1048576.0,
                      fluid::estimated_bytes_per_cell(grid));
     const double dt = c.time.cfl * grid.min_width() / (c0 * grid.dimensions());
-    r += fmt::format("fluid time step at rest (CFL {}): {:.4g} us, about {:.0f} steps to {:.4g} us\n", c.time.cfl,
-                     dt * 1e6, std::ceil(c.time.end / dt), c.time.end * 1e6);
+    r += fmt::format(
+        "fluid time step at rest (CFL {}): {:.4g} us, about {:.0f} steps to {:.4g} us\n",
+        c.time.cfl, dt * 1e6, std::ceil(c.time.end / dt), c.time.end * 1e6);
     if (c.shock) {
       r += fmt::format("pulse length c0 T: {:.3f} mm\n", c0 * c.shock->waveform.duration * 1e3);
-      if (c.solid) r += fmt::format("front reaches x = 0 at: {:.3f} us\n", -c.shock->front / c0 * 1e6);
+      if (c.solid)
+        r += fmt::format("front reaches x = 0 at: {:.3f} us\n", -c.shock->front / c0 * 1e6);
     }
   }
   if (c.solid) {

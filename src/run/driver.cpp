@@ -33,7 +33,7 @@ double seconds_since(Clock::time_point start) {
 double peak_rss_mb() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0;  // ru_maxrss is in KiB on Linux
+  return usage.ru_maxrss / 1024.0; // ru_maxrss is in KiB on Linux
 }
 
 // Refuses to overwrite a previous run unless asked to: nothing a user produced is lost silently.
@@ -56,7 +56,8 @@ void prepare_output_dir(const fs::path& dir, bool overwrite) {
 
 std::shared_ptr<spdlog::logger> make_logger(const fs::path& dir, bool echo) {
   std::vector<spdlog::sink_ptr> sinks;
-  sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>((dir / "log.txt").string(), true));
+  sinks.push_back(
+      std::make_shared<spdlog::sinks::basic_file_sink_mt>((dir / "log.txt").string(), true));
   if (echo) sinks.push_back(std::make_shared<spdlog::sinks::stderr_sink_mt>());
   auto logger = std::make_shared<spdlog::logger>("shockfrac", sinks.begin(), sinks.end());
   logger->set_pattern("[%H:%M:%S] %v");
@@ -93,7 +94,8 @@ private:
 
 } // namespace
 
-RunResult run_model(const io::CaseOptions& options, PhysicsModel& model, const RunControl& control) {
+RunResult run_model(const io::CaseOptions& options, PhysicsModel& model,
+                    const RunControl& control) {
   const auto wall_start = Clock::now();
   RunResult result;
   result.dir = control.out_dir.empty() ? fs::path(options.output.dir) : control.out_dir;
@@ -126,7 +128,10 @@ RunResult run_model(const io::CaseOptions& options, PhysicsModel& model, const R
       history.add(model.time(), last_dt, model.history_values());
     if (snapshots.due(model.time())) {
       for (const auto& written : model.write_fields(result.dir / "fields", snapshot_index)) {
-        auto it = collections.try_emplace(written.collection, result.dir / "fields" / (written.collection + ".pvd")).first;
+        auto it = collections
+                      .try_emplace(written.collection,
+                                   result.dir / "fields" / (written.collection + ".pvd"))
+                      .first;
         it->second.add(model.time(), written.file);
       }
       ++snapshot_index;
@@ -144,7 +149,8 @@ RunResult run_model(const io::CaseOptions& options, PhysicsModel& model, const R
       double dt = model.stable_dt();
       if (options.time.dt > 0) {
         if (options.time.dt > dt * (1 + 1e-12))
-          throw InputError(fmt::format("time.dt: {} s exceeds the stable step {} s", options.time.dt, dt));
+          throw InputError(
+              fmt::format("time.dt: {} s exceeds the stable step {} s", options.time.dt, dt));
         dt = options.time.dt;
       }
       if (!(dt > 0) || !std::isfinite(dt))
@@ -179,20 +185,22 @@ RunResult run_model(const io::CaseOptions& options, PhysicsModel& model, const R
   const double wall = seconds_since(wall_start);
   const int threads = omp_get_max_threads();
   const TimeShares shares = model.time_shares();
-  nlohmann::json perf = {{"wall_s", wall}, {"threads", threads}, {"peak_rss_mb", peak_rss_mb()},
-                         {"steps", steps}};
+  nlohmann::json perf = {
+      {"wall_s", wall}, {"threads", threads}, {"peak_rss_mb", peak_rss_mb()}, {"steps", steps}};
   if (model.fluid_cell_stages() > 0)
     perf["ns_per_cell_stage"] = shares.fluid * threads * 1e9 / model.fluid_cell_stages();
   if (model.solid_element_steps() > 0)
     perf["ns_per_element_step"] = shares.solid * threads * 1e9 / model.solid_element_steps();
   const double total = std::max(wall, 1e-300);
-  perf["share"] = {{"fluid", shares.fluid / total}, {"solid", shares.solid / total},
+  perf["share"] = {{"fluid", shares.fluid / total},
+                   {"solid", shares.solid / total},
                    {"intersector", shares.intersector / total},
-                   {"load_transfer", shares.load_transfer / total}, {"output", output_seconds / total}};
+                   {"load_transfer", shares.load_transfer / total},
+                   {"output", output_seconds / total}};
   s["performance"] = perf;
   io::write_text_atomically(result.dir / "summary.json", s.dump(2) + "\n");
-  log->info("{} after {} steps, t = {} s, wall {}", result.completed ? "completed" : "FAILED", steps,
-            model.time(), core::Progress::format_duration(wall));
+  log->info("{} after {} steps, t = {} s, wall {}", result.completed ? "completed" : "FAILED",
+            steps, model.time(), core::Progress::format_duration(wall));
   return result;
 }
 

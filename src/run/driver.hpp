@@ -14,14 +14,14 @@
 namespace shockfrac::run {
 
 struct RunControl {
-  std::filesystem::path out_dir;  // overrides output.dir when not empty
-  bool overwrite = false;         // replace a folder that already holds a run
+  std::filesystem::path out_dir; // overrides output.dir when not empty
+  bool overwrite = false;        // replace a folder that already holds a run
   core::Progress::Mode progress = core::Progress::Mode::automatic;
-  bool echo_log = true;           // log lines also on stderr
+  bool echo_log = true; // log lines also on stderr
 };
 
 struct RunResult {
-  bool completed = false;  // false: stopped by a numerical failure (message says where and when)
+  bool completed = false; // false: stopped by a numerical failure (message says where and when)
   std::string message;
   std::filesystem::path dir;
   nlohmann::json summary;

@@ -10,7 +10,8 @@
 
 namespace shockfrac::run {
 
-double fluid_probe(const fluid::FluidSolver& solver, std::string_view field, const std::array<double, 3>& x) {
+double fluid_probe(const fluid::FluidSolver& solver, std::string_view field,
+                   const std::array<double, 3>& x) {
   const fluid::Primitive q = solver.sample(x);
   if (field == "rho") return q.rho;
   if (field == "u") return q.u;
@@ -20,15 +21,16 @@ double fluid_probe(const fluid::FluidSolver& solver, std::string_view field, con
   return std::numeric_limits<double>::quiet_NaN();
 }
 
-WrittenField write_fluid_fields(const fluid::FluidSolver& solver, const std::filesystem::path& dir, int index) {
+WrittenField write_fluid_fields(const fluid::FluidSolver& solver, const std::filesystem::path& dir,
+                                int index) {
   fluid::CellFields f;
   solver.cell_fields(f);
   std::vector<double> active(f.active.begin(), f.active.end());
   const std::vector<io::VtkField> fields{
       {"p", 1, f.p}, {"rho", 1, f.rho}, {"velocity", 3, f.velocity}, {"active", 1, active}};
   const std::string name = fmt::format("fluid_{:04d}.vtr", index);
-  io::write_vtr(dir / name, solver.node_coordinates(0), solver.node_coordinates(1), solver.node_coordinates(2),
-                fields);
+  io::write_vtr(dir / name, solver.node_coordinates(0), solver.node_coordinates(1),
+                solver.node_coordinates(2), fields);
   return {"fluid", name};
 }
 

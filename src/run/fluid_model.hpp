@@ -9,12 +9,15 @@
 namespace shockfrac::run {
 
 /// A fluid probe field (rho, u, v, w, p) at x; NaN for a solid field or a point inside the body.
-double fluid_probe(const fluid::FluidSolver& solver, std::string_view field, const std::array<double, 3>& x);
+double fluid_probe(const fluid::FluidSolver& solver, std::string_view field,
+                   const std::array<double, 3>& x);
 
 /// Writes fields/fluid_NNNN.vtr (rho, p, velocity, active) for snapshot `index`.
-WrittenField write_fluid_fields(const fluid::FluidSolver& solver, const std::filesystem::path& dir, int index);
+WrittenField write_fluid_fields(const fluid::FluidSolver& solver, const std::filesystem::path& dir,
+                                int index);
 
-/// History columns and values of the fluid: total mass and energy (full domain), max |p - p0|, max |V|.
+/// History columns and values of the fluid: total mass and energy (full domain), max |p - p0|, max
+/// |V|.
 std::vector<std::string> fluid_history_columns();
 std::vector<double> fluid_history_values(const fluid::FluidSolver& solver);
 
@@ -33,7 +36,8 @@ public:
   double probe(std::string_view field, const std::array<double, 3>& x) const override {
     return fluid_probe(solver_, field, x);
   }
-  std::vector<WrittenField> write_fields(const std::filesystem::path& dir, int index) const override {
+  std::vector<WrittenField> write_fields(const std::filesystem::path& dir,
+                                         int index) const override {
     return {write_fluid_fields(solver_, dir, index)};
   }
   void summarize(nlohmann::json& summary) const override;

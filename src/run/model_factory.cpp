@@ -9,7 +9,8 @@ namespace shockfrac::run {
 
 std::unique_ptr<PhysicsModel> make_model(const io::CaseOptions& options) {
   if (options.has_fluid && !options.solid) return std::make_unique<FluidModel>(options);
-  throw InputError(fmt::format("case '{}': {} runs are not available in this version yet", options.name,
+  throw InputError(fmt::format("case '{}': {} runs are not available in this version yet",
+                               options.name,
                                options.has_fluid ? "coupled fluid-solid" : "solid-only"));
 }
 

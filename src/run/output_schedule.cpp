@@ -7,7 +7,8 @@
 
 namespace shockfrac::run {
 
-OutputSchedule::OutputSchedule(double every, const std::vector<double>& at, double end, bool include_end) {
+OutputSchedule::OutputSchedule(double every, const std::vector<double>& at, double end,
+                               bool include_end) {
   const double tol = schedule_tolerance * end;
   if (every > 0)
     for (long k = 0; k * every <= end + tol; ++k) times_.push_back(std::min(k * every, end));
@@ -15,8 +16,9 @@ OutputSchedule::OutputSchedule(double every, const std::vector<double>& at, doub
     if (t >= 0 && t <= end + tol) times_.push_back(std::min(t, end));
   if (include_end) times_.push_back(end);
   std::sort(times_.begin(), times_.end());
-  times_.erase(std::unique(times_.begin(), times_.end(), [tol](double a, double b) { return b - a <= tol; }),
-               times_.end());
+  times_.erase(
+      std::unique(times_.begin(), times_.end(), [tol](double a, double b) { return b - a <= tol; }),
+      times_.end());
 }
 
 double OutputSchedule::next_after(double t) const {

@@ -13,8 +13,8 @@ namespace shockfrac::run {
 
 /// One written field file, to be listed in the .pvd collection `collection`.
 struct WrittenField {
-  std::string collection;  // e.g. "fluid", "solid" -> fields/fluid.pvd
-  std::string file;        // relative to the fields/ folder
+  std::string collection; // e.g. "fluid", "solid" -> fields/fluid.pvd
+  std::string file;       // relative to the fields/ folder
 };
 
 /// Wall-clock seconds spent per part of a step, for the summary's performance block.
@@ -40,7 +40,8 @@ public:
   virtual double probe(std::string_view field, const std::array<double, 3>& x) const = 0;
 
   /// Writes the field files of snapshot `index` into `dir`.
-  virtual std::vector<WrittenField> write_fields(const std::filesystem::path& dir, int index) const = 0;
+  virtual std::vector<WrittenField> write_fields(const std::filesystem::path& dir,
+                                                 int index) const = 0;
 
   /// Adds the model's blocks (fluid, solid, damage, stress, fracture, energy, ...) to the summary.
   virtual void summarize(nlohmann::json& summary) const = 0;

@@ -35,7 +35,8 @@ void ProbeRecorder::write(const std::filesystem::path& probes_dir) const {
     out << '\n';
     const std::size_t n = columns();
     for (std::size_t r = 0; r < rows_.size(); r += n) {
-      for (std::size_t c = 0; c < n; ++c) out << (c ? "," : "") << fmt::format("{:.10g}", rows_[r + c]);
+      for (std::size_t c = 0; c < n; ++c)
+        out << (c ? "," : "") << fmt::format("{:.10g}", rows_[r + c]);
       out << '\n';
     }
   });

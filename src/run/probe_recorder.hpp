@@ -1,5 +1,6 @@
 // Line probes (issue 2): n points from `from` to `to`, sampled on a schedule, written as
-// probes/NAME.csv with columns t,x,y,z,<fields> in SI (axisymmetric r is y), a row per point and time.
+// probes/NAME.csv with columns t,x,y,z,<fields> in SI (axisymmetric r is y), a row per point and
+// time.
 #pragma once
 
 #include "io/case_options.hpp"
@@ -33,7 +34,7 @@ private:
   io::ProbeOptions options_;
   OutputSchedule schedule_;
   std::vector<std::array<double, 3>> points_;
-  std::vector<double> rows_;  // row-major: t, x, y, z, fields...
+  std::vector<double> rows_; // row-major: t, x, y, z, fields...
 };
 
 } // namespace shockfrac::run

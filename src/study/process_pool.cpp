@@ -34,7 +34,8 @@ pid_t spawn(const Command& c) {
   std::filesystem::create_directories(c.log.parent_path());
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, c.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, c.log.c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   pid_t pid = -1;
@@ -52,8 +53,10 @@ void run_commands(const std::vector<Command>& commands, int jobs,
   while (next < commands.size() || !running.empty()) {
     while (next < commands.size() && static_cast<int>(running.size()) < std::max(jobs, 1)) {
       const pid_t pid = spawn(commands[next]);
-      if (pid < 0) done(next, -127);
-      else running[pid] = next;
+      if (pid < 0)
+        done(next, -127);
+      else
+        running[pid] = next;
       ++next;
     }
     if (running.empty()) continue;

@@ -9,9 +9,9 @@
 namespace shockfrac::study {
 
 struct Command {
-  std::vector<std::string> argv;          // argv[0] is the program path
-  std::filesystem::path log;              // stdout and stderr go here
-  std::vector<std::string> environment;   // extra NAME=value entries
+  std::vector<std::string> argv;        // argv[0] is the program path
+  std::filesystem::path log;            // stdout and stderr go here
+  std::vector<std::string> environment; // extra NAME=value entries
 };
 
 /// Runs every command, at most `jobs` at once; calls `done(index, exit_code)` as each finishes

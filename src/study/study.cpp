@@ -6,11 +6,11 @@
 #include "io/case.hpp"
 #include "study/process_pool.hpp"
 
+#include <algorithm>
+#include <cstdlib>
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
-#include <algorithm>
-#include <cstdlib>
 #include <thread>
 
 namespace shockfrac::study {
@@ -63,11 +63,14 @@ void write_plots(const StudyOptions& options, const StudyReport& report, std::FI
   for (std::size_t i = 0; i < options.plots.size(); ++i) {
     const auto& plot = options.plots[i];
     const fs::path png = report.csv.parent_path() / fmt::format("plot_{}.png", i + 1);
-    std::string command = fmt::format("/usr/bin/python3 '{}/scripts/plot_study.py' '{}' --x '{}' --out '{}'",
-                                      SHOCKFRAC_SOURCE_DIR, report.csv.string(), plot.x, png.string());
+    std::string command =
+        fmt::format("/usr/bin/python3 '{}/scripts/plot_study.py' '{}' --x '{}' --out '{}'",
+                    SHOCKFRAC_SOURCE_DIR, report.csv.string(), plot.x, png.string());
     for (const auto& y : plot.y) command += fmt::format(" --y '{}'", y);
-    if (std::system(command.c_str()) == 0) std::fprintf(log, "study: plot %s\n", png.c_str());
-    else std::fprintf(log, "study: the plot %s failed (see the message above)\n", png.c_str());
+    if (std::system(command.c_str()) == 0)
+      std::fprintf(log, "study: plot %s\n", png.c_str());
+    else
+      std::fprintf(log, "study: the plot %s failed (see the message above)\n", png.c_str());
   }
 }
 
@@ -75,10 +78,10 @@ void write_plots(const StudyOptions& options, const StudyReport& report, std::FI
 
 const std::vector<std::string>& summary_columns() {
   static const std::vector<std::string> columns{
-      "damage.D_avg",       "damage.D_max",        "stress.sigma_max.value", "stress.sigma_max.time",
-      "fracture.occurred",  "fracture.first_time", "fracture.location_x",    "fracture.eroded",
-      "fracture.area",      "energy.E_p",          "energy.E_p_tensile",     "energy.E_T",
-      "energy.efficiency",  "performance.wall_s"};
+      "damage.D_avg",      "damage.D_max",        "stress.sigma_max.value", "stress.sigma_max.time",
+      "fracture.occurred", "fracture.first_time", "fracture.location_x",    "fracture.eroded",
+      "fracture.area",     "energy.E_p",          "energy.E_p_tensile",     "energy.E_T",
+      "energy.efficiency", "performance.wall_s"};
   return columns;
 }
 
@@ -152,8 +155,8 @@ StudyReport run_study(const StudyOptions& options, const fs::path& program, std:
       }
     }
     Command c;
-    c.argv = {program.string(), "run", options.base.string(), "--out", point.folder.string(), "--overwrite",
-              "--quiet"};
+    c.argv = {program.string(), "run",    options.base.string(), "--out", point.folder.string(),
+              "--overwrite",    "--quiet"};
     for (const auto& o : point.overrides) {
       c.argv.push_back("--set");
       c.argv.push_back(o);
@@ -164,10 +167,12 @@ StudyReport run_study(const StudyOptions& options, const fs::path& program, std:
     command_run.push_back(report.runs.size());
     report.runs.push_back(outcome);
   }
-  std::fprintf(log, "study '%s': %zu runs, %zu to run (%d at a time), %zu already done\n", options.name.c_str(),
-               report.runs.size(), commands.size(), jobs,
-               static_cast<std::size_t>(std::count_if(report.runs.begin(), report.runs.end(),
-                                                      [](const RunOutcome& r) { return r.status == RunStatus::skipped; })));
+  std::fprintf(log, "study '%s': %zu runs, %zu to run (%d at a time), %zu already done\n",
+               options.name.c_str(), report.runs.size(), commands.size(), jobs,
+               static_cast<std::size_t>(
+                   std::count_if(report.runs.begin(), report.runs.end(), [](const RunOutcome& r) {
+                     return r.status == RunStatus::skipped;
+                   })));
   run_commands(commands, jobs, [&](std::size_t i, int exit_code) {
     RunOutcome& r = report.runs[command_run[i]];
     const fs::path summary = r.point.folder / "summary.json";
@@ -176,22 +181,26 @@ StudyReport run_study(const StudyOptions& options, const fs::path& program, std:
       r.status = RunStatus::completed;
     } else {
       r.status = RunStatus::failed;
-      r.message = exit_code == -127 ? "could not start " + program.string()
-                                    : fmt::format("exit code {}; see {}", exit_code, commands[i].log.string());
+      r.message = exit_code == -127
+                      ? "could not start " + program.string()
+                      : fmt::format("exit code {}; see {}", exit_code, commands[i].log.string());
       if (!r.summary.is_object()) r.summary = nullptr;
     }
     std::fprintf(log, "study: run %03d %s\n", r.point.index, status_name(r.status));
     std::fflush(log);
   });
   for (const auto& r : report.runs) {
-    if (r.status == RunStatus::completed) ++report.completed;
-    else if (r.status == RunStatus::skipped) ++report.skipped;
-    else ++report.failed;
+    if (r.status == RunStatus::completed)
+      ++report.completed;
+    else if (r.status == RunStatus::skipped)
+      ++report.skipped;
+    else
+      ++report.failed;
   }
   write_csv(options, report);
   write_plots(options, report, log);
-  std::fprintf(log, "study: %d completed, %d skipped (unchanged), %d failed; %s\n", report.completed,
-               report.skipped, report.failed, report.csv.c_str());
+  std::fprintf(log, "study: %d completed, %d skipped (unchanged), %d failed; %s\n",
+               report.completed, report.skipped, report.failed, report.csv.c_str());
   return report;
 }
 

@@ -16,7 +16,7 @@ namespace shockfrac::study {
 struct StudyPoint {
   int index = 0;
   std::vector<std::pair<std::string, std::string>> values;
-  std::vector<std::string> overrides;  // options.set + values + output.dir
+  std::vector<std::string> overrides; // options.set + values + output.dir
   std::filesystem::path folder;
 };
 
@@ -29,7 +29,7 @@ struct RunOutcome {
   StudyPoint point;
   RunStatus status = RunStatus::failed;
   std::string message;
-  nlohmann::json summary;  // empty when the run produced none
+  nlohmann::json summary; // empty when the run produced none
 };
 
 struct StudyReport {
@@ -44,7 +44,8 @@ const std::vector<std::string>& summary_columns();
 /// Runs (or skips, when its summary exists and its resolved case is unchanged) every point with
 /// `program run`, writes study.csv and the plots; a failing run is reported, the others go on.
 /// Progress lines go to `log`.
-StudyReport run_study(const StudyOptions& options, const std::filesystem::path& program, std::FILE* log);
+StudyReport run_study(const StudyOptions& options, const std::filesystem::path& program,
+                      std::FILE* log);
 
 /// The value at a dotted key path of a summary ("stress.sigma_max.value"), null if absent.
 nlohmann::json summary_value(const nlohmann::json& summary, const std::string& path);

@@ -60,14 +60,15 @@ TEST(Study, RunsSkipsRerunsAndReportsFailures) {
   EXPECT_EQ(csv[0].substr(0, 33), "run,status,fluid.grid.h,damage.D_");
   EXPECT_EQ(csv[1].substr(0, 21), "0,completed,0.1 mm,,,");
   EXPECT_EQ(csv[2].substr(0, 22), "1,completed,0.05 mm,,,");
-  EXPECT_NE(csv[1].find(",,"), std::string::npos);  // no damage in a fluid-only run
+  EXPECT_NE(csv[1].find(",,"), std::string::npos); // no damage in a fluid-only run
 
   auto second = run(study);
   EXPECT_EQ(second.skipped, 2);
   EXPECT_EQ(second.completed, 0);
   EXPECT_EQ(lines_of(second.csv).size(), 3u);
 
-  auto changed = run("base: base.yaml\nset: {time.end: 0.1 us}\nvary:\n  fluid.grid.h: [0.1 mm, 0.05 mm]\n");
+  auto changed =
+      run("base: base.yaml\nset: {time.end: 0.1 us}\nvary:\n  fluid.grid.h: [0.1 mm, 0.05 mm]\n");
   EXPECT_EQ(changed.completed, 2);
   EXPECT_EQ(changed.skipped, 0);
 

@@ -8,7 +8,9 @@ using namespace shockfrac;
 using namespace shockfrac::core;
 
 namespace {
-double si(const char* text, Dimension d) { return parse_quantity(text, d, "key"); }
+double si(const char* text, Dimension d) {
+  return parse_quantity(text, d, "key");
+}
 std::string error_of(const char* text, Dimension d, const char* key = "shock.front") {
   try {
     parse_quantity(text, d, key);
@@ -52,16 +54,20 @@ TEST(Units, WrongDimensionNamesKeyAndValue) {
 }
 
 TEST(Units, GarbageIsRefused) {
-  for (const char* bad : {"", "mm", "ten mm", "10 parsecs", "10 mm mm", "1 kg//m3", "1 m^x", "nan m",
-                          "1e999 m"}) {
+  for (const char* bad :
+       {"", "mm", "ten mm", "10 parsecs", "10 mm mm", "1 kg//m3", "1 m^x", "nan m", "1e999 m"}) {
     EXPECT_FALSE(error_of(bad, dim::length).empty()) << "accepted '" << bad << "'";
   }
   EXPECT_NE(error_of("10 parsecs", dim::length).find("unknown unit 'parsecs'"), std::string::npos);
 }
 
 TEST(Units, FormatRoundTrips) {
-  for (auto [value, d] : {std::pair{0.01034, dim::length}, {52e6, dim::pressure}, {1e-5, dim::time},
-                          {1000.0, dim::density}, {13.5, dim::velocity}, {0.27, dim::none}}) {
+  for (auto [value, d] : {std::pair{0.01034, dim::length},
+                          {52e6, dim::pressure},
+                          {1e-5, dim::time},
+                          {1000.0, dim::density},
+                          {13.5, dim::velocity},
+                          {0.27, dim::none}}) {
     EXPECT_EQ(parse_quantity(format_quantity(value, d)).value, value);
     EXPECT_EQ(parse_quantity(format_quantity(value, d)).dimension, d);
   }

@@ -95,34 +95,44 @@ TEST(CaseFile, DefaultsComeFromPhysicsMd) {
 TEST(CaseFile, UnknownKeyIsRefusedWithSuggestionAndLine) {
   std::string yaml = example;
   yaml.replace(yaml.find("p_inf: 343"), 5, "pinf");
-  EXPECT_EQ(error_of(yaml), "case.yaml:5: fluid.eos.pinf: unknown key 'pinf' (did you mean 'p_inf'?)");
+  EXPECT_EQ(error_of(yaml),
+            "case.yaml:5: fluid.eos.pinf: unknown key 'pinf' (did you mean 'p_inf'?)");
 }
 
 TEST(CaseFile, WrongUnitNamesKeyLineAndValue) {
   std::string yaml = example;
   yaml.replace(yaml.find("front: -3 mm"), 12, "front: 52 MPa");
-  EXPECT_EQ(error_of(yaml), "case.yaml:23: shock.front: expected a length, got '52 MPa' (a pressure)");
+  EXPECT_EQ(error_of(yaml),
+            "case.yaml:23: shock.front: expected a length, got '52 MPa' (a pressure)");
 }
 
 TEST(CaseFile, WrongTypeAndBadValuesAreRefused) {
-  EXPECT_NE(error_of("time: {end: [1 us, 2 us]}\n").find("case.yaml:1: time.end: expected a single value"),
+  EXPECT_NE(error_of("time: {end: [1 us, 2 us]}\n")
+                .find("case.yaml:1: time.end: expected a single value"),
             std::string::npos);
-  EXPECT_NE(error_of("fluid: {scheme: {flux: hlc}}\n").find("did you mean 'hllc'?"), std::string::npos);
-  EXPECT_NE(error_of("fluid: {grid: {h: -1 mm}}\n").find("fluid.grid.h: expected a positive spacing"),
+  EXPECT_NE(error_of("fluid: {scheme: {flux: hlc}}\n").find("did you mean 'hllc'?"),
             std::string::npos);
-  EXPECT_NE(error_of("fluid: {grid: {min: [0 mm, 0 mm], max: [-1 mm, 1 mm]}}\n").find("fluid.grid.max"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("fluid: {grid: {h: -1 mm}}\n").find("fluid.grid.h: expected a positive spacing"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of("fluid: {grid: {min: [0 mm, 0 mm], max: [-1 mm, 1 mm]}}\n").find("fluid.grid.max"),
+      std::string::npos);
   EXPECT_NE(error_of("time: {cfl: 1.5}\n").find("time.cfl"), std::string::npos);
-  EXPECT_NE(error_of("fluid: {grid: {min: [0 mm], max: [1 mm]}}\n").find("expected 2 coordinate(s)"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("fluid: {grid: {min: [0 mm], max: [1 mm]}}\n").find("expected 2 coordinate(s)"),
+      std::string::npos);
   EXPECT_NE(error_of("shock: {waveform: {preset: SW-A4, alpha: 2}}\n").find("give one source"),
             std::string::npos);
-  EXPECT_NE(error_of("fluid: {eos: 3}\n").find("fluid.eos: expected a block of keys"), std::string::npos);
-  EXPECT_NE(error_of("solid: {material: {nu: 0.5}}\n").find("solid.material.nu"), std::string::npos);
+  EXPECT_NE(error_of("fluid: {eos: 3}\n").find("fluid.eos: expected a block of keys"),
+            std::string::npos);
+  EXPECT_NE(error_of("solid: {material: {nu: 0.5}}\n").find("solid.material.nu"),
+            std::string::npos);
 }
 
 TEST(CaseFile, MissingRequiredValueIsRefused) {
-  EXPECT_NE(error_of("fluid: {initial: {type: riemann, left: {p: 1 GPa}}}\n").find("needs both 'left' and 'right'"),
+  EXPECT_NE(error_of("fluid: {initial: {type: riemann, left: {p: 1 GPa}}}\n")
+                .find("needs both 'left' and 'right'"),
             std::string::npos);
   EXPECT_NE(error_of("output: {probes: [{from: [0 mm, 0 mm], fields: [p], every: 1 us}]}\n")
                 .find("output.probes[0].name: every probe needs a name"),
@@ -131,20 +141,22 @@ TEST(CaseFile, MissingRequiredValueIsRefused) {
 }
 
 TEST(CaseFile, SetOverridesAnyKey) {
-  std::vector<std::string> set{"fluid.grid.h=0.1 mm", "shock.waveform={preset: SW-A4}", "name=coarse",
-                               "solid.damage.s=2.5"};
+  std::vector<std::string> set{"fluid.grid.h=0.1 mm", "shock.waveform={preset: SW-A4}",
+                               "name=coarse", "solid.damage.s=2.5"};
   io::CaseOptions c = io::parse_case(example, "case.yaml", set);
   EXPECT_DOUBLE_EQ(c.fluid.grid.h, 0.1e-3);
   EXPECT_EQ(c.shock->waveform.preset, "SW-A4");
   EXPECT_EQ(c.name, "coarse");
   EXPECT_DOUBLE_EQ(c.solid->damage.s, 2.5);
-  EXPECT_NE(error_of(example, {"fluid.grid.hh=1 mm"}).find("case.yaml (--set): fluid.grid.hh: unknown key 'hh' (did you mean 'h'?)"),
+  EXPECT_NE(error_of(example, {"fluid.grid.hh=1 mm"})
+                .find("case.yaml (--set): fluid.grid.hh: unknown key 'hh' (did you mean 'h'?)"),
             std::string::npos);
   EXPECT_NE(error_of(example, {"nonsense"}).find("expected key.path=value"), std::string::npos);
 }
 
 TEST(CaseFile, ResolvedYamlLoadsBackToTheSameOptions) {
-  io::CaseOptions a = io::parse_case(example, "case.yaml", std::vector<std::string>{"solid.element=quad4"});
+  io::CaseOptions a =
+      io::parse_case(example, "case.yaml", std::vector<std::string>{"solid.element=quad4"});
   std::string text = io::resolved_case_yaml(a);
   io::CaseOptions b = io::parse_case(text, "case.resolved.yaml");
   EXPECT_EQ(io::resolved_case_yaml(b), text);

@@ -27,7 +27,8 @@ std::vector<T> appended_array(const std::string& file, const std::string& name) 
   std::smatch m;
   std::regex pattern("Name=\"" + name + "\"[^>]*offset=\"([0-9]+)\"");
   if (!std::regex_search(file, m, pattern)) return {};
-  const std::size_t start = file.find("<AppendedData encoding=\"raw\">\n_") + 31 + std::stoull(m[1]);
+  const std::size_t start =
+      file.find("<AppendedData encoding=\"raw\">\n_") + 31 + std::stoull(m[1]);
   std::uint64_t bytes = 0;
   std::memcpy(&bytes, file.data() + start, sizeof bytes);
   std::vector<T> values(bytes / sizeof(T));

@@ -22,13 +22,16 @@ public:
   double time() const override { return t_; }
   double stable_dt() const override { return dt_; }
   void advance(double dt) override {
-    if (t_ + dt > t_fail_) throw NumericalError(fmt::format("x went non-finite at t = {} s", t_ + dt));
+    if (t_ + dt > t_fail_)
+      throw NumericalError(fmt::format("x went non-finite at t = {} s", t_ + dt));
     x_ += 2 * t_ * dt + dt * dt;
     t_ += dt;
   }
   std::vector<std::string> history_columns() const override { return {"x"}; }
   std::vector<double> history_values() const override { return {x_}; }
-  double probe(std::string_view, const std::array<double, 3>& p) const override { return x_ + p[0]; }
+  double probe(std::string_view, const std::array<double, 3>& p) const override {
+    return x_ + p[0];
+  }
   std::vector<run::WrittenField> write_fields(const fs::path& dir, int index) const override {
     std::string name = fmt::format("q_{:04d}.txt", index);
     std::ofstream(dir / name) << t_;
@@ -49,7 +52,8 @@ output:
   every: 0.25 us
   at: [0.3 us]
   probes: [{name: line, from: [0 mm], to: [1 mm], n: 3, fields: [p], at: [0.5 us, 0.7 us]}]
-)", "mock.yaml", std::vector<std::string>{"output.dir=" + dir.string()});
+)",
+                        "mock.yaml", std::vector<std::string>{"output.dir=" + dir.string()});
 }
 
 std::vector<std::string> lines_of(const fs::path& file) {
@@ -78,8 +82,8 @@ TEST(Driver, WritesEveryOutputAtExactTimes) {
   EXPECT_NEAR(model.time(), 1e-6, 1e-18);
   // x = t^2 exactly whatever the (shortened) steps were.
   EXPECT_NEAR(r.summary["x"].get<double>(), 1e-12, 1e-24);
-  for (const char* f : {"summary.json", "history.csv", "case.resolved.yaml", "log.txt", "probes/line.csv",
-                        "fields/quadratic.pvd"})
+  for (const char* f : {"summary.json", "history.csv", "case.resolved.yaml", "log.txt",
+                        "probes/line.csv", "fields/quadratic.pvd"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   // Snapshots at 0, 0.25, 0.3, 0.5, 0.75, 1 us: their files hold the exact times.
   const double expected[] = {0, 0.25e-6, 0.3e-6, 0.5e-6, 0.75e-6, 1e-6};
@@ -128,9 +132,9 @@ TEST(Driver, NumericalFailureStopsTheRunAndKeepsOutputs) {
   EXPECT_NE(r.message.find("non-finite"), std::string::npos);
   EXPECT_EQ(r.summary["status"], "failed");
   EXPECT_NEAR(r.summary["time"]["reached"].get<double>(), 0.6e-6, 1e-18);
-  EXPECT_TRUE(fs::exists(dir / "fields/q_0003.txt"));  // 0.5 us: the last good snapshot
+  EXPECT_TRUE(fs::exists(dir / "fields/q_0003.txt")); // 0.5 us: the last good snapshot
   EXPECT_FALSE(fs::exists(dir / "fields/q_0004.txt"));
-  EXPECT_EQ(lines_of(dir / "probes/line.csv").size(), 1u + 3);  // sampled at 0.5 us only
+  EXPECT_EQ(lines_of(dir / "probes/line.csv").size(), 1u + 3); // sampled at 0.5 us only
   std::stringstream log;
   log << std::ifstream(dir / "log.txt").rdbuf();
   EXPECT_NE(log.str().find("run stopped"), std::string::npos);
