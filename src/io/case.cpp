@@ -3,6 +3,7 @@
 
 #include "core/error.hpp"
 #include "io/case_reader.hpp"
+#include "waveform/presets.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>
@@ -56,9 +57,23 @@ waveform::WaveformSpec read_waveform(MapReader m, const std::filesystem::path& b
   if (int(has_preset) + int(has_trace) + int(has_model) > 1)
     m.fail("", "give one source: preset, trace, or the Eq. 22 parameters (model: eq22)");
   w.preset = m.text("preset", "");
+  if (!w.preset.empty() && !waveform::preset_spec(w.preset)) {
+    const auto& names = waveform::preset_names();
+    const std::string guess = closest_key(w.preset, names);
+    m.fail("preset", fmt::format("unknown preset '{}'{}; known: {}", w.preset,
+                                 guess.empty() ? "" : fmt::format(" (did you mean '{}'?)", guess),
+                                 fmt::join(names, ", ")));
+  }
   w.trace = m.text("trace", "");
   if (!w.trace.empty() && std::filesystem::path(w.trace).is_relative() && !base_dir.empty())
     w.trace = (base_dir / w.trace).lexically_normal().string();
+  if (!w.trace.empty() && !std::filesystem::exists(w.trace))
+    m.fail("trace", fmt::format("no trace file '{}'", w.trace));
+  w.trace_time_unit = m.choice<std::string>(
+      "time_unit", {{"s", "s"}, {"ms", "ms"}, {"us", "us"}, {"ns", "ns"}}, w.trace_time_unit);
+  w.trace_pressure_unit = m.choice<std::string>(
+      "pressure_unit", {{"Pa", "Pa"}, {"kPa", "kPa"}, {"MPa", "MPa"}, {"bar", "bar"}},
+      w.trace_pressure_unit);
   if (m.text("model", "eq22") != "eq22") m.fail("model", "expected 'eq22' (the only model)");
   w.interpolation = m.choice(
       "interpolation",

@@ -32,6 +32,8 @@ YAML::Node waveform_node(const waveform::WaveformSpec& w) {
   } else if (!w.trace.empty()) {
     n["trace"] = w.trace;
     n["interpolation"] = w.interpolation == waveform::Interpolation::spline ? "spline" : "linear";
+    if (!w.trace_time_unit.empty()) n["time_unit"] = w.trace_time_unit;
+    if (!w.trace_pressure_unit.empty()) n["pressure_unit"] = w.trace_pressure_unit;
   } else {
     n["model"] = "eq22";
     n["alpha"] = exact(w.alpha);

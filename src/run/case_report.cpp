@@ -3,6 +3,9 @@
 
 #include "fluid/fluid_solver.hpp"
 #include "fluid/grid.hpp"
+#include "waveform/acoustic_energy.hpp"
+#include "waveform/features.hpp"
+#include "waveform/waveform.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
@@ -28,7 +31,17 @@ std::string case_report(const io::CaseOptions& c) {
         "fluid time step at rest (CFL {}): {:.4g} us, about {:.0f} steps to {:.4g} us\n",
         c.time.cfl, dt * 1e6, std::ceil(c.time.end / dt), c.time.end * 1e6);
     if (c.shock) {
-      r += fmt::format("pulse length c0 T: {:.3f} mm\n", c0 * c.shock->waveform.duration * 1e3);
+      const waveform::Waveform w = waveform::make_waveform(c.shock->waveform);
+      const waveform::WaveformFeatures f = waveform::features(w);
+      r += fmt::format("incident wave: peak {:.3f} MPa, tensile peak {:.3f} MPa, rise {:.1f} ns, duration {:.3g} us\n",
+                       f.p_peak * 1e-6, f.p_min * 1e-6, f.t_r * 1e9, w.duration() * 1e6);
+      if (c.solid) {
+        const waveform::Water water{c.fluid.eos.gamma, c.fluid.eos.p_inf, c.fluid.ambient.rho, c.fluid.ambient.p};
+        const auto e = waveform::acoustic_energy(w, c.solid->body.diameter, c.shock->radial_profile, water);
+        r += fmt::format("incident energy on the body's cross-section (Eq. 20): E_p {:.4g} mJ, tensile phase {:.4g} mJ\n",
+                         e.E_p * 1e3, e.E_p_tensile * 1e3);
+      }
+      r += fmt::format("pulse length c0 T: {:.3f} mm\n", c0 * w.duration() * 1e3);
       if (c.solid)
         r += fmt::format("front reaches x = 0 at: {:.3f} us\n", -c.shock->front / c0 * 1e6);
     }

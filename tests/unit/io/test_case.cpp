@@ -124,6 +124,9 @@ TEST(CaseFile, WrongTypeAndBadValuesAreRefused) {
       std::string::npos);
   EXPECT_NE(error_of("shock: {waveform: {preset: SW-A4, alpha: 2}}\n").find("give one source"),
             std::string::npos);
+  EXPECT_NE(error_of("shock: {waveform: {preset: SW-A9}}\n").find("case.yaml:1: shock.waveform.preset: unknown preset 'SW-A9'"),
+            std::string::npos);
+  EXPECT_NE(error_of("shock: {waveform: {trace: nowhere.csv}}\n").find("no trace file"), std::string::npos);
   EXPECT_NE(error_of("fluid: {eos: 3}\n").find("fluid.eos: expected a block of keys"),
             std::string::npos);
   EXPECT_NE(error_of("solid: {material: {nu: 0.5}}\n").find("solid.material.nu"),
