@@ -292,6 +292,12 @@ void SolidModel::set_uniform_pressure(std::string_view face_tag, double p) {
 std::span<const double> SolidModel::external_force() const {
   return impl_->fext;
 }
+
+std::vector<double> SolidModel::internal_force() const {
+  std::vector<double> f(impl_->u.size());
+  for (std::size_t d = 0; d < f.size(); ++d) f[d] = impl_->internal_force(d);
+  return f;
+}
 Geometry SolidModel::geometry() const {
   return impl_->mesh.geometry;
 }

@@ -68,6 +68,7 @@ public:
   /// Pa on the faces tagged `face_tag` (proximal | distal | lateral | wetted = all), 0 elsewhere.
   void set_uniform_pressure(std::string_view face_tag, double p);
   std::span<const double> external_force() const; // N per dof (components() per node)
+  std::vector<double> internal_force() const;     // N per dof, at time()
 
   // Mesh, material, state.
   Geometry geometry() const;

@@ -1,0 +1,98 @@
+// Gmsh .msh 4.1 round trip and the refusal of files without required groups or with inverted
+// elements.
+#include "core/error.hpp"
+#include "solid/gmsh_io.hpp"
+#include "solid/mesh_generation.hpp"
+
+#include <filesystem>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <map>
+#include <unistd.h>
+
+using namespace shockfrac;
+using namespace shockfrac::solid;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temp_file(const std::string& name) {
+  const auto dir = fs::temp_directory_path() / ("shockfrac_solid_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+std::map<FaceTag, double> tag_areas(const Mesh& m) {
+  std::map<FaceTag, double> a;
+  for (const auto& f : m.faces) a[f.tag] += face_area(m, f.nodes);
+  return a;
+}
+
+double total_measure(const Mesh& m) {
+  double v = 0.0;
+  for (std::size_t e = 0; e < m.elements(); ++e) v += signed_measure(m, e);
+  return v;
+}
+
+std::string error_of(const fs::path& p, Geometry g) {
+  try {
+    read_msh(p, g);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+} // namespace
+
+TEST(SolidGmsh, CylinderSliceRoundTrips) {
+  const Mesh m = cylinder_mesh(Geometry::three_d, 2e-3, 2e-3, 0.35e-3);
+  const auto path = temp_file("slice.msh");
+  write_msh(m, path);
+  const Mesh r = read_msh(path, Geometry::three_d);
+  EXPECT_EQ(r.nodes.size(), m.nodes.size());
+  EXPECT_EQ(r.elements(), m.elements());
+  EXPECT_EQ(r.faces.size(), m.faces.size());
+  EXPECT_NEAR(total_measure(r), total_measure(m), 1e-12 * total_measure(m));
+  const auto a = tag_areas(m), b = tag_areas(r);
+  ASSERT_EQ(a.size(), 5u);
+  for (const auto& [tag, area] : a) EXPECT_NEAR(b.at(tag), area, 1e-12 * area) << to_string(tag);
+  fs::remove(path);
+}
+
+TEST(SolidGmsh, AxisymmetricRoundTrips) {
+  const Mesh m = axisymmetric_rectangle(2e-3, 1e-3, 6, 3);
+  const auto path = temp_file("axi.msh");
+  write_msh(m, path);
+  const Mesh r = read_msh(path, Geometry::axisymmetric);
+  EXPECT_EQ(r.elements(), m.elements());
+  const auto a = tag_areas(m), b = tag_areas(r);
+  for (const auto& [tag, area] : a) EXPECT_NEAR(b.at(tag), area, 1e-12 * (area + 1e-9));
+  fs::remove(path);
+}
+
+TEST(SolidGmsh, FileWithoutSymmetryGroupIsRefused) {
+  Mesh m = cylinder_mesh(Geometry::three_d, 2e-3, 2e-3, 0.5e-3);
+  for (auto& f : m.faces)
+    if (f.tag == FaceTag::symmetry_y) f.tag = FaceTag::wetted;
+  const auto path = temp_file("nosym.msh");
+  write_msh(m, path);
+  EXPECT_THAT(error_of(path, Geometry::three_d), testing::HasSubstr("'symmetry_y' is missing"));
+  Mesh a = axisymmetric_rectangle(2e-3, 1e-3, 4, 2);
+  for (auto& f : a.faces)
+    if (f.tag == FaceTag::axis) f.tag = FaceTag::lateral;
+  write_msh(a, path);
+  EXPECT_THAT(error_of(path, Geometry::axisymmetric), testing::HasSubstr("'axis' is missing"));
+  fs::remove(path);
+}
+
+TEST(SolidGmsh, InvertedElementAndMissingFileAreRefused) {
+  Mesh m = axisymmetric_rectangle(2e-3, 1e-3, 4, 2);
+  std::swap(m.connectivity[3 * 5 + 1], m.connectivity[3 * 5 + 2]);
+  const auto path = temp_file("inverted.msh");
+  write_msh(m, path);
+  EXPECT_THAT(error_of(path, Geometry::axisymmetric), testing::HasSubstr("inverted"));
+  EXPECT_THAT(error_of(temp_file("absent.msh"), Geometry::three_d),
+              testing::HasSubstr("cannot open"));
+  fs::remove(path);
+}
