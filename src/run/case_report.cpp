@@ -33,12 +33,16 @@ std::string case_report(const io::CaseOptions& c) {
     if (c.shock) {
       const waveform::Waveform w = waveform::make_waveform(c.shock->waveform);
       const waveform::WaveformFeatures f = waveform::features(w);
-      r += fmt::format("incident wave: peak {:.3f} MPa, tensile peak {:.3f} MPa, rise {:.1f} ns, duration {:.3g} us\n",
+      r += fmt::format("incident wave: peak {:.3f} MPa, tensile peak {:.3f} MPa, rise {:.1f} ns, "
+                       "duration {:.3g} us\n",
                        f.p_peak * 1e-6, f.p_min * 1e-6, f.t_r * 1e9, w.duration() * 1e6);
       if (c.solid) {
-        const waveform::Water water{c.fluid.eos.gamma, c.fluid.eos.p_inf, c.fluid.ambient.rho, c.fluid.ambient.p};
-        const auto e = waveform::acoustic_energy(w, c.solid->body.diameter, c.shock->radial_profile, water);
-        r += fmt::format("incident energy on the body's cross-section (Eq. 20): E_p {:.4g} mJ, tensile phase {:.4g} mJ\n",
+        const waveform::Water water{c.fluid.eos.gamma, c.fluid.eos.p_inf, c.fluid.ambient.rho,
+                                    c.fluid.ambient.p};
+        const auto e =
+            waveform::acoustic_energy(w, c.solid->body.diameter, c.shock->radial_profile, water);
+        r += fmt::format("incident energy on the body's cross-section (Eq. 20): E_p {:.4g} mJ, "
+                         "tensile phase {:.4g} mJ\n",
                          e.E_p * 1e3, e.E_p_tensile * 1e3);
       }
       r += fmt::format("pulse length c0 T: {:.3f} mm\n", c0 * w.duration() * 1e3);

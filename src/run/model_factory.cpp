@@ -2,6 +2,7 @@
 #include "core/error.hpp"
 #include "run/driver.hpp"
 #include "run/fluid_model.hpp"
+#include "run/solid_model.hpp"
 
 #include <fmt/format.h>
 
@@ -9,6 +10,7 @@ namespace shockfrac::run {
 
 std::unique_ptr<PhysicsModel> make_model(const io::CaseOptions& options) {
   if (options.has_fluid && !options.solid) return std::make_unique<FluidModel>(options);
+  if (!options.has_fluid && options.solid) return std::make_unique<SolidModel>(options);
   throw InputError(fmt::format("case '{}': {} runs are not available in this version yet",
                                options.name,
                                options.has_fluid ? "coupled fluid-solid" : "solid-only"));

@@ -1,0 +1,99 @@
+// run::SolidModel and the solid output helpers.
+#include "run/solid_model.hpp"
+
+#include "diagnostics/solid_diagnostics.hpp"
+#include "io/vtk.hpp"
+
+#include <chrono>
+#include <fmt/format.h>
+#include <limits>
+
+namespace shockfrac::run {
+namespace {
+
+nlohmann::json position(const solid::Vec3& x) {
+  return {x[0], x[1], x[2]};
+}
+
+template <class T>
+nlohmann::json optional_json(const std::optional<T>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+bool is_solid_field(std::string_view f) {
+  for (const char* name : {"ux", "uy", "uz", "sigma_xx", "sigma_yy", "sigma_zz", "sigma_xy",
+                           "sigma_tt", "sigma1", "D"})
+    if (f == name) return true;
+  return false;
+}
+
+} // namespace
+
+double solid_probe(const solid::SolidModel& model, std::string_view field,
+                   const std::array<double, 3>& x) {
+  if (!is_solid_field(field)) return std::numeric_limits<double>::quiet_NaN();
+  return model.sample(field, {x[0], x[1], x[2]});
+}
+
+WrittenField write_solid_fields(const solid::SolidModel& model, const std::filesystem::path& dir,
+                                int index) {
+  const solid::SolidFields f = model.fields();
+  const std::vector<io::VtkField> points{{"displacement", 3, f.displacement},
+                                         {"velocity", 3, f.velocity}};
+  const std::vector<io::VtkField> cells{{"stress", 6, f.stress},
+                                        {"sigma1", 1, f.sigma1},
+                                        {"D", 1, f.damage},
+                                        {"eroded", 1, f.eroded}};
+  const std::string name = fmt::format("solid_{:04d}.vtu", index);
+  io::write_vtu(dir / name, {f.points, f.connectivity, f.offsets, f.types}, points, cells);
+  return {"solid", name};
+}
+
+std::vector<std::string> solid_history_columns() {
+  return {"kinetic_energy", "strain_energy", "D_avg", "sigma1_max", "eroded"};
+}
+
+std::vector<double> solid_history_values(const solid::SolidModel& model) {
+  return {model.kinetic_energy(), model.strain_energy(), diagnostics::damage_average(model),
+          model.max_sigma1().value, static_cast<double>(model.eroded_count())};
+}
+
+void summarize_solid(const solid::SolidModel& model, nlohmann::json& s) {
+  const diagnostics::SolidSummary d = diagnostics::summarize(model);
+  s["solid"] = {{"nodes", model.nodes()},
+                {"elements", model.elements()},
+                {"volume", model.volume()},
+                {"min_element_size", model.min_element_size()}};
+  s["time"]["dt_solid"] = model.stable_dt();
+  s["damage"] = {{"D_avg", d.D_avg}, {"D_max", d.D_max}};
+  s["stress"]["sigma_max"] = {{"value", d.sigma_max.value},
+                              {"position", position(d.sigma_max.position)},
+                              {"time", d.sigma_max.time}};
+  const auto& f = d.fracture;
+  s["fracture"] = {{"occurred", f.occurred},
+                   {"first_time", optional_json(f.first_time)},
+                   {"first_position", optional_json(f.first_position)},
+                   {"location_x", optional_json(f.location_x)},
+                   {"eroded", f.eroded},
+                   {"cracks", f.cracks},
+                   {"area", f.area}};
+}
+
+SolidModel::SolidModel(const io::CaseOptions& options)
+    : model_(*options.solid, options.geometry),
+      load_(waveform::make_waveform(options.solid->load.waveform)),
+      faces_(options.solid->load.faces) {}
+
+void SolidModel::advance(double dt) {
+  const auto start = std::chrono::steady_clock::now();
+  model_.set_uniform_pressure(faces_, load_.pressure(model_.time()));
+  model_.step(dt);
+  solid_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  element_steps_ += static_cast<double>(model_.elements() - model_.eroded_count());
+}
+
+void SolidModel::summarize(nlohmann::json& summary) const {
+  summarize_solid(model_, summary);
+}
+
+} // namespace shockfrac::run

@@ -1,0 +1,54 @@
+// Solid-only runs: the SolidModel driven by a prescribed surface pressure (solid.load) behind the
+// driver's PhysicsModel interface, and the solid output helpers coupled runs reuse.
+#pragma once
+
+#include "io/case_options.hpp"
+#include "run/physics_model.hpp"
+#include "solid/solid_model.hpp"
+#include "waveform/waveform.hpp"
+
+namespace shockfrac::run {
+
+/// A solid probe field at x (NaN outside the body or for a fluid field).
+double solid_probe(const solid::SolidModel& model, std::string_view field,
+                   const std::array<double, 3>& x);
+
+/// Writes fields/solid_NNNN.vtu (displacement, velocity, stress, sigma1, D, eroded).
+WrittenField write_solid_fields(const solid::SolidModel& model, const std::filesystem::path& dir,
+                                int index);
+
+/// History: kinetic and strain energy, D_avg, max sigma_1 now, eroded count.
+std::vector<std::string> solid_history_columns();
+std::vector<double> solid_history_values(const solid::SolidModel& model);
+
+/// The summary's solid, damage, stress and fracture blocks (design.md 5).
+void summarize_solid(const solid::SolidModel& model, nlohmann::json& summary);
+
+class SolidModel : public PhysicsModel {
+public:
+  explicit SolidModel(const io::CaseOptions& options);
+
+  double time() const override { return model_.time(); }
+  double stable_dt() const override { return model_.stable_dt(); }
+  void advance(double dt) override;
+  std::vector<std::string> history_columns() const override { return solid_history_columns(); }
+  std::vector<double> history_values() const override { return solid_history_values(model_); }
+  double probe(std::string_view field, const std::array<double, 3>& x) const override {
+    return solid_probe(model_, field, x);
+  }
+  std::vector<WrittenField> write_fields(const std::filesystem::path& dir,
+                                         int index) const override {
+    return {write_solid_fields(model_, dir, index)};
+  }
+  void summarize(nlohmann::json& summary) const override;
+  double solid_element_steps() const override { return element_steps_; }
+  TimeShares time_shares() const override { return {0, solid_seconds_, 0, 0}; }
+
+private:
+  solid::SolidModel model_;
+  waveform::Waveform load_;
+  std::string faces_;
+  double element_steps_ = 0, solid_seconds_ = 0;
+};
+
+} // namespace shockfrac::run
