@@ -9,6 +9,7 @@ void add_version_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_check_command(CLI::App& app);
 void add_study_command(CLI::App& app);
+void add_calibrate_command(CLI::App& app);
 void add_waveform_command(CLI::App& app);
 
 } // namespace shockfrac::app

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   shockfrac::app::add_run_command(app);
   shockfrac::app::add_check_command(app);
   shockfrac::app::add_study_command(app);
+  shockfrac::app::add_calibrate_command(app);
   shockfrac::app::add_waveform_command(app);
   try {
     app.parse(argc, argv);
