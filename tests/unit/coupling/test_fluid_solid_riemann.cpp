@@ -1,0 +1,124 @@
+// One-sided Riemann problem and FIVER face flux: closed-form values (verification.md 1), the
+// mirror-state equivalence with a two-sided exact solver, and the rest-state pressure flux.
+#include "core/error.hpp"
+#include "coupling/fluid_solid_riemann.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
+
+namespace shockfrac::coupling {
+namespace {
+
+const GasLaw water{};
+
+// Independent two-sided exact solver (Toro's pressure functions with p -> p + p_inf), symmetric
+// data only needs the star pressure and the left star density.
+struct TwoSided {
+  double p = 0, u = 0, rho_l = 0;
+};
+double f_k(double p, double rho, double pk, const GasLaw& g, double& df) {
+  const double pb = pk + g.p_inf, ps = p + g.p_inf;
+  const double c = std::sqrt(g.gamma * pb / rho);
+  if (p > pk) {
+    const double A = 2.0 / ((g.gamma + 1.0) * rho), B = (g.gamma - 1.0) / (g.gamma + 1.0) * pb;
+    const double q = std::sqrt(A / (ps + B));
+    df = q * (1.0 - 0.5 * (p - pk) / (ps + B));
+    return (p - pk) * q;
+  }
+  const double e = (g.gamma - 1.0) / (2.0 * g.gamma);
+  df = 1.0 / (rho * c) * std::pow(ps / pb, -(g.gamma + 1.0) / (2.0 * g.gamma));
+  return 2.0 * c / (g.gamma - 1.0) * (std::pow(ps / pb, e) - 1.0);
+}
+TwoSided two_sided(double rl, double ul, double pl, double rr, double ur, double pr,
+                   const GasLaw& g) {
+  double p = 0.5 * (pl + pr);
+  for (int it = 0; it < 200; ++it) {
+    double dl, dr;
+    const double F = f_k(p, rl, pl, g, dl) + f_k(p, rr, pr, g, dr) + (ur - ul);
+    double step = F / (dl + dr);
+    double pn = p - step;
+    while (pn + g.p_inf <= 0) pn = 0.5 * (p - g.p_inf) + 0.5 * p, pn = 0.5 * (pn + p);
+    if (std::abs(pn - p) <= 1e-15 * (std::abs(p) + g.p_inf)) {
+      p = pn;
+      break;
+    }
+    p = pn;
+  }
+  double dl, dr;
+  TwoSided s;
+  s.p = p;
+  s.u = 0.5 * (ul + ur) + 0.5 * (f_k(p, rr, pr, g, dr) - f_k(p, rl, pl, g, dl));
+  const double ratio = (p + g.p_inf) / (pl + g.p_inf);
+  const double m = (g.gamma - 1.0) / (g.gamma + 1.0);
+  s.rho_l = p > pl ? rl * (ratio + m) / (m * ratio + 1.0) : rl * std::pow(ratio, 1.0 / g.gamma);
+  return s;
+}
+
+TEST(WallRiemann, VerificationTable) {
+  struct Row {
+    double uw, p, rho;
+  };
+  // Water at rest; the table's u_w is the wall velocity with positive = away from the fluid... the
+  // table's negative u_w pushes into the fluid, i.e. u_w along the fluid->wall normal is -u_w.
+  const Row rows[] = {{-100, 1.63895068e8, 1065.02159}, {-10, 1.47696833e7, 1006.86357},
+                      {-1, 1.55084010e6, 1000.68973},   {1, -1.34727941e6, 999.309525},
+                      {10, -1.42130006e7, 993.061467},  {100, -1.27427062e8, 926.876386},
+                      {500, -3.40982315e8, 432.044239}};
+  for (const Row& r : rows) {
+    const WallState s = solve_wall_riemann(1000.0, 0.0, 1e5, r.uw, water);
+    EXPECT_NEAR(s.p, r.p, 1e-7 * std::abs(r.p)) << r.uw;
+    EXPECT_NEAR(s.rho, r.rho, 1e-7 * r.rho) << r.uw;
+    EXPECT_EQ(s.shock, r.uw < 0) << r.uw;
+  }
+  EXPECT_NEAR(solve_wall_riemann(1000.0, 0.0, 1e5, -10, water).wave_speed, -1466.968, 1e-3);
+  EXPECT_THROW(solve_wall_riemann(1000.0, 0.0, 1e5, 570.0, water), NumericalError);
+}
+
+TEST(WallRiemann, EqualsMirrorTwoSidedProblem) {
+  // Both branches, strong and weak, moving fluid and moving walls.
+  const double cases[][4] = {{1000, 0, 1e5, -300},  {1000, 0, 1e5, -1},  {1000, 50, 2e7, 10},
+                             {1000, 13.57, 2e7, 0}, {1000, 0, 1e5, 1},   {1000, -20, 5e6, 150},
+                             {1100, 5, 1e9, -40},   {1000, 0, -5e6, 2.5}};
+  for (const auto& c : cases) {
+    const double rho = c[0], u = c[1], p = c[2], uw = c[3];
+    const WallState s = solve_wall_riemann(rho, u, p, uw, water);
+    const TwoSided t = two_sided(rho, u, p, rho, 2 * uw - u, p, water);
+    EXPECT_NEAR(s.p, t.p, 1e-10 * (std::abs(t.p) + water.p_inf)) << u << " " << uw;
+    EXPECT_NEAR(s.rho, t.rho_l, 1e-10 * rho) << u << " " << uw;
+    EXPECT_NEAR(t.u, uw, 1e-10 * (1 + std::abs(uw)));
+  }
+}
+
+TEST(InterfaceFlux, RestGivesExactPressureFlux) {
+  const FluidPoint w{998.7, {0, 0, 0}, 3.3e5};
+  for (auto order : {InterfaceOrder::first, InterfaceOrder::second}) {
+    CrossedFace f;
+    f.n_wall = {-0.6, 0.8, 0.0};
+    f.e_face = {0, 1, 0};
+    f.theta = 0.13;
+    const FaceFlux F = interface_flux(w, f, order, water);
+    EXPECT_EQ(F.mass, 0.0);
+    EXPECT_EQ(F.momentum[0], 0.0);
+    EXPECT_EQ(F.momentum[1], w.p);
+    EXPECT_EQ(F.momentum[2], 0.0);
+    EXPECT_EQ(F.energy, 0.0);
+  }
+}
+
+TEST(InterfaceFlux, StarKeepsTangentialVelocityAndWallNormalVelocity) {
+  const FluidPoint w{1000, {3.0, 4.0, -1.0}, 1e6};
+  CrossedFace f;
+  f.n_wall = {-1, 0, 0}; // wall on the +x side of the fluid
+  f.u_wall = -2.0;       // moving in +x, i.e. away from the fluid... along n_wall: -2
+  f.e_face = {1, 0, 0};
+  const FluidPoint s = wall_star(w, f, water);
+  EXPECT_NEAR(s.v[0], 2.0, 1e-14);
+  EXPECT_EQ(s.v[1], 4.0);
+  EXPECT_EQ(s.v[2], -1.0);
+  EXPECT_GT(s.p, w.p); // fluid at 3 m/s catches a wall receding at 2 m/s: compression
+  const FaceFlux F = interface_flux(w, f, InterfaceOrder::first, water);
+  EXPECT_NEAR(F.mass, s.rho * 2.0, 1e-9);
+}
+
+} // namespace
+} // namespace shockfrac::coupling
