@@ -86,6 +86,14 @@ RiemannSolution solve_riemann(const State1D& left, const State1D& right,
   const double cr = eos_right.sound_speed(right.rho, right.p);
   const double scale = std::max({std::abs(left.p - p_min), std::abs(right.p - p_min), 1e-300});
   double p = 0.5 * (left.p + right.p) - 0.125 * du * (left.rho + right.rho) * (cl + cr);
+  // Two-rarefaction guess when PVRS predicts expansion on both sides (same EOS only).
+  if (p < std::min(left.p, right.p) && eos_left.gamma == eos_right.gamma &&
+      eos_left.p_inf == eos_right.p_inf) {
+    const double g = eos_left.gamma, z = (g - 1.0) / (2.0 * g);
+    const double num = cl + cr - 0.5 * (g - 1.0) * du;
+    const double den = cl / std::pow(left.p + eos_left.p_inf, z) + cr / std::pow(right.p + eos_left.p_inf, z);
+    if (num > 0.0) p = std::pow(num / den, 1.0 / z) - eos_left.p_inf;
+  }
   p = std::max(p, p_min + 1e-6 * scale);
 
   constexpr int max_iterations = 100;
@@ -96,8 +104,8 @@ RiemannSolution solve_riemann(const State1D& left, const State1D& right,
     const double change = 2.0 * std::abs(next - p) / std::abs(next + p - 2.0 * p_min);
     p = next;
     s.iterations = it;
-    if (change < 1e-15) break;
-    if (it == max_iterations)
+    if (change < 1e-15 || fp.f == 0.0) break;
+    if (it == max_iterations && change > 1e-12)
       throw NumericalError("exact Riemann solver: Newton did not converge for left " +
                            describe(left) + ", right " + describe(right));
   }
