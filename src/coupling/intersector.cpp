@@ -127,6 +127,8 @@ void Intersector::cast_rays(const Surface& s, int a, bool classify, std::vector<
           const double sum = e0 + e1 + e2;
           const Vec3 w{e0 / sum, e1 / sum, e2 / sum};
           hits.push_back({w[0] * p0[a] + w[1] * p1[a] + w[2] * p2[a], f, w});
+        } else if (s.nodes_per_face() == 1) {
+          hits.push_back({s.x[nd[0]][0], f, {1.0, 0.0, 0.0}});
         } else {
           // Segments in (x, r): the one active transverse coordinate, half-open crossing rule.
           const int o = a == 0 ? 1 : 0;

@@ -6,6 +6,7 @@
 namespace shockfrac::coupling {
 
 Vec3 face_normal(const Surface& s, std::size_t f) {
+  if (s.nodes_per_face() == 1) return s.normals[f];
   const auto& n = s.faces[f];
   const Vec3& a = s.x[n[0]];
   const Vec3& b = s.x[n[1]];
@@ -41,6 +42,10 @@ Vec3 face_velocity(const Surface& s, std::size_t f, const Vec3& w) {
 
 double enclosed_volume(const Surface& s) {
   double vol = 0.0;
+  if (s.nodes_per_face() == 1) {
+    for (std::size_t f = 0; f < s.faces.size(); ++f) vol += s.x[s.faces[f][0]][0] * s.normals[f][0];
+    return vol;
+  }
   for (std::size_t f = 0; f < s.faces.size(); ++f) {
     const auto& n = s.faces[f];
     const Vec3& a = s.x[n[0]];

@@ -15,9 +15,12 @@ struct Surface {
   Geometry geometry = Geometry::three_d; // three_d: triangles; axisymmetric (or 2d): segments
   std::vector<Vec3> x;                   // node positions (m); (x, r, 0) in axisymmetry
   std::vector<Vec3> v;                   // node velocities (m/s), same size as x
-  std::vector<std::array<std::uint32_t, 3>> faces; // 3 nodes (triangle) or 2 (segment)
+  std::vector<std::array<std::uint32_t, 3>> faces; // 3 nodes (triangle), 2 (segment), 1 (1D)
+  std::vector<Vec3> normals; // 1D only: the outward normal (+-x) of each point face
 
-  int nodes_per_face() const { return geometry == Geometry::three_d ? 3 : 2; }
+  int nodes_per_face() const {
+    return geometry == Geometry::three_d ? 3 : (geometry == Geometry::one_d ? 1 : 2);
+  }
 };
 
 /// Unit outward normal of face f (triangle: (b - a) x (c - a); segment a -> b: (dr, -dx)).

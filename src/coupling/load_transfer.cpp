@@ -1,0 +1,77 @@
+// Load transfer: star pressures at the crossings, hashed bins, inverse-distance weights.
+#include "coupling/load_transfer.hpp"
+
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+namespace shockfrac::coupling {
+
+std::vector<InterfaceStar> interface_stars(const Intersector& x, const fluid::FluidSolver& fluid,
+                                           const Surface& motion) {
+  const GasLaw gas{fluid.eos().gamma, fluid.eos().p_inf};
+  std::vector<InterfaceStar> out;
+  out.reserve(x.interface_faces().size());
+  for (const InterfaceCrossing& f : x.interface_faces()) {
+    if (!f.matched) continue;
+    const fluid::Primitive q = fluid.cell_state(f.fluid_cell);
+    const Vec3 v = face_velocity(motion, f.hit.face, f.hit.bary);
+    const Vec3& n = f.hit.normal;
+    CrossedFace cf;
+    cf.n_wall = n;
+    cf.u_wall = v[0] * n[0] + v[1] * n[1] + v[2] * n[2];
+    WallState s;
+    wall_star({q.rho, {q.u, q.v, q.w}, q.p}, cf, gas, &s);
+    out.push_back({f.hit.point, n, s.p});
+  }
+  return out;
+}
+
+std::vector<double> gauss_pressures(std::span<const solid::SurfaceFace> faces,
+                                    std::span<const InterfaceStar> stars, double bin,
+                                    double p_reference) {
+  std::size_t total = 0;
+  for (const auto& f : faces) total = std::max<std::size_t>(total, f.first_gauss + f.n_gauss);
+  std::vector<double> p(total, 0.0);
+  if (stars.empty()) return p;
+  auto key = [bin](const Vec3& x, int dx, int dy, int dz) {
+    const auto i = std::int64_t(std::floor(x[0] / bin)) + dx;
+    const auto j = std::int64_t(std::floor(x[1] / bin)) + dy;
+    const auto k = std::int64_t(std::floor(x[2] / bin)) + dz;
+    return std::uint64_t((i * 73856093) ^ (j * 19349663) ^ (k * 83492791));
+  };
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> bins;
+  for (std::size_t s = 0; s < stars.size(); ++s) bins[key(stars[s].point, 0, 0, 0)].push_back(std::uint32_t(s));
+  const double eps2 = 1e-6 * bin * bin;
+  for (const auto& f : faces) {
+    for (int g = 0; g < f.n_gauss; ++g) {
+      const Vec3& x = f.gauss[g].x;
+      double wsum = 0.0, psum = 0.0;
+      for (int ring = 1; ring <= 8 && wsum == 0.0; ring *= 2) {
+        const double r2 = std::pow(ring * bin, 2);
+        for (int dz = -ring; dz <= ring; ++dz)
+          for (int dy = -ring; dy <= ring; ++dy)
+            for (int dx = -ring; dx <= ring; ++dx) {
+              const auto it = bins.find(key(x, dx, dy, dz));
+              if (it == bins.end()) continue;
+              for (const std::uint32_t s : it->second) {
+                const auto& st = stars[s];
+                const double c = st.normal[0] * f.normal[0] + st.normal[1] * f.normal[1] +
+                                 st.normal[2] * f.normal[2];
+                if (c < 0.34) continue;
+                const double d2 = std::pow(st.point[0] - x[0], 2) + std::pow(st.point[1] - x[1], 2) +
+                                  std::pow(st.point[2] - x[2], 2);
+                if (d2 > r2) continue;
+                const double w = 1.0 / (d2 + eps2);
+                wsum += w;
+                psum += w * st.p;
+              }
+            }
+      }
+      p[f.first_gauss + g] = wsum > 0.0 ? psum / wsum - p_reference : 0.0;
+    }
+  }
+  return p;
+}
+
+} // namespace shockfrac::coupling

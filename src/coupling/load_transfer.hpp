@@ -1,0 +1,34 @@
+// Load transfer (physics.md 3.3): the fluid pressure at the Gauss points of every wetted face,
+// from the star states of the one-sided Riemann problems of the nearby interface faces (the
+// pressure the wall actually feels, which carries the transmitted stress), averaged with
+// inverse-distance weights over the crossings facing the same way (normals within 70 degrees).
+#pragma once
+
+#include "coupling/intersector.hpp"
+#include "fluid/fluid_solver.hpp"
+#include "solid/surface.hpp"
+
+#include <span>
+#include <vector>
+
+namespace shockfrac::coupling {
+
+/// Star pressure p* (Pa, absolute) at a crossing, with its point and outward normal.
+struct InterfaceStar {
+  Vec3 point{};
+  Vec3 normal{};
+  double p = 0.0;
+};
+
+/// The stars of every matched interface face from the fluid's current cell states, with the wall
+/// velocity taken from `motion` (same faces as the intersector's last search) at each hit.
+std::vector<InterfaceStar> interface_stars(const Intersector& x, const fluid::FluidSolver& fluid,
+                                           const Surface& motion);
+
+/// Pressure (Pa, minus `p_reference`) at every Gauss point of `faces`, in face order
+/// (face.first_gauss + g). `bin` (m): the search radius step, about the fluid cell size.
+std::vector<double> gauss_pressures(std::span<const solid::SurfaceFace> faces,
+                                    std::span<const InterfaceStar> stars, double bin,
+                                    double p_reference);
+
+} // namespace shockfrac::coupling

@@ -1,0 +1,79 @@
+// Solver adapters of the coupling (physics.md 3.2).
+#include "coupling/solver_adapters.hpp"
+
+#include <unordered_map>
+
+namespace shockfrac::coupling {
+
+Lattice make_lattice(const fluid::Grid& grid) {
+  Lattice l;
+  l.geometry = grid.geometry();
+  const auto n = grid.cells_per_axis();
+  const auto g = grid.ghosts();
+  for (int a = 0; a < 3; ++a) {
+    if (a >= grid.dimensions()) {
+      l.centre[a] = {0.0};
+      continue;
+    }
+    for (int i = 0; i < n[a]; ++i) l.centre[a].push_back(grid.centre(a, g[a] + i));
+  }
+  l.offset = grid.index(g[0], g[1], g[2]);
+  l.stride = grid.strides();
+  l.storage = grid.storage_cells();
+  return l;
+}
+
+SolidSurface make_surface(const solid::SolidModel& solid, std::span<const double> u,
+                          std::span<const double> v) {
+  SolidSurface out;
+  Surface& s = out.surface;
+  s.geometry = solid.geometry() == Geometry::two_d ? Geometry::axisymmetric : solid.geometry();
+  const int nc = solid.components();
+  const auto& mesh = solid.mesh();
+  std::unordered_map<std::uint32_t, std::uint32_t> local;
+  for (const auto& f : solid.wetted_faces()) {
+    std::array<std::uint32_t, 3> nodes{};
+    for (int k = 0; k < f.n_nodes; ++k) {
+      const std::uint32_t g = f.nodes[k];
+      auto [it, fresh] = local.try_emplace(g, std::uint32_t(s.x.size()));
+      if (fresh) {
+        Vec3 x = mesh.nodes[g], w{};
+        for (int c = 0; c < nc; ++c) {
+          x[c] += u[std::size_t(g) * nc + c];
+          w[c] = v[std::size_t(g) * nc + c];
+        }
+        s.x.push_back(x);
+        s.v.push_back(w);
+        out.node_of.push_back(g);
+      }
+      nodes[k] = it->second;
+    }
+    s.faces.push_back(nodes);
+    if (f.n_nodes == 1) s.normals.push_back(f.normal);
+  }
+  return out;
+}
+
+void FiverFluxes::add_fluxes(const fluid::FluidState& state, double, fluid::Residual& residual) {
+  const GasLaw gas{state.eos.gamma, state.eos.p_inf};
+  for (const InterfaceCrossing& f : x_.interface_faces()) {
+    const fluid::Primitive q = state.at(f.fluid_cell);
+    const FluidPoint w{q.rho, {q.u, q.v, q.w}, q.p};
+    CrossedFace cf;
+    cf.n_wall = f.hit.normal;
+    cf.u_wall = f.hit.velocity[0] * f.hit.normal[0] + f.hit.velocity[1] * f.hit.normal[1] +
+                f.hit.velocity[2] * f.hit.normal[2];
+    cf.theta = f.theta;
+    cf.e_face = {};
+    cf.e_face[f.axis] = double(f.side);
+    const FaceFlux F = interface_flux(w, cf, order_, gas);
+    // F is along e_face = side e_axis; the residual wants the flux along +axis.
+    const double s = double(f.side);
+    residual.add_face_flux(state.grid, f.fluid_cell, f.axis, f.side,
+                           {s * F.mass, s * F.momentum[0], s * F.momentum[1], s * F.momentum[2],
+                            s * F.energy});
+  }
+  faces_done_ += x_.interface_faces().size();
+}
+
+} // namespace shockfrac::coupling

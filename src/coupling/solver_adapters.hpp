@@ -1,0 +1,42 @@
+// Views of the two solvers in the coupling's terms: the fluid grid as a Lattice, the solid's
+// wetted faces (at given displacements and velocities) as a Surface, and the fluid::
+// InterfaceFluxes implementation that adds the FIVER fluxes of every interface face.
+#pragma once
+
+#include "coupling/intersector.hpp"
+#include "fluid/grid.hpp"
+#include "fluid/interface_fluxes.hpp"
+#include "solid/solid_model.hpp"
+
+#include <span>
+
+namespace shockfrac::coupling {
+
+/// Interior cell centres of the grid, storage-indexed like the fluid's fields.
+Lattice make_lattice(const fluid::Grid& grid);
+
+/// The wetted surface at displacements u and velocities v (components() per solid node).
+/// Surface node k is solid node node_of[k].
+struct SolidSurface {
+  Surface surface;
+  std::vector<std::uint32_t> node_of;
+};
+SolidSurface make_surface(const solid::SolidModel& solid, std::span<const double> u,
+                          std::span<const double> v);
+
+/// The FIVER fluxes (physics.md 3.2) of the intersector's interface faces, added every RK stage.
+class FiverFluxes final : public fluid::InterfaceFluxes {
+public:
+  FiverFluxes(const Intersector& intersector, InterfaceOrder order)
+      : x_(intersector), order_(order) {}
+  void add_fluxes(const fluid::FluidState& state, double t_stage,
+                  fluid::Residual& residual) override;
+  std::size_t faces_done() const { return faces_done_; }
+
+private:
+  const Intersector& x_;
+  InterfaceOrder order_;
+  std::size_t faces_done_ = 0;
+};
+
+} // namespace shockfrac::coupling

@@ -1,0 +1,69 @@
+// The staggered explicit-explicit fluid-solid integrator (physics.md 3.5). Solid displacements
+// live at fluid levels t^n, solid velocities at t^(n+1/2). One coupled step of size dt:
+//   1. solid t^n -> t^(n+1) (central difference, sub-cycled into the fewest equal sub-steps not
+//      above the solid's stable step) under the fluid load p^n, extrapolated linearly in time
+//      from p^(n-1), p^n across sub-steps: this is the velocity update t^(n-1/2) -> t^(n+1/2)
+//      loaded by the fluid pressure at t^n;
+//   2. intersector refresh (or re-search, swept cells) at the midpoint: positions
+//      (u^n + u^(n+1)) / 2, velocities (u^(n+1) - u^n) / dt, i.e. the interface at t^(n+1/2);
+//   3. fluid t^n -> t^(n+1) with the FIVER fluxes against that interface;
+//   4. load transfer: star pressures from the fluid at t^(n+1) against the wall velocity
+//      extrapolated to t^(n+1), at the Gauss points of the wetted faces, as gauge pressure
+//      (minus the ambient pressure: the body's reference state is pre-stressed by it).
+// Second order in dt: every exchange is evaluated at the midpoint of the interval it drives.
+#pragma once
+
+#include "coupling/intersector.hpp"
+#include "coupling/solver_adapters.hpp"
+#include "fluid/fluid_solver.hpp"
+#include "solid/solid_model.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace shockfrac::coupling {
+
+struct StaggeredOptions {
+  InterfaceOrder order = InterfaceOrder::second;
+  double research_fraction = 0.25;
+};
+
+/// Wall-clock seconds per part of the coupled step.
+struct CouplingTimes {
+  double fluid = 0, solid = 0, intersector = 0, load_transfer = 0;
+};
+
+class StaggeredIntegrator {
+public:
+  /// Classifies the cells, marks the inactive ones in the fluid and computes the loads at t = 0.
+  StaggeredIntegrator(fluid::FluidSolver& fluid, solid::SolidModel& solid, StaggeredOptions o);
+
+  double time() const { return fluid_.time(); }
+  /// The fluid's CFL step (the solid is sub-cycled inside it).
+  double stable_dt() const { return fluid_.stable_dt(); }
+  void step(double dt);
+
+  const Intersector& intersector() const { return *x_; }
+  const CouplingTimes& times() const { return times_; }
+  int last_substeps() const { return substeps_; }
+  std::size_t solid_steps() const { return solid_steps_; }
+  /// Gauge pressures at the solid's Gauss points at the current fluid time.
+  const std::vector<double>& loads() const { return p_now_; }
+
+private:
+  void transfer_loads(const Surface& motion);
+
+  fluid::FluidSolver& fluid_;
+  solid::SolidModel& solid_;
+  StaggeredOptions options_;
+  std::unique_ptr<Intersector> x_;
+  std::unique_ptr<FiverFluxes> fluxes_;
+  std::vector<double> p_now_, p_prev_, v_mid_prev_;
+  double dt_prev_ = 0.0, bin_ = 0.0;
+  bool have_prev_ = false;
+  int substeps_ = 0;
+  std::size_t solid_steps_ = 0;
+  CouplingTimes times_{};
+};
+
+} // namespace shockfrac::coupling
