@@ -41,7 +41,8 @@ std::vector<double> gauss_pressures(std::span<const solid::SurfaceFace> faces,
     return std::uint64_t((i * 73856093) ^ (j * 19349663) ^ (k * 83492791));
   };
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> bins;
-  for (std::size_t s = 0; s < stars.size(); ++s) bins[key(stars[s].point, 0, 0, 0)].push_back(std::uint32_t(s));
+  for (std::size_t s = 0; s < stars.size(); ++s)
+    bins[key(stars[s].point, 0, 0, 0)].push_back(std::uint32_t(s));
   const double eps2 = 1e-6 * bin * bin;
   for (const auto& f : faces) {
     for (int g = 0; g < f.n_gauss; ++g) {
@@ -59,8 +60,8 @@ std::vector<double> gauss_pressures(std::span<const solid::SurfaceFace> faces,
                 const double c = st.normal[0] * f.normal[0] + st.normal[1] * f.normal[1] +
                                  st.normal[2] * f.normal[2];
                 if (c < 0.34) continue;
-                const double d2 = std::pow(st.point[0] - x[0], 2) + std::pow(st.point[1] - x[1], 2) +
-                                  std::pow(st.point[2] - x[2], 2);
+                const double d2 = std::pow(st.point[0] - x[0], 2) +
+                                  std::pow(st.point[1] - x[1], 2) + std::pow(st.point[2] - x[2], 2);
                 if (d2 > r2) continue;
                 const double w = 1.0 / (d2 + eps2);
                 wsum += w;

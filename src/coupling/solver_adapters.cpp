@@ -69,9 +69,9 @@ void FiverFluxes::add_fluxes(const fluid::FluidState& state, double, fluid::Resi
     const FaceFlux F = interface_flux(w, cf, order_, gas);
     // F is along e_face = side e_axis; the residual wants the flux along +axis.
     const double s = double(f.side);
-    residual.add_face_flux(state.grid, f.fluid_cell, f.axis, f.side,
-                           {s * F.mass, s * F.momentum[0], s * F.momentum[1], s * F.momentum[2],
-                            s * F.energy});
+    residual.add_face_flux(
+        state.grid, f.fluid_cell, f.axis, f.side,
+        {s * F.mass, s * F.momentum[0], s * F.momentum[1], s * F.momentum[2], s * F.energy});
   }
   faces_done_ += x_.interface_faces().size();
 }

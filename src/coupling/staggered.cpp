@@ -9,6 +9,7 @@
 namespace shockfrac::coupling {
 
 namespace {
+constexpr bool predict_wall_velocity = false;
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -44,10 +45,11 @@ void StaggeredIntegrator::step(double dt) {
   const bool extrapolate = have_prev_ && p_prev_.size() == p_now_.size();
   std::vector<double> p(p_now_.size());
   for (int k = 0; k < substeps_; ++k) {
-    const double tau = k * ds;  // load at the sub-step's displacement level
+    const double tau = k * ds; // load at the sub-step's displacement level
     if (solid_.gauss_points() == p_now_.size()) {
       const double a = extrapolate ? tau / dt_prev_ : 0.0;
-      for (std::size_t g = 0; g < p.size(); ++g) p[g] = p_now_[g] + a * (p_now_[g] - p_prev_[g]);
+      for (std::size_t g = 0; g < p.size(); ++g)
+        p[g] = extrapolate ? p_now_[g] + a * (p_now_[g] - p_prev_[g]) : p_now_[g];
       solid_.set_face_pressure(p);
     }
     const solid::StepReport r = solid_.step(ds);
@@ -80,7 +82,7 @@ void StaggeredIntegrator::step(double dt) {
 
   // 4. Loads at t^(n+1): wall velocity extrapolated from the midpoints of this and the last step.
   std::vector<double> v_pred(v_mid);
-  if (have_prev_ && v_mid_prev_.size() == v_mid.size()) {
+  if (predict_wall_velocity && have_prev_ && v_mid_prev_.size() == v_mid.size()) {
     const double c = 0.5 * dt / (0.5 * (dt + dt_prev_));
     for (std::size_t i = 0; i < v_pred.size(); ++i) v_pred[i] += c * (v_mid[i] - v_mid_prev_[i]);
   }
