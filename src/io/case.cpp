@@ -303,6 +303,8 @@ solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::p
   if (s.dt_safety <= 0.0 || s.dt_safety > 1.0) m.fail("dt_safety", "expected 0 < dt_safety <= 1");
   s.fracture_elements = m.integer("fracture_elements", s.fracture_elements);
   if (s.fracture_elements < 1) m.fail("fracture_elements", "expected at least 1");
+  s.surface_energy = m.quantity("surface_energy", dim::surface_energy, s.surface_energy);
+  if (s.surface_energy < 0.0) m.fail("surface_energy", "expected a non-negative energy per area");
   (void)g;
   m.refuse_unknown_keys();
   return s;

@@ -131,6 +131,7 @@ YAML::Node solid_node(const solid::SolidOptions& s) {
   }
   n["dt_safety"] = exact(s.dt_safety);
   n["fracture_elements"] = s.fracture_elements;
+  n["surface_energy"] = with_unit(s.surface_energy, dim::surface_energy);
   return n;
 }
 

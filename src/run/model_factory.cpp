@@ -1,5 +1,6 @@
 // make_model: the physics model a case asks for.
 #include "core/error.hpp"
+#include "run/coupled_model.hpp"
 #include "run/driver.hpp"
 #include "run/fluid_model.hpp"
 #include "run/solid_model.hpp"
@@ -11,9 +12,9 @@ namespace shockfrac::run {
 std::unique_ptr<PhysicsModel> make_model(const io::CaseOptions& options) {
   if (options.has_fluid && !options.solid) return std::make_unique<FluidModel>(options);
   if (!options.has_fluid && options.solid) return std::make_unique<SolidModel>(options);
-  throw InputError(fmt::format("case '{}': {} runs are not available in this version yet",
-                               options.name,
-                               options.has_fluid ? "coupled fluid-solid" : "solid-only"));
+  if (options.has_fluid && options.solid) return std::make_unique<CoupledModel>(options);
+  throw InputError(
+      fmt::format("case '{}': nothing to simulate (no fluid and no solid)", options.name));
 }
 
 } // namespace shockfrac::run

@@ -54,6 +54,7 @@ struct SolidOptions {
   LoadOptions load{};
   double dt_safety = 0.9;    // fraction of the element-wise stable step
   int fracture_elements = 5; // first eroded elements averaged for the fracture location
+  double surface_energy = 21.88; // J/m2, gamma_s of the Griffith estimate (gypsum, physics.md 5)
 };
 
 } // namespace shockfrac::solid

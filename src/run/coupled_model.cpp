@@ -1,0 +1,88 @@
+// CoupledModel: construction from a case, stepping, and the combined outputs and summary.
+#include "run/coupled_model.hpp"
+
+#include "diagnostics/energy_budget.hpp"
+#include "run/fluid_model.hpp"
+#include "run/solid_model.hpp"
+
+#include <cmath>
+
+namespace shockfrac::run {
+namespace {
+
+coupling::StaggeredOptions staggered_options(const io::CouplingOptions& c) {
+  return {c.flux == io::InterfaceFlux::first_order ? coupling::InterfaceOrder::first
+                                                   : coupling::InterfaceOrder::second,
+          c.research_fraction};
+}
+
+} // namespace
+
+CoupledModel::CoupledModel(const io::CaseOptions& options)
+    : options_(options), fluid_(options.fluid, options.shock),
+      solid_(*options.solid, options.geometry),
+      integrator_(fluid_, solid_, staggered_options(options.coupling)) {}
+
+void CoupledModel::advance(double dt) {
+  const std::size_t solid_steps = integrator_.solid_steps();
+  integrator_.step(dt);
+  cell_stages_ += static_cast<double>(fluid_.active_cells()) * fluid_.stages_per_step();
+  element_steps_ += static_cast<double>(integrator_.solid_steps() - solid_steps) *
+                    static_cast<double>(solid_.elements() - solid_.eroded_count());
+}
+
+std::vector<std::string> CoupledModel::history_columns() const {
+  auto columns = fluid_history_columns();
+  for (auto& c : solid_history_columns()) columns.push_back(c);
+  columns.push_back("interface_faces");
+  return columns;
+}
+
+std::vector<double> CoupledModel::history_values() const {
+  auto values = fluid_history_values(fluid_);
+  for (double v : solid_history_values(solid_)) values.push_back(v);
+  values.push_back(static_cast<double>(integrator_.intersector().interface_faces().size()));
+  return values;
+}
+
+double CoupledModel::probe(std::string_view field, const std::array<double, 3>& x) const {
+  const double s = solid_probe(solid_, field, x);
+  return std::isnan(s) ? fluid_probe(fluid_, field, x) : s;
+}
+
+std::vector<WrittenField> CoupledModel::write_fields(const std::filesystem::path& dir,
+                                                     int index) const {
+  return {write_fluid_fields(fluid_, dir, index), write_solid_fields(solid_, dir, index)};
+}
+
+void CoupledModel::summarize(nlohmann::json& s) const {
+  s["fluid"] = fluid_summary(fluid_);
+  s["time"]["dt_fluid"] = fluid_.stable_dt();
+  summarize_solid(solid_, s);
+  s["coupling"] = {{"interface_faces", integrator_.intersector().interface_faces().size()},
+                   {"solid_substeps", integrator_.last_substeps()},
+                   {"solid_steps", integrator_.solid_steps()}};
+  if (options_.shock) {
+    const auto& e = options_.fluid.eos;
+    const waveform::Water water{e.gamma, e.p_inf, options_.fluid.ambient.rho,
+                                options_.fluid.ambient.p};
+    const auto& m = options_.solid->material;
+    const double C_L = std::sqrt(m.E * (1 - m.nu) / ((1 + m.nu) * (1 - 2 * m.nu)) / m.rho);
+    const auto b = diagnostics::energy_budget(
+        waveform::make_waveform(options_.shock->waveform), options_.solid->body.diameter,
+        options_.shock->radial_profile, water, m.rho * C_L, s["fracture"]["area"].get<double>(),
+        options_.solid->surface_energy);
+    s["energy"] = {{"E_p", b.E_p},
+                   {"E_p_tensile", b.E_p_tensile},
+                   {"E_T", b.E_T},
+                   {"E_fr", b.E_fr},
+                   {"efficiency", b.efficiency}};
+  }
+}
+
+TimeShares CoupledModel::time_shares() const {
+  const auto& t = integrator_.times();
+  return {t.fluid, t.solid, t.intersector, t.load_transfer};
+}
+
+} // namespace shockfrac::run
