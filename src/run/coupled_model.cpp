@@ -4,6 +4,7 @@
 #include "diagnostics/energy_budget.hpp"
 #include "run/fluid_model.hpp"
 #include "run/solid_model.hpp"
+#include "waveform/features.hpp"
 
 #include <cmath>
 
@@ -72,6 +73,8 @@ void CoupledModel::summarize(nlohmann::json& s) const {
         waveform::make_waveform(options_.shock->waveform), options_.solid->body.diameter,
         options_.shock->radial_profile, water, m.rho * C_L, s["fracture"]["area"].get<double>(),
         options_.solid->surface_energy);
+    const auto incident = waveform::features(waveform::make_waveform(options_.shock->waveform));
+    s["shock"] = {{"p_max", incident.p_peak}, {"p_min", incident.p_min}, {"t_r", incident.t_r}};
     s["energy"] = {{"E_p", b.E_p},
                    {"E_p_tensile", b.E_p_tensile},
                    {"E_T", b.E_T},

@@ -77,11 +77,22 @@ void write_plots(const StudyOptions& options, const StudyReport& report, std::FI
 } // namespace
 
 const std::vector<std::string>& summary_columns() {
-  static const std::vector<std::string> columns{
-      "damage.D_avg",      "damage.D_max",        "stress.sigma_max.value", "stress.sigma_max.time",
-      "fracture.occurred", "fracture.first_time", "fracture.location_x",    "fracture.eroded",
-      "fracture.area",     "energy.E_p",          "energy.E_p_tensile",     "energy.E_T",
-      "energy.efficiency", "performance.wall_s"};
+  static const std::vector<std::string> columns{"damage.D_avg",
+                                                "damage.D_max",
+                                                "stress.sigma_max.value",
+                                                "stress.sigma_max.time",
+                                                "fracture.occurred",
+                                                "fracture.first_time",
+                                                "fracture.location_x",
+                                                "fracture.eroded",
+                                                "fracture.area",
+                                                "energy.E_p",
+                                                "energy.E_p_tensile",
+                                                "energy.E_T",
+                                                "energy.efficiency",
+                                                "shock.p_max",
+                                                "shock.p_min",
+                                                "performance.wall_s"};
   return columns;
 }
 
