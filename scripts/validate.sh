@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# make validate: the long validation runs (not CI). Runs the validation case, the calibration and
+# the published studies, then writes docs/validation.md with figures from the actual results.
+# Everything is resumable: runs whose summary exists and whose case is unchanged are skipped.
+# RESOLUTION=coarse (default: the studies and calibration at solid h = 0.06 mm, fluid h = 0.1 mm)
+# or full (the paper's h, much longer).
+set -euo pipefail
+bin=${1:-build/bin/shockfrac}
+cd "$(dirname "$0")/.."
+out=${VALIDATE_OUT:-out/validate}
+mkdir -p "$out"
+resolution=${RESOLUTION:-coarse}
+if [ "$resolution" = full ]; then
+  coarse=()
+else
+  coarse=(--set solid.h=0.06mm --set fluid.grid.h=0.1mm)
+fi
+
+run_once() {  # name, case, extra args...
+  local name=$1 case=$2; shift 2
+  if [ -f "$out/$name/summary.json" ]; then echo "== $name: done"; return; fi
+  echo "== $name"
+  "$bin" run "$case" --out "$out/$name" --overwrite --plain-progress "$@"
+}
+
+"$bin" waveform --table --json > "$out/waveforms.json"
+"$bin" waveform --table --plot "$out/waveforms.png" > "$out/waveforms.txt"
+run_once validation cases/validation.yaml
+run_once validation-3d cases/validation-3d.yaml --set time.end=10us
+
+echo "== calibration"
+"$bin" calibrate cases/validation.yaml --target 7.6mm --out "$out/calibration" "${coarse[@]}" \
+  --s 1.5,4,6 --alpha 1e-6,1e-5,6 --iterations 5 | tee "$out/calibration.txt"
+best=$(awk '/best:/ {gsub(",", ""); print $3, $6}' "$out/calibration.txt")
+read -r s_best alpha_best <<< "$best"
+run_once validation-calibrated cases/validation.yaml --set solid.damage.s="$s_best" --set solid.damage.alpha="$alpha_best"
+
+for study in cases/studies/*.yaml; do
+  name=$(basename "$study" .yaml)
+  echo "== study $name"
+  tmp="$out/studies/$name.yaml"
+  mkdir -p "$out/studies"
+  # the same study at the validation resolution chosen above, in $out
+  /usr/bin/python3 scripts/study_at_resolution.py "$study" "$tmp" "$out/studies/$name" "$resolution"
+  "$bin" study "$tmp" || echo "study $name had failed runs (see its study.csv)"
+done
+
+/usr/bin/python3 scripts/make_report.py "$out" docs
