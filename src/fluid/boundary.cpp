@@ -6,10 +6,12 @@
 namespace shockfrac::fluid {
 
 SideConditions resolve_sides(Geometry geometry, const BoundaryOptions& options) {
-  const SideCondition far = options.far_field == FarField::non_reflecting ? SideCondition::non_reflecting
-                                                                           : SideCondition::outflow;
+  const SideCondition far = options.far_field == FarField::non_reflecting
+                                ? SideCondition::non_reflecting
+                                : SideCondition::outflow;
   SideConditions s{far, far, far, far, far, far};
-  if (geometry == Geometry::axisymmetric || geometry == Geometry::three_d) s[2] = SideCondition::slip_wall;
+  if (geometry == Geometry::axisymmetric || geometry == Geometry::three_d)
+    s[2] = SideCondition::slip_wall;
   if (geometry == Geometry::three_d) s[4] = SideCondition::slip_wall;
   for (std::size_t i = 0; i < 6; ++i)
     if (options.sides[i]) s[i] = *options.sides[i];
@@ -20,18 +22,18 @@ namespace {
 
 // Ghost state for the far field from the interior cell next to the boundary; `sign` is the
 // outward direction along `axis`.
-Primitive characteristic_ghost(const Primitive& in, const Primitive& ambient, const StiffenedGas& eos,
-                               int axis, double sign) {
+Primitive characteristic_ghost(const Primitive& in, const Primitive& ambient,
+                               const StiffenedGas& eos, int axis, double sign) {
   const double vel[3] = {in.u, in.v, in.w};
   const double un = sign * vel[axis];
   const double c = eos.sound_speed(in.rho, in.p);
   const double z = in.rho * c;
   const double outgoing = in.p + z * un;
-  const double incoming = ambient.p;  // ambient at rest: p - Z u_n = p_ambient
+  const double incoming = ambient.p; // ambient at rest: p - Z u_n = p_ambient
   const double p = 0.5 * (outgoing + incoming);
   const double ung = (outgoing - incoming) / (2.0 * z);
   double g[3] = {in.u, in.v, in.w};
-  if (un < 0.0) g[0] = g[1] = g[2] = 0.0;  // inflow: tangential velocity of the ambient
+  if (un < 0.0) g[0] = g[1] = g[2] = 0.0; // inflow: tangential velocity of the ambient
   g[axis] = sign * ung;
   return {in.rho + (p - in.p) / (c * c), g[0], g[1], g[2], p};
 }
@@ -43,12 +45,12 @@ void fill_ghosts(const Grid& grid, const SideConditions& sides, const Primitive&
   const auto n = grid.cells_per_axis();
   const auto g = grid.ghosts();
   for (int a = 0; a < grid.dimensions(); ++a) {
-    const int b = (a + 1) % 3, c = (a + 2) % 3;  // the two other axes
+    const int b = (a + 1) % 3, c = (a + 2) % 3; // the two other axes
     for (int side = 0; side < 2; ++side) {
       const SideCondition cond = sides[std::size_t(2 * a + side)];
       const double sign = side == 0 ? -1.0 : 1.0;
-      const int first = side == 0 ? g[a] : g[a] + n[a] - 1;  // interior cell at the boundary
-#pragma omp parallel for schedule(static)
+      const int first = side == 0 ? g[a] : g[a] + n[a] - 1; // interior cell at the boundary
+#pragma omp parallel for if (grid.parallel()) schedule(static)
       for (int sc = g[c]; sc < g[c] + n[c]; ++sc) {
         for (int sb = g[b]; sb < g[b] + n[b]; ++sb) {
           std::array<int, 3> ijk{};

@@ -12,7 +12,7 @@
 
 namespace shockfrac::fluid {
 
-using SideConditions = std::array<SideCondition, 6>;  // x-, x+, y-, y+, z-, z+
+using SideConditions = std::array<SideCondition, 6>; // x-, x+, y-, y+, z-, z+
 
 /// Symmetry on the axis (axisymmetric r-) and on the 3D cut planes (y-, z-), the far field
 /// elsewhere, then the per-side overrides of `options.sides`.

@@ -91,7 +91,8 @@ RiemannSolution solve_riemann(const State1D& left, const State1D& right,
       eos_left.p_inf == eos_right.p_inf) {
     const double g = eos_left.gamma, z = (g - 1.0) / (2.0 * g);
     const double num = cl + cr - 0.5 * (g - 1.0) * du;
-    const double den = cl / std::pow(left.p + eos_left.p_inf, z) + cr / std::pow(right.p + eos_left.p_inf, z);
+    const double den =
+        cl / std::pow(left.p + eos_left.p_inf, z) + cr / std::pow(right.p + eos_left.p_inf, z);
     if (num > 0.0) p = std::pow(num / den, 1.0 / z) - eos_left.p_inf;
   }
   p = std::max(p, p_min + 1e-6 * scale);
@@ -142,7 +143,7 @@ SampledState sample(const RiemannSolution& s, double xi) {
   const bool left_side = xi <= s.u_star;
   const State1D& k = left_side ? s.left : s.right;
   const StiffenedGas& eos = left_side ? s.eos_left : s.eos_right;
-  const double sign = left_side ? -1.0 : 1.0;  // direction of the wave away from the contact
+  const double sign = left_side ? -1.0 : 1.0; // direction of the wave away from the contact
   const double head = left_side ? w.left_head : w.right_head;
   const double tail = left_side ? w.left_tail : w.right_tail;
   const double rho_star = left_side ? s.rho_star_left : s.rho_star_right;

@@ -11,25 +11,25 @@
 namespace shockfrac::fluid {
 
 struct EosOptions {
-  double gamma = 6.12;   // stiffened-gas ratio (water)
-  double p_inf = 343e6;  // Pa
+  double gamma = 6.12;  // stiffened-gas ratio (water)
+  double p_inf = 343e6; // Pa
 };
 
 struct AmbientOptions {
-  double rho = 1000.0;  // kg/m3
-  double p = 1e5;       // Pa
+  double rho = 1000.0; // kg/m3
+  double p = 1e5;      // Pa
 };
 
 /// Cell-centred Cartesian grid: uniform spacing h inside the refine box (everywhere without one),
 /// geometrically stretched by `stretch` per cell outside it. One coordinate per dimension.
 struct GridOptions {
-  std::vector<double> min;          // m
-  std::vector<double> max;          // m
-  double h = 0.05e-3;               // m
-  bool refine = false;              // a refine box is given
-  std::vector<double> refine_min;   // m
-  std::vector<double> refine_max;   // m
-  double stretch = 1.08;            // growth ratio of consecutive cells outside the box
+  std::vector<double> min;        // m
+  std::vector<double> max;        // m
+  double h = 0.05e-3;             // m
+  bool refine = false;            // a refine box is given
+  std::vector<double> refine_min; // m
+  std::vector<double> refine_max; // m
+  double stretch = 1.08;          // growth ratio of consecutive cells outside the box
 };
 
 enum class FluxScheme { hllc, exact, roe };
@@ -57,16 +57,16 @@ struct BoundaryOptions {
 };
 
 struct PrimitiveOptions {
-  double rho = 1000.0;  // kg/m3
-  double u = 0.0;       // m/s, along x
-  double p = 1e5;       // Pa
+  double rho = 1000.0; // kg/m3
+  double u = 0.0;      // m/s, along x
+  double p = 1e5;      // Pa
 };
 
 enum class InitialType { ambient, incident_shock, riemann };
 
 struct InitialOptions {
   InitialType type = InitialType::incident_shock;
-  double x0 = 0.0;             // m, split position of a riemann initial state
+  double x0 = 0.0; // m, split position of a riemann initial state
   PrimitiveOptions left{};
   PrimitiveOptions right{};
 };
@@ -74,7 +74,7 @@ struct InitialOptions {
 /// The incident wave (physics.md 2.2): waveform, front position at t = 0, radial profile.
 struct ShockOptions {
   waveform::WaveformSpec waveform{};
-  double front = -3e-3;  // m
+  double front = -3e-3; // m
   waveform::RadialProfile radial_profile = waveform::RadialProfile::none;
   waveform::IncidentVelocity incident_velocity = waveform::IncidentVelocity::simple_wave;
 };

@@ -40,8 +40,8 @@ double estimated_bytes_per_cell(const Grid& grid) {
 }
 
 FluidSolver::FluidSolver(const FluidOptions& options, const std::optional<ShockOptions>& shock)
-    : options_(validated(options)), grid_(options.geometry, options.grid),
-      eos_{options.eos.gamma, options.eos.p_inf},
+    : options_(validated(options)),
+      grid_(options.geometry, options.grid), eos_{options.eos.gamma, options.eos.p_inf},
       ambient_{options.ambient.rho, 0.0, 0.0, 0.0, options.ambient.p},
       op_(grid_, eos_, options.scheme, resolve_sides(options.geometry, options.boundary), ambient_),
       u0_(make_fields(grid_.storage_cells())), stage_(make_fields(grid_.storage_cells())),
@@ -67,10 +67,10 @@ void FluidSolver::set_state(const std::function<Primitive(const std::array<doubl
 
 void FluidSolver::set_cell(std::size_t cell, const Primitive& q) {
   if (!eos_.admissible(q.rho, q.p))
-    throw NumericalError(fmt::format("fluid initial state inadmissible at x = ({:.6g}, {:.6g}, {:.6g}) m: "
-                                     "rho {} kg/m3, p {} Pa",
-                                     grid_.centre(cell)[0], grid_.centre(cell)[1],
-                                     grid_.centre(cell)[2], q.rho, q.p));
+    throw NumericalError(fmt::format(
+        "fluid initial state inadmissible at x = ({:.6g}, {:.6g}, {:.6g}) m: "
+        "rho {} kg/m3, p {} Pa",
+        grid_.centre(cell)[0], grid_.centre(cell)[1], grid_.centre(cell)[2], q.rho, q.p));
   const Conserved c = to_conserved(q, eos_);
   u0_[0][cell] = c.rho;
   u0_[1][cell] = c.mx;
@@ -89,7 +89,7 @@ double FluidSolver::stable_dt() const {
   const int dims = grid_.dimensions();
   double rate = 0.0;
   bool bad = false;
-#pragma omp parallel for collapse(2) reduction(max : rate) reduction(|| : bad)
+#pragma omp parallel for if (grid_.parallel()) collapse(2) reduction(max : rate) reduction(|| : bad)
   for (int k = b.lo[2]; k < b.hi[2]; ++k)
     for (int j = b.lo[1]; j < b.hi[1]; ++j)
       for (int i = b.lo[0]; i < b.hi[0]; ++i) {
@@ -122,16 +122,16 @@ void FluidSolver::check_state(std::size_t bad, double t) const {
   std::string field;
   if (!std::isfinite(rho) || !std::isfinite(p) || !std::isfinite(w[1][bad]) ||
       !std::isfinite(w[2][bad]) || !std::isfinite(w[3][bad]))
-    field = fmt::format("non-finite state (rho {}, u ({}, {}, {}), p {})", rho, w[1][bad], w[2][bad],
-                        w[3][bad], p);
+    field = fmt::format("non-finite state (rho {}, u ({}, {}, {}), p {})", rho, w[1][bad],
+                        w[2][bad], w[3][bad], p);
   else if (!(rho > 0.0))
     field = fmt::format("density rho = {} kg/m3 <= 0", rho);
   else
     field = fmt::format("pressure p = {} Pa with p + p_inf = {} Pa <= 0", p, p + eos_.p_inf);
-  throw NumericalError(fmt::format("fluid: {} in cell ({}, {}, {}) at x = ({:.6g}, {:.6g}, {:.6g}) m, "
-                                   "t = {:.6g} s",
-                                   field, ijk[0] - g[0], ijk[1] - g[1], ijk[2] - g[2], x[0], x[1],
-                                   x[2], t));
+  throw NumericalError(
+      fmt::format("fluid: {} in cell ({}, {}, {}) at x = ({:.6g}, {:.6g}, {:.6g}) m, "
+                  "t = {:.6g} s",
+                  field, ijk[0] - g[0], ijk[1] - g[1], ijk[2] - g[2], x[0], x[1], x[2], t));
 }
 
 void FluidSolver::advance(double dt, InterfaceFluxes* hooks) {
@@ -159,7 +159,8 @@ void FluidSolver::advance(double dt, InterfaceFluxes* hooks) {
     if (s > 0 || !prepared_) check_state(op_.prepare(s == 0 ? u0_ : stage_), st.t);
     const StageUpdate up{st.kind, st.a, st.b, st.d, st.e, &u0_, &stage_, &acc_};
     if (hooks) {
-      if (residual_[0].size() != grid_.storage_cells()) residual_ = make_fields(grid_.storage_cells());
+      if (residual_[0].size() != grid_.storage_cells())
+        residual_ = make_fields(grid_.storage_cells());
       op_.residual(residual_);
       const Fields& w = op_.primitive();
       const FluidState state{grid_, eos_, {w[0], w[1], w[2], w[3], w[4]}, active_};
@@ -244,7 +245,7 @@ Primitive FluidSolver::sample(std::array<double, 3> x) const {
 Totals FluidSolver::totals() const {
   const IndexBox b = grid_.interior();
   double mass = 0.0, energy = 0.0, dp = 0.0, speed = 0.0;
-#pragma omp parallel for collapse(2) reduction(+ : mass, energy) reduction(max : dp, speed)
+#pragma omp parallel for if (grid_.parallel()) collapse(2) reduction(+ : mass, energy) reduction(max : dp, speed)
   for (int k = b.lo[2]; k < b.hi[2]; ++k)
     for (int j = b.lo[1]; j < b.hi[1]; ++j)
       for (int i = b.lo[0]; i < b.hi[0]; ++i) {

@@ -21,10 +21,10 @@ namespace shockfrac::fluid {
 
 /// Scalars over the full domain (axisymmetric: times 2 pi; 3D slice: times 4).
 struct Totals {
-  double mass = 0.0;            // kg (1D: per m2, 2D: per m)
-  double energy = 0.0;          // J, total (internal + kinetic)
-  double max_overpressure = 0;  // Pa, max |p - p_ambient| over active cells
-  double max_speed = 0.0;       // m/s, max |V|
+  double mass = 0.0;           // kg (1D: per m2, 2D: per m)
+  double energy = 0.0;         // J, total (internal + kinetic)
+  double max_overpressure = 0; // Pa, max |p - p_ambient| over active cells
+  double max_speed = 0.0;      // m/s, max |V|
 };
 
 /// Interior cell fields in x-fastest order (resized by the call).
@@ -93,7 +93,7 @@ private:
   Fields u0_, stage_, acc_, residual_;
   std::vector<std::uint8_t> active_;
   double time_ = 0.0;
-  bool prepared_ = false;  // the operator's primitives match u0_
+  bool prepared_ = false; // the operator's primitives match u0_
 };
 
 } // namespace shockfrac::fluid

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "fluid/fluid_options.hpp"
+#include "fluid/simd.hpp"
 #include "fluid/stiffened_gas.hpp"
 
 #include <algorithm>
@@ -11,40 +12,55 @@
 
 namespace shockfrac::fluid {
 
+/// A face-frame state or flux of one face (T = double) or of simd::lanes faces (T = simd::vd):
+/// density, normal velocity, two tangential velocities, pressure; or the five flux components.
+template <class T>
+struct FaceState {
+  T rho, u, v, w, p;
+};
+template <class T>
+struct FaceFlux {
+  T rho, mn, mt1, mt2, E;
+};
+
 /// HLLC flux (per area and time) between face-frame states l and r (u normal to the face).
-/// Wave speeds: S_L = min(u_l - c_l, u~ - c~), S_R = max(u_r + c_r, u~ + c~) with Roe averages;
-/// c~^2 = (gamma - 1)(H~ - |V~|^2 / 2) holds for the stiffened gas as for the ideal gas.
-inline Conserved hllc_flux(const Primitive& l, const Primitive& r, const StiffenedGas& eos) {
-  const double g = eos.gamma, pinf = eos.p_inf, gm1 = g - 1.0;
-  const double cl = std::sqrt(g * (l.p + pinf) / l.rho);
-  const double cr = std::sqrt(g * (r.p + pinf) / r.rho);
-  const double kl = 0.5 * (l.u * l.u + l.v * l.v + l.w * l.w);
-  const double kr = 0.5 * (r.u * r.u + r.v * r.v + r.w * r.w);
-  const double el = (l.p + g * pinf) / gm1 + l.rho * kl;
-  const double er = (r.p + g * pinf) / gm1 + r.rho * kr;
-  const double sl_rho = std::sqrt(l.rho), sr_rho = std::sqrt(r.rho);
-  const double wl = sl_rho / (sl_rho + sr_rho), wr = 1.0 - wl;
-  const double ut = wl * l.u + wr * r.u, vt = wl * l.v + wr * r.v, wt = wl * l.w + wr * r.w;
-  const double ht = wl * (el + l.p) / l.rho + wr * (er + r.p) / r.rho;
-  const double ct = std::sqrt(std::max(gm1 * (ht - 0.5 * (ut * ut + vt * vt + wt * wt)), 0.0));
-  const double s_l = std::min(l.u - cl, ut - ct);
-  const double s_r = std::max(r.u + cr, ut + ct);
-  const double ml = l.rho * (s_l - l.u), mr = r.rho * (s_r - r.u);
-  const double s_star = (r.p - l.p + l.u * ml - r.u * mr) / (ml - mr);
+/// Davis wave speeds S_L = min(u_l - c_l, u_r - c_r), S_R = max(u_l + c_l, u_r + c_r) with the
+/// stiffened-gas sound speeds: they bound the Roe (Einfeldt) speeds for the weak waves of this
+/// problem and need two square roots instead of five.
+template <class T>
+inline FaceFlux<T> hllc(const FaceState<T>& l, const FaceState<T>& r, double g, double pinf) {
+  using namespace simd;
+  const double inv_gm1 = 1.0 / (g - 1.0), gpinf = g * pinf;
+  const T zero{};
+  const T inv_l = 1.0 / l.rho, inv_r = 1.0 / r.rho;
+  const T cl = sqrt_(g * (l.p + pinf) * inv_l);
+  const T cr = sqrt_(g * (r.p + pinf) * inv_r);
+  const T el = (l.p + gpinf) * inv_gm1 + 0.5 * l.rho * (l.u * l.u + l.v * l.v + l.w * l.w);
+  const T er = (r.p + gpinf) * inv_gm1 + 0.5 * r.rho * (r.u * r.u + r.v * r.v + r.w * r.w);
+  const T s_l = min_(l.u - cl, r.u - cr);
+  const T s_r = max_(l.u + cl, r.u + cr);
+  const T ml = l.rho * (s_l - l.u), mr = r.rho * (s_r - r.u);
+  const T s_star = (r.p - l.p + l.u * ml - r.u * mr) / (ml - mr);
   // Upwind side of the contact; coefficient min(S_L, 0) or max(S_R, 0) selects F_K or F*_K.
-  const bool left = s_star >= 0.0;
-  const double rho = left ? l.rho : r.rho, u = left ? l.u : r.u, v = left ? l.v : r.v;
-  const double w = left ? l.w : r.w, p = left ? l.p : r.p, e = left ? el : er;
-  const double sk = left ? s_l : s_r;
-  const double coef = left ? std::min(s_l, 0.0) : std::max(s_r, 0.0);
-  const double m = rho * (sk - u);
-  const double f = m / (sk - s_star);  // rho* of the star state
-  const double mu = rho * u;
-  const Conserved fk{mu, mu * u + p, mu * v, mu * w, (e + p) * u};
-  const double e_star = f * (e / rho + (s_star - u) * (s_star + p / m));
-  return {fk.rho + coef * (f - rho), fk.mx + coef * (f * s_star - mu),
-          fk.my + coef * (f * v - rho * v), fk.mz + coef * (f * w - rho * w),
-          fk.E + coef * (e_star - e)};
+  const auto left = s_star >= 0.0;
+  const T rho = select_(left, l.rho, r.rho), u = select_(left, l.u, r.u);
+  const T v = select_(left, l.v, r.v), w = select_(left, l.w, r.w), p = select_(left, l.p, r.p);
+  const T e = select_(left, el, er), sk = select_(left, s_l, s_r);
+  const T coef = select_(left, min_(s_l, zero), max_(s_r, zero));
+  // U*_K - U_K written with delta = (S* - u)/(S_K - S*): exactly zero when S* = u, so a uniform
+  // state keeps exactly its physical flux (free-stream preservation).
+  const T delta = (s_star - u) / (sk - s_star);
+  const T drho = rho * delta;
+  const T mu = rho * u;
+  const T de = delta * (e + rho * (sk - u) * s_star + p);
+  return {mu + coef * drho, mu * u + p + coef * sk * drho, mu * v + coef * drho * v,
+          mu * w + coef * drho * w, (e + p) * u + coef * de};
+}
+
+inline Conserved hllc_flux(const Primitive& l, const Primitive& r, const StiffenedGas& eos) {
+  const FaceFlux<double> f =
+      hllc<double>({l.rho, l.u, l.v, l.w, l.p}, {r.rho, r.u, r.v, r.w, r.p}, eos.gamma, eos.p_inf);
+  return {f.rho, f.mn, f.mt1, f.mt2, f.E};
 }
 
 /// Godunov flux from the exact Riemann solution sampled at x/t = 0.
@@ -57,9 +73,12 @@ Conserved roe_flux(const Primitive& l, const Primitive& r, const StiffenedGas& e
 inline Conserved numerical_flux(FluxScheme scheme, const Primitive& l, const Primitive& r,
                                 const StiffenedGas& eos) {
   switch (scheme) {
-  case FluxScheme::hllc: return hllc_flux(l, r, eos);
-  case FluxScheme::exact: return exact_flux(l, r, eos);
-  case FluxScheme::roe: return roe_flux(l, r, eos);
+  case FluxScheme::hllc:
+    return hllc_flux(l, r, eos);
+  case FluxScheme::exact:
+    return exact_flux(l, r, eos);
+  case FluxScheme::roe:
+    return roe_flux(l, r, eos);
   }
   return hllc_flux(l, r, eos);
 }

@@ -8,64 +8,123 @@
 #include <algorithm>
 #include <limits>
 #include <omp.h>
+#include <type_traits>
 
 namespace shockfrac::fluid {
 namespace {
 
 using Index = std::ptrdiff_t;
 
+template <class T>
+inline T ld(const double* p) {
+  if constexpr (std::is_same_v<T, double>) {
+    return *p;
+  } else {
+    return simd::load(p);
+  }
+}
+template <class T>
+inline void st(double* p, T v) {
+  if constexpr (std::is_same_v<T, double>) {
+    *p = v;
+  } else {
+    simd::store(p, v);
+  }
+}
+
+// The five primitive fields seen in the face frame of one axis, and the flux outputs.
+struct FaceFrame {
+  const double* rho;
+  const double* un;
+  const double* ut1;
+  const double* ut2;
+  const double* p;
+  double* f0;
+  double* fn;
+  double* f1;
+  double* f2;
+  double* f4;
+};
+
+// HLLC fluxes of T-many consecutive faces (T = double: one; simd::vd: simd::lanes); the first
+// lies between cells c - off and c, and its outputs go to index m.
+template <Limiter L, class T>
+inline void hllc_faces(const FaceFrame& q, const double* act, Index c, Index off, double g,
+                       double pinf, int m) {
+  using namespace simd;
+  const Index cm = c - off, cmm = c - 2 * off, cp = c + off;
+  FaceState<T> l{ld<T>(q.rho + cm), ld<T>(q.un + cm), ld<T>(q.ut1 + cm), ld<T>(q.ut2 + cm),
+                 ld<T>(q.p + cm)};
+  FaceState<T> r{ld<T>(q.rho + c), ld<T>(q.un + c), ld<T>(q.ut1 + c), ld<T>(q.ut2 + c),
+                 ld<T>(q.p + c)};
+  const T act_m = ld<T>(act + cm), act_c = ld<T>(act + c);
+  if constexpr (L != Limiter::none) {
+    const T ml = 0.5 * ld<T>(act + cmm) * act_c, mr = 0.5 * act_m * ld<T>(act + cp);
+    auto left = [&](const double* a, T centre) {
+      const T x0 = ld<T>(a + cmm), x2 = ld<T>(a + c);
+      return centre + ml * limited_slope<L, T>(centre - x0, x2 - centre);
+    };
+    auto right = [&](const double* a, T centre) {
+      const T x1 = ld<T>(a + cm), x3 = ld<T>(a + cp);
+      return centre - mr * limited_slope<L, T>(centre - x1, x3 - centre);
+    };
+    const FaceState<T> lr{left(q.rho, l.rho), left(q.un, l.u), left(q.ut1, l.v), left(q.ut2, l.w),
+                          left(q.p, l.p)};
+    const FaceState<T> rr{right(q.rho, r.rho), right(q.un, r.u), right(q.ut1, r.v),
+                          right(q.ut2, r.w), right(q.p, r.p)};
+    // Keep the reconstruction only where it stays admissible (else first order).
+    const auto okl = and_(lr.rho > 0.0, lr.p + pinf > 0.0);
+    const auto okr = and_(rr.rho > 0.0, rr.p + pinf > 0.0);
+    l = {select_(okl, lr.rho, l.rho), select_(okl, lr.u, l.u), select_(okl, lr.v, l.v),
+         select_(okl, lr.w, l.w), select_(okl, lr.p, l.p)};
+    r = {select_(okr, rr.rho, r.rho), select_(okr, rr.u, r.u), select_(okr, rr.v, r.v),
+         select_(okr, rr.w, r.w), select_(okr, rr.p, r.p)};
+  }
+  const FaceFlux<T> f = hllc<T>(l, r, g, pinf);
+  const T mask = act_m * act_c;
+  st<T>(q.f0 + m, mask * f.rho);
+  st<T>(q.fn + m, mask * f.mn);
+  st<T>(q.f1 + m, mask * f.mt1);
+  st<T>(q.f2 + m, mask * f.mt2);
+  st<T>(q.f4 + m, mask * f.E);
+}
+
 // Fluxes through n faces along `axis`; face m lies between cells c0 + m - off and c0 + m. The
 // velocity is rotated into the face frame by choosing the normal and tangential components.
 template <Limiter L, FluxScheme S>
-void face_kernel(const Fields& w, const double* __restrict act, Index c0, Index off, int n, int axis,
-                 const StiffenedGas eos, std::array<double*, 5> f) {
+void face_kernel(const Fields& w, const double* __restrict act, Index c0, Index off, int n,
+                 int axis, const StiffenedGas eos, std::array<double*, 5> f) {
   const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
-  const double* __restrict rho = w[0].data();
-  const double* __restrict un = w[1 + axis].data();
-  const double* __restrict ut1 = w[1 + a1].data();
-  const double* __restrict ut2 = w[1 + a2].data();
-  const double* __restrict pr = w[4].data();
-  double* __restrict f0 = f[0];
-  double* __restrict fn = f[1 + axis];
-  double* __restrict f1 = f[1 + a1];
-  double* __restrict f2 = f[1 + a2];
-  double* __restrict f4 = f[4];
-  const double pinf = eos.p_inf;
-#pragma omp simd
-  for (int m = 0; m < n; ++m) {
-    const Index c = c0 + m, cm = c - off, cmm = c - 2 * off, cp = c + off;
-    Primitive l{rho[cm], un[cm], ut1[cm], ut2[cm], pr[cm]};
-    Primitive r{rho[c], un[c], ut1[c], ut2[c], pr[c]};
-    if constexpr (L != Limiter::none) {
+  const FaceFrame q{
+      w[0].data(), w[1 + axis].data(), w[1 + a1].data(), w[1 + a2].data(), w[4].data(),
+      f[0],        f[1 + axis],        f[1 + a1],        f[1 + a2],        f[4]};
+  if constexpr (S == FluxScheme::hllc) {
+    int m = 0;
+    for (; m + simd::lanes <= n; m += simd::lanes)
+      hllc_faces<L, simd::vd>(q, act, c0 + m, off, eos.gamma, eos.p_inf, m);
+    for (; m < n; ++m) hllc_faces<L, double>(q, act, c0 + m, off, eos.gamma, eos.p_inf, m);
+  } else {
+    for (int m = 0; m < n; ++m) {
+      const Index c = c0 + m, cm = c - off, cmm = c - 2 * off, cp = c + off;
       const double ml = 0.5 * act[cmm] * act[c], mr = 0.5 * act[cm] * act[cp];
-      auto left = [&](const double* q) {
-        return q[cm] + ml * limited_slope<L>(q[cm] - q[cmm], q[c] - q[cm]);
+      auto left = [&](const double* a) {
+        return a[cm] + ml * limited_slope<L, double>(a[cm] - a[cmm], a[c] - a[cm]);
       };
-      auto right = [&](const double* q) {
-        return q[c] - mr * limited_slope<L>(q[c] - q[cm], q[cp] - q[c]);
+      auto right = [&](const double* a) {
+        return a[c] - mr * limited_slope<L, double>(a[c] - a[cm], a[cp] - a[c]);
       };
-      const Primitive lr{left(rho), left(un), left(ut1), left(ut2), left(pr)};
-      const Primitive rr{right(rho), right(un), right(ut1), right(ut2), right(pr)};
-      // Keep the reconstruction only where it stays admissible (else first order).
-      const bool okl = lr.rho > 0.0 && lr.p + pinf > 0.0;
-      const bool okr = rr.rho > 0.0 && rr.p + pinf > 0.0;
-      l = okl ? lr : l;
-      r = okr ? rr : r;
+      Primitive l{left(q.rho), left(q.un), left(q.ut1), left(q.ut2), left(q.p)};
+      Primitive r{right(q.rho), right(q.un), right(q.ut1), right(q.ut2), right(q.p)};
+      if (!eos.admissible(l.rho, l.p)) l = {q.rho[cm], q.un[cm], q.ut1[cm], q.ut2[cm], q.p[cm]};
+      if (!eos.admissible(r.rho, r.p)) r = {q.rho[c], q.un[c], q.ut1[c], q.ut2[c], q.p[c]};
+      const Conserved flux = S == FluxScheme::exact ? exact_flux(l, r, eos) : roe_flux(l, r, eos);
+      const double mask = act[cm] * act[c];
+      q.f0[m] = mask * flux.rho;
+      q.fn[m] = mask * flux.mx;
+      q.f1[m] = mask * flux.my;
+      q.f2[m] = mask * flux.mz;
+      q.f4[m] = mask * flux.E;
     }
-    Conserved flux;
-    if constexpr (S == FluxScheme::hllc) {
-      flux = hllc_flux(l, r, eos);
-    } else if constexpr (S == FluxScheme::exact) {
-      flux = exact_flux(l, r, eos);
-    } else {
-      flux = roe_flux(l, r, eos);
-    }
-    const double mask = act[cm] * act[c];
-    f0[m] = mask * flux.rho;
-    fn[m] = mask * flux.mx;
-    f1[m] = mask * flux.my;
-    f2[m] = mask * flux.mz;
-    f4[m] = mask * flux.E;
   }
 }
 
@@ -73,9 +132,15 @@ template <Limiter L>
 void dispatch_flux(FluxScheme s, const Fields& w, const double* act, Index c0, Index off, int n,
                    int axis, const StiffenedGas& eos, std::array<double*, 5> f) {
   switch (s) {
-  case FluxScheme::hllc: face_kernel<L, FluxScheme::hllc>(w, act, c0, off, n, axis, eos, f); break;
-  case FluxScheme::exact: face_kernel<L, FluxScheme::exact>(w, act, c0, off, n, axis, eos, f); break;
-  case FluxScheme::roe: face_kernel<L, FluxScheme::roe>(w, act, c0, off, n, axis, eos, f); break;
+  case FluxScheme::hllc:
+    face_kernel<L, FluxScheme::hllc>(w, act, c0, off, n, axis, eos, f);
+    break;
+  case FluxScheme::exact:
+    face_kernel<L, FluxScheme::exact>(w, act, c0, off, n, axis, eos, f);
+    break;
+  case FluxScheme::roe:
+    face_kernel<L, FluxScheme::roe>(w, act, c0, off, n, axis, eos, f);
+    break;
   }
 }
 
@@ -162,7 +227,7 @@ std::size_t FvOperator::prepare(const Fields& u) {
   const double inf = std::numeric_limits<double>::infinity();
   const Index sy = grid_.strides()[1], sz = grid_.strides()[2];
   long bad = 0;
-#pragma omp parallel for collapse(2) schedule(static) reduction(+ : bad)
+#pragma omp parallel for if (grid_.parallel()) collapse(2) schedule(static) reduction(+ : bad)
   for (int k = box.lo[2]; k < box.hi[2]; ++k) {
     for (int j = box.lo[1]; j < box.hi[1]; ++j) {
       const Index c0 = box.lo[0] + sy * j + sz * k;
@@ -216,10 +281,18 @@ void FvOperator::face_fluxes(std::size_t c0, std::ptrdiff_t off, int n, int axis
                              std::array<double*, 5> f) const {
   const Index c = Index(c0);
   switch (scheme_.limiter) {
-  case Limiter::none: dispatch_flux<Limiter::none>(scheme_.flux, w_, act_.data(), c, off, n, axis, eos_, f); break;
-  case Limiter::minmod: dispatch_flux<Limiter::minmod>(scheme_.flux, w_, act_.data(), c, off, n, axis, eos_, f); break;
-  case Limiter::van_leer: dispatch_flux<Limiter::van_leer>(scheme_.flux, w_, act_.data(), c, off, n, axis, eos_, f); break;
-  case Limiter::mc: dispatch_flux<Limiter::mc>(scheme_.flux, w_, act_.data(), c, off, n, axis, eos_, f); break;
+  case Limiter::none:
+    dispatch_flux<Limiter::none>(scheme_.flux, w_, act_.data(), c, off, n, axis, eos_, f);
+    break;
+  case Limiter::minmod:
+    dispatch_flux<Limiter::minmod>(scheme_.flux, w_, act_.data(), c, off, n, axis, eos_, f);
+    break;
+  case Limiter::van_leer:
+    dispatch_flux<Limiter::van_leer>(scheme_.flux, w_, act_.data(), c, off, n, axis, eos_, f);
+    break;
+  case Limiter::mc:
+    dispatch_flux<Limiter::mc>(scheme_.flux, w_, act_.data(), c, off, n, axis, eos_, f);
+    break;
   }
 }
 
@@ -260,7 +333,7 @@ void FvOperator::slab_range(int s_begin, int s_end, Workspace& ws, Sink& sink) {
     for (int q = 0; q < 5; ++q) std::fill(rs[q], rs[q] + sc, 0.0);
     // x faces, row by row.
     for (int r = 0; r < rows_; ++r) {
-      face_fluxes(std::size_t(row_start(s, r) ), 1, nx + 1, 0, frow);
+      face_fluxes(std::size_t(row_start(s, r)), 1, nx + 1, 0, frow);
       for (int q = 0; q < 5; ++q) {
         double* __restrict out = rs[q] + std::size_t(r) * nx;
         const double* __restrict fq = frow[q];
@@ -325,7 +398,7 @@ template <class Sink>
 void FvOperator::sweep(Sink&& sink) {
   ensure_workspaces();
   const int slabs = slabs_;
-#pragma omp parallel
+#pragma omp parallel if (grid_.parallel())
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     const int s0 = int(std::int64_t(slabs) * t / nt), s1 = int(std::int64_t(slabs) * (t + 1) / nt);
@@ -344,7 +417,9 @@ void FvOperator::residual(Fields& r) {
 
 void FvOperator::residual_and_update(const StageUpdate& up) {
   const double* act = act_.data();
-  auto apply = [&](Index c, int nx, std::array<const double*, 5> rr) { update_row(up, c, nx, rr, act); };
+  auto apply = [&](Index c, int nx, std::array<const double*, 5> rr) {
+    update_row(up, c, nx, rr, act);
+  };
   sweep(apply);
 }
 
@@ -352,12 +427,14 @@ void FvOperator::update(const StageUpdate& up, const Fields& r) {
   const IndexBox box = grid_.interior();
   const Index sy = grid_.strides()[1], sz = grid_.strides()[2];
   const int nx = box.hi[0] - box.lo[0];
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for if (grid_.parallel()) collapse(2) schedule(static)
   for (int k = box.lo[2]; k < box.hi[2]; ++k)
     for (int j = box.lo[1]; j < box.hi[1]; ++j) {
       const Index c = box.lo[0] + sy * j + sz * k;
-      update_row(up, c, nx, {r[0].data() + c, r[1].data() + c, r[2].data() + c, r[3].data() + c, r[4].data() + c},
-                 act_.data());
+      update_row(
+          up, c, nx,
+          {r[0].data() + c, r[1].data() + c, r[2].data() + c, r[3].data() + c, r[4].data() + c},
+          act_.data());
     }
 }
 

@@ -61,7 +61,8 @@ private:
   void sweep(Sink&& sink);
   template <class Sink>
   void slab_range(int s_begin, int s_end, Workspace& ws, Sink& sink);
-  void face_fluxes(std::size_t c0, std::ptrdiff_t off, int n, int axis, std::array<double*, 5> f) const;
+  void face_fluxes(std::size_t c0, std::ptrdiff_t off, int n, int axis,
+                   std::array<double*, 5> f) const;
   void ensure_workspaces();
 
   const Grid& grid_;

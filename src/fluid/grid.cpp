@@ -21,7 +21,8 @@ std::vector<double> stretched_widths(double h0, double stretch, double length) {
     cell *= stretch;
     w.push_back(cell);
     sum += cell;
-    if (w.size() > 10'000'000) throw InputError("fluid.grid.stretch: the stretched grid does not close");
+    if (w.size() > 10'000'000)
+      throw InputError("fluid.grid.stretch: the stretched grid does not close");
   }
   const double scale = length / sum;
   for (double& x : w) x *= scale;
@@ -37,7 +38,8 @@ void check(bool ok, const std::string& message) {
 std::vector<double> axis_nodes(double min, double max, double h, bool refine, double refine_lo,
                                double refine_hi, double stretch, int axis) {
   const char* name = "xyz";
-  check(std::isfinite(h) && h > 0.0, fmt::format("fluid.grid.h: expected a length > 0, got {} m", h));
+  check(std::isfinite(h) && h > 0.0,
+        fmt::format("fluid.grid.h: expected a length > 0, got {} m", h));
   check(std::isfinite(min) && std::isfinite(max) && max > min,
         fmt::format("fluid.grid.max: along {} the maximum {} m must exceed the minimum {} m",
                     name[axis], max, min));
@@ -66,14 +68,16 @@ std::vector<double> axis_nodes(double min, double max, double h, bool refine, do
   double x = min;
   for (auto it = lower.rbegin(); it != lower.rend(); ++it) nodes.push_back(x += *it);
   if (!lower.empty()) nodes.back() = a;
-  for (long i = 1; i <= n_uniform; ++i) nodes.push_back(a + uniform_length * double(i) / double(n_uniform));
+  for (long i = 1; i <= n_uniform; ++i)
+    nodes.push_back(a + uniform_length * double(i) / double(n_uniform));
   x = b;
   for (double w : upper) nodes.push_back(x += w);
   nodes.back() = max;
   return nodes;
 }
 
-Grid::Grid(Geometry geometry, const GridOptions& o) : geometry_(geometry), dims_(shockfrac::dimensions(geometry)) {
+Grid::Grid(Geometry geometry, const GridOptions& o)
+    : geometry_(geometry), dims_(shockfrac::dimensions(geometry)) {
   const auto d = std::size_t(dims_);
   check(o.min.size() == d && o.max.size() == d,
         fmt::format("fluid.grid.min/max: a {} grid needs {} coordinates each, got {} and {}",
@@ -82,7 +86,8 @@ Grid::Grid(Geometry geometry, const GridOptions& o) : geometry_(geometry), dims_
     check(o.refine_min.size() == d && o.refine_max.size() == d,
           fmt::format("fluid.grid.refine_min/refine_max: expected {} coordinates each", d));
   if (geometry == Geometry::axisymmetric)
-    check(o.min[1] >= 0.0, fmt::format("fluid.grid.min: the radial minimum must be >= 0, got {} m", o.min[1]));
+    check(o.min[1] >= 0.0,
+          fmt::format("fluid.grid.min: the radial minimum must be >= 0, got {} m", o.min[1]));
   for (int a = 0; a < 3; ++a) {
     if (a < dims_) {
       nodes_[a] = axis_nodes(o.min[a], o.max[a], o.h, o.refine, o.refine ? o.refine_min[a] : 0.0,
@@ -111,9 +116,12 @@ Grid::Grid(Geometry geometry, const GridOptions& o) : geometry_(geometry), dims_
         if (i >= n_[a]) mirror = 2 * n_[a] - 1 - i;
         width_[a][s] = nodes_[a][mirror + 1] - nodes_[a][mirror];
       }
-      for (int s = g; s < g + n_[a]; ++s) centre_[a][s] = 0.5 * (nodes_[a][s - g] + nodes_[a][s - g + 1]);
-      for (int s = g - 1; s >= 0; --s) centre_[a][s] = centre_[a][s + 1] - 0.5 * (width_[a][s] + width_[a][s + 1]);
-      for (int s = g + n_[a]; s < m; ++s) centre_[a][s] = centre_[a][s - 1] + 0.5 * (width_[a][s] + width_[a][s - 1]);
+      for (int s = g; s < g + n_[a]; ++s)
+        centre_[a][s] = 0.5 * (nodes_[a][s - g] + nodes_[a][s - g + 1]);
+      for (int s = g - 1; s >= 0; --s)
+        centre_[a][s] = centre_[a][s + 1] - 0.5 * (width_[a][s] + width_[a][s + 1]);
+      for (int s = g + n_[a]; s < m; ++s)
+        centre_[a][s] = centre_[a][s - 1] + 0.5 * (width_[a][s] + width_[a][s - 1]);
     }
     // Volume factor per axis and face weights A/V; only the radial axis differs.
     volume_[a] = width_[a];
@@ -143,7 +151,8 @@ IndexBox Grid::interior() const {
 
 std::array<int, 3> Grid::coordinates(std::size_t cell) const {
   const auto c = std::ptrdiff_t(cell);
-  return {int(c % stride_[1]), int((c / stride_[1]) % (stride_[2] / stride_[1])), int(c / stride_[2])};
+  return {int(c % stride_[1]), int((c / stride_[1]) % (stride_[2] / stride_[1])),
+          int(c / stride_[2])};
 }
 
 bool Grid::is_interior(std::size_t cell) const {
@@ -170,9 +179,12 @@ double Grid::face_area(std::size_t cell, int axis, int side) const {
 
 double Grid::full_domain_factor() const {
   switch (geometry_) {
-  case Geometry::axisymmetric: return 2.0 * std::numbers::pi;
-  case Geometry::three_d: return 4.0;
-  default: return 1.0;
+  case Geometry::axisymmetric:
+    return 2.0 * std::numbers::pi;
+  case Geometry::three_d:
+    return 4.0;
+  default:
+    return 1.0;
   }
 }
 

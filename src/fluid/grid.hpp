@@ -39,7 +39,9 @@ public:
   std::array<int, 3> cells_per_axis() const { return n_; }
   std::array<int, 3> ghosts() const { return g_; }
   /// Storage extents (interior + ghosts) and strides (x fastest).
-  std::array<int, 3> storage_extent() const { return {n_[0] + 2 * g_[0], n_[1] + 2 * g_[1], n_[2] + 2 * g_[2]}; }
+  std::array<int, 3> storage_extent() const {
+    return {n_[0] + 2 * g_[0], n_[1] + 2 * g_[1], n_[2] + 2 * g_[2]};
+  }
   std::array<std::ptrdiff_t, 3> strides() const { return stride_; }
   std::size_t interior_cells() const { return std::size_t(n_[0]) * n_[1] * n_[2]; }
   std::size_t storage_cells() const { return storage_; }
@@ -77,6 +79,8 @@ public:
   /// Factor from the computed domain to the full body: 2 pi (axisymmetric), 4 (3D 90-degree
   /// slice), 1 otherwise.
   double full_domain_factor() const;
+  /// Whether loops over this grid are worth running on several threads (>= 32768 cells).
+  bool parallel() const { return interior_cells() >= 32768; }
   /// Smallest interior cell width over the active axes (m).
   double min_width() const;
 

@@ -25,11 +25,17 @@ InitialState make_initial_state(const FluidOptions& o, const std::optional<Shock
   }
   case InitialType::incident_shock: {
     if (!shock)
-      throw InputError("fluid.initial: type incident_shock needs a `shock:` block (waveform, front)");
+      throw InputError(
+          "fluid.initial: type incident_shock needs a `shock:` block (waveform, front)");
 #ifdef SHOCKFRAC_HAVE_INCIDENT_SHOCK
-    waveform::IncidentShock inc{waveform::make_waveform(shock->waveform), shock->front,
-                                shock->radial_profile, shock->incident_velocity,
-                                o.eos.gamma, o.eos.p_inf, o.ambient.rho, o.ambient.p};
+    waveform::IncidentShock inc{waveform::make_waveform(shock->waveform),
+                                shock->front,
+                                shock->radial_profile,
+                                shock->incident_velocity,
+                                o.eos.gamma,
+                                o.eos.p_inf,
+                                o.ambient.rho,
+                                o.ambient.p};
     const Geometry g = o.geometry;
     return [inc, g](const std::array<double, 3>& x) {
       const double r = g == Geometry::three_d ? std::hypot(x[1], x[2])

@@ -15,6 +15,7 @@ using InitialState = std::function<Primitive(const std::array<double, 3>&)>;
 
 /// The state of `initial` as a function of position (m). r = sqrt(y^2 + z^2) in 3D, y in
 /// axisymmetric and 2D, 0 in 1D. Throws InputError if incident_shock has no shock options.
-InitialState make_initial_state(const FluidOptions& options, const std::optional<ShockOptions>& shock);
+InitialState make_initial_state(const FluidOptions& options,
+                                const std::optional<ShockOptions>& shock);
 
 } // namespace shockfrac::fluid

@@ -40,7 +40,8 @@ struct Residual {
   }
   /// Adds the contribution of `flux` (global frame, per area and time, along +axis) through the
   /// lower (side -1) or upper (side +1) face of `cell`: dU/dt -= side * flux * A / V.
-  void add_face_flux(const Grid& grid, std::size_t cell, int axis, int side, const Conserved& flux) {
+  void add_face_flux(const Grid& grid, std::size_t cell, int axis, int side,
+                     const Conserved& flux) {
     const double w = -double(side) * grid.face_weight(axis, grid.coordinates(cell)[axis], side);
     add(cell, {w * flux.rho, w * flux.mx, w * flux.my, w * flux.mz, w * flux.E});
   }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "fluid/fluid_options.hpp"
+#include "fluid/simd.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,29 +11,37 @@
 namespace shockfrac::fluid {
 
 /// Limited slope of a cell from its backward and forward differences (same units as the data).
-template <Limiter L>
-inline double limited_slope(double back, double fwd) {
+/// T is double or a simd::vd of several cells.
+template <Limiter L, class T>
+inline T limited_slope(T back, T fwd) {
+  using namespace simd;
+  const T zero{};
   if constexpr (L == Limiter::none) {
-    return 0.0 * (back + fwd);
+    return zero * (back + fwd);
   } else if constexpr (L == Limiter::minmod) {
-    const double m = std::min(std::abs(back), std::abs(fwd));
-    return back * fwd > 0.0 ? std::copysign(m, back) : 0.0;
+    const T m = min_(abs_(back), abs_(fwd));
+    return select_(back * fwd > 0.0, select_(back > 0.0, m, -m), zero);
   } else if constexpr (L == Limiter::van_leer) {
-    const double prod = back * fwd;
-    return prod > 0.0 ? 2.0 * prod / (back + fwd) : 0.0;
+    // 2 a b / (a + b) where a b > 0, else 0; written without a division under a branch.
+    const T prod = max_(back * fwd, zero);
+    const T m = 2.0 * prod / (abs_(back) + abs_(fwd) + 1e-300);
+    return select_(back > 0.0, m, -m);
   } else {
-    const double m = std::min(2.0 * std::min(std::abs(back), std::abs(fwd)),
-                              0.5 * std::abs(back + fwd));
-    return back * fwd > 0.0 ? std::copysign(m, back) : 0.0;
+    const T m = min_(2.0 * min_(abs_(back), abs_(fwd)), 0.5 * abs_(back + fwd));
+    return select_(back * fwd > 0.0, select_(back > 0.0, m, -m), zero);
   }
 }
 
 inline double limited_slope(Limiter l, double back, double fwd) {
   switch (l) {
-  case Limiter::none: return limited_slope<Limiter::none>(back, fwd);
-  case Limiter::minmod: return limited_slope<Limiter::minmod>(back, fwd);
-  case Limiter::van_leer: return limited_slope<Limiter::van_leer>(back, fwd);
-  case Limiter::mc: return limited_slope<Limiter::mc>(back, fwd);
+  case Limiter::none:
+    return limited_slope<Limiter::none, double>(back, fwd);
+  case Limiter::minmod:
+    return limited_slope<Limiter::minmod, double>(back, fwd);
+  case Limiter::van_leer:
+    return limited_slope<Limiter::van_leer, double>(back, fwd);
+  case Limiter::mc:
+    return limited_slope<Limiter::mc, double>(back, fwd);
   }
   return 0.0;
 }

@@ -25,9 +25,9 @@ struct StiffenedGas {
 
 /// One-dimensional primitive state in a face-normal frame: density, normal velocity, pressure.
 struct State1D {
-  double rho = 0.0;  // kg/m3
-  double u = 0.0;    // m/s
-  double p = 0.0;    // Pa
+  double rho = 0.0; // kg/m3
+  double u = 0.0;   // m/s
+  double p = 0.0;   // Pa
 };
 
 /// Primitive state: density (kg/m3), velocity (m/s; x, y/r, z), pressure (Pa, absolute).

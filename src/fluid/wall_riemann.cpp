@@ -30,7 +30,7 @@ WallStar wall_riemann(const State1D& state, double u_w, const StiffenedGas& eos)
     return w;
   }
   const double c = eos.sound_speed(state.rho, state.p);
-  if (du == 0.0) return {state.p, state.rho, state.u - c, false};  // exactly the resting state
+  if (du == 0.0) return {state.p, state.rho, state.u - c, false}; // exactly the resting state
   const double bracket = 1.0 + 0.5 * (g - 1.0) / c * du;
   if (!(bracket > 0.0))
     throw NumericalError(fmt::format("wall Riemann problem: vacuum (cavitation) behind a wall "

@@ -8,10 +8,10 @@ namespace shockfrac::fluid {
 
 /// The state at the wall: pressure and density behind the reflected wave (velocity = u_w).
 struct WallStar {
-  double p = 0.0;           // Pa
-  double rho = 0.0;         // kg/m3
-  double wave_speed = 0.0;  // m/s: reflected shock speed, or the rarefaction's head speed
-  bool shock = false;       // compression (u > u_w): shock; else rarefaction
+  double p = 0.0;          // Pa
+  double rho = 0.0;        // kg/m3
+  double wave_speed = 0.0; // m/s: reflected shock speed, or the rarefaction's head speed
+  bool shock = false;      // compression (u > u_w): shock; else rarefaction
 };
 
 /// `state.u` is the fluid velocity along the normal pointing from the fluid into the wall,

@@ -25,13 +25,15 @@ void expect_flux_near(const Conserved& a, const Conserved& b, double rel) {
 TEST(Flux, ConsistentWithPhysicalFlux) {
   const Primitive states[] = {{1000, 0, 0, 0, 1e5}, {1010, 12, -3, 4, 2e7}, {990, -30, 5, 1, -4e6}};
   for (FluxScheme s : schemes)
-    for (const Primitive& q : states) expect_flux_near(numerical_flux(s, q, q, water), physical_flux(q, water), 1e-12);
+    for (const Primitive& q : states)
+      expect_flux_near(numerical_flux(s, q, q, water), physical_flux(q, water), 1e-12);
 }
 
 TEST(Flux, SupersonicUpwinding) {
   const StiffenedGas air{1.4, 0.0};
-  const Primitive l{1, 3, 0.1, 0, 1}, r{0.5, 2.5, 0.2, 0, 0.8};  // both supersonic to the right
-  for (FluxScheme s : schemes) expect_flux_near(numerical_flux(s, l, r, air), physical_flux(l, air), 1e-12);
+  const Primitive l{1, 3, 0.1, 0, 1}, r{0.5, 2.5, 0.2, 0, 0.8}; // both supersonic to the right
+  for (FluxScheme s : schemes)
+    expect_flux_near(numerical_flux(s, l, r, air), physical_flux(l, air), 1e-12);
 }
 
 TEST(Flux, StationaryContactIsExact) {
@@ -74,6 +76,6 @@ TEST(Limiter, Values) {
   for (Limiter l : {Limiter::minmod, Limiter::van_leer, Limiter::mc}) {
     EXPECT_EQ(limited_slope(l, 1, -1), 0.0);
     EXPECT_EQ(limited_slope(l, 0, 2), 0.0);
-    EXPECT_DOUBLE_EQ(limited_slope(l, 2, 2), 2.0);  // linear data reconstructed exactly
+    EXPECT_DOUBLE_EQ(limited_slope(l, 2, 2), 2.0); // linear data reconstructed exactly
   }
 }

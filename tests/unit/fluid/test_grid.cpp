@@ -32,7 +32,7 @@ std::string error_of(F&& f) {
 
 TEST(Grid, UniformAxisLandsOnBoundsWithSpacingAtMostH) {
   const auto n = axis_nodes(-1e-3, 2.05e-3, 0.1e-3, false, 0, 0, 1.08, 0);
-  ASSERT_EQ(n.size(), 32u);  // ceil(30.5) = 31 cells
+  ASSERT_EQ(n.size(), 32u); // ceil(30.5) = 31 cells
   EXPECT_EQ(n.front(), -1e-3);
   EXPECT_EQ(n.back(), 2.05e-3);
   for (std::size_t i = 1; i < n.size(); ++i) {
@@ -54,7 +54,7 @@ TEST(Grid, StretchedAxisGrowsGeometricallyAndLandsOnBounds) {
       EXPECT_NEAR(w, h, 1e-12);
       ++uniform;
     } else if (n[i] > 3e-3 + 1e-12 && n[i - 1] > 3e-3 + 1e-9) {
-      EXPECT_NEAR(w / (n[i - 1] - n[i - 2]), s, 1e-9);  // constant ratio outside the box
+      EXPECT_NEAR(w / (n[i - 1] - n[i - 2]), s, 1e-9); // constant ratio outside the box
     }
   }
   EXPECT_EQ(uniform, 50);
@@ -71,7 +71,7 @@ TEST(Grid, AxisymmetricMetrics) {
   const IndexBox b = g.interior();
   for (int j = b.lo[1]; j < b.hi[1]; ++j)
     for (int i = b.lo[0]; i < b.hi[0]; ++i) volume += g.volume(g.index(i, j, 0));
-  EXPECT_NEAR(volume, 2e-3 * 1e-3 * 1e-3 / 2, 1e-18);  // per radian: L R^2 / 2
+  EXPECT_NEAR(volume, 2e-3 * 1e-3 * 1e-3 / 2, 1e-18); // per radian: L R^2 / 2
   // Axis faces have zero area; upper radial face area r dx.
   const std::size_t axis_cell = g.index(gh[0], gh[1], 0);
   EXPECT_EQ(g.face_area(axis_cell, 1, -1), 0.0);
@@ -98,15 +98,28 @@ TEST(Grid, IndexingAndInactiveAxes) {
 }
 
 TEST(Grid, BadOptionsAreRefusedWithTheKey) {
-  EXPECT_NE(error_of([] { Grid(Geometry::one_d, box({0}, {1}, 0.0)); }).find("fluid.grid.h"), std::string::npos);
-  EXPECT_NE(error_of([] { Grid(Geometry::one_d, box({0}, {1}, -1e-3)); }).find("fluid.grid.h"), std::string::npos);
-  EXPECT_NE(error_of([] { Grid(Geometry::one_d, box({1}, {1}, 0.1)); }).find("fluid.grid.max"), std::string::npos);
-  EXPECT_NE(error_of([] { Grid(Geometry::two_d, box({0, 2}, {1, 1}, 0.1)); }).find("fluid.grid.max"), std::string::npos);
-  EXPECT_NE(error_of([] { Grid(Geometry::three_d, box({0, 0}, {1, 1}, 0.1)); }).find("fluid.grid.min"), std::string::npos);
-  EXPECT_NE(error_of([] { Grid(Geometry::axisymmetric, box({0, -1}, {1, 1}, 0.1)); }).find("radial"), std::string::npos);
+  EXPECT_NE(error_of([] { Grid(Geometry::one_d, box({0}, {1}, 0.0)); }).find("fluid.grid.h"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { Grid(Geometry::one_d, box({0}, {1}, -1e-3)); }).find("fluid.grid.h"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { Grid(Geometry::one_d, box({1}, {1}, 0.1)); }).find("fluid.grid.max"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              Grid(Geometry::two_d, box({0, 2}, {1, 1}, 0.1));
+            }).find("fluid.grid.max"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              Grid(Geometry::three_d, box({0, 0}, {1, 1}, 0.1));
+            }).find("fluid.grid.min"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              Grid(Geometry::axisymmetric, box({0, -1}, {1, 1}, 0.1));
+            }).find("radial"),
+            std::string::npos);
   GridOptions s = box({0}, {1}, 0.1);
   s.stretch = 0.9;
-  EXPECT_NE(error_of([&] { Grid(Geometry::one_d, s); }).find("fluid.grid.stretch"), std::string::npos);
+  EXPECT_NE(error_of([&] { Grid(Geometry::one_d, s); }).find("fluid.grid.stretch"),
+            std::string::npos);
 }
 
 TEST(FluidSolverOptions, UnstableCflRefused) {

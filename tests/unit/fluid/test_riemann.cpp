@@ -33,7 +33,12 @@ TEST(ExactRiemann, ToroAndWaterTable) {
       {"Toro 1 (Sod)", {1, 0, 1}, {0.125, 0, 0.1}, ideal, ideal, 0.30313, 0.927453},
       {"Toro 3", {1, 0, 1000}, {1, 0, 0.01}, ideal, ideal, 460.894, 19.5975},
       {"Toro 4 (book; verification.md 'Toro 5')",
-       {5.99924, 19.5975, 460.894}, {5.99242, -6.19633, 46.0950}, ideal, ideal, 1691.64, 8.68975},
+       {5.99924, 19.5975, 460.894},
+       {5.99242, -6.19633, 46.0950},
+       ideal,
+       ideal,
+       1691.64,
+       8.68975},
       {"water 100 MPa", {1000, 0, 1e8}, {1000, 0, 1e5}, water, water, 4.8728941e7, 32.255628},
       {"water 1 GPa", {1000, 0, 1e9}, {1000, 0, 1e5}, water, water, 4.3605894e8, 228.13554},
       {"water 1 GPa dense", {1100, 0, 1e9}, {1000, 0, 1e5}, water, water, 4.238954e8, 223.0971},
@@ -45,7 +50,8 @@ TEST(ExactRiemann, ToroAndWaterTable) {
     expect_rel(s.u_star, c.u_star, 1e-5, c.name);
   }
   // The table's rounding of Toro 4 (1691.65, 8.68977) is within 1e-5 too.
-  const RiemannSolution t4 = solve_riemann({5.99924, 19.5975, 460.894}, {5.99242, -6.19633, 46.0950}, ideal);
+  const RiemannSolution t4 =
+      solve_riemann({5.99924, 19.5975, 460.894}, {5.99242, -6.19633, 46.0950}, ideal);
   expect_rel(t4.p_star, 1691.65, 1e-5, "Toro 4 table");
   expect_rel(t4.u_star, 8.68977, 1e-5, "Toro 4 table");
 }
@@ -80,7 +86,8 @@ TEST(ExactRiemann, MirrorSymmetry) {
   };
   for (const Case& c : cases) {
     const RiemannSolution s = solve_riemann(c.l, c.r, c.el, c.er);
-    const RiemannSolution m = solve_riemann({c.r.rho, -c.r.u, c.r.p}, {c.l.rho, -c.l.u, c.l.p}, c.er, c.el);
+    const RiemannSolution m =
+        solve_riemann({c.r.rho, -c.r.u, c.r.p}, {c.l.rho, -c.l.u, c.l.p}, c.er, c.el);
     expect_rel(m.p_star, s.p_star, 1e-13, c.name);
     EXPECT_NEAR(m.u_star, -s.u_star, 1e-13 * (std::abs(s.u_star) + 1.0)) << c.name;
     for (double xi : {-3000.0, -1500.0, -700.0, -1.0, 0.5, 300.0, 1200.0, 2500.0}) {
@@ -112,13 +119,11 @@ TEST(WallRiemann, VerificationTable) {
   struct Row {
     double uw, p, rho, speed;
   };
-  const Row rows[] = {{-100, 1.63895068e8, 1065.02159, -1637.951},
-                      {-10, 1.47696833e7, 1006.86357, -1466.968},
-                      {-1, 1.55084010e6, 1000.68973, -1450.840},
-                      {1, -1.34727941e6, 999.309525, 0},
-                      {10, -1.42130006e7, 993.061467, 0},
-                      {100, -1.27427062e8, 926.876386, 0},
-                      {500, -3.40982315e8, 432.044239, 0}};
+  const Row rows[] = {
+      {-100, 1.63895068e8, 1065.02159, -1637.951}, {-10, 1.47696833e7, 1006.86357, -1466.968},
+      {-1, 1.55084010e6, 1000.68973, -1450.840},   {1, -1.34727941e6, 999.309525, 0},
+      {10, -1.42130006e7, 993.061467, 0},          {100, -1.27427062e8, 926.876386, 0},
+      {500, -3.40982315e8, 432.044239, 0}};
   for (const Row& r : rows) {
     const WallStar w = wall_riemann({1000, 0, 1e5}, r.uw, water);
     expect_rel(w.p, r.p, 1e-8, "p*");
@@ -142,7 +147,8 @@ TEST(WallRiemann, EqualsTwoSidedMirrorProblem) {
     for (double uw : {-150.0, -10.0, -0.3, 0.0, 0.4, 9.0, 120.0}) {
       const WallStar w = wall_riemann(s, uw, water);
       const RiemannSolution two = solve_riemann(s, {s.rho, 2 * uw - s.u, s.p}, water);
-      EXPECT_NEAR(w.p, two.p_star, 1e-10 * (std::abs(two.p_star) + water.p_inf)) << s.u << " " << uw;
+      EXPECT_NEAR(w.p, two.p_star, 1e-10 * (std::abs(two.p_star) + water.p_inf))
+          << s.u << " " << uw;
       EXPECT_NEAR(two.u_star, uw, 1e-10 * (std::abs(uw) + 1.0));
       expect_rel(w.rho, two.rho_star_left, 1e-10, "rho*");
       EXPECT_EQ(w.shock, two.left_shock);

@@ -1,0 +1,77 @@
+// Residual + Runge-Kutta stage cost of the fluid solver (HLLC, MUSCL van Leer, RK4) on a 3D box
+// of 128^3 cells and an axisymmetric box of 1000 x 500, with 1 and 2 threads. Counter
+// core_ns_per_cell_stage = wall time x threads / (cells x stages).
+#include "fluid/fluid_solver.hpp"
+
+#include <benchmark/benchmark.h>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <omp.h>
+
+using namespace shockfrac;
+using namespace shockfrac::fluid;
+
+namespace {
+
+double process_cpu_ns() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e9 + double(t.tv_nsec);
+}
+
+FluidOptions box(Geometry g, std::vector<double> max, double h) {
+  FluidOptions o;
+  o.geometry = g;
+  o.grid.min.assign(max.size(), 0.0);
+  o.grid.max = std::move(max);
+  o.grid.h = h;
+  o.initial.type = InitialType::ambient;
+  return o;
+}
+
+void run(benchmark::State& state, const FluidOptions& o) {
+  const int threads = int(state.range(0));
+  omp_set_num_threads(threads);
+  FluidSolver s(o, std::nullopt);
+  // A pressure bump and a step so that the kernels see varied data.
+  s.set_state([](const std::array<double, 3>& x) {
+    const double r2 = (x[0] - 2e-3) * (x[0] - 2e-3) + x[1] * x[1] + x[2] * x[2];
+    const double p = 1e5 + 2e7 * std::exp(-r2 / 1e-6) + (x[0] < 1e-3 ? 5e6 : 0.0);
+    return Primitive{1000.0 * std::pow((p + 343e6) / (1e5 + 343e6), 1 / 6.12), 0, 0, 0, p};
+  });
+  const double dt = 0.5 * s.stable_dt();
+  s.advance(dt); // warm-up: first touch, workspaces
+  double ns = 0;
+  const double cpu0 = process_cpu_ns();
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    s.advance(dt);
+    const auto t1 = std::chrono::steady_clock::now();
+    ns += std::chrono::duration<double, std::nano>(t1 - t0).count();
+  }
+  const double cpu = process_cpu_ns() - cpu0;
+  const double cell_stages = double(state.iterations()) * double(s.cells()) * s.stages_per_step();
+  state.counters["core_ns_per_cell_stage"] = ns * threads / cell_stages;
+  // CPU time of all threads per cell-stage: the same figure, less sensitive to a shared machine.
+  state.counters["cpu_ns_per_cell_stage"] = cpu / cell_stages;
+  state.counters["cells"] = double(s.cells());
+  state.counters["threads"] = threads;
+}
+
+void BM_Stage3D(benchmark::State& state) {
+  run(state, box(Geometry::three_d, {6.4e-3, 6.4e-3, 6.4e-3}, 0.05e-3));
+}
+void BM_StageAxisymmetric(benchmark::State& state) {
+  run(state, box(Geometry::axisymmetric, {50e-3, 25e-3}, 0.05e-3));
+}
+
+} // namespace
+
+BENCHMARK(BM_Stage3D)->Arg(1)->Arg(2)->Iterations(4)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StageAxisymmetric)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(4)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
