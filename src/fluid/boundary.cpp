@@ -1,6 +1,7 @@
 // Ghost-cell boundary conditions on the primitive fields.
 #include "fluid/boundary.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace shockfrac::fluid {
@@ -21,21 +22,27 @@ SideConditions resolve_sides(Geometry geometry, const BoundaryOptions& options) 
 namespace {
 
 // Ghost state for the far field from the interior cell next to the boundary; `sign` is the
-// outward direction along `axis`.
+// outward direction along `axis`. Isentropic Riemann invariants J = u_n +- 2 c / (gamma - 1): the
+// outgoing one from inside, the incoming one of the ambient state at rest; entropy and tangential
+// velocity from inside (from the ambient on inflow).
 Primitive characteristic_ghost(const Primitive& in, const Primitive& ambient,
                                const StiffenedGas& eos, int axis, double sign) {
+  const double g = eos.gamma, k = 2.0 / (g - 1.0);
   const double vel[3] = {in.u, in.v, in.w};
   const double un = sign * vel[axis];
   const double c = eos.sound_speed(in.rho, in.p);
-  const double z = in.rho * c;
-  const double outgoing = in.p + z * un;
-  const double incoming = ambient.p; // ambient at rest: p - Z u_n = p_ambient
-  const double p = 0.5 * (outgoing + incoming);
-  const double ung = (outgoing - incoming) / (2.0 * z);
-  double g[3] = {in.u, in.v, in.w};
-  if (un < 0.0) g[0] = g[1] = g[2] = 0.0; // inflow: tangential velocity of the ambient
-  g[axis] = sign * ung;
-  return {in.rho + (p - in.p) / (c * c), g[0], g[1], g[2], p};
+  const double c_amb = eos.sound_speed(ambient.rho, ambient.p);
+  const double outgoing = un + k * c;
+  const double incoming = -k * c_amb;
+  const double ung = 0.5 * (outgoing + incoming);
+  const double cg = std::max(0.25 * (g - 1.0) * (outgoing - incoming), 1e-3 * c);
+  const double ratio = cg / c;
+  const double rho = in.rho * std::pow(ratio, k);
+  const double p = (in.p + eos.p_inf) * std::pow(ratio, g * k) - eos.p_inf;
+  double v[3] = {in.u, in.v, in.w};
+  if (ung < 0.0) v[0] = v[1] = v[2] = 0.0; // inflow: tangential velocity of the ambient
+  v[axis] = sign * ung;
+  return {rho, v[0], v[1], v[2], p};
 }
 
 } // namespace

@@ -1,6 +1,6 @@
 // Boundary conditions as ghost-cell primitive states (physics.md 3.1): slip wall / symmetry
 // (mirror, normal velocity reversed), zero-gradient outflow, and a non-reflecting characteristic
-// far field (outgoing acoustic invariant p + Z u_n from inside, incoming p - Z u_n from ambient).
+// far field (outgoing Riemann invariant u_n + 2c/(gamma-1) from inside, incoming from ambient).
 #pragma once
 
 #include "fluid/fields.hpp"
