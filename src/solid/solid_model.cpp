@@ -289,6 +289,27 @@ void SolidModel::set_uniform_pressure(std::string_view face_tag, double p) {
   m.assemble_external_force();
 }
 
+void SolidModel::add_roller(std::string_view face_tag) {
+  auto& m = *impl_;
+  const auto tag = parse_face_tag(face_tag);
+  if (!tag) throw InputError(fmt::format("solid: roller on unknown faces '{}'", face_tag));
+  const int npf = nodes_per_face(m.mesh.type);
+  for (const auto& f : m.mesh.faces) {
+    if (f.tag != *tag) continue;
+    const auto face = make_face(m.mesh, f.element, f.local, f.tag);
+    int c = 0;
+    for (int k = 1; k < 3; ++k)
+      if (std::abs(face.normal[k]) > std::abs(face.normal[c])) c = k;
+    if (std::abs(std::abs(face.normal[c]) - 1.0) > 1e-9)
+      throw InputError(
+          fmt::format("solid: a roller needs axis-aligned faces; '{}' is not", face_tag));
+    for (int a = 0; a < npf; ++a) {
+      m.inv_mass[f.nodes[a] * m.nc + c] = 0.0;
+      m.v[f.nodes[a] * m.nc + c] = 0.0;
+    }
+  }
+}
+
 std::span<const double> SolidModel::external_force() const {
   return impl_->fext;
 }

@@ -67,6 +67,9 @@ public:
   void set_face_pressure(std::span<const double> p_at_gauss_points);
   /// Pa on the faces tagged `face_tag` (proximal | distal | lateral | wetted = all), 0 elsewhere.
   void set_uniform_pressure(std::string_view face_tag, double p);
+  /// A roller: zero normal displacement on the (planar, axis-aligned) faces tagged `face_tag`,
+  /// e.g. lateral in axisymmetry for a uniaxial-strain column. InputError for curved faces.
+  void add_roller(std::string_view face_tag);
   std::span<const double> external_force() const; // N per dof (components() per node)
   std::vector<double> internal_force() const;     // N per dof, at time()
 
