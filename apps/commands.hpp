@@ -10,5 +10,6 @@ void add_run_command(CLI::App& app);
 void add_check_command(CLI::App& app);
 void add_study_command(CLI::App& app);
 void add_waveform_command(CLI::App& app);
+void add_mesh_command(CLI::App& app);
 
 } // namespace shockfrac::app

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   shockfrac::app::add_check_command(app);
   shockfrac::app::add_study_command(app);
   shockfrac::app::add_waveform_command(app);
+  shockfrac::app::add_mesh_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
