@@ -3,6 +3,7 @@
 #include "solid/solid_model.hpp"
 
 #include <benchmark/benchmark.h>
+#include <chrono>
 #include <omp.h>
 
 using namespace shockfrac;
@@ -29,12 +30,15 @@ void step(benchmark::State& state, Geometry g) {
   auto& m = model(g);
   const double dt = m.stable_dt();
   m.step(dt); // buffers for this thread count
+  const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : state) m.step(dt);
-  const double steps = static_cast<double>(state.iterations());
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double work = static_cast<double>(state.iterations()) * static_cast<double>(m.elements());
   state.counters["elements"] = static_cast<double>(m.elements());
-  state.counters["core_ns_per_element_step"] =
-      benchmark::Counter(steps * static_cast<double>(m.elements()) / threads,
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  // core_ns: process CPU time (all threads) per element-step; wall_core_ns: wall x threads.
+  state.counters["core_ns"] =
+      benchmark::Counter(work, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["wall_core_ns"] = 1e9 * wall * threads / work;
 }
 
 void BM_SolidStepTet4(benchmark::State& s) {
@@ -46,5 +50,9 @@ void BM_SolidStepAxiTri3(benchmark::State& s) {
 
 } // namespace
 
-BENCHMARK(BM_SolidStepTet4)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SolidStepAxiTri3)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SolidStepTet4)->Arg(1)->Arg(2)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SolidStepAxiTri3)
+    ->Arg(1)
+    ->Arg(2)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);

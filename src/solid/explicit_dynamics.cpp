@@ -30,11 +30,12 @@ struct Kernel<ElementType::tet4> {
     std::array<double, 12> u;
     for (int a = 0; a < 4; ++a)
       for (int k = 0; k < 3; ++k) u[3 * a + k] = m.u[3 * n[a] + k];
-    const auto& g = m.tet[e];
-    const Sym6 eps = tet4_strain(g.g, u);
+    const double volume = m.tet_packed[e][9];
+    const std::array<double, 12> g = m.tet_gradients(e);
+    const Sym6 eps = tet4_strain(g, u);
     const Sym6 s = hooke(eps, lam, mu);
-    energy += 0.5 * g.volume * contract(s, eps);
-    if (want_force) f = tet4_force(g.g, g.volume, s);
+    energy += 0.5 * volume * contract(s, eps);
+    if (want_force) f = tet4_force(g, volume, s);
     return s;
   }
   static double sigma1(const Sym6& s) { return max_principal(s); }
@@ -76,6 +77,8 @@ struct Kernel<ElementType::bar2> {
   static double sigma1(const Sym6& s) { return std::max(s[0], s[1]); }
 };
 
+constexpr std::ptrdiff_t parallel_min_elements = 16384;
+
 template <ElementType T>
 void element_loop(SolidModel::Impl& m, double dt) {
   using K = Kernel<T>;
@@ -83,9 +86,9 @@ void element_loop(SolidModel::Impl& m, double dt) {
   const bool damage = m.material.damage.enabled && dt > 0.0;
   const double threshold =
       damage ? m.material.damage.sigma_star : std::numeric_limits<double>::infinity();
-  const double t_end = m.time;
   const auto ne = static_cast<std::ptrdiff_t>(m.mesh.elements());
-  const int nt = static_cast<int>(m.fint.size());
+  // Small meshes run on one thread: a fork/join costs more than their work.
+  const int nt = ne >= parallel_min_elements ? static_cast<int>(m.fint.size()) : 1;
   const std::uint32_t* conn = m.mesh.connectivity.data();
 #pragma omp parallel num_threads(nt)
   {
@@ -105,7 +108,7 @@ void element_loop(SolidModel::Impl& m, double dt) {
       if (max_principal_may_exceed(s, std::min(threshold, s1max))) {
         const double s1 = K::sigma1(s);
         if (s1 > s1max) s1max = s1, s1e = static_cast<std::uint32_t>(e);
-        if (damage && m.material.advance_damage(st, s1, dt, t_end)) {
+        if (damage && m.material.advance_damage(st, s1, dt)) {
           sc.eroded.push_back(static_cast<std::uint32_t>(e));
           continue;
         }
@@ -151,12 +154,13 @@ void SolidModel::Impl::element_pass(double dt) {
 
 void SolidModel::Impl::node_pass(double dt, double dt_mid) {
   const auto ndof = static_cast<std::ptrdiff_t>(u.size());
+  const bool small = static_cast<std::ptrdiff_t>(mesh.elements()) < parallel_min_elements;
   const int nt = static_cast<int>(fint.size());
   double* pu = u.data();
   double* pv = v.data();
   const double* pm = inv_mass.data();
   const double* pe = fext.data();
-  if (nt == 1) {
+  if (nt == 1 || small) { // small meshes: only buffer 0 is ever written
     double* f = fint[0].data();
 #pragma omp simd
     for (std::ptrdiff_t d = 0; d < ndof; ++d) {

@@ -52,13 +52,10 @@ struct ElasticDamageMaterial {
   double c_bar() const { return std::sqrt(E0 / rho); }
 
   /// Advances the damage of one intact element over dt at sigma1; returns true when it erodes.
-  bool advance_damage(State& st, double sigma1, double dt, double t_end) const {
+  bool advance_damage(State& st, double sigma1, double dt) const {
     if (!damage.enabled || st.eroded || sigma1 <= damage.sigma_star) return false;
     st.D = std::min(1.0, st.D + dt * damage.rate(sigma1));
-    if (st.D >= damage.D_c) {
-      st.eroded = true;
-      st.eroded_time = t_end;
-    }
+    st.eroded = st.D >= damage.D_c;
     return st.eroded;
   }
 };

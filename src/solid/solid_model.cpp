@@ -73,7 +73,7 @@ SolidModel::SolidModel(Mesh mesh, const SolidOptions& options) : impl_(std::make
   auto xs = [&](std::size_t e, int a) { return m.mesh.nodes[m.mesh.node(e, a)]; };
   switch (m.mesh.type) {
   case ElementType::tet4:
-    m.tet.resize(ne);
+    m.tet_packed.resize(ne);
     break;
   case ElementType::tri3:
     m.tri.resize(ne);
@@ -88,15 +88,16 @@ SolidModel::SolidModel(Mesh mesh, const SolidOptions& options) : impl_(std::make
     switch (m.mesh.type) {
     case ElementType::tet4: {
       const std::array<Vec3, 4> x{xs(e, 0), xs(e, 1), xs(e, 2), xs(e, 3)};
-      m.tet[e] = tet4_geometry(x);
-      const double V = m.tet[e].volume;
+      const auto geo = tet4_geometry(x);
+      const double V = geo.volume;
+      for (int k = 0; k < 9; ++k) m.tet_packed[e][k] = geo.g[3 + k];
+      m.tet_packed[e][9] = V;
       m.element_volume[e] = V;
       for (int a = 0; a < 4; ++a) m.element_mass[4 * e + a] = rho * V / 4.0;
-      omega2[e] = tet4_max_omega2(m.tet[e], lam, mu, rho);
+      omega2[e] = tet4_max_omega2(geo, lam, mu, rho);
       double gmax = 0.0; // |grad N_a| = area_a / (3 V): smallest altitude = 1 / max |grad N|
       for (int a = 0; a < 4; ++a)
-        gmax = std::max(
-            gmax, std::hypot(m.tet[e].g[3 * a], m.tet[e].g[3 * a + 1], m.tet[e].g[3 * a + 2]));
+        gmax = std::max(gmax, std::hypot(geo.g[3 * a], geo.g[3 * a + 1], geo.g[3 * a + 2]));
       size[e] = 1.0 / gmax;
       break;
     }
@@ -187,6 +188,16 @@ Vec3 SolidModel::Impl::centroid(std::size_t e) const {
   return c;
 }
 
+std::array<double, 12> SolidModel::Impl::tet_gradients(std::size_t e) const {
+  const auto& c = tet_packed[e];
+  std::array<double, 12> g;
+  for (int k = 0; k < 3; ++k) {
+    g[3 + k] = c[k], g[6 + k] = c[3 + k], g[9 + k] = c[6 + k];
+    g[k] = -(c[k] + c[3 + k] + c[6 + k]);
+  }
+  return g;
+}
+
 Sym6 SolidModel::Impl::element_stress(std::size_t e) const {
   if (states[e].eroded) return {};
   const double k = material.stiffness_factor(states[e]);
@@ -196,7 +207,7 @@ Sym6 SolidModel::Impl::element_stress(std::size_t e) const {
     std::array<double, 12> ue;
     for (int a = 0; a < 4; ++a)
       for (int c = 0; c < 3; ++c) ue[3 * a + c] = u[3 * mesh.node(e, a) + c];
-    return hooke(tet4_strain(tet[e].g, ue), lam, mu);
+    return hooke(tet4_strain(tet_gradients(e), ue), lam, mu);
   }
   case ElementType::tri3: {
     std::array<double, 6> ue;

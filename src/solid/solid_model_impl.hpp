@@ -14,7 +14,7 @@ struct SolidModel::Impl {
   int nc = 3; // components per node
 
   // Per element (only the vector of the mesh's type is filled).
-  std::vector<Tet4Geometry> tet;
+  std::vector<std::array<double, 10>> tet_packed; // grad N_1..N_3 (grad N_0 = -sum) and volume
   std::vector<AxiTri3Geometry> tri;
   std::vector<double> bar_inv_length; // 1/m
   std::vector<double> element_mass;   // kg per element node (nodes_per_element per element)
@@ -52,6 +52,7 @@ struct SolidModel::Impl {
   void set_threads(int n);
   double internal_force(std::size_t dof) const;
   Sym6 element_stress(std::size_t e) const;
+  std::array<double, 12> tet_gradients(std::size_t e) const;
   Vec3 centroid(std::size_t e) const;
   void rebuild_surface();
   void assemble_external_force();

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <gtest/gtest.h>
+#include <omp.h>
 
 using namespace shockfrac;
 using namespace shockfrac::solid;
@@ -166,4 +167,25 @@ TEST(SolidDamage, UnstableStepIsRefused) {
   bad = o;
   bad.element = AxisymmetricElement::quad4;
   EXPECT_THROW(SolidModel(bad, Geometry::axisymmetric), InputError);
+}
+
+TEST(SolidDamage, ThreadCountDoesNotChangeTheResult) {
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    SolidModel m(axisymmetric_rectangle(4e-3, 4e-3, 120, 120), SolidOptions{});
+    EXPECT_GE(m.elements(), 16384u); // above the parallel threshold
+    for (int n = 0; n < 40; ++n) {
+      m.set_uniform_pressure("proximal", 60e6 * std::sin(n * 0.1));
+      m.step(m.stable_dt());
+    }
+    omp_set_num_threads(1);
+    return std::vector<double>(m.displacements().begin(), m.displacements().end());
+  };
+  const auto a = run(1), b = run(2);
+  ASSERT_EQ(a.size(), b.size());
+  double umax = 0.0, diff = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    umax = std::max(umax, std::abs(a[i])), diff = std::max(diff, std::abs(a[i] - b[i]));
+  EXPECT_GT(umax, 0.0);
+  EXPECT_LT(diff, 1e-10 * umax);
 }
