@@ -1,0 +1,58 @@
+// Core-ns per element per explicit solid step (internal force, stress, sigma_1 screening, damage,
+// central-difference update) for tet4 (3D slice) and the axisymmetric tri3, 1 and 2 threads.
+#include "solid/solid_model.hpp"
+
+#include <benchmark/benchmark.h>
+#include <chrono>
+#include <omp.h>
+
+using namespace shockfrac;
+using namespace shockfrac::solid;
+
+namespace {
+
+SolidModel& model(Geometry g) {
+  static auto make = [](Geometry geo, double h) {
+    SolidOptions o;
+    o.body.length = 4e-3, o.body.diameter = 4e-3, o.h = h;
+    SolidModel m(o, geo);
+    m.set_uniform_pressure("proximal", 20e6);
+    return m;
+  };
+  static SolidModel tet = make(Geometry::three_d, 0.08e-3);
+  static SolidModel tri = make(Geometry::axisymmetric, 0.008e-3);
+  return g == Geometry::three_d ? tet : tri;
+}
+
+void step(benchmark::State& state, Geometry g) {
+  const int threads = static_cast<int>(state.range(0));
+  omp_set_num_threads(threads);
+  auto& m = model(g);
+  const double dt = m.stable_dt();
+  m.step(dt); // buffers for this thread count
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state) m.step(dt);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double work = static_cast<double>(state.iterations()) * static_cast<double>(m.elements());
+  state.counters["elements"] = static_cast<double>(m.elements());
+  // core_ns: process CPU time (all threads) per element-step; wall_core_ns: wall x threads.
+  state.counters["core_ns"] =
+      benchmark::Counter(work, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["wall_core_ns"] = 1e9 * wall * threads / work;
+}
+
+void BM_SolidStepTet4(benchmark::State& s) {
+  step(s, Geometry::three_d);
+}
+void BM_SolidStepAxiTri3(benchmark::State& s) {
+  step(s, Geometry::axisymmetric);
+}
+
+} // namespace
+
+BENCHMARK(BM_SolidStepTet4)->Arg(1)->Arg(2)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SolidStepAxiTri3)
+    ->Arg(1)
+    ->Arg(2)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
