@@ -22,18 +22,18 @@ std::vector<InterfaceStar> interface_stars(const Intersector& x, const fluid::Fl
     cf.u_wall = v[0] * n[0] + v[1] * n[1] + v[2] * n[2];
     WallState s;
     wall_star({q.rho, {q.u, q.v, q.w}, q.p}, cf, gas, &s);
-    out.push_back({f.hit.point, n, s.p});
+    const double c = std::sqrt(gas.gamma * (s.p + gas.p_inf) / s.rho);
+    out.push_back({f.hit.point, n, s.p, s.rho * c});
   }
   return out;
 }
 
-std::vector<double> gauss_pressures(std::span<const solid::SurfaceFace> faces,
-                                    std::span<const InterfaceStar> stars, double bin,
-                                    double p_reference) {
+GaussLoads gauss_loads(std::span<const solid::SurfaceFace> faces,
+                       std::span<const InterfaceStar> stars, double bin, double p_reference) {
   std::size_t total = 0;
   for (const auto& f : faces) total = std::max<std::size_t>(total, f.first_gauss + f.n_gauss);
-  std::vector<double> p(total, 0.0);
-  if (stars.empty()) return p;
+  GaussLoads out{std::vector<double>(total, 0.0), std::vector<double>(total, 0.0)};
+  if (stars.empty()) return out;
   auto key = [bin](const Vec3& x, int dx, int dy, int dz) {
     const auto i = std::int64_t(std::floor(x[0] / bin)) + dx;
     const auto j = std::int64_t(std::floor(x[1] / bin)) + dy;
@@ -47,7 +47,7 @@ std::vector<double> gauss_pressures(std::span<const solid::SurfaceFace> faces,
   for (const auto& f : faces) {
     for (int g = 0; g < f.n_gauss; ++g) {
       const Vec3& x = f.gauss[g].x;
-      double wsum = 0.0, psum = 0.0;
+      double wsum = 0.0, psum = 0.0, zsum = 0.0;
       for (int ring = 1; ring <= 8 && wsum == 0.0; ring *= 2) {
         const double r2 = std::pow(ring * bin, 2);
         for (int dz = -ring; dz <= ring; ++dz)
@@ -66,13 +66,23 @@ std::vector<double> gauss_pressures(std::span<const solid::SurfaceFace> faces,
                 const double w = 1.0 / (d2 + eps2);
                 wsum += w;
                 psum += w * st.p;
+                zsum += w * st.impedance;
               }
             }
       }
-      p[f.first_gauss + g] = wsum > 0.0 ? psum / wsum - p_reference : 0.0;
+      if (wsum > 0.0) {
+        out.p[f.first_gauss + g] = psum / wsum - p_reference;
+        out.impedance[f.first_gauss + g] = zsum / wsum;
+      }
     }
   }
-  return p;
+  return out;
+}
+
+std::vector<double> gauss_pressures(std::span<const solid::SurfaceFace> faces,
+                                    std::span<const InterfaceStar> stars, double bin,
+                                    double p_reference) {
+  return gauss_loads(faces, stars, bin, p_reference).p;
 }
 
 } // namespace shockfrac::coupling

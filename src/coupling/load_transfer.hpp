@@ -13,11 +13,14 @@
 
 namespace shockfrac::coupling {
 
-/// Star pressure p* (Pa, absolute) at a crossing, with its point and outward normal.
+/// Star pressure p* (Pa, absolute) at a crossing, with its point and outward normal, and the
+/// acoustic impedance rho* c* (kg/(m^2 s)) of the star state: dp*/du_wall to first order, the
+/// response of the load to the wall's own velocity.
 struct InterfaceStar {
   Vec3 point{};
   Vec3 normal{};
   double p = 0.0;
+  double impedance = 0.0;
 };
 
 /// The stars of every matched interface face from the fluid's current cell states, with the wall
@@ -25,8 +28,16 @@ struct InterfaceStar {
 std::vector<InterfaceStar> interface_stars(const Intersector& x, const fluid::FluidSolver& fluid,
                                            const Surface& motion);
 
-/// Pressure (Pa, minus `p_reference`) at every Gauss point of `faces`, in face order
-/// (face.first_gauss + g). `bin` (m): the search radius step, about the fluid cell size.
+/// Pressure (Pa, minus `p_reference`) and impedance (kg/(m^2 s)) at every Gauss point of
+/// `faces`, in face order (face.first_gauss + g); 0 where no star is near.
+struct GaussLoads {
+  std::vector<double> p;
+  std::vector<double> impedance;
+};
+/// `bin` (m): the search radius step, about the fluid cell size.
+GaussLoads gauss_loads(std::span<const solid::SurfaceFace> faces,
+                       std::span<const InterfaceStar> stars, double bin, double p_reference);
+/// The pressures of gauss_loads alone.
 std::vector<double> gauss_pressures(std::span<const solid::SurfaceFace> faces,
                                     std::span<const InterfaceStar> stars, double bin,
                                     double p_reference);

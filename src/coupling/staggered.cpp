@@ -3,6 +3,8 @@
 
 #include "coupling/load_transfer.hpp"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 
@@ -10,6 +12,25 @@ namespace shockfrac::coupling {
 
 namespace {
 constexpr bool predict_wall_velocity = false;
+// Normal velocity (along each face's outward normal) at every Gauss point, from nodal velocities.
+std::vector<double> gauss_normal_velocity(std::span<const solid::SurfaceFace> faces,
+                                          std::span<const double> v, int nc) {
+  std::size_t total = 0;
+  for (const auto& f : faces) total = std::max<std::size_t>(total, f.first_gauss + f.n_gauss);
+  std::vector<double> out(total, 0.0);
+  for (const auto& f : faces) {
+    std::array<double, 3> vn{};
+    for (int a = 0; a < f.n_nodes; ++a)
+      for (int c = 0; c < nc; ++c) vn[a] += v[std::size_t(f.nodes[a]) * nc + c] * f.normal[c];
+    for (int g = 0; g < f.n_gauss; ++g) {
+      double s = 0.0;
+      for (int a = 0; a < f.n_nodes; ++a) s += f.gauss[g].shape[a] * vn[a];
+      out[f.first_gauss + g] = s;
+    }
+  }
+  return out;
+}
+
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -24,39 +45,50 @@ StaggeredIntegrator::StaggeredIntegrator(fluid::FluidSolver& fluid, solid::Solid
   const SolidSurface s = make_surface(solid_, solid_.displacements(), solid_.velocities());
   x_->search(s.surface);
   fluid_.set_active(x_->active());
-  transfer_loads(s.surface);
+  transfer_loads(s.surface, solid_.velocities());
   v_mid_prev_.assign(solid_.velocities().begin(), solid_.velocities().end());
 }
 
-void StaggeredIntegrator::transfer_loads(const Surface& motion) {
+void StaggeredIntegrator::transfer_loads(const Surface& motion, std::span<const double> v) {
   const double t0 = now();
   const auto stars = interface_stars(*x_, fluid_, motion);
-  p_now_ = gauss_pressures(solid_.wetted_faces(), stars, bin_, fluid_.options().ambient.p);
+  GaussLoads g = gauss_loads(solid_.wetted_faces(), stars, bin_, fluid_.options().ambient.p);
+  const auto w = gauss_normal_velocity(solid_.wetted_faces(), v, solid_.components());
+  p_now_ = std::move(g.p);
+  z_now_ = std::move(g.impedance);
+  q_now_.resize(p_now_.size());
+  for (std::size_t i = 0; i < p_now_.size(); ++i) q_now_[i] = p_now_[i] - z_now_[i] * w[i];
   times_.load_transfer += now() - t0;
 }
 
 void StaggeredIntegrator::step(double dt) {
-  // 1. Solid t^n -> t^(n+1), sub-cycled, load extrapolated from p^(n-1), p^n.
+  // 1. Solid t^n -> t^(n+1), sub-cycled: load q (extrapolated) + Z* u_n (current velocity).
   double t0 = now();
   const std::vector<double> u_n(solid_.displacements().begin(), solid_.displacements().end());
   substeps_ = std::max(1, int(std::ceil(dt / solid_.stable_dt() * (1.0 - 1e-12))));
   const double ds = dt / substeps_;
   bool topology = false;
-  const bool extrapolate = have_prev_ && p_prev_.size() == p_now_.size();
+  const bool extrapolate =
+      options_.extrapolate_load && have_prev_ && q_prev_.size() == q_now_.size() && dt_prev_ > 0.0;
   std::vector<double> p(p_now_.size());
   for (int k = 0; k < substeps_; ++k) {
-    const double tau = k * ds; // load at the sub-step's displacement level
     if (solid_.gauss_points() == p_now_.size()) {
-      const double a = extrapolate ? tau / dt_prev_ : 0.0;
-      for (std::size_t g = 0; g < p.size(); ++g)
-        p[g] = extrapolate ? p_now_[g] + a * (p_now_[g] - p_prev_[g]) : p_now_[g];
+      const double a = extrapolate ? k * ds / dt_prev_ : 0.0; // load at the sub-step's u level
+      const auto w =
+          gauss_normal_velocity(solid_.wetted_faces(), solid_.velocities(), solid_.components());
+      for (std::size_t g = 0; g < p.size(); ++g) {
+        const double q = extrapolate ? q_now_[g] + a * (q_now_[g] - q_prev_[g]) : q_now_[g];
+        p[g] = q + z_now_[g] * w[g];
+      }
       solid_.set_face_pressure(p);
     }
     const solid::StepReport r = solid_.step(ds);
     ++solid_steps_;
     if (r.topology_changed) {
       topology = true;
-      transfer_loads(make_surface(solid_, solid_.displacements(), solid_.velocities()).surface);
+      transfer_loads(make_surface(solid_, solid_.displacements(), solid_.velocities()).surface,
+                     solid_.velocities());
+      q_prev_.clear();
       p.assign(p_now_.size(), 0.0);
       solid_.set_face_pressure(p_now_);
     }
@@ -86,8 +118,8 @@ void StaggeredIntegrator::step(double dt) {
     const double c = 0.5 * dt / (0.5 * (dt + dt_prev_));
     for (std::size_t i = 0; i < v_pred.size(); ++i) v_pred[i] += c * (v_mid[i] - v_mid_prev_[i]);
   }
-  p_prev_ = p_now_;
-  transfer_loads(make_surface(solid_, u1, v_pred).surface);
+  q_prev_ = q_now_;
+  transfer_loads(make_surface(solid_, u1, v_pred).surface, v_pred);
   v_mid_prev_ = std::move(v_mid);
   dt_prev_ = dt;
   have_prev_ = true;

@@ -1,9 +1,13 @@
 // The staggered explicit-explicit fluid-solid integrator (physics.md 3.5). Solid displacements
 // live at fluid levels t^n, solid velocities at t^(n+1/2). One coupled step of size dt:
 //   1. solid t^n -> t^(n+1) (central difference, sub-cycled into the fewest equal sub-steps not
-//      above the solid's stable step) under the fluid load p^n, extrapolated linearly in time
-//      from p^(n-1), p^n across sub-steps: this is the velocity update t^(n-1/2) -> t^(n+1/2)
-//      loaded by the fluid pressure at t^n;
+//      above the solid's stable step) under the fluid load p^n: this is the velocity update
+//      t^(n-1/2) -> t^(n+1/2) loaded by the fluid pressure at t^n. Across sub-steps the load is
+//      split as p* = q + Z* u_n (u_n: the wall's normal velocity, Z* = rho* c*): the incoming
+//      part q is extrapolated linearly from q^(n-1), q^n, the wall's own response Z* u_n is
+//      re-evaluated with the solid's current velocity every sub-step. (Holding or extrapolating
+//      p* itself over sub-steps lags the fluid's radiation damping by a fluid step, which drives
+//      an odd-even instability of the wetted nodes.) With one sub-step this is exactly p^n;
 //   2. intersector refresh (or re-search, swept cells) at the midpoint: positions
 //      (u^n + u^(n+1)) / 2, velocities (u^(n+1) - u^n) / dt, i.e. the interface at t^(n+1/2);
 //   3. fluid t^n -> t^(n+1) with the FIVER fluxes against that interface;
@@ -19,6 +23,7 @@
 #include "solid/solid_model.hpp"
 
 #include <memory>
+#include <span>
 #include <vector>
 
 namespace shockfrac::coupling {
@@ -26,6 +31,7 @@ namespace shockfrac::coupling {
 struct StaggeredOptions {
   InterfaceOrder order = InterfaceOrder::second;
   double research_fraction = 0.25;
+  bool extrapolate_load = true; // extrapolate q across sub-steps (second order when sub-cycled)
 };
 
 /// Wall-clock seconds per part of the coupled step.
@@ -51,14 +57,15 @@ public:
   const std::vector<double>& loads() const { return p_now_; }
 
 private:
-  void transfer_loads(const Surface& motion);
+  void transfer_loads(const Surface& motion, std::span<const double> v);
 
   fluid::FluidSolver& fluid_;
   solid::SolidModel& solid_;
   StaggeredOptions options_;
   std::unique_ptr<Intersector> x_;
   std::unique_ptr<FiverFluxes> fluxes_;
-  std::vector<double> p_now_, p_prev_, v_mid_prev_;
+  std::vector<double> p_now_, v_mid_prev_;
+  std::vector<double> z_now_, q_now_, q_prev_; // impedance and incoming part per Gauss point
   double dt_prev_ = 0.0, bin_ = 0.0;
   bool have_prev_ = false;
   int substeps_ = 0;
