@@ -11,7 +11,6 @@
 namespace shockfrac::coupling {
 
 namespace {
-constexpr bool predict_wall_velocity = false;
 // Normal velocity (along each face's outward normal) at every Gauss point, from nodal velocities.
 std::vector<double> gauss_normal_velocity(std::span<const solid::SurfaceFace> faces,
                                           std::span<const double> v, int nc) {
@@ -74,15 +73,24 @@ void StaggeredIntegrator::step(double dt) {
   for (int k = 0; k < substeps_; ++k) {
     if (solid_.gauss_points() == p_now_.size()) {
       const double a = extrapolate ? k * ds / dt_prev_ : 0.0; // load at the sub-step's u level
-      const auto w =
-          gauss_normal_velocity(solid_.wetted_faces(), solid_.velocities(), solid_.components());
+      // The wall velocity at the sub-step's displacement level: the last half-step velocity,
+      // extrapolated from the one before (second order; the lag alone is first order).
+      std::vector<double> v(solid_.velocities().begin(), solid_.velocities().end());
+      if (options_.predict_wall_velocity && v_half_prev_.size() == v.size() && ds_before_ > 0.0) {
+        const double c = ds_last_ / (ds_last_ + ds_before_);
+        for (std::size_t i = 0; i < v.size(); ++i) v[i] += c * (v[i] - v_half_prev_[i]);
+      }
+      const auto w = gauss_normal_velocity(solid_.wetted_faces(), v, solid_.components());
       for (std::size_t g = 0; g < p.size(); ++g) {
         const double q = extrapolate ? q_now_[g] + a * (q_now_[g] - q_prev_[g]) : q_now_[g];
         p[g] = q + z_now_[g] * w[g];
       }
       solid_.set_face_pressure(p);
     }
+    v_half_prev_.assign(solid_.velocities().begin(), solid_.velocities().end());
     const solid::StepReport r = solid_.step(ds);
+    ds_before_ = ds_last_;
+    ds_last_ = ds;
     ++solid_steps_;
     if (r.topology_changed) {
       topology = true;
@@ -114,7 +122,7 @@ void StaggeredIntegrator::step(double dt) {
 
   // 4. Loads at t^(n+1): wall velocity extrapolated from the midpoints of this and the last step.
   std::vector<double> v_pred(v_mid);
-  if (predict_wall_velocity && have_prev_ && v_mid_prev_.size() == v_mid.size()) {
+  if (options_.predict_wall_velocity && have_prev_ && v_mid_prev_.size() == v_mid.size()) {
     const double c = 0.5 * dt / (0.5 * (dt + dt_prev_));
     for (std::size_t i = 0; i < v_pred.size(); ++i) v_pred[i] += c * (v_mid[i] - v_mid_prev_[i]);
   }

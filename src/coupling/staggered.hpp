@@ -32,6 +32,9 @@ struct StaggeredOptions {
   InterfaceOrder order = InterfaceOrder::second;
   double research_fraction = 0.25;
   bool extrapolate_load = true; // extrapolate q across sub-steps (second order when sub-cycled)
+  // Wall velocity of the loads at their own time level (extrapolated from the last two half-step
+  // velocities) instead of half a step behind: second order in time.
+  bool predict_wall_velocity = true;
 };
 
 /// Wall-clock seconds per part of the coupled step.
@@ -64,7 +67,8 @@ private:
   StaggeredOptions options_;
   std::unique_ptr<Intersector> x_;
   std::unique_ptr<FiverFluxes> fluxes_;
-  std::vector<double> p_now_, v_mid_prev_;
+  std::vector<double> p_now_, v_mid_prev_, v_half_prev_;
+  double ds_last_ = 0.0, ds_before_ = 0.0;     // the last two solid step sizes
   std::vector<double> z_now_, q_now_, q_prev_; // impedance and incoming part per Gauss point
   double dt_prev_ = 0.0, bin_ = 0.0;
   bool have_prev_ = false;

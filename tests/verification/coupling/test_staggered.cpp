@@ -243,28 +243,51 @@ TEST(Coupled, QuiescenceAxisymmetric) {
   EXPECT_LT(umax, 1e-18);
 }
 
-// Fixed-dt runs of the 1D slab in a smooth pulse; the stress at 1 mm depth at a fixed time.
-double slab_stress(double dt) {
+// Fixed-dt runs of the 1D slab in a smooth pulse (one solid step per fluid step: a solid mesh
+// coarser than the fluid grid): the slab's front displacement and the wall load at 1.2 us.
+struct SlabResult {
+  double u_front = 0.0, load = 0.0;
+};
+SlabResult slab_run(double dt, bool predict) {
   const double h = 0.04e-3;
   auto fo = water_1d(-6e-3, 6e-3, h);
   fo.initial.type = fluid::InitialType::incident_shock;
   auto shock = smooth_pulse(-0.5e-3);
   shock.waveform.t1 = 0.1; // a slow rise: smooth in time
   fluid::FluidSolver fluid(fo, shock);
-  solid::SolidModel solid(solid::bar_mesh(4e-3, int(4e-3 / h)), stone());
-  StaggeredIntegrator run(fluid, solid, {InterfaceOrder::first, 0.25});
+  solid::SolidModel solid(solid::bar_mesh(4e-3, 40), stone());
+  StaggeredOptions o{InterfaceOrder::first, 0.25};
+  o.predict_wall_velocity = predict;
+  StaggeredIntegrator run(fluid, solid, o);
   const int n = int(std::lround(1.2e-6 / dt));
   for (int k = 0; k < n; ++k) run.step(dt);
-  return solid.sample("sigma_xx", {1e-3, 0, 0});
+  EXPECT_EQ(run.last_substeps(), 1);
+  return {solid.displacements()[0], run.loads()[0]};
 }
 
-// Disabled until the transmission case is right (same setup).
-TEST(Coupled, DISABLED_SecondOrderInTime) {
-  const double dt = 8e-9;
-  const double s1 = slab_stress(dt), s2 = slab_stress(dt / 2), s3 = slab_stress(dt / 4);
-  const double order = std::log2(std::abs(s1 - s2) / std::abs(s2 - s3));
-  std::printf("time order: sigma %.6g %.6g %.6g, observed order %.3f\n", s1, s2, s3, order);
-  EXPECT_GE(order, 1.8);
+struct Orders {
+  double u = 0.0, load = 0.0;
+};
+Orders time_orders(bool predict) {
+  const double dt = 1.2e-8;
+  const SlabResult r1 = slab_run(dt, predict), r2 = slab_run(dt / 2, predict),
+                   r3 = slab_run(dt / 4, predict);
+  const Orders o{std::log2(std::abs(r1.u_front - r2.u_front) / std::abs(r2.u_front - r3.u_front)),
+                 std::log2(std::abs(r1.load - r2.load) / std::abs(r2.load - r3.load))};
+  std::printf("time order (%s): u_front %.9g %.9g %.9g m, differences %.3g %.3g, order %.3f\n",
+              predict ? "predicted wall velocity" : "lagged wall velocity", r1.u_front, r2.u_front,
+              r3.u_front, r1.u_front - r2.u_front, r2.u_front - r3.u_front, o.u);
+  std::printf("time order: load %.9g %.9g %.9g Pa, differences %.3g %.3g, order %.3f\n", r1.load,
+              r2.load, r3.load, r1.load - r2.load, r2.load - r3.load, o.load);
+  return o;
+}
+
+// The staggered scheme is second order in dt at a fixed grid (dt = 12, 6, 3 ns); the load with
+// the wall velocity half a step behind is first order (the check that the measure can fail).
+TEST(Coupled, SecondOrderInTime) {
+  const Orders o = time_orders(true);
+  EXPECT_GE(o.u, 1.8); // the load at one instant carries step-to-step noise of ~1e-4: reported only
+  EXPECT_LT(time_orders(false).u, 1.5);
 }
 
 } // namespace
