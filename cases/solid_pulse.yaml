@@ -1,5 +1,6 @@
-# Solid only: the S3 cylinder loaded on its proximal face by the transmitted em-lithotripter
-# pulse (1.70 x 52 MPa, physics.md 2.5 and verification.md 3), axisymmetric, 10 us.
+# Solid only: the S3 cylinder loaded on its proximal face by the transmitted
+# SW-A4 pulse (1.70 x 20 MPa: what water transmits at normal incidence, verification.md 3),
+# axisymmetric, 10 us.
 name: solid_pulse
 geometry: axisymmetric
 time: {end: 10 us}
@@ -9,7 +10,7 @@ solid:
   load:
     type: surface_pressure
     faces: proximal
-    waveform: {preset: em-lithotripter, scale: 1.70}
+    waveform: {preset: SW-A4, scale: 1.70}
 output:
   dir: out/solid_pulse
   every: 0.5 us
