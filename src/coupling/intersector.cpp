@@ -257,10 +257,7 @@ void Intersector::build_interface() {
   for (auto& f : faces_) {
     const auto& c = lattice_.centre[f.axis];
     const std::size_t lower = f.side > 0 ? f.fluid_cell : f.inactive_cell;
-    // Recover the index along the axis from the storage index.
-    const std::ptrdiff_t rel = std::ptrdiff_t(lower - lattice_.offset);
-    const auto nn = lattice_.cells();
-    const int i = int((rel / lattice_.stride[f.axis]) % nn[f.axis]);
+    const int i = lattice_.axis_index(lower, f.axis);
     const double x_lo = c[i], x_hi = c[i + 1];
     const double xi = f.side > 0 ? x_lo : x_hi;
     f.theta = std::clamp(std::abs(f.hit.point[f.axis] - xi) / (x_hi - x_lo), 0.0, 1.0);

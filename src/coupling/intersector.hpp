@@ -31,6 +31,14 @@ struct Lattice {
   std::size_t index(int i, int j, int k) const {
     return offset + std::size_t(i * stride[0] + j * stride[1] + k * stride[2]);
   }
+  /// Index along `axis` of the interior cell with storage index `cell` (ghost layers make the
+  /// strides larger than the interior counts, so no plain modulo by the cell count).
+  int axis_index(std::size_t cell, int axis) const {
+    const std::ptrdiff_t rel = std::ptrdiff_t(cell - offset);
+    if (axis == 0) return int(rel % stride[1]);
+    if (axis == 1) return int((rel % stride[2]) / stride[1]);
+    return int(rel / stride[2]);
+  }
   /// A dense lattice without ghosts (tests): stride 1, nx, nx ny.
   static Lattice dense(Geometry g, std::array<std::vector<double>, 3> centres);
 };

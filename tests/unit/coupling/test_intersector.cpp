@@ -148,3 +148,17 @@ TEST(Intersector, RefreshMovesCrossingsAndResearchSweepsCells) {
 
 } // namespace
 } // namespace shockfrac::coupling
+
+TEST(Lattice, AxisIndexWithGhostLayers) {
+  // A fluid grid's storage: 2 ghost layers per active axis around 7 x 5 interior cells.
+  shockfrac::coupling::Lattice l;
+  l.geometry = shockfrac::Geometry::axisymmetric;
+  l.centre = {std::vector<double>(7), std::vector<double>(5), std::vector<double>{0.0}};
+  l.stride = {1, 7 + 4, (7 + 4) * (5 + 4)};
+  l.offset = 2 + 2 * l.stride[1];
+  for (int j = 0; j < 5; ++j)
+    for (int i = 0; i < 7; ++i) {
+      EXPECT_EQ(l.axis_index(l.index(i, j, 0), 0), i);
+      EXPECT_EQ(l.axis_index(l.index(i, j, 0), 1), j);
+    }
+}
