@@ -2,13 +2,9 @@
 #include "fluid/initial_conditions.hpp"
 
 #include "core/error.hpp"
+#include "waveform/incident_shock.hpp"
 
 #include <cmath>
-
-#if __has_include("waveform/incident_shock.hpp")
-#include "waveform/incident_shock.hpp"
-#define SHOCKFRAC_HAVE_INCIDENT_SHOCK 1
-#endif
 
 namespace shockfrac::fluid {
 
@@ -27,7 +23,6 @@ InitialState make_initial_state(const FluidOptions& o, const std::optional<Shock
     if (!shock)
       throw InputError(
           "fluid.initial: type incident_shock needs a `shock:` block (waveform, front)");
-#ifdef SHOCKFRAC_HAVE_INCIDENT_SHOCK
     waveform::IncidentShock inc{waveform::make_waveform(shock->waveform),
                                 shock->front,
                                 shock->radial_profile,
@@ -44,9 +39,6 @@ InitialState make_initial_state(const FluidOptions& o, const std::optional<Shock
       const waveform::PrimitiveState s = waveform::incident_state(inc, x[0], r);
       return Primitive{s.rho, s.u, 0.0, 0.0, s.p};
     };
-#else
-    throw InputError("fluid.initial: incident_shock needs the waveform toolkit");
-#endif
   }
   }
   return [ambient](const std::array<double, 3>&) { return ambient; };

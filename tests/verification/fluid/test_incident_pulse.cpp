@@ -1,0 +1,100 @@
+// The incident pulse (physics.md 2.2; SW-A4, 20 MPa, h = 0.05 mm) travelling 10 mm through free
+// water in 1D: arrival time against c0, peak, and the spurious left-running wave shed by the
+// initial condition (simple-wave velocity: clean; linear Eq. 7 velocity: about 0.8 %).
+#include "fluid_test_util.hpp"
+#include "waveform/incident_shock.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace shockfrac;
+using namespace shockfrac::fluid;
+using namespace shockfrac::fluid::testing;
+
+namespace {
+
+constexpr double p0 = 1e5, peak = 20e6, travel = 10e-3;
+const double c0 = std::sqrt(6.12 * (p0 + 343e6) / 1000.0);
+
+struct PulseResult {
+  double arrival = 0;   // s: p - p0 first exceeds half the peak at x = travel
+  double max_gauge = 0; // Pa: largest p - p0 seen at the probe
+  double spurious = 0;  // Pa: largest |p - p0| behind the right-running pulse at the end
+};
+
+PulseResult run_pulse(waveform::IncidentVelocity velocity, double h = 0.05e-3) {
+  FluidOptions o = options(Geometry::one_d, {-26e-3}, {11e-3}, h);
+  o.initial.type = InitialType::incident_shock;
+  ShockOptions shock;
+  shock.waveform.preset = "SW-A4";
+  shock.front = 0.0;
+  shock.incident_velocity = velocity;
+  FluidSolver s(o, shock);
+  const double duration = 10e-6, t_end = travel / c0;
+  PulseResult r;
+  double t_prev = 0, p_prev = 0;
+  while (s.time() < t_end * 1.05) {
+    s.advance(s.stable_dt());
+    const double p = s.sample({travel, 0, 0}).p - p0;
+    r.max_gauge = std::max(r.max_gauge, p);
+    if (r.arrival == 0 && p >= 0.5 * peak)
+      r.arrival = t_prev + (s.time() - t_prev) * (0.5 * peak - p_prev) / (p - p_prev);
+    t_prev = s.time();
+    p_prev = p;
+  }
+  // The right-running pulse now occupies [tail + c0 t, front + c0 t]; everything left of it
+  // (with 1 mm margin) is the left-running wave shed by the initial condition.
+  const double tail = -c0 * duration + c0 * s.time() - 1e-3;
+  const Grid& g = s.grid();
+  for (int i = g.interior().lo[0]; i < g.interior().hi[0]; ++i) {
+    const std::size_t c = g.index(i, 0, 0);
+    if (g.centre(c)[0] < tail) r.spurious = std::max(r.spurious, std::abs(s.cell_state(c).p - p0));
+  }
+  return r;
+}
+
+} // namespace
+
+TEST(IncidentPulse, SimpleWaveTravelsCleanly) {
+  const PulseResult r = run_pulse(waveform::IncidentVelocity::simple_wave);
+  const double t_c0 = travel / c0;
+  std::printf("SW-A4 simple wave: arrival %.4f us (c0: %.4f us, %+.3f %%), peak %.3f MPa, spurious "
+              "%.3f %%\n",
+              r.arrival * 1e6, t_c0 * 1e6, 100 * (r.arrival - t_c0) / t_c0, r.max_gauge * 1e-6,
+              100 * r.spurious / peak);
+  // The 20 MPa front steepens into a weak shock (formation after about 4 mm) that runs faster
+  // than c0: the half-peak arrival lies between the foot characteristic (speed c0) and the
+  // peak characteristic (speed c + u of the 20 MPa state, starting t_r behind the front).
+  const double g = 6.12, pinf = 343e6;
+  const double rho_pk = 1000 * std::pow((p0 + peak + pinf) / (p0 + pinf), 1 / g);
+  const double c_pk = std::sqrt(g * (p0 + peak + pinf) / rho_pk);
+  const double u_pk = 2 * (c_pk - c0) / (g - 1);
+  const double t_r = 88e-9; // SW-A4 rise time (physics.md 2.4)
+  const double t_peak_char = (travel + c0 * t_r) / (c_pk + u_pk);
+  EXPECT_LT(r.arrival, t_c0);
+  EXPECT_GT(r.arrival, t_peak_char);
+  EXPECT_NEAR(r.arrival, t_c0, 0.02 * t_c0);
+  // At h = 0.05 mm the peak lives in less than a cell (the waveform falls 2 % within 25 ns =
+  // 36 um behind the shock): the captured peak is about 20 % low, and converges with h below.
+  EXPECT_GT(r.max_gauge, 0.75 * peak);
+  EXPECT_LT(r.max_gauge, 1.02 * peak);
+  EXPECT_LT(r.spurious, 0.003 * peak);
+}
+
+TEST(IncidentPulse, PeakConvergesWithResolution) {
+  double previous = 1;
+  for (double h : {0.05e-3, 0.025e-3, 0.0125e-3}) {
+    const double err =
+        std::abs(run_pulse(waveform::IncidentVelocity::simple_wave, h).max_gauge - peak) / peak;
+    std::printf("SW-A4 peak error at h = %.4f mm: %.2f %%\n", h * 1e3, 100 * err);
+    EXPECT_LT(err, 0.8 * previous);
+    previous = err;
+  }
+}
+
+TEST(IncidentPulse, LinearVelocityShedsALeftRunningWave) {
+  const PulseResult r = run_pulse(waveform::IncidentVelocity::linear);
+  std::printf("SW-A4 linear Eq. 7: spurious left-running wave %.3f %% of the peak\n",
+              100 * r.spurious / peak);
+  EXPECT_GT(r.spurious, 0.005 * peak);
+  EXPECT_LT(r.spurious, 0.012 * peak);
+}
