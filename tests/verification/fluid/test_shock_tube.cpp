@@ -129,7 +129,7 @@ TEST(WaterShockTube, DirectionIndependence) {
 
   // Along the diagonal of a 3D cube: the discrete solution is symmetric under axis permutations
   // to round-off and its profile along the diagonal stays within a few times the 1D error.
-  const int m = 48;
+  const int m = 30;
   const double side = L / std::sqrt(3.0); // the cube's diagonal is L
   FluidOptions o3 = tube(m);
   o3.geometry = Geometry::three_d;
@@ -175,9 +175,9 @@ TEST(WaterShockTube, DirectionIndependence) {
     ++count;
   }
   err /= count;
-  // The diagonal spacing is sqrt(3) h_3D = 0.36 mm, 14 times the 1D h = 0.025 mm: first-order
-  // error scaling bounds it by about 14 times the 400-cell bound.
-  EXPECT_LT(err, 14 * 0.005);
+  // The diagonal spacing is sqrt(3) h_3D = L / m, 400 / m times the 1D h = L / 400: first-order
+  // error scaling bounds it by about 400 / m times the 400-cell bound.
+  EXPECT_LT(err, 400.0 / m * 0.005);
   std::printf(
       "3D diagonal L1(p) %.4f over %d cells, permutation asymmetry %.2e, y-strip diff %.2e\n", err,
       count, asym, max_diff);
