@@ -34,7 +34,8 @@ std::size_t bytes(const Fields& f) {
 } // namespace
 
 double estimated_bytes_per_cell(const Grid& grid) {
-  // U0, stage, RK4 accumulator, primitives, residual (coupled runs): 5 doubles each; masks.
+  // U0, RK4 accumulator (or SSP stage), two primitive sets, residual (coupled runs): 5 doubles
+  // each; active mask and flags.
   const double per_storage = 5 * 5 * sizeof(double) + sizeof(double) + 1;
   return per_storage * double(grid.storage_cells()) / double(grid.interior_cells());
 }
@@ -44,7 +45,8 @@ FluidSolver::FluidSolver(const FluidOptions& options, const std::optional<ShockO
       grid_(options.geometry, options.grid), eos_{options.eos.gamma, options.eos.p_inf},
       ambient_{options.ambient.rho, 0.0, 0.0, 0.0, options.ambient.p},
       op_(grid_, eos_, options.scheme, resolve_sides(options.geometry, options.boundary), ambient_),
-      u0_(make_fields(grid_.storage_cells())), stage_(make_fields(grid_.storage_cells())),
+      u0_(make_fields(grid_.storage_cells())),
+      stage_(make_fields(options.scheme.integrator == Integrator::rk4 ? 0 : grid_.storage_cells())),
       acc_(make_fields(options.scheme.integrator == Integrator::rk4 ? grid_.storage_cells() : 0)),
       active_(grid_.storage_cells(), 1) {
   set_state([&](const std::array<double, 3>&) { return ambient_; });
@@ -154,10 +156,13 @@ void FluidSolver::advance(double dt, InterfaceFluxes* hooks) {
               Stage{StageKind::ssp_last, 1.0 / 3.0, 2.0 / 3.0, 2 * dt / 3, 0, t + dt / 2}};
   }
   const int n = stages_per_step();
+  if (!prepared_) check_state(op_.prepare(u0_), t);
+  prepared_ = false;
   for (int s = 0; s < n; ++s) {
     const Stage& st = stages[std::size_t(s)];
-    if (s > 0 || !prepared_) check_state(op_.prepare(s == 0 ? u0_ : stage_), st.t);
+    const double t_next = s + 1 < n ? stages[std::size_t(s + 1)].t : t + dt;
     const StageUpdate up{st.kind, st.a, st.b, st.d, st.e, &u0_, &stage_, &acc_};
+    std::size_t bad = npos_cell;
     if (hooks) {
       if (residual_[0].size() != grid_.storage_cells())
         residual_ = make_fields(grid_.storage_cells());
@@ -166,15 +171,15 @@ void FluidSolver::advance(double dt, InterfaceFluxes* hooks) {
       const FluidState state{grid_, eos_, {w[0], w[1], w[2], w[3], w[4]}, active_};
       Residual r{{residual_[0], residual_[1], residual_[2], residual_[3], residual_[4]}};
       hooks->add_fluxes(state, st.t, r);
-      op_.update(up, residual_);
+      bad = op_.update(up, residual_);
     } else {
-      op_.residual_and_update(up);
+      bad = op_.residual_and_update(up);
     }
+    // The new stage state (after the last stage: the new U0) was checked on the way.
+    check_state(bad, t_next);
   }
   time_ = t + dt;
-  // Check the new state now (and keep its primitives for the next step's first stage).
-  check_state(op_.prepare(u0_), time_);
-  prepared_ = true;
+  prepared_ = true; // the operator holds the primitives of u0_ for the next step
 }
 
 std::size_t FluidSolver::active_cells() const {
@@ -187,7 +192,7 @@ std::size_t FluidSolver::active_cells() const {
 }
 
 std::size_t FluidSolver::memory_bytes() const {
-  return bytes(u0_) + bytes(stage_) + bytes(acc_) + bytes(residual_) + bytes(op_.primitive()) +
+  return bytes(u0_) + bytes(stage_) + bytes(acc_) + bytes(residual_) + 2 * bytes(op_.primitive()) +
          active_.capacity() + grid_.storage_cells() * sizeof(double);
 }
 

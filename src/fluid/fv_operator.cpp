@@ -6,6 +6,7 @@
 #include "fluid/reconstruction.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <limits>
 #include <omp.h>
 #include <type_traits>
@@ -144,68 +145,115 @@ void dispatch_flux(FluxScheme s, const Fields& w, const double* act, Index c0, I
   }
 }
 
-// The stage update of one row of nx cells starting at storage index c; r: residual row.
-void update_row(const StageUpdate& up, Index c, int nx, std::array<const double*, 5> r,
-                const double* __restrict act) {
-  for (int q = 0; q < 5; ++q) {
-    const double* __restrict rq = r[q];
-    double* __restrict u0 = up.u0->at(q).data() + c;
-    double* __restrict st = up.stage ? up.stage->at(q).data() + c : nullptr;
-    double* __restrict acc = up.acc ? up.acc->at(q).data() + c : nullptr;
-    const double* __restrict m = act + c;
-    const double a = up.a, b = up.b, d = up.d, e = up.e;
-    switch (up.kind) {
-    case StageKind::rk4_first:
+// One conserved component of the new stage state from U0, the stored stage, the accumulator
+// and the masked residual rr (see StageKind).
+template <StageKind K>
+inline double stage_value(double& u0, double* st, double* acc, double rr, double a, double b,
+                          double d, double e) {
+  if constexpr (K == StageKind::rk4_first) {
+    *acc = u0 + e * rr;
+    return u0 + d * rr;
+  } else if constexpr (K == StageKind::rk4_mid) {
+    *acc += e * rr;
+    return u0 + d * rr;
+  } else if constexpr (K == StageKind::rk4_last) {
+    return u0 = *acc + d * rr;
+  } else if constexpr (K == StageKind::ssp_first) {
+    return *st = u0 + d * rr;
+  } else if constexpr (K == StageKind::ssp_stage) {
+    return *st = a * u0 + b * *st + d * rr;
+  } else {
+    return u0 = a * u0 + b * *st + d * rr;
+  }
+}
+
+// The stage update of one row of nx cells starting at storage index c (r: residual row), fused
+// with the primitives of the new stage state into `w`; returns the number of inadmissible
+// active cells.
+template <StageKind K>
+long update_row_t(const StageUpdate& up, Index c, int nx, std::array<const double*, 5> r,
+                  const double* __restrict act, Fields& w, double g, double pinf) {
+  const double a = up.a, b = up.b, d = up.d, e = up.e, gm1 = g - 1.0;
+  const double inf = std::numeric_limits<double>::infinity();
+  const bool has_st = !up.stage->at(0).empty(), has_acc = !up.acc->at(0).empty();
+  constexpr int chunk = 256;
+  double buf[5][chunk];
+  long bad = 0;
+  for (int i0 = 0; i0 < nx; i0 += chunk) {
+    const int m = std::min(chunk, nx - i0);
+    const Index c0 = c + i0;
+    const double* __restrict mk = act + c0;
+    // One component at a time (few memory streams), the new stage state into a row buffer.
+    for (int q = 0; q < 5; ++q) {
+      double* __restrict u0 = up.u0->at(q).data() + c0;
+      double* __restrict st = has_st ? up.stage->at(q).data() + c0 : nullptr;
+      double* __restrict acc = has_acc ? up.acc->at(q).data() + c0 : nullptr;
+      const double* __restrict rq = r[q] + i0;
+      double* __restrict out = buf[q];
 #pragma omp simd
-      for (int i = 0; i < nx; ++i) {
-        const double rr = m[i] * rq[i];
-        acc[i] = u0[i] + e * rr;
-        st[i] = u0[i] + d * rr;
-      }
-      break;
-    case StageKind::rk4_mid:
-#pragma omp simd
-      for (int i = 0; i < nx; ++i) {
-        const double rr = m[i] * rq[i];
-        acc[i] += e * rr;
-        st[i] = u0[i] + d * rr;
-      }
-      break;
-    case StageKind::rk4_last:
-#pragma omp simd
-      for (int i = 0; i < nx; ++i) u0[i] = acc[i] + d * m[i] * rq[i];
-      break;
-    case StageKind::ssp_first:
-#pragma omp simd
-      for (int i = 0; i < nx; ++i) st[i] = u0[i] + d * m[i] * rq[i];
-      break;
-    case StageKind::ssp_stage:
-#pragma omp simd
-      for (int i = 0; i < nx; ++i) st[i] = a * u0[i] + b * st[i] + d * m[i] * rq[i];
-      break;
-    case StageKind::ssp_last:
-#pragma omp simd
-      for (int i = 0; i < nx; ++i) u0[i] = a * u0[i] + b * st[i] + d * m[i] * rq[i];
-      break;
+      for (int i = 0; i < m; ++i)
+        out[i] = stage_value<K>(u0[i], st + i, acc + i, mk[i] * rq[i], a, b, d, e);
+    }
+    double* __restrict wr = w[0].data() + c0;
+    double* __restrict wu = w[1].data() + c0;
+    double* __restrict wv = w[2].data() + c0;
+    double* __restrict ww = w[3].data() + c0;
+    double* __restrict wp = w[4].data() + c0;
+#pragma omp simd reduction(+ : bad)
+    for (int i = 0; i < m; ++i) {
+      const double rho = buf[0][i], mx = buf[1][i], my = buf[2][i], mz = buf[3][i], en = buf[4][i];
+      const double inv = 1.0 / rho;
+      const double u = mx * inv, v = my * inv, wz = mz * inv;
+      const double p = gm1 * (en - 0.5 * (mx * u + my * v + mz * wz)) - g * pinf;
+      wr[i] = rho;
+      wu[i] = u;
+      wv[i] = v;
+      ww[i] = wz;
+      wp[i] = p;
+      const bool ok = rho > 0.0 && rho < inf && p + pinf > 0.0 && p < inf &&
+                      std::abs(u) + std::abs(v) + std::abs(wz) < inf;
+      bad += (!ok && mk[i] > 0.0) ? 1 : 0;
     }
   }
+  return bad;
+}
+
+long update_row(const StageUpdate& up, Index c, int nx, std::array<const double*, 5> r,
+                const double* act, Fields& w, double g, double pinf) {
+  switch (up.kind) {
+  case StageKind::rk4_first:
+    return update_row_t<StageKind::rk4_first>(up, c, nx, r, act, w, g, pinf);
+  case StageKind::rk4_mid:
+    return update_row_t<StageKind::rk4_mid>(up, c, nx, r, act, w, g, pinf);
+  case StageKind::rk4_last:
+    return update_row_t<StageKind::rk4_last>(up, c, nx, r, act, w, g, pinf);
+  case StageKind::ssp_first:
+    return update_row_t<StageKind::ssp_first>(up, c, nx, r, act, w, g, pinf);
+  case StageKind::ssp_stage:
+    return update_row_t<StageKind::ssp_stage>(up, c, nx, r, act, w, g, pinf);
+  case StageKind::ssp_last:
+    return update_row_t<StageKind::ssp_last>(up, c, nx, r, act, w, g, pinf);
+  }
+  return 0;
 }
 
 } // namespace
 
 FvOperator::FvOperator(const Grid& grid, const StiffenedGas& eos, const SchemeOptions& scheme,
                        const SideConditions& sides, const Primitive& ambient)
-    : grid_(grid), eos_(eos), scheme_(scheme), sides_(sides), ambient_(ambient),
-      w_(make_fields(grid.storage_cells())), act_(grid.storage_cells(), 1.0) {
+    : grid_(grid), eos_(eos), scheme_(scheme), sides_(sides),
+      ambient_(ambient), w_{make_fields(grid.storage_cells()), make_fields(grid.storage_cells())},
+      act_(grid.storage_cells(), 1.0) {
   const auto n = grid.cells_per_axis();
   const int dims = grid.dimensions();
   outer_ = dims == 1 ? -1 : dims - 1;
   slabs_ = dims == 1 ? 1 : n[dims - 1];
-  rows_ = dims == 3 ? n[1] : 1;
-  slab_cells_ = std::size_t(n[0]) * std::size_t(rows_);
-  for (int q = 0; q < 5; ++q) std::fill(w_[q].begin(), w_[q].end(), 0.0);
-  std::fill(w_[0].begin(), w_[0].end(), ambient.rho);
-  std::fill(w_[4].begin(), w_[4].end(), ambient.p);
+  block_rows_ = dims == 3 ? std::min(n[1], 16) : 1;
+  slab_cells_ = std::size_t(n[0]) * std::size_t(block_rows_);
+  for (Fields& w : w_) {
+    std::fill(w[0].begin(), w[0].end(), ambient.rho);
+    std::fill(w[4].begin(), w[4].end(), ambient.p);
+  }
   ensure_workspaces();
 }
 
@@ -226,6 +274,7 @@ std::size_t FvOperator::prepare(const Fields& u) {
   const double g = eos_.gamma, gm1 = g - 1.0, pinf = eos_.p_inf;
   const double inf = std::numeric_limits<double>::infinity();
   const Index sy = grid_.strides()[1], sz = grid_.strides()[2];
+  Fields& w = w_[cur_];
   long bad = 0;
 #pragma omp parallel for if (grid_.parallel()) collapse(2) schedule(static) reduction(+ : bad)
   for (int k = box.lo[2]; k < box.hi[2]; ++k) {
@@ -237,11 +286,11 @@ std::size_t FvOperator::prepare(const Fields& u) {
       const double* __restrict my = u[2].data() + c0;
       const double* __restrict mz = u[3].data() + c0;
       const double* __restrict e = u[4].data() + c0;
-      double* __restrict wr = w_[0].data() + c0;
-      double* __restrict wu = w_[1].data() + c0;
-      double* __restrict wv = w_[2].data() + c0;
-      double* __restrict ww = w_[3].data() + c0;
-      double* __restrict wp = w_[4].data() + c0;
+      double* __restrict wr = w[0].data() + c0;
+      double* __restrict wu = w[1].data() + c0;
+      double* __restrict wv = w[2].data() + c0;
+      double* __restrict ww = w[3].data() + c0;
+      double* __restrict wp = w[4].data() + c0;
       const double* __restrict m = act_.data() + c0;
       long row_bad = 0;
 #pragma omp simd reduction(+ : row_bad)
@@ -261,17 +310,24 @@ std::size_t FvOperator::prepare(const Fields& u) {
       bad += row_bad;
     }
   }
-  fill_ghosts(grid_, sides_, ambient_, eos_, w_);
+  return finish(bad);
+}
+
+std::size_t FvOperator::finish(long bad) {
+  fill_ghosts(grid_, sides_, ambient_, eos_, w_[cur_]);
   if (bad == 0) return npos_cell;
   // Report the first offending cell (serial, only on failure).
+  const IndexBox box = grid_.interior();
+  const double pinf = eos_.p_inf;
+  const Fields& w = w_[cur_];
   for (int k = box.lo[2]; k < box.hi[2]; ++k)
     for (int j = box.lo[1]; j < box.hi[1]; ++j)
       for (int i = box.lo[0]; i < box.hi[0]; ++i) {
         const std::size_t c = grid_.index(i, j, k);
-        const double p = w_[4][c];
-        const bool ok = std::isfinite(w_[0][c]) && w_[0][c] > 0.0 && std::isfinite(p) &&
-                        p + pinf > 0.0 && std::isfinite(w_[1][c]) && std::isfinite(w_[2][c]) &&
-                        std::isfinite(w_[3][c]);
+        const double p = w[4][c];
+        const bool ok = std::isfinite(w[0][c]) && w[0][c] > 0.0 && std::isfinite(p) &&
+                        p + pinf > 0.0 && std::isfinite(w[1][c]) && std::isfinite(w[2][c]) &&
+                        std::isfinite(w[3][c]);
         if (!ok && act_[c] > 0.0) return c;
       }
   return npos_cell;
@@ -282,27 +338,27 @@ void FvOperator::face_fluxes(std::size_t c0, std::ptrdiff_t off, int n, int axis
   const Index c = Index(c0);
   switch (scheme_.limiter) {
   case Limiter::none:
-    dispatch_flux<Limiter::none>(scheme_.flux, w_, act_.data(), c, off, n, axis, eos_, f);
+    dispatch_flux<Limiter::none>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f);
     break;
   case Limiter::minmod:
-    dispatch_flux<Limiter::minmod>(scheme_.flux, w_, act_.data(), c, off, n, axis, eos_, f);
+    dispatch_flux<Limiter::minmod>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f);
     break;
   case Limiter::van_leer:
-    dispatch_flux<Limiter::van_leer>(scheme_.flux, w_, act_.data(), c, off, n, axis, eos_, f);
+    dispatch_flux<Limiter::van_leer>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f);
     break;
   case Limiter::mc:
-    dispatch_flux<Limiter::mc>(scheme_.flux, w_, act_.data(), c, off, n, axis, eos_, f);
+    dispatch_flux<Limiter::mc>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f);
     break;
   }
 }
 
 template <class Sink>
-void FvOperator::slab_range(int s_begin, int s_end, Workspace& ws, Sink& sink) {
+void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace& ws, Sink& sink) {
   const auto n = grid_.cells_per_axis();
   const auto g = grid_.ghosts();
   const auto st = grid_.strides();
   const int nx = n[0], dims = grid_.dimensions();
-  const std::size_t sc = slab_cells_;
+  const std::size_t sc = std::size_t(nx) * std::size_t(rows);
   double* base = ws.data.data();
   std::array<double*, 5> rs, frow, fy, flo, fhi;
   for (int q = 0; q < 5; ++q) {
@@ -319,10 +375,10 @@ void FvOperator::slab_range(int s_begin, int s_end, Workspace& ws, Sink& sink) {
   auto row_start = [&](int s, int r) -> Index {
     if (dims == 1) return Index(g[0]);
     if (dims == 2) return g[0] + st[1] * (g[1] + s);
-    return g[0] + st[1] * (g[1] + r) + st[2] * (g[2] + s);
+    return g[0] + st[1] * (g[1] + j0 + r) + st[2] * (g[2] + s);
   };
   auto outer_faces = [&](int s, std::array<double*, 5> f) {
-    for (int r = 0; r < rows_; ++r) {
+    for (int r = 0; r < rows; ++r) {
       std::array<double*, 5> fr;
       for (int q = 0; q < 5; ++q) fr[q] = f[q] + std::size_t(r) * nx;
       face_fluxes(std::size_t(row_start(s, r)), st[outer_], nx, outer_, fr);
@@ -332,7 +388,7 @@ void FvOperator::slab_range(int s_begin, int s_end, Workspace& ws, Sink& sink) {
   for (int s = s_begin; s < s_end; ++s) {
     for (int q = 0; q < 5; ++q) std::fill(rs[q], rs[q] + sc, 0.0);
     // x faces, row by row.
-    for (int r = 0; r < rows_; ++r) {
+    for (int r = 0; r < rows; ++r) {
       face_fluxes(std::size_t(row_start(s, r)), 1, nx + 1, 0, frow);
       for (int q = 0; q < 5; ++q) {
         double* __restrict out = rs[q] + std::size_t(r) * nx;
@@ -343,9 +399,9 @@ void FvOperator::slab_range(int s_begin, int s_end, Workspace& ws, Sink& sink) {
     }
     // y faces inside a 3D slab: each face row goes to the rows below and above it.
     if (dims == 3) {
-      const double* ylo = grid_.lo_weights(1).data() + g[1];
-      const double* yhi = grid_.hi_weights(1).data() + g[1];
-      for (int jf = 0; jf <= rows_; ++jf) {
+      const double* ylo = grid_.lo_weights(1).data() + g[1] + j0;
+      const double* yhi = grid_.hi_weights(1).data() + g[1] + j0;
+      for (int jf = 0; jf <= rows; ++jf) {
         face_fluxes(std::size_t(row_start(s, jf)), st[1], nx, 1, fy);
         for (int q = 0; q < 5; ++q) {
           const double* __restrict fq = fy[q];
@@ -355,7 +411,7 @@ void FvOperator::slab_range(int s_begin, int s_end, Workspace& ws, Sink& sink) {
 #pragma omp simd
             for (int i = 0; i < nx; ++i) below[i] -= wb * fq[i];
           }
-          if (jf < rows_) {
+          if (jf < rows) {
             double* __restrict above = rs[q] + std::size_t(jf) * nx;
             const double wa = ylo[jf];
 #pragma omp simd
@@ -381,12 +437,12 @@ void FvOperator::slab_range(int s_begin, int s_end, Workspace& ws, Sink& sink) {
     // Axisymmetric source: +p dx dr in the radial momentum, i.e. p / r per volume.
     if (axisym) {
       const double wsrc = grid_.source_weights()[std::size_t(g[1] + s)];
-      const double* __restrict p = w_[4].data() + row_start(s, 0);
+      const double* __restrict p = w_[cur_][4].data() + row_start(s, 0);
       double* __restrict out = rs[2];
 #pragma omp simd
       for (int i = 0; i < nx; ++i) out[i] += wsrc * p[i];
     }
-    for (int r = 0; r < rows_; ++r) {
+    for (int r = 0; r < rows; ++r) {
       std::array<const double*, 5> rr;
       for (int q = 0; q < 5; ++q) rr[q] = rs[q] + std::size_t(r) * nx;
       sink(row_start(s, r), nx, rr);
@@ -398,11 +454,23 @@ template <class Sink>
 void FvOperator::sweep(Sink&& sink) {
   ensure_workspaces();
   const int slabs = slabs_;
+  if (grid_.dimensions() == 3) {
+    // 3D: columns of block_rows_ y-rows, each swept along z with its own rolling z faces, so that
+    // the stencil planes of a column stay in cache.
+    const int ny = grid_.cells_per_axis()[1];
+    const int columns = (ny + block_rows_ - 1) / block_rows_;
+#pragma omp parallel for if (grid_.parallel()) schedule(static)
+    for (int col = 0; col < columns; ++col) {
+      const int j0 = col * block_rows_, rows = std::min(block_rows_, ny - j0);
+      slab_range(0, slabs, j0, rows, workspaces_[std::size_t(omp_get_thread_num())], sink);
+    }
+    return;
+  }
 #pragma omp parallel if (grid_.parallel())
   {
     const int t = omp_get_thread_num(), nt = omp_get_num_threads();
     const int s0 = int(std::int64_t(slabs) * t / nt), s1 = int(std::int64_t(slabs) * (t + 1) / nt);
-    if (s1 > s0) slab_range(s0, s1, workspaces_[std::size_t(t)], sink);
+    if (s1 > s0) slab_range(s0, s1, 0, 1, workspaces_[std::size_t(t)], sink);
   }
 }
 
@@ -415,27 +483,36 @@ void FvOperator::residual(Fields& r) {
   sweep(store);
 }
 
-void FvOperator::residual_and_update(const StageUpdate& up) {
+std::size_t FvOperator::residual_and_update(const StageUpdate& up) {
   const double* act = act_.data();
+  Fields& next = w_[1 - cur_];
+  std::atomic<long> bad{0};
   auto apply = [&](Index c, int nx, std::array<const double*, 5> rr) {
-    update_row(up, c, nx, rr, act);
+    const long b = update_row(up, c, nx, rr, act, next, eos_.gamma, eos_.p_inf);
+    if (b) bad += b;
   };
   sweep(apply);
+  cur_ = 1 - cur_;
+  return finish(bad);
 }
 
-void FvOperator::update(const StageUpdate& up, const Fields& r) {
+std::size_t FvOperator::update(const StageUpdate& up, const Fields& r) {
   const IndexBox box = grid_.interior();
   const Index sy = grid_.strides()[1], sz = grid_.strides()[2];
   const int nx = box.hi[0] - box.lo[0];
-#pragma omp parallel for if (grid_.parallel()) collapse(2) schedule(static)
+  Fields& next = w_[1 - cur_];
+  long bad = 0;
+#pragma omp parallel for if (grid_.parallel()) collapse(2) schedule(static) reduction(+ : bad)
   for (int k = box.lo[2]; k < box.hi[2]; ++k)
     for (int j = box.lo[1]; j < box.hi[1]; ++j) {
       const Index c = box.lo[0] + sy * j + sz * k;
-      update_row(
+      bad += update_row(
           up, c, nx,
           {r[0].data() + c, r[1].data() + c, r[2].data() + c, r[3].data() + c, r[4].data() + c},
-          act_.data());
+          act_.data(), next, eos_.gamma, eos_.p_inf);
     }
+  cur_ = 1 - cur_;
+  return finish(bad);
 }
 
 } // namespace shockfrac::fluid

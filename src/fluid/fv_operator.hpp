@@ -1,6 +1,7 @@
 // The finite-volume operator (physics.md 3.1): primitives and admissibility, ghost states, and the
 // residual dU/dt of MUSCL + Riemann-flux faces with the axisymmetric source, computed slab by
-// slab (a slab: one x-row in 2D, one z-plane in 3D) with the Runge-Kutta stage update fused in.
+// slab (a slab: one x-row in 2D; in 3D a block of 16 y-rows of one z-plane, swept along z) with the
+// Runge-Kutta stage update and the next primitives fused in.
 // Faces between an active and an inactive cell carry no flux; inactive cells do not change.
 #pragma once
 
@@ -19,10 +20,11 @@ namespace shockfrac::fluid {
 /// "No cell": returned by FvOperator::prepare when every active cell is admissible.
 inline constexpr std::size_t npos_cell = std::size_t(-1);
 
-/// One Runge-Kutta stage update, with d and e already multiplied by dt:
-///   rk4_first: acc = U0 + e R, stage = U0 + d R      rk4_mid: acc += e R, stage = U0 + d R
-///   rk4_last:  U0 = acc + d R                          ssp_first: stage = U0 + d R
-///   ssp_stage: stage = a U0 + b stage + d R           ssp_last: U0 = a U0 + b stage + d R
+/// One Runge-Kutta stage update, with d and e already multiplied by dt (RK4 keeps no stage
+/// state: its primitives are computed directly; SSP-RK3 has no accumulator):
+///   rk4_first: acc = U0 + e R, new = U0 + d R        rk4_mid: acc += e R, new = U0 + d R
+///   rk4_last:  U0 = new = acc + d R                    ssp_first: stage = new = U0 + d R
+///   ssp_stage: stage = new = a U0 + b stage + d R     ssp_last: U0 = new = a U0 + b stage + d R
 enum class StageKind { rk4_first, rk4_mid, rk4_last, ssp_first, ssp_stage, ssp_last };
 struct StageUpdate {
   StageKind kind = StageKind::rk4_first;
@@ -43,15 +45,16 @@ public:
   /// Primitives of `u` on the interior, then the ghost layers. Returns the storage index of the
   /// first active interior cell that is non-finite or has rho <= 0 or p + p_inf <= 0, or npos.
   std::size_t prepare(const Fields& u);
-  /// The primitive fields of the last prepare() (ghosts filled).
-  const Fields& primitive() const { return w_; }
+  /// The primitive fields of the current stage state (ghosts filled).
+  const Fields& primitive() const { return w_[cur_]; }
 
-  /// Residual into `r` (storage-indexed; inactive cells get 0).
+  /// Residual of the current primitives into `r` (storage-indexed; inactive cells get 0).
   void residual(Fields& r);
-  /// Residual and the stage update in one pass (no residual array).
-  void residual_and_update(const StageUpdate& update);
-  /// The stage update from a stored residual.
-  void update(const StageUpdate& update, const Fields& r);
+  /// Residual and the stage update in one pass (no residual array); the primitives of the new
+  /// stage state are computed on the way (double-buffered) and checked like prepare().
+  std::size_t residual_and_update(const StageUpdate& update);
+  /// The stage update from a stored residual, with the new primitives, checked like prepare().
+  std::size_t update(const StageUpdate& update, const Fields& r);
 
 private:
   struct Workspace {
@@ -60,20 +63,22 @@ private:
   template <class Sink>
   void sweep(Sink&& sink);
   template <class Sink>
-  void slab_range(int s_begin, int s_end, Workspace& ws, Sink& sink);
+  void slab_range(int s_begin, int s_end, int j0, int rows, Workspace& ws, Sink& sink);
   void face_fluxes(std::size_t c0, std::ptrdiff_t off, int n, int axis,
                    std::array<double*, 5> f) const;
   void ensure_workspaces();
+  std::size_t finish(long bad);
 
   const Grid& grid_;
   StiffenedGas eos_;
   SchemeOptions scheme_;
   SideConditions sides_;
   Primitive ambient_;
-  Fields w_;
+  std::array<Fields, 2> w_; // primitives of the current and the next stage state
+  int cur_ = 0;
   std::vector<double> act_;
   std::vector<Workspace> workspaces_;
-  int slabs_ = 1, rows_ = 1, outer_ = -1;
+  int slabs_ = 1, block_rows_ = 1, outer_ = -1;
   std::size_t slab_cells_ = 1;
 };
 
