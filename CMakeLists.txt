@@ -38,6 +38,9 @@ find_library(GMSH_LIBRARY gmsh REQUIRED)
 
 add_library(shockfrac_warnings INTERFACE)
 target_compile_options(shockfrac_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+# sqrt without errno: lets the compiler vectorise the flux and element kernels (no other effect:
+# shockfrac never reads errno).
+target_compile_options(shockfrac_warnings INTERFACE -fno-math-errno)
 if(NOT SHOCKFRAC_ARCH_RESOLVED STREQUAL "none")
   target_compile_options(shockfrac_warnings INTERFACE -march=${SHOCKFRAC_ARCH_RESOLVED})
 endif()
