@@ -10,6 +10,7 @@ function(shockfrac_add_test_folder tier folder)
   get_filename_component(module ${folder} NAME)
   set(target test_${tier}_${module})
   add_executable(${target} ${sources})
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${target} PRIVATE shockfrac GTest::gtest GTest::gtest_main GTest::gmock shockfrac_warnings)
   target_compile_definitions(${target} PRIVATE SHOCKFRAC_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
                                                SHOCKFRAC_BINARY="$<TARGET_FILE:shockfrac_cli>")

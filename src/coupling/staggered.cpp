@@ -67,12 +67,14 @@ void StaggeredIntegrator::step(double dt) {
   substeps_ = std::max(1, int(std::ceil(dt / solid_.stable_dt() * (1.0 - 1e-12))));
   const double ds = dt / substeps_;
   bool topology = false;
-  const bool extrapolate =
+  bool extrapolate =
       options_.extrapolate_load && have_prev_ && q_prev_.size() == q_now_.size() && dt_prev_ > 0.0;
   std::vector<double> p(p_now_.size());
   for (int k = 0; k < substeps_; ++k) {
     if (solid_.gauss_points() == p_now_.size()) {
-      const double a = extrapolate ? k * ds / dt_prev_ : 0.0; // load at the sub-step's u level
+      // Load at the sub-step's u level, extrapolated over at most one previous step (after a
+      // much shorter step, e.g. one cut to reach an output time, a longer reach amplifies noise).
+      const double a = extrapolate ? std::min(k * ds / dt_prev_, 1.0) : 0.0;
       // The wall velocity at the sub-step's displacement level: the last half-step velocity,
       // extrapolated from the one before (second order; the lag alone is first order).
       std::vector<double> v(solid_.velocities().begin(), solid_.velocities().end());
@@ -94,9 +96,13 @@ void StaggeredIntegrator::step(double dt) {
     ++solid_steps_;
     if (r.topology_changed) {
       topology = true;
-      transfer_loads(make_surface(solid_, solid_.displacements(), solid_.velocities()).surface,
-                     solid_.velocities());
+      // New wetted faces: re-intersect before the loads, whose crossings index the surface.
+      const SolidSurface now_surface =
+          make_surface(solid_, solid_.displacements(), solid_.velocities());
+      if (x_->update(now_surface.surface, true)) fluid_.set_active(x_->active());
+      transfer_loads(now_surface.surface, solid_.velocities());
       q_prev_.clear();
+      extrapolate = false; // the wetted faces changed: no previous load to extrapolate from
       p.assign(p_now_.size(), 0.0);
       solid_.set_face_pressure(p_now_);
     }

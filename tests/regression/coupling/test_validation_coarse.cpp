@@ -3,6 +3,7 @@
 // grows) and a complete, self-consistent summary (design.md 5, physics.md 2.5, 5).
 #include "io/case.hpp"
 #include "run/driver.hpp"
+#include "support/temp_dir.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -119,7 +120,7 @@ struct CoarseRun {
 const CoarseRun& coarse_run() {
   static const CoarseRun r = [] {
     CoarseRun out;
-    out.dir = fs::temp_directory_path() / "shockfrac_tests" / "validation_coarse";
+    out.dir = shockfrac::test::scratch_dir("validation_coarse");
     fs::remove_all(out.dir);
     const std::vector<std::string> overrides{
         "solid.h=0.2 mm",

@@ -4,6 +4,7 @@
 #include "io/case.hpp"
 #include "run/driver.hpp"
 #include "study/calibration.hpp"
+#include "support/temp_dir.hpp"
 
 #include <fstream>
 #include <gtest/gtest.h>
@@ -12,7 +13,7 @@ using namespace shockfrac;
 namespace fs = std::filesystem;
 
 TEST(Calibration, RecoversASyntheticTargetWithinOneElement) {
-  const fs::path root = fs::temp_directory_path() / "shockfrac_tests" / "calibration";
+  const fs::path root = shockfrac::test::scratch_dir("calibration");
   fs::remove_all(root);
   fs::create_directories(root);
   const double h = 0.1e-3;
@@ -52,7 +53,8 @@ output: {every: 0 us}
 
   EXPECT_TRUE(r.bracketed);
   ASSERT_TRUE(r.best.location.has_value());
-  EXPECT_LT(std::abs(*r.best.location - target), h) << "best s = " << r.best.s << ", alpha = " << r.best.alpha;
+  EXPECT_LT(std::abs(*r.best.location - target), h)
+      << "best s = " << r.best.s << ", alpha = " << r.best.alpha;
   // The problem is sensitive enough for this to mean something: some scanned pairs miss by more.
   double worst = 0;
   for (const auto& s : r.samples)

@@ -2,6 +2,7 @@
 // skips both, a changed case reruns, and an invalid point is reported without stopping the others.
 #include "io/study_file.hpp"
 #include "study/study.hpp"
+#include "support/temp_dir.hpp"
 
 #include <fstream>
 #include <gtest/gtest.h>
@@ -12,7 +13,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const fs::path root = fs::temp_directory_path() / "shockfrac_tests" / "study";
+const fs::path root = shockfrac::test::scratch_dir("study");
 
 void write(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());

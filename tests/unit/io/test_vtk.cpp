@@ -2,6 +2,7 @@
 // the blocks hold the values written, and the .pvd lists datasets in order.
 #include "core/error.hpp"
 #include "io/vtk.hpp"
+#include "support/temp_dir.hpp"
 
 #include <cstring>
 #include <fstream>
@@ -39,7 +40,7 @@ std::vector<T> appended_array(const std::string& file, const std::string& name) 
 } // namespace
 
 TEST(Vtk, RectilinearGridRoundTrip) {
-  const fs::path path = fs::temp_directory_path() / "shockfrac_tests" / "grid.vtr";
+  const fs::path path = shockfrac::test::scratch_dir("vtk") / "grid.vtr";
   std::vector<double> x{0, 1, 2, 4}, y{0, 0.5, 1}, z{0};
   std::vector<double> p(6), v(18);
   for (int i = 0; i < 6; ++i) p[i] = 1e5 + i;
@@ -60,7 +61,7 @@ TEST(Vtk, RectilinearGridRoundTrip) {
 }
 
 TEST(Vtk, UnstructuredGridAndWrongSizesRefused) {
-  const fs::path path = fs::temp_directory_path() / "shockfrac_tests" / "tri.vtu";
+  const fs::path path = shockfrac::test::scratch_dir("vtk") / "tri.vtu";
   std::vector<double> points{0, 0, 0, 1, 0, 0, 0, 1, 0};
   std::vector<std::int64_t> connectivity{0, 1, 2}, offsets{3};
   std::vector<std::uint8_t> types{5};
@@ -77,7 +78,7 @@ TEST(Vtk, UnstructuredGridAndWrongSizesRefused) {
 }
 
 TEST(Vtk, CollectionListsDatasetsInOrder) {
-  const fs::path path = fs::temp_directory_path() / "shockfrac_tests" / "run.pvd";
+  const fs::path path = shockfrac::test::scratch_dir("vtk") / "run.pvd";
   io::PvdCollection pvd(path);
   pvd.add(0.0, "fluid_0000.vtr");
   pvd.add(5e-7, "fluid_0001.vtr");

@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "io/case.hpp"
 #include "run/driver.hpp"
+#include "support/temp_dir.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
@@ -64,7 +65,7 @@ std::vector<std::string> lines_of(const fs::path& file) {
 }
 
 fs::path fresh_dir(const char* name) {
-  fs::path dir = fs::temp_directory_path() / "shockfrac_tests" / name;
+  fs::path dir = shockfrac::test::scratch_dir(name);
   fs::remove_all(dir);
   return dir;
 }
