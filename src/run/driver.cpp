@@ -157,12 +157,8 @@ RunResult run_model(const io::CaseOptions& options, PhysicsModel& model,
         throw NumericalError(fmt::format("the stable time step is {} at t = {} s", dt, t));
       double next_event = std::min(end, snapshots.next_after(t));
       for (const auto& p : probes) next_event = std::min(next_event, p.next_after(t));
-      // Reach output times exactly without a sliver step: a remainder under half a step is
-      // shared by two equal steps.
-      if (t + dt >= next_event)
-        dt = next_event - t;
-      else if (next_event - (t + dt) < 0.5 * dt)
-        dt = 0.5 * (next_event - t);
+      // Reach output times exactly with equal steps (no shortened step every output interval).
+      dt = step_to_event(t, dt, next_event);
       model.advance(dt);
       last_dt = dt;
       ++steps;

@@ -27,6 +27,14 @@ double OutputSchedule::next_after(double t) const {
   return std::numeric_limits<double>::max();
 }
 
+double step_to_event(double t, double dt_max, double next_event) {
+  const double gap = next_event - t;
+  if (!(gap > 0.0) || !(dt_max > 0.0) || gap <= dt_max) return std::min(gap, dt_max);
+  double n = std::ceil(gap / dt_max);
+  if (n > 1.0 && gap / (n - 1.0) <= dt_max * (1.0 + 1e-13)) n -= 1.0;
+  return gap / n;
+}
+
 bool OutputSchedule::due(double t) {
   if (next_ >= times_.size()) return false;
   const double tol = schedule_tolerance * std::max(std::abs(times_.back()), 1e-300);

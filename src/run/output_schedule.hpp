@@ -24,4 +24,10 @@ private:
 /// Tolerance for "t has reached a scheduled time": relative to the end time.
 constexpr double schedule_tolerance = 1e-9;
 
+/// The step (s) from t towards `next_event`: the gap split into the fewest equal steps not
+/// longer than dt_max (up to a relative 1e-13). Equal steps, not a shortened last one: the
+/// explicit solid's central difference is not stable under a step that changes periodically
+/// (every output interval), even when each step is below the stable one.
+double step_to_event(double t, double dt_max, double next_event);
+
 } // namespace shockfrac::run

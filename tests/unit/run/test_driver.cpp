@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "io/case.hpp"
 #include "run/driver.hpp"
+#include "run/output_schedule.hpp"
 #include "support/temp_dir.hpp"
 
 #include <cmath>
@@ -139,4 +140,74 @@ TEST(Driver, NumericalFailureStopsTheRunAndKeepsOutputs) {
   std::stringstream log;
   log << std::ifstream(dir / "log.txt").rdbuf();
   EXPECT_NE(log.str().find("run stopped"), std::string::npos);
+}
+
+TEST(Driver, StepToEventSplitsTheGapIntoEqualSteps) {
+  EXPECT_DOUBLE_EQ(run::step_to_event(0.0, 1.0, 0.5), 0.5);
+  EXPECT_DOUBLE_EQ(run::step_to_event(0.0, 1.0, 1.0), 1.0);
+  EXPECT_DOUBLE_EQ(run::step_to_event(0.0, 1.0, 8.3), 8.3 / 9);
+  EXPECT_DOUBLE_EQ(run::step_to_event(1.0, 0.1, 1.2), 0.2 / 2); // no third sliver step
+  EXPECT_DOUBLE_EQ(run::step_to_event(0.0, 1.0, 3.0 * (1 + 1e-15)), 1.0 * (1 + 1e-15));
+}
+
+// A step shortened once per output interval pumps the highest mode of the explicit solid
+// (variable-step central difference); between two output times the driver takes equal steps.
+TEST(Driver, TakesEqualStepsBetweenOutputTimes) {
+  class StepRecorder : public QuadraticModel {
+  public:
+    using QuadraticModel::QuadraticModel;
+    void advance(double dt) override {
+      steps.push_back({time(), dt});
+      QuadraticModel::advance(dt);
+    }
+    std::vector<std::pair<double, double>> steps;
+  };
+  const fs::path dir = fresh_dir("driver_equal_steps");
+  StepRecorder model(0.07e-6);
+  run::RunControl control;
+  control.progress = core::Progress::Mode::quiet;
+  control.echo_log = false;
+  ASSERT_TRUE(run::run_model(options_for(dir), model, control).completed);
+  const double events[] = {0, 0.25e-6, 0.3e-6, 0.5e-6, 0.7e-6, 0.75e-6, 1e-6};
+  std::size_t k = 0;
+  for (int i = 0; i + 1 < 7; ++i) {
+    const double gap = events[i + 1] - events[i];
+    const double expected = gap / std::ceil(gap / 0.07e-6 * (1 - 1e-12));
+    for (; k < model.steps.size() && model.steps[k].first < events[i + 1] - 1e-18; ++k) {
+      EXPECT_NEAR(model.steps[k].second, expected, 1e-12 * expected)
+          << "step at t = " << model.steps[k].first;
+      EXPECT_LE(model.steps[k].second, 0.07e-6 * (1 + 1e-12));
+    }
+  }
+  EXPECT_EQ(k, model.steps.size());
+}
+
+// The solid pulse of cases/solid_pulse.yaml on a thin cylinder with a probe every 0.05 us: with
+// a shortened step every probe interval the highest mode grew ~1 % per step and sigma_1 reached
+// 1e12 Pa by 10 us. Equal steps keep the undamaged elastic response bounded by the load scale.
+TEST(Driver, SolidPulseWithFrequentProbesStaysBounded) {
+  const fs::path dir = fresh_dir("driver_solid_pulse");
+  const auto options =
+      io::parse_case(R"(
+name: thin_pulse
+geometry: axisymmetric
+time: {end: 10 us}
+solid:
+  body: {shape: cylinder, length: 5 mm, diameter: 0.6 mm}
+  h: 0.05 mm
+  damage: {model: none}
+  load: {type: surface_pressure, faces: proximal, waveform: {preset: SW-A4, scale: 1.70}}
+output:
+  every: 5 us
+  probes: [{name: axis, from: [0 mm, 0 mm], to: [5 mm, 0 mm], n: 5, fields: [sigma1], every: 0.05 us}]
+)",
+                     "thin.yaml", std::vector<std::string>{"output.dir=" + dir.string()});
+  run::RunControl control;
+  control.progress = core::Progress::Mode::quiet;
+  control.echo_log = false;
+  const run::RunResult r = run::run_case(options, control);
+  ASSERT_TRUE(r.completed) << r.message;
+  const double peak = r.summary["stress"]["sigma_max"]["value"].get<double>();
+  EXPECT_LT(peak, 60e6); // Pa; load peak 34 MPa
+  EXPECT_GT(peak, 10e6);
 }
