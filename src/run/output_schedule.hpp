@@ -1,4 +1,4 @@
-// When to write: periodic and listed times up to the end, reached exactly by shortening a step.
+// When to write: periodic and listed times up to the end, reached exactly by equal steps.
 #pragma once
 
 #include <vector>
