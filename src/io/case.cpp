@@ -286,6 +286,15 @@ solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::p
     damage.fail("alpha", "expected a positive rate coefficient (Pa^-1 s^(-1/s))");
   if (s.damage.D_c <= 0.0 || s.damage.D_c > 1.0) damage.fail("D_c", "expected 0 < D_c <= 1");
   damage.refuse_unknown_keys();
+  MapReader viscosity = m.map("bulk_viscosity");
+  s.bulk_viscosity.linear = viscosity.number("linear", s.bulk_viscosity.linear);
+  s.bulk_viscosity.quadratic = viscosity.number("quadratic", s.bulk_viscosity.quadratic);
+  if (!(s.bulk_viscosity.linear >= 0.0))
+    viscosity.fail("linear", "expected a coefficient >= 0 (0: off; explicit shock codes use 0.06)");
+  if (!(s.bulk_viscosity.quadratic >= 0.0))
+    viscosity.fail("quadratic",
+                   "expected a coefficient >= 0 (0: off; explicit shock codes use 1.5)");
+  viscosity.refuse_unknown_keys();
   MapReader load = m.map("load");
   s.load.type = load.choice(
       "type",

@@ -122,6 +122,8 @@ YAML::Node solid_node(const solid::SolidOptions& s) {
   n["damage"]["s"] = exact(s.damage.s);
   n["damage"]["alpha"] = exact(s.damage.alpha);
   n["damage"]["D_c"] = exact(s.damage.D_c);
+  n["bulk_viscosity"]["linear"] = exact(s.bulk_viscosity.linear);
+  n["bulk_viscosity"]["quadratic"] = exact(s.bulk_viscosity.quadratic);
   if (s.load.type == solid::LoadType::surface_pressure) {
     n["load"]["type"] = "surface_pressure";
     n["load"]["faces"] = s.load.faces;

@@ -18,15 +18,21 @@ double contract(const Sym6& s, const Sym6& e) {
   return s[0] * e[0] + s[1] * e[1] + s[2] * e[2] + 2.0 * (s[3] * e[3] + s[4] * e[4] + s[5] * e[5]);
 }
 
-/// Strain, stress and internal force of element e of type T; returns the stress, writes the force.
+/// Elastic stress (returned), strain energy and internal force of element e of type T, the force
+/// from the stress minus the bulk-viscosity pressure q (Pa); and the volumetric strain rate (1/s).
 template <ElementType T>
 struct Kernel;
+
+Sym6 minus_pressure(Sym6 s, double q) {
+  s[0] -= q, s[1] -= q, s[2] -= q;
+  return s;
+}
 
 template <>
 struct Kernel<ElementType::tet4> {
   static constexpr int npe = 4, nc = 3;
   static Sym6 stress(const SolidModel::Impl& m, std::size_t e, const std::uint32_t* n, double lam,
-                     double mu, double& energy, std::array<double, 12>& f, bool want_force) {
+                     double mu, double q, double& energy, std::array<double, 12>& f) {
     std::array<double, 12> u;
     for (int a = 0; a < 4; ++a)
       for (int k = 0; k < 3; ++k) u[3 * a + k] = m.u[3 * n[a] + k];
@@ -35,8 +41,15 @@ struct Kernel<ElementType::tet4> {
     const Sym6 eps = tet4_strain(g, u);
     const Sym6 s = hooke(eps, lam, mu);
     energy += 0.5 * volume * contract(s, eps);
-    if (want_force) f = tet4_force(g, volume, s);
+    f = tet4_force(g, volume, q > 0.0 ? minus_pressure(s, q) : s);
     return s;
+  }
+  static double volumetric_rate(const SolidModel::Impl& m, std::size_t e, const std::uint32_t* n) {
+    std::array<double, 12> v;
+    for (int a = 0; a < 4; ++a)
+      for (int k = 0; k < 3; ++k) v[3 * a + k] = m.v[3 * n[a] + k];
+    const Sym6 d = tet4_strain(m.tet_gradients(e), v);
+    return d[0] + d[1] + d[2];
   }
   static double sigma1(const Sym6& s) { return max_principal(s); }
 };
@@ -45,7 +58,7 @@ template <>
 struct Kernel<ElementType::tri3> {
   static constexpr int npe = 3, nc = 2;
   static Sym6 stress(const SolidModel::Impl& m, std::size_t e, const std::uint32_t* n, double lam,
-                     double mu, double& energy, std::array<double, 12>& f, bool want_force) {
+                     double mu, double q, double& energy, std::array<double, 12>& f) {
     std::array<double, 6> u;
     for (int a = 0; a < 3; ++a)
       for (int k = 0; k < 2; ++k) u[2 * a + k] = m.u[2 * n[a] + k];
@@ -53,11 +66,16 @@ struct Kernel<ElementType::tri3> {
     const Sym6 eps = axi_tri3_strain(g, u);
     const Sym6 s = hooke(eps, lam, mu);
     energy += 0.5 * g.weight * contract(s, eps);
-    if (want_force) {
-      const auto fe = axi_tri3_force(g, s);
-      std::copy(fe.begin(), fe.end(), f.begin());
-    }
+    const auto fe = axi_tri3_force(g, q > 0.0 ? minus_pressure(s, q) : s);
+    std::copy(fe.begin(), fe.end(), f.begin());
     return s;
+  }
+  static double volumetric_rate(const SolidModel::Impl& m, std::size_t e, const std::uint32_t* n) {
+    std::array<double, 6> v;
+    for (int a = 0; a < 3; ++a)
+      for (int k = 0; k < 2; ++k) v[2 * a + k] = m.v[2 * n[a] + k];
+    const Sym6 d = axi_tri3_strain(m.tri[e], v); // hoop rate v_r / r included
+    return d[0] + d[1] + d[2];
   }
   static double sigma1(const Sym6& s) { return max_principal_axi(s); }
 };
@@ -66,13 +84,16 @@ template <>
 struct Kernel<ElementType::bar2> {
   static constexpr int npe = 2, nc = 1;
   static Sym6 stress(const SolidModel::Impl& m, std::size_t e, const std::uint32_t* n, double lam,
-                     double mu, double& energy, std::array<double, 12>& f, bool want_force) {
+                     double mu, double q, double& energy, std::array<double, 12>& f) {
     const double inv_h = m.bar_inv_length[e];
     const double eps = (m.u[n[1]] - m.u[n[0]]) * inv_h;
     const double sxx = (lam + 2.0 * mu) * eps;
     energy += 0.5 * sxx * eps / inv_h;
-    if (want_force) f[0] = -sxx, f[1] = sxx;
+    f[0] = -(sxx - q), f[1] = sxx - q;
     return {sxx, lam * eps, lam * eps, 0.0, 0.0, 0.0};
+  }
+  static double volumetric_rate(const SolidModel::Impl& m, std::size_t e, const std::uint32_t* n) {
+    return (m.v[n[1]] - m.v[n[0]]) * m.bar_inv_length[e];
   }
   static double sigma1(const Sym6& s) { return std::max(s[0], s[1]); }
 };
@@ -86,6 +107,9 @@ void element_loop(SolidModel::Impl& m, double dt) {
   const bool damage = m.material.damage.enabled && dt > 0.0;
   const double threshold =
       damage ? m.material.damage.sigma_star : std::numeric_limits<double>::infinity();
+  const auto& bv = m.options.bulk_viscosity;
+  const bool viscous = bv.enabled();
+  const double rho = m.material.rho, C = m.material.C_L();
   const auto ne = static_cast<std::ptrdiff_t>(m.mesh.elements());
   // Small meshes run on one thread: a fork/join costs more than their work.
   const int nt = ne >= parallel_min_elements ? static_cast<int>(m.fint.size()) : 1;
@@ -95,7 +119,7 @@ void element_loop(SolidModel::Impl& m, double dt) {
     const int t = omp_get_thread_num();
     double* f = m.fint[t].data();
     auto& sc = m.scratch[t];
-    double energy = 0.0, s1max = -std::numeric_limits<double>::infinity();
+    double energy = 0.0, s1max = -std::numeric_limits<double>::infinity(), xi = 0.0;
     std::uint32_t s1e = 0;
     std::array<double, 12> fe{};
 #pragma omp for schedule(static)
@@ -104,7 +128,14 @@ void element_loop(SolidModel::Impl& m, double dt) {
       if (st.eroded) continue;
       const std::uint32_t* n = conn + e * K::npe;
       const double k = m.material.stiffness_factor(st);
-      const Sym6 s = K::stress(m, e, n, k * lam0, k * mu0, energy, fe, true);
+      double q = 0.0; // bulk viscosity, Pa, in a compressing element
+      if (viscous) {
+        const double h = m.element_size[e], d = std::min(K::volumetric_rate(m, e, n), 0.0);
+        const double speed = bv.linear * C - bv.quadratic * h * d;
+        q = rho * h * speed * (-d);
+        xi = std::max(xi, m.viscous_xi_per_speed[e] * speed);
+      }
+      const Sym6 s = K::stress(m, e, n, k * lam0, k * mu0, q, energy, fe);
       if (max_principal_may_exceed(s, std::min(threshold, s1max))) {
         const double s1 = K::sigma1(s);
         if (s1 > s1max) s1max = s1, s1e = static_cast<std::uint32_t>(e);
@@ -117,6 +148,7 @@ void element_loop(SolidModel::Impl& m, double dt) {
         for (int c = 0; c < K::nc; ++c) f[n[a] * K::nc + c] += fe[a * K::nc + c];
     }
     sc.energy = energy;
+    sc.viscous_xi = xi;
     sc.s1max = s1max;
     sc.s1element = s1e;
   }
@@ -138,6 +170,13 @@ void SolidModel::Impl::element_pass(double dt) {
     break;
   }
   strain_energy = 0.0;
+  double xi = 0.0;
+  for (const auto& sc : scratch) xi = std::max(xi, sc.viscous_xi);
+  if (xi > viscous_xi * (1.0 + 1e-12))
+    throw NumericalError(fmt::format("solid: at t = {:.6g} s (step {}) the bulk viscosity's "
+                                     "damping ratio {:.4g} exceeds the {:.4g} of the stable step: "
+                                     "a volumetric strain rate beyond h |d| / C_L = {}",
+                                     time, steps, xi, viscous_xi, viscous_rate_allowance));
   current = PeakStress{-std::numeric_limits<double>::infinity(), {}, time, 0};
   for (const auto& sc : scratch) {
     strain_energy += sc.energy;

@@ -33,6 +33,10 @@ void validate(const SolidOptions& o) {
   need(o.dt_safety > 0 && o.dt_safety <= 1, "dt_safety", o.dt_safety, "0 < dt_safety <= 1");
   need(o.fracture_elements >= 1, "fracture_elements", o.fracture_elements, "at least 1");
   need(o.h > 0, "h", o.h, "a positive element size");
+  need(o.bulk_viscosity.linear >= 0, "bulk_viscosity.linear", o.bulk_viscosity.linear,
+       "a coefficient >= 0");
+  need(o.bulk_viscosity.quadratic >= 0, "bulk_viscosity.quadratic", o.bulk_viscosity.quadratic,
+       "a coefficient >= 0");
 }
 
 Mesh build_mesh(const SolidOptions& o, Geometry g) {
@@ -126,6 +130,18 @@ SolidModel::SolidModel(Mesh mesh, const SolidOptions& options) : impl_(std::make
   }
   m.critical_dt = 2.0 / std::sqrt(*std::max_element(omega2.begin(), omega2.end()));
   m.h_min = *std::min_element(size.begin(), size.end());
+  if (options.bulk_viscosity.enabled()) {
+    const double K = lam + 2.0 * mu / 3.0;
+    m.viscous_xi_per_speed.resize(ne);
+    for (std::size_t e = 0; e < ne; ++e)
+      m.viscous_xi_per_speed[e] = rho * size[e] * std::sqrt(omega2[e]) / (2.0 * K);
+    // A constant stable step (steps that vary pump the highest mode): the quadratic term is
+    // allowed up to h |d| / C_L = viscous_rate_allowance; element_pass refuses a faster rate.
+    const auto& bv = options.bulk_viscosity;
+    m.viscous_xi = (bv.linear + bv.quadratic * viscous_rate_allowance) * m.material.C_L() *
+                   *std::max_element(m.viscous_xi_per_speed.begin(), m.viscous_xi_per_speed.end());
+    m.element_size = std::move(size);
+  }
 
   m.mass.assign(nn, 0.0);
   m.intact.assign(nn, 0);
@@ -264,7 +280,10 @@ double SolidModel::critical_dt() const {
   return impl_->critical_dt;
 }
 double SolidModel::stable_dt() const {
-  return impl_->options.dt_safety * impl_->critical_dt;
+  // Damping ratio xi of the highest mode: the central difference is stable for
+  // omega dt <= 2 (sqrt(1 + xi^2) - xi).
+  const double xi = impl_->viscous_xi;
+  return impl_->options.dt_safety * impl_->critical_dt * (std::sqrt(1.0 + xi * xi) - xi);
 }
 double SolidModel::min_element_size() const {
   return impl_->h_min;

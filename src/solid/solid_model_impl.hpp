@@ -7,6 +7,10 @@
 
 namespace shockfrac::solid {
 
+/// Largest h |d| / C_L (volumetric strain per element transit) the bulk viscosity's quadratic
+/// term may reach under the constant stable step; 0.01 is far beyond elastic strain rates.
+constexpr double viscous_rate_allowance = 0.01;
+
 struct SolidModel::Impl {
   SolidOptions options;
   Mesh mesh;
@@ -19,6 +23,9 @@ struct SolidModel::Impl {
   std::vector<double> bar_inv_length; // 1/m
   std::vector<double> element_mass;   // kg per element node (nodes_per_element per element)
   std::vector<double> element_volume; // m^3 of the modelled part
+  // Bulk viscosity only: smallest altitude (m) and rho h omega_e / (2 K) (s/m), the damping
+  // ratio of the element's highest mode per m/s of c1 C_L + c2 h |d| (K: bulk modulus).
+  std::vector<double> element_size, viscous_xi_per_speed;
   std::vector<ElasticDamageMaterial::State> states;
 
   // Per node / dof.
@@ -36,9 +43,11 @@ struct SolidModel::Impl {
   double time = 0.0, dt_prev = 0.0, dt_last = 0.0;
   std::size_t steps = 0;
   double critical_dt = 0.0, h_min = 0.0;
+  double viscous_xi = 0.0; // bulk-viscosity damping ratio allowed for the highest mode
 
   struct alignas(64) ThreadScratch {
     double energy = 0.0;
+    double viscous_xi = 0.0;
     double s1max = 0.0;
     std::uint32_t s1element = 0;
     std::vector<std::uint32_t> eroded;

@@ -45,6 +45,17 @@ struct LoadOptions {
 
 enum class AxisymmetricElement { tri3, quad4 };
 
+/// Optional bulk (artificial) viscosity: in a compressing element (volumetric strain rate d < 0)
+/// the pressure q = rho h (linear C_L |d| + quadratic h d^2) is added to the stress (h: the
+/// element's smallest altitude). Off by default. The stable step shrinks by sqrt(1 + xi^2) - xi,
+/// xi the damping ratio of the highest mode for linear + 0.01 quadratic (a rate h |d| / C_L up
+/// to 0.01; a faster compression stops the run).
+struct BulkViscosityOptions {
+  double linear = 0.0;    // c1, dimensionless (explicit shock codes: 0.06)
+  double quadratic = 0.0; // c2, dimensionless (explicit shock codes: 1.5)
+  bool enabled() const { return linear > 0.0 || quadratic > 0.0; }
+};
+
 struct SolidOptions {
   BodyOptions body{};
   double h = 0.03e-3; // m, target element size
@@ -52,8 +63,9 @@ struct SolidOptions {
   MaterialOptions material{};
   DamageOptions damage{};
   LoadOptions load{};
-  double dt_safety = 0.9;    // fraction of the element-wise stable step
-  int fracture_elements = 5; // first eroded elements averaged for the fracture location
+  BulkViscosityOptions bulk_viscosity{};
+  double dt_safety = 0.9;        // fraction of the element-wise stable step
+  int fracture_elements = 5;     // first eroded elements averaged for the fracture location
   double surface_energy = 21.88; // J/m2, gamma_s of the Griffith estimate (gypsum, physics.md 5)
 };
 

@@ -124,9 +124,11 @@ TEST(CaseFile, WrongTypeAndBadValuesAreRefused) {
       std::string::npos);
   EXPECT_NE(error_of("shock: {waveform: {preset: SW-A4, alpha: 2}}\n").find("give one source"),
             std::string::npos);
-  EXPECT_NE(error_of("shock: {waveform: {preset: SW-A9}}\n").find("case.yaml:1: shock.waveform.preset: unknown preset 'SW-A9'"),
+  EXPECT_NE(error_of("shock: {waveform: {preset: SW-A9}}\n")
+                .find("case.yaml:1: shock.waveform.preset: unknown preset 'SW-A9'"),
             std::string::npos);
-  EXPECT_NE(error_of("shock: {waveform: {trace: nowhere.csv}}\n").find("no trace file"), std::string::npos);
+  EXPECT_NE(error_of("shock: {waveform: {trace: nowhere.csv}}\n").find("no trace file"),
+            std::string::npos);
   EXPECT_NE(error_of("fluid: {eos: 3}\n").find("fluid.eos: expected a block of keys"),
             std::string::npos);
   EXPECT_NE(error_of("solid: {material: {nu: 0.5}}\n").find("solid.material.nu"),
@@ -174,4 +176,24 @@ TEST(CaseFile, ClosestKeySuggestsOnlyLikelyTypos) {
   EXPECT_EQ(io::closest_key("gama", keys), "gamma");
   EXPECT_EQ(io::closest_key("pinf", keys), "p_inf");
   EXPECT_EQ(io::closest_key("temperature", keys), "");
+}
+
+TEST(CaseFile, SolidBulkViscosityIsOffByDefaultAndValidated) {
+  const std::string solid_only =
+      "geometry: axisymmetric\nsolid: {load: {faces: proximal, waveform: {preset: SW-A4}}}\n";
+  io::CaseOptions off = io::parse_case(solid_only, "case.yaml");
+  EXPECT_FALSE(off.solid->bulk_viscosity.enabled());
+  io::CaseOptions on = io::parse_case(
+      solid_only, "case.yaml",
+      std::vector<std::string>{"solid.bulk_viscosity={linear: 0.06, quadratic: 1.5}"});
+  EXPECT_DOUBLE_EQ(on.solid->bulk_viscosity.linear, 0.06);
+  EXPECT_DOUBLE_EQ(on.solid->bulk_viscosity.quadratic, 1.5);
+  const std::string text = io::resolved_case_yaml(on);
+  EXPECT_EQ(io::parse_case(text, "resolved").solid->bulk_viscosity.quadratic, 1.5);
+  EXPECT_NE(error_of(solid_only, {"solid.bulk_viscosity.linear=-0.1"})
+                .find("solid.bulk_viscosity.linear: expected a coefficient >= 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(solid_only, {"solid.bulk_viscosity.cubic=1"})
+                .find("solid.bulk_viscosity.cubic: unknown key"),
+            std::string::npos);
 }

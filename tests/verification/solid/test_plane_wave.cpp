@@ -77,3 +77,18 @@ TEST(SolidPlaneWave, ThreeDimensionalSlice) {
               h * 1e3, model.elements(), 100 * err);
   EXPECT_LT(err, 0.03);
 }
+
+TEST(SolidPlaneWave, AxisymmetricDiscWithBulkViscosity) {
+  const double L = 3.5e-3, R = 4.5e-3, h = 0.05e-3, P = 10e6, T = 0.6e-6, x = 1.5e-3;
+  SolidOptions o;
+  o.damage.model = DamageModel::none;
+  o.bulk_viscosity = {0.06, 1.5};
+  SolidModel model(axisymmetric_rectangle(L, R, static_cast<int>(L / h), static_cast<int>(R / h)),
+                   o);
+  const double t_end = x / model.material().C_L() + T + 0.1e-6;
+  const double err = plane_wave_error(model, x, 1.0 * h, P, T, t_end);
+  std::printf("[ solid ] plane wave, axisymmetric h = %.3g mm, bulk viscosity (0.06, 1.5): max "
+              "|error| = %.3f %% of peak\n",
+              h * 1e3, 100 * err);
+  EXPECT_LT(err, 0.03);
+}

@@ -79,3 +79,30 @@ TEST(SolidSpall, UniaxialStrainBarMatchesClosedForm) {
   EXPECT_LT(r.max_rel_error, 0.05);
   EXPECT_NEAR(r.x_s, r.x_s_exact, 2 * h);
 }
+
+// Bulk viscosity lowers the Courant number below 1 (the scheme is no longer exact) and damps the
+// ringing behind the pulse's jump: D errs 326 % without it at that Courant number, 19 % with it
+// (the smeared jump; the 5 % of the closed form needs the exact Courant-1 scheme above).
+TEST(SolidSpall, UniaxialStrainBarWithBulkViscosity) {
+  const double L = 12e-3, h = 0.01e-3;
+  SolidOptions o;
+  o.body.length = L, o.h = h;
+  o.dt_safety = 1.0;
+  o.damage.degrade_stiffness = false;
+  o.bulk_viscosity = {0.06, 1.5};
+  SolidModel model(o, Geometry::one_d);
+  const double courant = model.stable_dt() * model.material().C_L() / h;
+  const auto r = run(model, L, h);
+  SolidOptions plain = o;
+  plain.bulk_viscosity = {};
+  plain.dt_safety = courant;
+  SolidModel reference(plain, Geometry::one_d);
+  const auto r0 = run(reference, L, h);
+  std::printf("[ solid ] spall, 1D h = %.3g mm, Courant %.3f: max rel. error of D where D > 1e-3: "
+              "%.3f %% with bulk viscosity (0.06, 1.5), %.3f %% without\n",
+              h * 1e3, courant, 100 * r.max_rel_error, 100 * r0.max_rel_error);
+  EXPECT_LT(courant, 0.99);
+  EXPECT_LT(r.max_rel_error, 0.25);
+  EXPECT_LT(r.max_rel_error, 0.1 * r0.max_rel_error);
+  EXPECT_NEAR(r.x_s, r.x_s_exact, 2 * h);
+}
