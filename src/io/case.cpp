@@ -218,6 +218,16 @@ fluid::FluidOptions read_fluid(MapReader m, Geometry g, bool has_shock) {
       "far_field",
       {{"non_reflecting", fluid::FarField::non_reflecting}, {"outflow", fluid::FarField::outflow}},
       f.boundary.far_field);
+  if (boundary.has("lateral")) {
+    // The sides parallel to the axis (y+, and z+ in 3D): a grazing planar wave needs outflow.
+    const auto lateral = boundary.choice("lateral",
+                                         {{"non_reflecting", fluid::SideCondition::non_reflecting},
+                                          {"outflow", fluid::SideCondition::outflow}},
+                                         fluid::SideCondition::non_reflecting);
+    if (g == Geometry::one_d) boundary.fail("lateral", "a 1d case has no lateral sides");
+    f.boundary.sides[3] = lateral;
+    if (g == Geometry::three_d) f.boundary.sides[5] = lateral;
+  }
   boundary.refuse_unknown_keys();
   MapReader initial = m.map("initial");
   f.initial.type =

@@ -97,6 +97,9 @@ YAML::Node fluid_node(const fluid::FluidOptions& f) {
   n["scheme"]["integrator"] = f.scheme.integrator == fluid::Integrator::rk4 ? "rk4" : "ssprk3";
   n["boundary"]["far_field"] =
       f.boundary.far_field == fluid::FarField::non_reflecting ? "non_reflecting" : "outflow";
+  if (f.boundary.sides[3])
+    n["boundary"]["lateral"] =
+        *f.boundary.sides[3] == fluid::SideCondition::outflow ? "outflow" : "non_reflecting";
   n["initial"]["type"] = name_of(f.initial.type);
   if (f.initial.type == fluid::InitialType::riemann) {
     n["initial"]["x0"] = with_unit(f.initial.x0, dim::length);

@@ -124,9 +124,11 @@ TEST(CaseFile, WrongTypeAndBadValuesAreRefused) {
       std::string::npos);
   EXPECT_NE(error_of("shock: {waveform: {preset: SW-A4, alpha: 2}}\n").find("give one source"),
             std::string::npos);
-  EXPECT_NE(error_of("shock: {waveform: {preset: SW-A9}}\n").find("case.yaml:1: shock.waveform.preset: unknown preset 'SW-A9'"),
+  EXPECT_NE(error_of("shock: {waveform: {preset: SW-A9}}\n")
+                .find("case.yaml:1: shock.waveform.preset: unknown preset 'SW-A9'"),
             std::string::npos);
-  EXPECT_NE(error_of("shock: {waveform: {trace: nowhere.csv}}\n").find("no trace file"), std::string::npos);
+  EXPECT_NE(error_of("shock: {waveform: {trace: nowhere.csv}}\n").find("no trace file"),
+            std::string::npos);
   EXPECT_NE(error_of("fluid: {eos: 3}\n").find("fluid.eos: expected a block of keys"),
             std::string::npos);
   EXPECT_NE(error_of("solid: {material: {nu: 0.5}}\n").find("solid.material.nu"),
@@ -167,6 +169,20 @@ TEST(CaseFile, ResolvedYamlLoadsBackToTheSameOptions) {
   EXPECT_EQ(b.solid->damage.alpha, a.solid->damage.alpha);
   EXPECT_EQ(b.output.probes[0].every, a.output.probes[0].every);
   EXPECT_EQ(b.shock->waveform.p_max, a.shock->waveform.p_max);
+}
+
+TEST(CaseFile, LateralFarFieldSides) {
+  io::CaseOptions c =
+      io::parse_case("geometry: 3d\nfluid: {boundary: {lateral: outflow}}\n", "case.yaml");
+  ASSERT_TRUE(c.fluid.boundary.sides[3].has_value());
+  EXPECT_EQ(*c.fluid.boundary.sides[3], fluid::SideCondition::outflow);
+  EXPECT_EQ(*c.fluid.boundary.sides[5], fluid::SideCondition::outflow);
+  EXPECT_FALSE(c.fluid.boundary.sides[1].has_value());
+  EXPECT_EQ(io::resolved_case_yaml(io::parse_case(io::resolved_case_yaml(c), "r")),
+            io::resolved_case_yaml(c));
+  EXPECT_NE(
+      error_of("geometry: 1d\nfluid: {boundary: {lateral: outflow}}\n").find("no lateral sides"),
+      std::string::npos);
 }
 
 TEST(CaseFile, ClosestKeySuggestsOnlyLikelyTypos) {
