@@ -28,13 +28,6 @@ run_once() {  # name, case, extra args...
 run_once validation cases/validation.yaml
 run_once validation-3d cases/validation-3d.yaml --set time.end=10us
 
-echo "== calibration"
-"$bin" calibrate cases/validation.yaml --target 7.6mm --out "$out/calibration" "${coarse[@]}" \
-  --s 1.5,4,6 --alpha 1e-6,1e-5,6 --iterations 5 | tee "$out/calibration.txt"
-best=$(awk '/best:/ {gsub(",", ""); print $3, $6}' "$out/calibration.txt")
-read -r s_best alpha_best <<< "$best"
-run_once validation-calibrated cases/validation.yaml --set solid.damage.s="$s_best" --set solid.damage.alpha="$alpha_best"
-
 for study in cases/studies/*.yaml; do
   name=$(basename "$study" .yaml)
   echo "== study $name"
@@ -44,5 +37,13 @@ for study in cases/studies/*.yaml; do
   /usr/bin/python3 scripts/study_at_resolution.py "$study" "$tmp" "$out/studies/$name" "$resolution"
   "$bin" study "$tmp" || echo "study $name had failed runs (see its study.csv)"
 done
+
+echo "== calibration"
+"$bin" calibrate cases/validation.yaml --target 7.6mm --out "$out/calibration" "${coarse[@]}" \
+  --s "${CAL_S:-1.5,4,4}" --alpha "${CAL_ALPHA:-1e-6,1e-5,5}" --iterations "${CAL_ITERATIONS:-4}" | tee "$out/calibration.txt"
+best=$(awk '/best:/ {gsub(",", ""); print $3, $6}' "$out/calibration.txt")
+read -r s_best alpha_best <<< "$best"
+run_once validation-calibrated cases/validation.yaml --set solid.damage.s="$s_best" --set solid.damage.alpha="$alpha_best"
+
 
 /usr/bin/python3 scripts/make_report.py "$out" docs
