@@ -171,6 +171,20 @@ TEST(CaseFile, ResolvedYamlLoadsBackToTheSameOptions) {
   EXPECT_EQ(b.shock->waveform.p_max, a.shock->waveform.p_max);
 }
 
+TEST(CaseFile, LateralFarFieldSides) {
+  io::CaseOptions c =
+      io::parse_case("geometry: 3d\nfluid: {boundary: {lateral: outflow}}\n", "case.yaml");
+  ASSERT_TRUE(c.fluid.boundary.sides[3].has_value());
+  EXPECT_EQ(*c.fluid.boundary.sides[3], fluid::SideCondition::outflow);
+  EXPECT_EQ(*c.fluid.boundary.sides[5], fluid::SideCondition::outflow);
+  EXPECT_FALSE(c.fluid.boundary.sides[1].has_value());
+  EXPECT_EQ(io::resolved_case_yaml(io::parse_case(io::resolved_case_yaml(c), "r")),
+            io::resolved_case_yaml(c));
+  EXPECT_NE(
+      error_of("geometry: 1d\nfluid: {boundary: {lateral: outflow}}\n").find("no lateral sides"),
+      std::string::npos);
+}
+
 TEST(CaseFile, ClosestKeySuggestsOnlyLikelyTypos) {
   std::vector<std::string> keys{"gamma", "p_inf", "rho"};
   EXPECT_EQ(io::closest_key("gama", keys), "gamma");
