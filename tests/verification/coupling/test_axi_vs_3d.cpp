@@ -1,6 +1,7 @@
 // Coupled axisymmetric against the coupled 3D 90-degree slice (physics.md 2.1, issue 5): the same
 // small cylinder under the same planar incident pulse gives the same sigma_1 history on the axis.
-// Damage is off; the comparison window ends before far-field reflections could matter.
+// Damage is off; the window ends before the scattered waves come back from the far field, and the
+// lateral fluid sides are zero-gradient (see run()).
 #include "coupling/staggered.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "io/case.hpp"
@@ -62,7 +63,16 @@ struct History {
 /// noisy element by element; the same ball in both geometries).
 History run(bool three_d, double h_fluid, double h_solid, double radius) {
   const auto start = std::chrono::steady_clock::now();
-  const io::CaseOptions o = io::parse_case(case_yaml(three_d, h_fluid, h_solid), "axi-vs-3d.yaml");
+  io::CaseOptions o = io::parse_case(case_yaml(three_d, h_fluid, h_solid), "axi-vs-3d.yaml");
+  // The planar pulse fills the domain up to its lateral sides (r = 5 mm; y, z = 5 mm), where it
+  // runs parallel to the boundary. The non-reflecting far field takes the incoming invariant from
+  // the ambient at rest, so it answers the grazing pulse with a rarefaction of about half its
+  // pressure, which converges on the axis in axisymmetry and stays planar in 3D: 4-5 MPa at
+  // r = 2.3 mm by 2.4 us, the whole 8.5 % axi-vs-3D gap at the tensile peak, independent of h.
+  // Zero-gradient sides keep a grazing plane wave exact; the body's scattered waves reach them
+  // and come back only after t_end.
+  o.fluid.boundary.sides[3] = fluid::SideCondition::outflow;
+  if (three_d) o.fluid.boundary.sides[5] = fluid::SideCondition::outflow;
   fluid::FluidSolver fluid(o.fluid, o.shock);
   solid::SolidModel solid(*o.solid, o.geometry);
   coupling::StaggeredIntegrator integrator(fluid, solid, {});
@@ -112,8 +122,7 @@ Difference difference(const std::vector<double>& a, const std::vector<double>& b
 
 // The early window: the incident P wave, its distal reflection back at the probe and that
 // wave's first release from the lateral surface, t_hit + 1.5 L / C_L + (d / 2) / C_L = 2.14 us.
-// Later the two discretisations drift apart at the tensile peak (focusing of lateral releases
-// on the axis): the whole window has its own bound.
+// The whole window adds the tensile peak (focusing of lateral releases on the axis).
 void compare(double h_fluid, double h_solid, double radius, double bound_early, double bound_all) {
   const History axi = run(false, h_fluid, h_solid, radius);
   const History slice = run(true, h_fluid, h_solid, radius);
@@ -147,12 +156,12 @@ void compare(double h_fluid, double h_solid, double radius, double bound_early, 
 
 } // namespace
 
+// Full window: 1.7 % at h = 0.2 mm (8.3 % with non-reflecting lateral sides).
 TEST(CoupledAxiVs3D, Sigma1HistoryOnTheAxisCoarse) {
-  compare(0.2e-3, 0.2e-3, 0.6e-3, 0.05, 0.10);
+  compare(0.2e-3, 0.2e-3, 0.6e-3, 0.05, 0.05);
 }
 
-// The finer pair (20 s): the full 3 us window still differs by about 8.7 % at the tensile peak,
-// as at h = 0.2 mm (not a resolution effect): kept at the issue's 5 % to show it.
+// The finer pair (20 s): full window 0.6 % (8.7 % with non-reflecting lateral sides).
 TEST(CoupledAxiVs3D, DISABLED_Sigma1HistoryOnTheAxisFine) {
   compare(0.1e-3, 0.1e-3, 0.4e-3, 0.05, 0.05);
 }

@@ -1,6 +1,7 @@
 // Coupled FIVER runs against exact answers (verification.md 3, issue 5): plane transmission into
 // a slab (transmitted stress, arrival, reflection), quiescence of a body at rest in fluid at rest,
-// and second-order convergence in dt of the staggered scheme.
+// exact loads of a uniform pressure per face, and second-order convergence in dt of the staggered
+// scheme.
 #include "coupling/staggered.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "solid/mesh_generation.hpp"
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <gtest/gtest.h>
+#include <numbers>
 #include <optional>
 #include <vector>
 
@@ -241,6 +243,68 @@ TEST(Coupled, QuiescenceAxisymmetric) {
               vmax, vmax / 1449.06, umax);
   EXPECT_LT(vmax, 1e-6 * 1449.06);
   EXPECT_LT(umax, 1e-18);
+}
+
+// A cylinder at rest in water at rest under a uniform 10 MPa excess pressure: every Gauss point
+// of the wetted surface gets exactly that pressure (no point without a star nearby, corners
+// included), so the load on each face group is -dp n A exactly, with the revolved areas in
+// axisymmetry (pi R^2, 2 pi R L) and the quarter's in 3D (pi R^2 / 4 on the polygon, R L along
+// y and z on the lateral faces).
+void uniform_pressure_loads(Geometry g) {
+  const double L = 2e-3, R = 1e-3, dp = 10e6;
+  fluid::FluidOptions fo;
+  fo.geometry = g;
+  fo.grid.min = g == Geometry::three_d ? std::vector<double>{-1e-3, 0, 0} : std::vector{-1e-3, 0.0};
+  fo.grid.max =
+      g == Geometry::three_d ? std::vector<double>{3e-3, 2e-3, 2e-3} : std::vector{3e-3, 2e-3};
+  fo.grid.h = 0.2e-3;
+  fo.initial.type = fluid::InitialType::ambient;
+  fluid::FluidSolver fluid(fo, std::nullopt);
+  const fluid::Primitive q{fo.ambient.rho, 0, 0, 0, fo.ambient.p + dp};
+  fluid.set_state([&](const std::array<double, 3>&) { return q; });
+  solid::SolidOptions so = stone();
+  so.body.length = L;
+  so.body.diameter = 2 * R;
+  so.h = 0.25e-3;
+  solid::SolidModel solid(so, g);
+  const StaggeredIntegrator run(fluid, solid, {});
+  const auto& p = run.loads();
+  std::array<std::array<double, 3>, 3> force{}; // proximal, distal, lateral
+  std::size_t off = 0;
+  for (const auto& f : solid.wetted_faces()) {
+    const int k = f.tag == solid::FaceTag::proximal ? 0 : f.tag == solid::FaceTag::distal ? 1 : 2;
+    for (int i = 0; i < f.n_gauss; ++i) {
+      off += std::abs(p[f.first_gauss + i] - dp) > 1e-9 * dp ? 1 : 0;
+      for (int c = 0; c < solid.components(); ++c)
+        force[k][c] -= p[f.first_gauss + i] * f.gauss[i].weight * f.normal[c];
+    }
+  }
+  const bool axi = g == Geometry::axisymmetric;
+  const double pi = std::numbers::pi;
+  // The 3D polygon's end area, 8 tetrahedron sides per quarter circle or more.
+  const double end = axi ? pi * R * R : 0.25 * pi * R * R;
+  std::printf("uniform pressure (%s): F proximal %.6g N, distal %.6g N, lateral (%.6g, %.6g, "
+              "%.6g) N; %zu Gauss points off\n",
+              axi ? "axisymmetric" : "3D", force[0][0], force[1][0], force[2][0], force[2][1],
+              force[2][2], off);
+  EXPECT_EQ(off, 0u);
+  EXPECT_NEAR(force[0][0], -force[1][0], 1e-9 * dp * end);
+  EXPECT_NEAR(force[0][0], dp * end, (axi ? 1e-9 : 0.03) * dp * end);
+  EXPECT_NEAR(force[2][0], 0.0, 1e-9 * dp * end);
+  if (axi) {
+    EXPECT_NEAR(force[2][1], -dp * 2 * pi * R * L, 1e-9 * dp * 2 * pi * R * L);
+  } else {
+    EXPECT_NEAR(force[2][1], -dp * R * L, 1e-9 * dp * R * L);
+    EXPECT_NEAR(force[2][2], -dp * R * L, 1e-9 * dp * R * L);
+  }
+}
+
+TEST(Coupled, UniformPressureLoadsPerFaceAxisymmetric) {
+  uniform_pressure_loads(Geometry::axisymmetric);
+}
+
+TEST(Coupled, UniformPressureLoadsPerFace3D) {
+  uniform_pressure_loads(Geometry::three_d);
 }
 
 // Fixed-dt runs of the 1D slab in a smooth pulse (one solid step per fluid step: a solid mesh
