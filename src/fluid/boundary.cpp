@@ -23,24 +23,25 @@ namespace {
 
 // Ghost state for the far field from the interior cell next to the boundary; `sign` is the
 // outward direction along `axis`. Isentropic Riemann invariants J = u_n +- 2 c / (gamma - 1): the
-// outgoing one from inside, the incoming one of the ambient state at rest; entropy and tangential
-// velocity from inside (from the ambient on inflow).
-Primitive characteristic_ghost(const Primitive& in, const Primitive& ambient,
-                               const StiffenedGas& eos, int axis, double sign) {
+// outgoing one from inside, the incoming one of the exterior state; entropy and tangential
+// velocity from inside (from the exterior on inflow).
+Primitive characteristic_ghost(const Primitive& in, const Primitive& ext, const StiffenedGas& eos,
+                               int axis, double sign) {
   const double g = eos.gamma, k = 2.0 / (g - 1.0);
   const double vel[3] = {in.u, in.v, in.w};
+  const double ext_vel[3] = {ext.u, ext.v, ext.w};
   const double un = sign * vel[axis];
   const double c = eos.sound_speed(in.rho, in.p);
-  const double c_amb = eos.sound_speed(ambient.rho, ambient.p);
+  const double c_ext = eos.sound_speed(ext.rho, ext.p);
   const double outgoing = un + k * c;
-  const double incoming = -k * c_amb;
+  const double incoming = sign * ext_vel[axis] - k * c_ext;
   const double ung = 0.5 * (outgoing + incoming);
   const double cg = std::max(0.25 * (g - 1.0) * (outgoing - incoming), 1e-3 * c);
   const double ratio = cg / c;
   const double rho = in.rho * std::pow(ratio, k);
   const double p = (in.p + eos.p_inf) * std::pow(ratio, g * k) - eos.p_inf;
   double v[3] = {in.u, in.v, in.w};
-  if (ung < 0.0) v[0] = v[1] = v[2] = 0.0; // inflow: tangential velocity of the ambient
+  if (ung < 0.0) v[0] = ext.u, v[1] = ext.v, v[2] = ext.w; // inflow: the exterior's tangential
   v[axis] = sign * ung;
   return {rho, v[0], v[1], v[2], p};
 }
@@ -48,7 +49,7 @@ Primitive characteristic_ghost(const Primitive& in, const Primitive& ambient,
 } // namespace
 
 void fill_ghosts(const Grid& grid, const SideConditions& sides, const Primitive& ambient,
-                 const StiffenedGas& eos, Fields& w) {
+                 const StiffenedGas& eos, Fields& w, const FarFieldState& exterior) {
   const auto n = grid.cells_per_axis();
   const auto g = grid.ghosts();
   for (int a = 0; a < grid.dimensions(); ++a) {
@@ -66,9 +67,10 @@ void fill_ghosts(const Grid& grid, const SideConditions& sides, const Primitive&
           ijk[a] = first;
           const std::size_t inner = grid.index(ijk[0], ijk[1], ijk[2]);
           const Primitive in{w[0][inner], w[1][inner], w[2][inner], w[3][inner], w[4][inner]};
-          const Primitive far = cond == SideCondition::non_reflecting
-                                    ? characteristic_ghost(in, ambient, eos, a, sign)
-                                    : in;
+          Primitive far = in;
+          if (cond == SideCondition::non_reflecting)
+            far = characteristic_ghost(in, exterior ? exterior(grid.centre(inner)) : ambient, eos,
+                                       a, sign);
           for (int m = 1; m <= Grid::ghost_layers; ++m) {
             ijk[a] = side == 0 ? first - m : first + m;
             const std::size_t ghost = grid.index(ijk[0], ijk[1], ijk[2]);

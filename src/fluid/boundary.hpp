@@ -1,6 +1,7 @@
 // Boundary conditions as ghost-cell primitive states (physics.md 3.1): slip wall / symmetry
 // (mirror, normal velocity reversed), zero-gradient outflow, and a non-reflecting characteristic
-// far field (outgoing Riemann invariant u_n + 2c/(gamma-1) from inside, incoming from ambient).
+// far field (outgoing Riemann invariant u_n + 2c/(gamma-1) from inside, incoming from the exterior
+// state: the ambient at rest, or the incident wave's free field where one is given).
 #pragma once
 
 #include "fluid/fields.hpp"
@@ -9,6 +10,7 @@
 #include "fluid/stiffened_gas.hpp"
 
 #include <array>
+#include <functional>
 
 namespace shockfrac::fluid {
 
@@ -18,8 +20,12 @@ using SideConditions = std::array<SideCondition, 6>; // x-, x+, y-, y+, z-, z+
 /// elsewhere, then the per-side overrides of `options.sides`.
 SideConditions resolve_sides(Geometry geometry, const BoundaryOptions& options);
 
-/// Fills the ghost layers of the primitive fields `w` (rho, u, v, w, p) from the interior.
+/// The exterior state of the non-reflecting far field at a boundary position (m).
+using FarFieldState = std::function<Primitive(const std::array<double, 3>&)>;
+
+/// Fills the ghost layers of the primitive fields `w` (rho, u, v, w, p) from the interior. The
+/// far field's exterior is `exterior` at the boundary cell's centre if given, else the ambient.
 void fill_ghosts(const Grid& grid, const SideConditions& sides, const Primitive& ambient,
-                 const StiffenedGas& eos, Fields& w);
+                 const StiffenedGas& eos, Fields& w, const FarFieldState& exterior = {});
 
 } // namespace shockfrac::fluid

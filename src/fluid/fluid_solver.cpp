@@ -48,7 +48,7 @@ FluidSolver::FluidSolver(const FluidOptions& options, const std::optional<ShockO
       u0_(make_fields(grid_.storage_cells())),
       stage_(make_fields(options.scheme.integrator == Integrator::rk4 ? 0 : grid_.storage_cells())),
       acc_(make_fields(options.scheme.integrator == Integrator::rk4 ? grid_.storage_cells() : 0)),
-      active_(grid_.storage_cells(), 1) {
+      active_(grid_.storage_cells(), 1), incident_(incident_wave(options, shock)) {
   set_state([&](const std::array<double, 3>&) { return ambient_; });
   set_state(make_initial_state(options, shock));
 }
@@ -156,11 +156,15 @@ void FluidSolver::advance(double dt, InterfaceFluxes* hooks) {
               Stage{StageKind::ssp_last, 1.0 / 3.0, 2.0 / 3.0, 2 * dt / 3, 0, t + dt / 2}};
   }
   const int n = stages_per_step();
-  if (!prepared_) check_state(op_.prepare(u0_), t);
+  if (!prepared_) {
+    far_field_at(t);
+    check_state(op_.prepare(u0_), t);
+  }
   prepared_ = false;
   for (int s = 0; s < n; ++s) {
     const Stage& st = stages[std::size_t(s)];
     const double t_next = s + 1 < n ? stages[std::size_t(s + 1)].t : t + dt;
+    far_field_at(t_next); // the ghosts of the new stage state
     const StageUpdate up{st.kind, st.a, st.b, st.d, st.e, &u0_, &stage_, &acc_};
     std::size_t bad = npos_cell;
     if (hooks) {
@@ -180,6 +184,15 @@ void FluidSolver::advance(double dt, InterfaceFluxes* hooks) {
   }
   time_ = t + dt;
   prepared_ = true; // the operator holds the primitives of u0_ for the next step
+}
+
+void FluidSolver::far_field_at(double t) {
+  if (!incident_) return;
+  // A planar pulse reaching the lateral sides runs along them: with the ambient at rest outside,
+  // the far field would answer it with a rarefaction of about half its pressure.
+  op_.set_far_field([wave = *incident_, g = grid_.geometry(), t](const std::array<double, 3>& x) {
+    return incident_field(wave, g, x, t);
+  });
 }
 
 std::size_t FluidSolver::active_cells() const {

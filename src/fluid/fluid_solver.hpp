@@ -9,6 +9,7 @@
 #include "fluid/grid.hpp"
 #include "fluid/interface_fluxes.hpp"
 #include "fluid/stiffened_gas.hpp"
+#include "waveform/incident_shock.hpp"
 
 #include <array>
 #include <cstdint>
@@ -84,6 +85,8 @@ public:
 
 private:
   void check_state(std::size_t bad, double t_stage) const;
+  /// The far field of the ghosts filled next: the incident wave's free field at time t, if any.
+  void far_field_at(double t);
 
   FluidOptions options_;
   Grid grid_;
@@ -92,6 +95,7 @@ private:
   FvOperator op_;
   Fields u0_, stage_, acc_, residual_;
   std::vector<std::uint8_t> active_;
+  std::optional<waveform::IncidentShock> incident_; // the far field's exterior, if any
   double time_ = 0.0;
   bool prepared_ = false; // the operator's primitives match u0_
 };

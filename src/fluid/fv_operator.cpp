@@ -314,7 +314,7 @@ std::size_t FvOperator::prepare(const Fields& u) {
 }
 
 std::size_t FvOperator::finish(long bad) {
-  fill_ghosts(grid_, sides_, ambient_, eos_, w_[cur_]);
+  fill_ghosts(grid_, sides_, ambient_, eos_, w_[cur_], far_field_);
   if (bad == 0) return npos_cell;
   // Report the first offending cell (serial, only on failure).
   const IndexBox box = grid_.interior();

@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace shockfrac::fluid {
@@ -41,6 +42,8 @@ public:
 
   /// Active flags per storage cell (1 fluid, 0 inactive); ghosts count as active.
   void set_active(std::span<const std::uint8_t> active);
+  /// The far field's exterior state for the ghosts filled from now on (empty: the ambient).
+  void set_far_field(FarFieldState exterior) { far_field_ = std::move(exterior); }
 
   /// Primitives of `u` on the interior, then the ghost layers. Returns the storage index of the
   /// first active interior cell that is non-finite or has rho <= 0 or p + p_inf <= 0, or npos.
@@ -74,6 +77,7 @@ private:
   SchemeOptions scheme_;
   SideConditions sides_;
   Primitive ambient_;
+  FarFieldState far_field_;
   std::array<Fields, 2> w_; // primitives of the current and the next stage state
   int cur_ = 0;
   std::vector<double> act_;

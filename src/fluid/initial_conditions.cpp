@@ -20,28 +20,36 @@ InitialState make_initial_state(const FluidOptions& o, const std::optional<Shock
     return [l, r, x0](const std::array<double, 3>& x) { return x[0] < x0 ? l : r; };
   }
   case InitialType::incident_shock: {
-    if (!shock)
-      throw InputError(
-          "fluid.initial: type incident_shock needs a `shock:` block (waveform, front)");
-    waveform::IncidentShock inc{waveform::make_waveform(shock->waveform),
-                                shock->front,
-                                shock->radial_profile,
-                                shock->incident_velocity,
-                                o.eos.gamma,
-                                o.eos.p_inf,
-                                o.ambient.rho,
-                                o.ambient.p};
+    const waveform::IncidentShock inc = *incident_wave(o, shock);
     const Geometry g = o.geometry;
-    return [inc, g](const std::array<double, 3>& x) {
-      const double r = g == Geometry::three_d ? std::hypot(x[1], x[2])
-                       : g == Geometry::one_d ? 0.0
-                                              : std::abs(x[1]);
-      const waveform::PrimitiveState s = waveform::incident_state(inc, x[0], r);
-      return Primitive{s.rho, s.u, 0.0, 0.0, s.p};
-    };
+    return [inc, g](const std::array<double, 3>& x) { return incident_field(inc, g, x, 0.0); };
   }
   }
   return [ambient](const std::array<double, 3>&) { return ambient; };
+}
+
+std::optional<waveform::IncidentShock> incident_wave(const FluidOptions& o,
+                                                     const std::optional<ShockOptions>& shock) {
+  if (o.initial.type != InitialType::incident_shock) return std::nullopt;
+  if (!shock)
+    throw InputError("fluid.initial: type incident_shock needs a `shock:` block (waveform, front)");
+  return waveform::IncidentShock{waveform::make_waveform(shock->waveform),
+                                 shock->front,
+                                 shock->radial_profile,
+                                 shock->incident_velocity,
+                                 o.eos.gamma,
+                                 o.eos.p_inf,
+                                 o.ambient.rho,
+                                 o.ambient.p};
+}
+
+Primitive incident_field(const waveform::IncidentShock& wave, Geometry g,
+                         const std::array<double, 3>& x, double t) {
+  const double r = g == Geometry::three_d ? std::hypot(x[1], x[2])
+                   : g == Geometry::one_d ? 0.0
+                                          : std::abs(x[1]);
+  const waveform::PrimitiveState s = waveform::incident_state(wave, x[0], r, t);
+  return Primitive{s.rho, s.u, 0.0, 0.0, s.p};
 }
 
 } // namespace shockfrac::fluid

@@ -4,6 +4,7 @@
 
 #include "fluid/fluid_options.hpp"
 #include "fluid/stiffened_gas.hpp"
+#include "waveform/incident_shock.hpp"
 
 #include <array>
 #include <functional>
@@ -17,5 +18,14 @@ using InitialState = std::function<Primitive(const std::array<double, 3>&)>;
 /// axisymmetric and 2D, 0 in 1D. Throws InputError if incident_shock has no shock options.
 InitialState make_initial_state(const FluidOptions& options,
                                 const std::optional<ShockOptions>& shock);
+
+/// The incident wave of an incident_shock initial state (none for the other types). Throws
+/// InputError if incident_shock has no shock options.
+std::optional<waveform::IncidentShock> incident_wave(const FluidOptions& options,
+                                                     const std::optional<ShockOptions>& shock);
+
+/// Its free field (rho, u, 0, 0, p) at time t (s), with r as in make_initial_state.
+Primitive incident_field(const waveform::IncidentShock& wave, Geometry geometry,
+                         const std::array<double, 3>& x, double t);
 
 } // namespace shockfrac::fluid

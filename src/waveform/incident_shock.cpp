@@ -34,4 +34,23 @@ PrimitiveState incident_state(const IncidentShock& shock, double x, double r) {
   return {rho, 2.0 * (c - c0) / (shock.gamma - 1.0), p};
 }
 
+PrimitiveState incident_state(const IncidentShock& shock, double x, double r, double t) {
+  const double c0 = ambient_sound_speed(shock);
+  // Characteristic speed u + c of the initial state at x0.
+  auto speed = [&](double x0) {
+    const PrimitiveState s = incident_state(shock, x0, r);
+    return s.u + std::sqrt(shock.gamma * (s.p + shock.p_inf) / s.rho);
+  };
+  double x0 = x - c0 * t; // exact ahead of the front and behind the tail (ambient there)
+  if (t <= 0.0) return incident_state(shock, x, r);
+  // Fixed point x0 = x - (u + c)(x0) t: a contraction while |d(u + c)/dx0| t < 1.
+  for (int it = 0; it < 50; ++it) {
+    const double next = x - speed(x0) * t;
+    const bool done = std::abs(next - x0) < 1e-12 * (1.0 + std::abs(x));
+    x0 = next;
+    if (done) break;
+  }
+  return incident_state(shock, x0, r);
+}
+
 } // namespace shockfrac::waveform

@@ -34,4 +34,10 @@ double pulse_tail(const IncidentShock& shock);
 /// Throws NumericalError if the pulse drives p + p_inf <= 0.
 PrimitiveState incident_state(const IncidentShock& shock, double x, double r);
 
+/// The same pulse at time t >= 0 (s) as a right-running simple wave: the initial state carried
+/// along the characteristics x = x0 + (u + c)(x0) t (before they cross; after that, the state of
+/// the last fixed-point iterate). The free field of the incident wave, e.g. the exterior state of
+/// a far-field boundary.
+PrimitiveState incident_state(const IncidentShock& shock, double x, double r, double t);
+
 } // namespace shockfrac::waveform

@@ -308,9 +308,9 @@ TEST(ValidationCoarse, SummaryIsCompleteAndSelfConsistent) {
               "history max %.4g MPa\n",
               sigma_max * 1e-6, s["stress"]["sigma_max"]["time"].get<double>() * 1e6,
               probe_max * 1e-6, field_max * 1e-6, history_max * 1e-6);
-  EXPECT_GE(sigma_max, probe_max);
+  EXPECT_GE(sigma_max, probe_max * (1 - 1e-9)); // CSVs: 10 significant digits, rounded
   EXPECT_GE(sigma_max, field_max * (1 - 1e-6)); // Float32 fields
-  EXPECT_GE(sigma_max, history_max);
+  EXPECT_GE(sigma_max, history_max * (1 - 1e-9));
   EXPECT_LT(sigma_max, 1.05 * history_max);
   EXPECT_GT(sigma_max, r.options.solid->damage.sigma_star); // it did damage
   const auto pos = s["stress"]["sigma_max"]["position"];

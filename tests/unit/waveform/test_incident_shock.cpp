@@ -3,6 +3,7 @@
 #include "waveform/presets.hpp"
 #include "waveform/radial_profile.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
 
@@ -89,4 +90,24 @@ TEST(RadialProfile, LithotripterFocalValues) {
     EXPECT_LE(g(i * 1.2e-5), g((i - 1) * 1.2e-5)); // decreasing to the hold radius
   }
   EXPECT_EQ(sw::radial_amplitude(sw::RadialProfile::none, 7e-3), 1.0);
+}
+
+// The free field at time t: the initial state carried along its characteristic, x = x0 +
+// (u + c)(x0) t, for a smooth pulse (beta = 2, no tension, t1_bar = 0.15) before they cross.
+TEST(IncidentShock, FreeFieldCarriedAlongCharacteristics) {
+  sw::IncidentShock s{sw::Waveform::model({1.0, 2.0, 0.15}, 2e-6, 20e6)};
+  s.front = -0.3e-3;
+  const double t = 2e-6, c0 = sw::ambient_sound_speed(s);
+  double p_max = 0.0;
+  for (double x = s.front - 3.2e-3; x < s.front + c0 * t + 0.2e-3; x += 0.01e-3) {
+    const auto st = sw::incident_state(s, x, 0.0, t);
+    const double speed = st.u + std::sqrt(s.gamma * (st.p + s.p_inf) / st.rho);
+    const auto origin = sw::incident_state(s, x - speed * t, 0.0);
+    EXPECT_NEAR(st.p, origin.p, 1e-6 * 20e6) << "x = " << x;
+    EXPECT_NEAR(st.u, origin.u, 1e-6) << "x = " << x;
+    p_max = std::max(p_max, st.p);
+  }
+  EXPECT_NEAR(p_max, 20e6 + 1e5, 0.01 * 20e6); // a simple wave keeps its values
+  EXPECT_EQ(sw::incident_state(s, s.front + c0 * t + 1e-9, 0.0, t).p, 1e5);
+  EXPECT_EQ(sw::incident_state(s, -1e-3, 0.0, 0.0).p, sw::incident_state(s, -1e-3, 0.0).p);
 }

@@ -1,7 +1,6 @@
 // Coupled axisymmetric against the coupled 3D 90-degree slice (physics.md 2.1, issue 5): the same
 // small cylinder under the same planar incident pulse gives the same sigma_1 history on the axis.
-// Damage is off; the window ends before the scattered waves come back from the far field, and the
-// lateral fluid sides are zero-gradient (see run()).
+// Damage is off; the window ends before the scattered waves come back from the far field.
 #include "coupling/staggered.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "io/case.hpp"
@@ -63,16 +62,7 @@ struct History {
 /// noisy element by element; the same ball in both geometries).
 History run(bool three_d, double h_fluid, double h_solid, double radius) {
   const auto start = std::chrono::steady_clock::now();
-  io::CaseOptions o = io::parse_case(case_yaml(three_d, h_fluid, h_solid), "axi-vs-3d.yaml");
-  // The planar pulse fills the domain up to its lateral sides (r = 5 mm; y, z = 5 mm), where it
-  // runs parallel to the boundary. The non-reflecting far field takes the incoming invariant from
-  // the ambient at rest, so it answers the grazing pulse with a rarefaction of about half its
-  // pressure, which converges on the axis in axisymmetry and stays planar in 3D: 4-5 MPa at
-  // r = 2.3 mm by 2.4 us, the whole 8.5 % axi-vs-3D gap at the tensile peak, independent of h.
-  // Zero-gradient sides keep a grazing plane wave exact; the body's scattered waves reach them
-  // and come back only after t_end.
-  o.fluid.boundary.sides[3] = fluid::SideCondition::outflow;
-  if (three_d) o.fluid.boundary.sides[5] = fluid::SideCondition::outflow;
+  const io::CaseOptions o = io::parse_case(case_yaml(three_d, h_fluid, h_solid), "axi-vs-3d.yaml");
   fluid::FluidSolver fluid(o.fluid, o.shock);
   solid::SolidModel solid(*o.solid, o.geometry);
   coupling::StaggeredIntegrator integrator(fluid, solid, {});
@@ -156,12 +146,15 @@ void compare(double h_fluid, double h_solid, double radius, double bound_early, 
 
 } // namespace
 
-// Full window: 1.7 % at h = 0.2 mm (8.3 % with non-reflecting lateral sides).
+// Full window: 1.6 % at h = 0.2 mm. It was 8.3 % (and 8.7 % at h = 0.1 mm) while the far field
+// took its incoming invariant from the ambient at rest: the lateral sides (r = 5 mm; y, z = 5 mm)
+// answered the planar pulse running along them with a rarefaction, converging on the axis in
+// axisymmetry and planar in 3D, that deepened the tensile peak by 4-5 MPa near the body.
 TEST(CoupledAxiVs3D, Sigma1HistoryOnTheAxisCoarse) {
   compare(0.2e-3, 0.2e-3, 0.6e-3, 0.05, 0.05);
 }
 
-// The finer pair (20 s): full window 0.6 % (8.7 % with non-reflecting lateral sides).
+// The finer pair (20 s): full window 0.6 %.
 TEST(CoupledAxiVs3D, DISABLED_Sigma1HistoryOnTheAxisFine) {
   compare(0.1e-3, 0.1e-3, 0.4e-3, 0.05, 0.05);
 }

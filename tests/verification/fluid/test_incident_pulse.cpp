@@ -1,6 +1,8 @@
 // The incident pulse (physics.md 2.2; SW-A4, 20 MPa, h = 0.05 mm) travelling 10 mm through free
 // water in 1D: arrival time against c0, peak, and the spurious left-running wave shed by the
-// initial condition (simple-wave velocity: clean; linear Eq. 7 velocity: about 0.8 %).
+// initial condition (simple-wave velocity: clean; linear Eq. 7 velocity: about 0.8 %); in
+// axisymmetry, the planar pulse along the lateral far field.
+#include "fluid/initial_conditions.hpp"
 #include "fluid_test_util.hpp"
 #include "waveform/incident_shock.hpp"
 
@@ -97,4 +99,43 @@ TEST(IncidentPulse, LinearVelocityShedsALeftRunningWave) {
               100 * r.spurious / peak);
   EXPECT_GT(r.spurious, 0.005 * peak);
   EXPECT_LT(r.spurious, 0.012 * peak);
+}
+
+// A planar pulse in an axisymmetric domain runs along the lateral far field (r = 3 mm): the far
+// field takes the incoming invariant from the incident wave's free field, so the wave stays
+// planar up to the boundary (x = 2 mm, to 3 us). With the ambient at rest outside, the far field
+// answered it with a rarefaction of about half its pressure converging on the axis (at r = 2.3 mm,
+// 2.6 us: -2.5 instead of +2.7 MPa; issue 5). Next to the boundary the steep front differs by the
+// interior's own smearing of it; behind the front the axis follows the free field.
+TEST(IncidentPulse, PlanarAlongTheLateralFarField) {
+  FluidOptions o = options(Geometry::axisymmetric, {-4e-3, 0.0}, {8e-3, 3e-3}, 0.1e-3);
+  o.initial.type = InitialType::incident_shock;
+  ShockOptions shock;
+  shock.waveform.alpha = 1.0;
+  shock.waveform.beta = 2.0;
+  shock.waveform.t1 = 0.15;
+  shock.waveform.duration = 2e-6;
+  shock.waveform.p_max = 20e6;
+  shock.front = -0.3e-3;
+  FluidSolver s(o, shock);
+  const waveform::IncidentShock wave = *incident_wave(o, shock);
+  double inner = 0, edge = 0, behind = 0, gauge = 0;
+  for (int k = 1; k <= 30; ++k) {
+    run_to(s, k * 0.1e-6);
+    const double axis = s.sample({2e-3, 0.05e-3, 0}).p;
+    const double exact = incident_field(wave, Geometry::axisymmetric, {2e-3, 0, 0}, s.time()).p;
+    gauge = std::max(gauge, exact - p0);
+    if (s.time() > 2.2e-6) behind = std::max(behind, std::abs(axis - exact));
+    for (double r = 0.25e-3; r < 2.5e-3; r += 0.5e-3)
+      inner = std::max(inner, std::abs(s.sample({2e-3, r, 0}).p - axis));
+    edge = std::max(edge, std::abs(s.sample({2e-3, 2.75e-3, 0}).p - axis));
+  }
+  std::printf("planar pulse along the lateral far field: peak %.2f MPa; max |p(r) - p(axis)| %.3f "
+              "MPa (r <= 2.25 mm), %.3f MPa (r = 2.75 mm); behind the front |p(axis) - free "
+              "field| %.3f MPa\n",
+              gauge * 1e-6, inner * 1e-6, edge * 1e-6, behind * 1e-6);
+  EXPECT_GT(gauge, 15e6);
+  EXPECT_LT(inner, 0.03 * gauge);
+  EXPECT_LT(edge, 0.08 * gauge);
+  EXPECT_LT(behind, 0.03 * gauge);
 }
