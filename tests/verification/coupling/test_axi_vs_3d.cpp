@@ -1,6 +1,6 @@
 // Coupled axisymmetric against the coupled 3D 90-degree slice (physics.md 2.1, issue 5): the same
 // small cylinder under the same planar incident pulse gives the same sigma_1 history on the axis.
-// Damage is off; the comparison window ends before far-field reflections could matter.
+// Damage is off; the window ends before the scattered waves come back from the far field.
 #include "coupling/staggered.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "io/case.hpp"
@@ -112,8 +112,7 @@ Difference difference(const std::vector<double>& a, const std::vector<double>& b
 
 // The early window: the incident P wave, its distal reflection back at the probe and that
 // wave's first release from the lateral surface, t_hit + 1.5 L / C_L + (d / 2) / C_L = 2.14 us.
-// Later the two discretisations drift apart at the tensile peak (focusing of lateral releases
-// on the axis): the whole window has its own bound.
+// The whole window adds the tensile peak (focusing of lateral releases on the axis).
 void compare(double h_fluid, double h_solid, double radius, double bound_early, double bound_all) {
   const History axi = run(false, h_fluid, h_solid, radius);
   const History slice = run(true, h_fluid, h_solid, radius);
@@ -147,12 +146,15 @@ void compare(double h_fluid, double h_solid, double radius, double bound_early, 
 
 } // namespace
 
+// Full window: 1.6 % at h = 0.2 mm. It was 8.3 % (and 8.7 % at h = 0.1 mm) while the far field
+// took its incoming invariant from the ambient at rest: the lateral sides (r = 5 mm; y, z = 5 mm)
+// answered the planar pulse running along them with a rarefaction, converging on the axis in
+// axisymmetry and planar in 3D, that deepened the tensile peak by 4-5 MPa near the body.
 TEST(CoupledAxiVs3D, Sigma1HistoryOnTheAxisCoarse) {
-  compare(0.2e-3, 0.2e-3, 0.6e-3, 0.05, 0.10);
+  compare(0.2e-3, 0.2e-3, 0.6e-3, 0.05, 0.05);
 }
 
-// The finer pair (20 s): the full 3 us window still differs by about 8.7 % at the tensile peak,
-// as at h = 0.2 mm (not a resolution effect): kept at the issue's 5 % to show it.
+// The finer pair (20 s): full window 0.6 %.
 TEST(CoupledAxiVs3D, DISABLED_Sigma1HistoryOnTheAxisFine) {
   compare(0.1e-3, 0.1e-3, 0.4e-3, 0.05, 0.05);
 }
