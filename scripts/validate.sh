@@ -26,7 +26,7 @@ run_once() {  # name, case, extra args...
 "$bin" waveform --table --json > "$out/waveforms.json"
 "$bin" waveform --table --plot "$out/waveforms.png" > "$out/waveforms.txt"
 run_once validation cases/validation.yaml
-run_once validation-3d cases/validation-3d.yaml --set time.end=10us
+[ "${SKIP_3D:-0}" = 1 ] || run_once validation-3d cases/validation-3d.yaml
 
 for study in cases/studies/*.yaml; do
   name=$(basename "$study" .yaml)
