@@ -219,7 +219,8 @@ fluid::FluidOptions read_fluid(MapReader m, Geometry g, bool has_shock) {
       {{"non_reflecting", fluid::FarField::non_reflecting}, {"outflow", fluid::FarField::outflow}},
       f.boundary.far_field);
   if (boundary.has("lateral")) {
-    // The sides parallel to the axis (y+, and z+ in 3D): a grazing planar wave needs outflow.
+    // The sides parallel to the axis (y+, and z+ in 3D): zero-gradient outflow instead of the
+    // far field (whose incoming invariant is the incident wave's free field).
     const auto lateral = boundary.choice("lateral",
                                          {{"non_reflecting", fluid::SideCondition::non_reflecting},
                                           {"outflow", fluid::SideCondition::outflow}},
