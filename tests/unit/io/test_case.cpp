@@ -191,3 +191,23 @@ TEST(CaseFile, ClosestKeySuggestsOnlyLikelyTypos) {
   EXPECT_EQ(io::closest_key("pinf", keys), "p_inf");
   EXPECT_EQ(io::closest_key("temperature", keys), "");
 }
+
+TEST(CaseFile, SolidBulkViscosityIsOffByDefaultAndValidated) {
+  const std::string solid_only =
+      "geometry: axisymmetric\nsolid: {load: {faces: proximal, waveform: {preset: SW-A4}}}\n";
+  io::CaseOptions off = io::parse_case(solid_only, "case.yaml");
+  EXPECT_FALSE(off.solid->bulk_viscosity.enabled());
+  io::CaseOptions on = io::parse_case(
+      solid_only, "case.yaml",
+      std::vector<std::string>{"solid.bulk_viscosity={linear: 0.06, quadratic: 1.5}"});
+  EXPECT_DOUBLE_EQ(on.solid->bulk_viscosity.linear, 0.06);
+  EXPECT_DOUBLE_EQ(on.solid->bulk_viscosity.quadratic, 1.5);
+  const std::string text = io::resolved_case_yaml(on);
+  EXPECT_EQ(io::parse_case(text, "resolved").solid->bulk_viscosity.quadratic, 1.5);
+  EXPECT_NE(error_of(solid_only, {"solid.bulk_viscosity.linear=-0.1"})
+                .find("solid.bulk_viscosity.linear: expected a coefficient >= 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(solid_only, {"solid.bulk_viscosity.cubic=1"})
+                .find("solid.bulk_viscosity.cubic: unknown key"),
+            std::string::npos);
+}
