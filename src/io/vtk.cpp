@@ -62,6 +62,18 @@ std::string field_block(const char* tag, std::span<const VtkField> fields, std::
   return block + fmt::format("      </{}>\n", tag);
 }
 
+// The XML part, then the appended binary blocks, written atomically.
+void write_vtk_file(const std::filesystem::path& path, const std::string& xml,
+                    const AppendedData& data) {
+  write_atomically(
+      path,
+      [&](std::ostream& out) {
+        out << xml;
+        data.write(out);
+      },
+      true);
+}
+
 } // namespace
 
 void write_vtr(const std::filesystem::path& path, std::span<const double> x_nodes,
@@ -81,13 +93,7 @@ void write_vtr(const std::filesystem::path& path, std::span<const double> x_node
   xml += "        " + data.array<double>("y", "Float64", 1, y_nodes) + "\n";
   xml += "        " + data.array<double>("z", "Float64", 1, z_nodes) + "\n";
   xml += "      </Coordinates>\n    </Piece>\n  </RectilinearGrid>\n";
-  write_atomically(
-      path,
-      [&](std::ostream& out) {
-        out << xml;
-        data.write(out);
-      },
-      true);
+  write_vtk_file(path, xml, data);
 }
 
 void write_vtu(const std::filesystem::path& path, const VtuMesh& mesh,
@@ -109,13 +115,7 @@ void write_vtu(const std::filesystem::path& path, const VtuMesh& mesh,
   xml += "        " + data.array<std::int64_t>("offsets", "Int64", 1, mesh.offsets) + "\n";
   xml += "        " + data.array<std::uint8_t>("types", "UInt8", 1, mesh.types) + "\n";
   xml += "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n";
-  write_atomically(
-      path,
-      [&](std::ostream& out) {
-        out << xml;
-        data.write(out);
-      },
-      true);
+  write_vtk_file(path, xml, data);
 }
 
 PvdCollection::PvdCollection(std::filesystem::path path) : path_(std::move(path)) {}
