@@ -12,10 +12,21 @@ namespace shockfrac::io {
 namespace {
 
 // A YAML value as one line of flow-style text, usable on the right of --set key=value.
+void set_flow_style(YAML::Node node) {
+  if (node.IsScalar()) return;
+  node.SetStyle(YAML::EmitterStyle::Flow);
+  if (node.IsSequence())
+    for (auto item : node) set_flow_style(item);
+  else
+    for (auto item : node) set_flow_style(item.second);
+}
+
 std::string flow_text(const YAML::Node& node) {
   if (node.IsScalar()) return node.Scalar();
+  YAML::Node copy = YAML::Clone(node);
+  set_flow_style(copy);
   YAML::Emitter out;
-  out << YAML::Flow << node;
+  out << copy;
   return out.c_str();
 }
 

@@ -82,6 +82,16 @@ TEST(Study, RunsSkipsRerunsAndReportsFailures) {
   EXPECT_NE(rows[2].find("fluid.grid.h: expected a positive spacing"), std::string::npos);
 }
 
+TEST(Study, ListValuesStayOnOneLine) {
+  write(root / "base.yaml", base_case);
+  write(root / "lists.yaml",
+        "base: base.yaml\nvary:\n  fluid.grid.max:\n    - - 1 mm\n    - [2 mm]\n");
+  const auto s = io::load_study(root / "lists.yaml");
+  ASSERT_EQ(s.vary.size(), 1u);
+  EXPECT_EQ(s.vary[0].values[0], "[1 mm]");
+  EXPECT_EQ(s.vary[0].values[1], "[2 mm]");
+}
+
 TEST(Study, PointsAreTheProductOrTheZip) {
   study::StudyOptions o;
   o.dir = "d";
