@@ -89,6 +89,13 @@ def study_figure(rows, x_key, y_keys, png, x_scale=1.0, x_label=None):
     return True
 
 
+def cell(text):
+    """A study value on one table line: block-style YAML lists become [a, b]."""
+    if "\n" in text or text.startswith("- "):
+        return "[" + ", ".join(x.strip().lstrip("- ").strip() for x in text.split("\n") if x.strip()) + "]"
+    return text.replace("|", "/")
+
+
 def summary_row(name, s):
     if not s:
         return f"| {name} | (no result) | | | | | |"
@@ -178,13 +185,14 @@ def main(out, docs):
         for r in rows:  # lengths and sizes as numbers (mm) for plotting
             for k in ("solid.body.length", "solid.h"):
                 if k in r and r[k].endswith("mm"):
-                    r[k] = str(float(r[k].split()[0]) * (1e-3 / L_SW if k == "solid.body.length" else 1.0))
+                    r[k] = f"{float(r[k].split()[0]) * (1e-3 / L_SW if k == 'solid.body.length' else 1.0):.4g}"
         varied = [k for k in rows[0].keys() if k not in ("run", "status", "message") and "." in k
                   and not k.startswith(("damage", "stress", "fracture", "energy", "performance", "shock"))]
-        md += ["| run | " + " | ".join(varied) + " | status | D_avg | sigma_max (MPa) | fracture at (mm) | E_p (mJ) | E_p tensile (mJ) |",
+        labels = {"solid.body.length": "L / L_SW", "solid.h": "solid h (mm)"}
+        md += ["| run | " + " | ".join(labels.get(k, k) for k in varied) + " | status | D_avg | sigma_max (MPa) | fracture at (mm) | E_p (mJ) | E_p tensile (mJ) |",
                "|---|" + "---|" * len(varied) + "---|---|---|---|---|---|"]
         for r in rows:
-            md.append(f"| {r['run']} | " + " | ".join(r[k] for k in varied) +
+            md.append(f"| {r['run']} | " + " | ".join(cell(r[k]) for k in varied) +
                       f" | {r['status']} | {num(r['damage.D_avg'])} | {num(r['stress.sigma_max.value'], 1e-6)} | "
                       f"{num(r['fracture.location_x'], 1e3)} | {num(r['energy.E_p'], 1e3)} | {num(r['energy.E_p_tensile'], 1e3)} |")
         md.append("")
