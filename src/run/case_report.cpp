@@ -3,6 +3,7 @@
 
 #include "fluid/fluid_solver.hpp"
 #include "fluid/grid.hpp"
+#include "solid/solid_model.hpp"
 #include "waveform/acoustic_energy.hpp"
 #include "waveform/features.hpp"
 #include "waveform/waveform.hpp"
@@ -58,6 +59,13 @@ std::string case_report(const io::CaseOptions& c) {
                      std::sqrt(m.E / m.rho));
     r += fmt::format("solid impedance Z2: {:.5g} kg/(m2 s)\n", m.rho * cl);
     r += fmt::format("P-wave transit L / C_L: {:.3f} us\n", c.solid->body.length / cl * 1e6);
+    const solid::SolidModel model(*c.solid, c.geometry);
+    r += fmt::format("solid mesh: {} nodes, {} elements, smallest size {:.4g} mm, volume {:.5g} "
+                     "mm3 (full body)\n",
+                     model.nodes(), model.elements(), model.min_element_size() * 1e3,
+                     model.volume() * 1e9);
+    r += fmt::format("solid stable step: {:.4g} us (dt_safety {} x {:.4g} us)\n",
+                     model.stable_dt() * 1e6, c.solid->dt_safety, model.critical_dt() * 1e6);
   }
   return r;
 }
