@@ -41,7 +41,7 @@ done
 echo "== calibration"
 "$bin" calibrate cases/validation.yaml --target 7.6mm --out "$out/calibration" "${coarse[@]}" \
   --s "${CAL_S:-1.5,4,4}" --alpha "${CAL_ALPHA:-1e-6,1e-5,5}" --iterations "${CAL_ITERATIONS:-4}" | tee "$out/calibration.txt"
-best=$(awk '/best:/ {gsub(",", ""); print $3, $6}' "$out/calibration.txt")
+best=$(awk '/best:/ {gsub(",", ""); print $4, $7}' "$out/calibration.txt")
 read -r s_best alpha_best <<< "$best"
 run_once validation-calibrated cases/validation.yaml --set solid.damage.s="$s_best" --set solid.damage.alpha="$alpha_best"
 
