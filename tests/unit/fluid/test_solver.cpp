@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "fluid/wall_riemann.hpp"
+#include "verification/fluid/fluid_test_util.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -13,15 +14,8 @@ using namespace shockfrac::fluid;
 
 namespace {
 
-FluidOptions box(Geometry g, std::vector<double> min, std::vector<double> max, double h) {
-  FluidOptions o;
-  o.geometry = g;
-  o.grid.min = std::move(min);
-  o.grid.max = std::move(max);
-  o.grid.h = h;
-  o.initial.type = InitialType::ambient;
-  return o;
-}
+// An ambient box (the verification tests' helper).
+using shockfrac::fluid::testing::options;
 
 // The simplest coupling: a rigid wall at rest on every active/inactive face, flux from the
 // one-sided Riemann problem of the fluid cell's state.
@@ -48,7 +42,7 @@ private:
 } // namespace
 
 TEST(EmbeddedBoundary, QuiescentBodyStaysAtRest) {
-  FluidSolver s(box(Geometry::two_d, {0, 0}, {2e-3, 2e-3}, 0.1e-3), std::nullopt);
+  FluidSolver s(options(Geometry::two_d, {0, 0}, {2e-3, 2e-3}, 0.1e-3), std::nullopt);
   std::vector<std::uint8_t> active(s.grid().storage_cells(), 1);
   const auto g = s.grid().ghosts();
   for (int j = 6; j < 12; ++j)
@@ -64,7 +58,7 @@ TEST(EmbeddedBoundary, QuiescentBodyStaysAtRest) {
   EXPECT_LT(s.totals().max_speed, 1e-9);
   EXPECT_LT(s.totals().max_overpressure, 1e-6);
   // Without the hook the faces get no flux at all: the fluid next to the body accelerates into it.
-  FluidSolver bare(box(Geometry::two_d, {0, 0}, {2e-3, 2e-3}, 0.1e-3), std::nullopt);
+  FluidSolver bare(options(Geometry::two_d, {0, 0}, {2e-3, 2e-3}, 0.1e-3), std::nullopt);
   bare.set_active(active);
   for (int n = 0; n < 5; ++n) bare.advance(bare.stable_dt());
   EXPECT_GT(bare.totals().max_speed, 1e-3);
@@ -74,7 +68,7 @@ TEST(EmbeddedBoundary, FirstOrderWallEqualsSlipWallBoundary) {
   // A 1D tube whose last 20 cells are inactive behaves like a tube ending in a slip wall: the
   // exact flux between a state and its mirror is the one-sided wall solution.
   const double h = 0.05e-3;
-  FluidOptions o = box(Geometry::one_d, {0}, {6e-3}, h);
+  FluidOptions o = options(Geometry::one_d, {0}, {6e-3}, h);
   o.scheme.limiter = Limiter::none;
   o.scheme.flux = FluxScheme::exact;
   o.boundary.sides[0] = SideCondition::outflow;
@@ -111,7 +105,7 @@ TEST(EmbeddedBoundary, FirstOrderWallEqualsSlipWallBoundary) {
 }
 
 TEST(EmbeddedBoundary, SweptCellsTakeTheMeanOfActiveNeighbours) {
-  FluidSolver s(box(Geometry::two_d, {0, 0}, {1e-3, 1e-3}, 0.1e-3), std::nullopt);
+  FluidSolver s(options(Geometry::two_d, {0, 0}, {1e-3, 1e-3}, 0.1e-3), std::nullopt);
   const Grid& g = s.grid();
   const auto gh = g.ghosts();
   s.set_state([](const std::array<double, 3>& x) {
@@ -134,7 +128,7 @@ TEST(EmbeddedBoundary, SweptCellsTakeTheMeanOfActiveNeighbours) {
 }
 
 TEST(FluidSolver, CavitationStopsWithWhereWhenAndWhich) {
-  FluidOptions o = box(Geometry::one_d, {0}, {2e-3}, 0.05e-3);
+  FluidOptions o = options(Geometry::one_d, {0}, {2e-3}, 0.05e-3);
   FluidSolver s(o, std::nullopt);
   s.set_state([](const std::array<double, 3>& x) {
     return Primitive{1000, x[0] < 1e-3 ? -900.0 : 900.0, 0, 0, 1e5};
@@ -153,7 +147,7 @@ TEST(FluidSolver, CavitationStopsWithWhereWhenAndWhich) {
 }
 
 TEST(FluidSolver, TotalsSampleAndViews) {
-  FluidOptions o = box(Geometry::axisymmetric, {0, 0}, {2e-3, 1e-3}, 0.1e-3);
+  FluidOptions o = options(Geometry::axisymmetric, {0, 0}, {2e-3, 1e-3}, 0.1e-3);
   FluidSolver s(o, std::nullopt);
   const double volume = std::numbers::pi * 1e-3 * 1e-3 * 2e-3;
   EXPECT_NEAR(s.totals().mass, 1000 * volume, 1e-12 * 1000 * volume);
