@@ -1,5 +1,5 @@
-// Residual + Runge-Kutta stage cost of the fluid solver (HLLC, MUSCL van Leer, RK4) on a 3D box
-// of 128^3 cells and an axisymmetric box of 1000 x 500, with 1 and 2 threads. Counter
+// Residual + Runge-Kutta stage cost of the fluid solver (HLLC, RK4; MUSCL van Leer or MP5) on a
+// 3D box of 128^3 cells and an axisymmetric box of 1000 x 500, with 1 and 2 threads. Counter
 // core_ns_per_cell_stage = wall time x threads / (cells x stages).
 #include "fluid/fluid_solver.hpp"
 
@@ -30,8 +30,9 @@ FluidOptions box(Geometry g, std::vector<double> max, double h) {
   return o;
 }
 
-void run(benchmark::State& state, const FluidOptions& o) {
+void run(benchmark::State& state, FluidOptions o) {
   const int threads = int(state.range(0));
+  o.scheme.limiter = state.range(1) ? Limiter::mp5 : Limiter::van_leer;
   omp_set_num_threads(threads);
   FluidSolver s(o, std::nullopt);
   // A pressure bump and a step so that the kernels see varied data.
@@ -68,10 +69,12 @@ void BM_StageAxisymmetric(benchmark::State& state) {
 
 } // namespace
 
-BENCHMARK(BM_Stage3D)->Arg(1)->Arg(2)->Iterations(4)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_StageAxisymmetric)
-    ->Arg(1)
-    ->Arg(2)
-    ->Iterations(4)
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
+void configure(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"threads", "mp5"})
+      ->ArgsProduct({{1, 2}, {0, 1}})
+      ->Iterations(4)
+      ->UseRealTime()
+      ->Unit(benchmark::kMillisecond);
+}
+BENCHMARK(BM_Stage3D)->Apply(configure);
+BENCHMARK(BM_StageAxisymmetric)->Apply(configure);

@@ -33,7 +33,7 @@ struct GridOptions {
 };
 
 enum class FluxScheme { hllc, exact, roe };
-enum class Limiter { none, minmod, van_leer, mc };
+enum class Limiter { none, minmod, van_leer, mc, superbee, mp5 };
 enum class Integrator { rk4, ssprk3 };
 
 struct SchemeOptions {

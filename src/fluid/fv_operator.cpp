@@ -47,42 +47,81 @@ struct FaceFrame {
   double* f4;
 };
 
-// HLLC fluxes of T-many consecutive faces (T = double: one; simd::vd: simd::lanes); the first
-// lies between cells c - off and c, and its outputs go to index m.
+template <class T>
+inline FaceState<T> cell_state(const FaceFrame& q, Index c) {
+  return {ld<T>(q.rho + c), ld<T>(q.un + c), ld<T>(q.ut1 + c), ld<T>(q.ut2 + c), ld<T>(q.p + c)};
+}
+
+// The five face-frame fields, each mapped by `f` (a pointer to the field's first value).
+template <class T, class F>
+inline FaceState<T> per_field(const FaceFrame& q, F&& f) {
+  return {f(q.rho), f(q.un), f(q.ut1), f(q.ut2), f(q.p)};
+}
+
+// `rec` where `use` (1 or 0) allows it and it is admissible (rho > 0, p + p_inf > 0), else `alt`.
+template <class T>
+inline FaceState<T> admissible_or(const FaceState<T>& rec, const FaceState<T>& alt, T use,
+                                  double pinf) {
+  using namespace simd;
+  const auto ok = and_(and_(rec.rho > 0.0, rec.p + pinf > 0.0), use > 0.5);
+  return {select_(ok, rec.rho, alt.rho), select_(ok, rec.u, alt.u), select_(ok, rec.v, alt.v),
+          select_(ok, rec.w, alt.w), select_(ok, rec.p, alt.p)};
+}
+
+// Left and right states of the T-many faces (T = double: one; simd::vd: simd::lanes) between
+// cells c - off and c (physics.md 3.1). MUSCL: a side whose three-cell stencil meets an
+// inactive cell stays first order. MP5: a side whose five-cell stencil meets one falls back to
+// van Leer MUSCL. Inadmissible reconstructions fall back to the cell values.
+template <Limiter L, class T>
+inline void face_states(const FaceFrame& q, const double* act, Index c, Index off, double pinf,
+                        FaceState<T>& l, FaceState<T>& r) {
+  const Index cm = c - off, cmm = c - 2 * off, cp = c + off;
+  if constexpr (L == Limiter::none) {
+    l = cell_state<T>(q, cm);
+    r = cell_state<T>(q, c);
+  } else if constexpr (L == Limiter::mp5) {
+    const Index cm3 = c - 3 * off, cp2 = c + 2 * off;
+    const T inner = ld<T>(act + cmm) * ld<T>(act + cm) * ld<T>(act + c) * ld<T>(act + cp);
+    const T full_l = inner * ld<T>(act + cm3), full_r = inner * ld<T>(act + cp2);
+    if (simd::all_(full_l * full_r > 0.5)) {
+      l = cell_state<T>(q, cm);
+      r = cell_state<T>(q, c);
+    } else {
+      face_states<Limiter::van_leer, T>(q, act, c, off, pinf, l, r);
+    }
+    const FaceState<T> l5 = per_field<T>(q, [&](const double* a) {
+      return mp5_face<T>(ld<T>(a + cm3), ld<T>(a + cmm), ld<T>(a + cm), ld<T>(a + c),
+                         ld<T>(a + cp));
+    });
+    const FaceState<T> r5 = per_field<T>(q, [&](const double* a) {
+      return mp5_face<T>(ld<T>(a + cp2), ld<T>(a + cp), ld<T>(a + c), ld<T>(a + cm),
+                         ld<T>(a + cmm));
+    });
+    l = admissible_or(l5, l, full_l, pinf);
+    r = admissible_or(r5, r, full_r, pinf);
+  } else {
+    const FaceState<T> lr = per_field<T>(q, [&](const double* a) {
+      const T x = ld<T>(a + cm);
+      return x + face_increment<L, T>(x - ld<T>(a + cmm), ld<T>(a + c) - x);
+    });
+    const FaceState<T> rr = per_field<T>(q, [&](const double* a) {
+      const T x = ld<T>(a + c);
+      return x - face_increment<L, T>(ld<T>(a + cp) - x, x - ld<T>(a + cm));
+    });
+    l = admissible_or(lr, cell_state<T>(q, cm), ld<T>(act + cmm) * ld<T>(act + c), pinf);
+    r = admissible_or(rr, cell_state<T>(q, c), ld<T>(act + cm) * ld<T>(act + cp), pinf);
+  }
+}
+
+// HLLC fluxes of T-many consecutive faces, the first between cells c - off and c; outputs go
+// to index m. Faces next to an inactive cell carry no flux.
 template <Limiter L, class T>
 inline void hllc_faces(const FaceFrame& q, const double* act, Index c, Index off, double g,
                        double pinf, int m) {
-  using namespace simd;
-  const Index cm = c - off, cmm = c - 2 * off, cp = c + off;
-  FaceState<T> l{ld<T>(q.rho + cm), ld<T>(q.un + cm), ld<T>(q.ut1 + cm), ld<T>(q.ut2 + cm),
-                 ld<T>(q.p + cm)};
-  FaceState<T> r{ld<T>(q.rho + c), ld<T>(q.un + c), ld<T>(q.ut1 + c), ld<T>(q.ut2 + c),
-                 ld<T>(q.p + c)};
-  const T act_m = ld<T>(act + cm), act_c = ld<T>(act + c);
-  if constexpr (L != Limiter::none) {
-    const T ml = 0.5 * ld<T>(act + cmm) * act_c, mr = 0.5 * act_m * ld<T>(act + cp);
-    auto left = [&](const double* a, T centre) {
-      const T x0 = ld<T>(a + cmm), x2 = ld<T>(a + c);
-      return centre + ml * limited_slope<L, T>(centre - x0, x2 - centre);
-    };
-    auto right = [&](const double* a, T centre) {
-      const T x1 = ld<T>(a + cm), x3 = ld<T>(a + cp);
-      return centre - mr * limited_slope<L, T>(centre - x1, x3 - centre);
-    };
-    const FaceState<T> lr{left(q.rho, l.rho), left(q.un, l.u), left(q.ut1, l.v), left(q.ut2, l.w),
-                          left(q.p, l.p)};
-    const FaceState<T> rr{right(q.rho, r.rho), right(q.un, r.u), right(q.ut1, r.v),
-                          right(q.ut2, r.w), right(q.p, r.p)};
-    // Keep the reconstruction only where it stays admissible (else first order).
-    const auto okl = and_(lr.rho > 0.0, lr.p + pinf > 0.0);
-    const auto okr = and_(rr.rho > 0.0, rr.p + pinf > 0.0);
-    l = {select_(okl, lr.rho, l.rho), select_(okl, lr.u, l.u), select_(okl, lr.v, l.v),
-         select_(okl, lr.w, l.w), select_(okl, lr.p, l.p)};
-    r = {select_(okr, rr.rho, r.rho), select_(okr, rr.u, r.u), select_(okr, rr.v, r.v),
-         select_(okr, rr.w, r.w), select_(okr, rr.p, r.p)};
-  }
+  FaceState<T> l, r;
+  face_states<L, T>(q, act, c, off, pinf, l, r);
   const FaceFlux<T> f = hllc<T>(l, r, g, pinf);
-  const T mask = act_m * act_c;
+  const T mask = ld<T>(act + c - off) * ld<T>(act + c);
   st<T>(q.f0 + m, mask * f.rho);
   st<T>(q.fn + m, mask * f.mn);
   st<T>(q.f1 + m, mask * f.mt1);
@@ -106,20 +145,13 @@ void face_kernel(const Fields& w, const double* __restrict act, Index c0, Index 
     for (; m < n; ++m) hllc_faces<L, double>(q, act, c0 + m, off, eos.gamma, eos.p_inf, m);
   } else {
     for (int m = 0; m < n; ++m) {
-      const Index c = c0 + m, cm = c - off, cmm = c - 2 * off, cp = c + off;
-      const double ml = 0.5 * act[cmm] * act[c], mr = 0.5 * act[cm] * act[cp];
-      auto left = [&](const double* a) {
-        return a[cm] + ml * limited_slope<L, double>(a[cm] - a[cmm], a[c] - a[cm]);
-      };
-      auto right = [&](const double* a) {
-        return a[c] - mr * limited_slope<L, double>(a[c] - a[cm], a[cp] - a[c]);
-      };
-      Primitive l{left(q.rho), left(q.un), left(q.ut1), left(q.ut2), left(q.p)};
-      Primitive r{right(q.rho), right(q.un), right(q.ut1), right(q.ut2), right(q.p)};
-      if (!eos.admissible(l.rho, l.p)) l = {q.rho[cm], q.un[cm], q.ut1[cm], q.ut2[cm], q.p[cm]};
-      if (!eos.admissible(r.rho, r.p)) r = {q.rho[c], q.un[c], q.ut1[c], q.ut2[c], q.p[c]};
-      const Conserved flux = S == FluxScheme::exact ? exact_flux(l, r, eos) : roe_flux(l, r, eos);
-      const double mask = act[cm] * act[c];
+      const Index c = c0 + m;
+      FaceState<double> l, r;
+      face_states<L, double>(q, act, c, off, eos.p_inf, l, r);
+      const Primitive pl{l.rho, l.u, l.v, l.w, l.p}, pr{r.rho, r.u, r.v, r.w, r.p};
+      const Conserved flux =
+          S == FluxScheme::exact ? exact_flux(pl, pr, eos) : roe_flux(pl, pr, eos);
+      const double mask = act[c - off] * act[c];
       q.f0[m] = mask * flux.rho;
       q.fn[m] = mask * flux.mx;
       q.f1[m] = mask * flux.my;
@@ -348,6 +380,12 @@ void FvOperator::face_fluxes(std::size_t c0, std::ptrdiff_t off, int n, int axis
     break;
   case Limiter::mc:
     dispatch_flux<Limiter::mc>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f);
+    break;
+  case Limiter::superbee:
+    dispatch_flux<Limiter::superbee>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f);
+    break;
+  case Limiter::mp5:
+    dispatch_flux<Limiter::mp5>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f);
     break;
   }
 }

@@ -1,7 +1,7 @@
 // Cell-centred Cartesian grid (physics.md 3.1): per axis uniform inside the refine box and
-// geometrically stretched outside it, two ghost layers per active axis, x-fastest SoA indexing.
-// The metrics (volumes, face areas, the axisymmetric source weight) are the only place that knows
-// the geometry.
+// geometrically stretched outside it, three ghost layers per active axis (the MP5 stencil),
+// x-fastest SoA indexing. The metrics (volumes, face areas, the axisymmetric source weight) are the
+// only place that knows the geometry.
 #pragma once
 
 #include "core/geometry.hpp"
@@ -29,13 +29,13 @@ std::vector<double> axis_nodes(double min, double max, double h, bool refine, do
 
 class Grid {
 public:
-  static constexpr int ghost_layers = 2;
+  static constexpr int ghost_layers = 3;
 
   Grid(Geometry geometry, const GridOptions& options);
 
   Geometry geometry() const { return geometry_; }
   int dimensions() const { return dims_; }
-  /// Interior cells per axis (1 on inactive axes) and ghost layers per axis (2 or 0).
+  /// Interior cells per axis (1 on inactive axes) and ghost layers per axis (ghost_layers or 0).
   std::array<int, 3> cells_per_axis() const { return n_; }
   std::array<int, 3> ghosts() const { return g_; }
   /// Storage extents (interior + ghosts) and strides (x fastest).

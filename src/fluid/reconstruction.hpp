@@ -1,5 +1,5 @@
-// MUSCL reconstruction of primitive variables (physics.md 3.1): limited slopes (none = first
-// order, minmod, van Leer, MC) as pointwise, branch-free functions.
+// Reconstruction of primitive variables (physics.md 3.1) as pointwise, branch-free functions:
+// MUSCL limited slopes (none = first order, minmod, van Leer, MC, superbee) and the MP5 face value.
 #pragma once
 
 #include "fluid/fluid_options.hpp"
@@ -26,10 +26,43 @@ inline T limited_slope(T back, T fwd) {
     const T prod = max_(back * fwd, zero);
     const T m = 2.0 * prod / (abs_(back) + abs_(fwd) + 1e-300);
     return select_(back > 0.0, m, -m);
+  } else if constexpr (L == Limiter::superbee) {
+    const T a = abs_(back), b = abs_(fwd);
+    const T m = max_(min_(2.0 * a, b), min_(a, 2.0 * b));
+    return select_(back * fwd > 0.0, select_(back > 0.0, m, -m), zero);
   } else {
     const T m = min_(2.0 * min_(abs_(back), abs_(fwd)), 0.5 * abs_(back + fwd));
     return select_(back * fwd > 0.0, select_(back > 0.0, m, -m), zero);
   }
+}
+
+/// Face value minus cell value toward the forward neighbour (MUSCL: half the limited slope).
+template <Limiter L, class T>
+inline T face_increment(T back, T fwd) {
+  return 0.5 * limited_slope<L, T>(back, fwd);
+}
+
+template <class T>
+inline T minmod_(T a, T b) {
+  using namespace simd;
+  return select_(a * b > 0.0, select_(a > 0.0, min_(a, b), max_(a, b)), T{});
+}
+
+/// Face value at i + 1/2 of cell i from u_{i-2} .. u_{i+2}: the fifth-order interpolant held
+/// inside the monotonicity-preserving bounds of Suresh and Huynh (1997), alpha = 4.
+template <class T>
+inline T mp5_face(T um2, T um1, T u0, T up1, T up2) {
+  using namespace simd;
+  const T ul = (2.0 * um2 - 13.0 * um1 + 47.0 * u0 + 27.0 * up1 - 3.0 * up2) * (1.0 / 60.0);
+  const T dm = um2 - 2.0 * um1 + u0, d0 = um1 - 2.0 * u0 + up1, dp = u0 - 2.0 * up1 + up2;
+  const T m4p = minmod_(minmod_(4.0 * d0 - dp, 4.0 * dp - d0), minmod_(d0, dp));
+  const T m4m = minmod_(minmod_(4.0 * d0 - dm, 4.0 * dm - d0), minmod_(d0, dm));
+  const T uul = u0 + 4.0 * (u0 - um1);
+  const T umd = 0.5 * (u0 + up1) - 0.5 * m4p;
+  const T ulc = u0 + 0.5 * (u0 - um1) + (4.0 / 3.0) * m4m;
+  const T lo = max_(min_(min_(u0, up1), umd), min_(min_(u0, uul), ulc));
+  const T hi = min_(max_(max_(u0, up1), umd), max_(max_(u0, uul), ulc));
+  return ul + minmod_(lo - ul, hi - ul);
 }
 
 inline double limited_slope(Limiter l, double back, double fwd) {
@@ -42,6 +75,10 @@ inline double limited_slope(Limiter l, double back, double fwd) {
     return limited_slope<Limiter::van_leer, double>(back, fwd);
   case Limiter::mc:
     return limited_slope<Limiter::mc, double>(back, fwd);
+  case Limiter::superbee:
+    return limited_slope<Limiter::superbee, double>(back, fwd);
+  case Limiter::mp5: // not a slope limiter (see mp5_face)
+    break;
   }
   return 0.0;
 }

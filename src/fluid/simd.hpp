@@ -51,6 +51,11 @@ inline vd select_(vmask m, vd a, vd b) {
 inline vmask and_(vmask a, vmask b) {
   return a & b;
 }
+inline bool all_(vmask m) {
+  for (int i = 0; i < lanes; ++i)
+    if (!m[i]) return false;
+  return true;
+}
 
 inline double sqrt_(double x) {
   return std::sqrt(x);
@@ -69,6 +74,9 @@ inline double select_(bool m, double a, double b) {
 }
 inline bool and_(bool a, bool b) {
   return a && b;
+}
+inline bool all_(bool m) {
+  return m;
 }
 
 } // namespace shockfrac::fluid::simd

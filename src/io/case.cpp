@@ -207,7 +207,9 @@ fluid::FluidOptions read_fluid(MapReader m, Geometry g, bool has_shock) {
                                    {{"none", fluid::Limiter::none},
                                     {"minmod", fluid::Limiter::minmod},
                                     {"van_leer", fluid::Limiter::van_leer},
-                                    {"mc", fluid::Limiter::mc}},
+                                    {"mc", fluid::Limiter::mc},
+                                    {"superbee", fluid::Limiter::superbee},
+                                    {"mp5", fluid::Limiter::mp5}},
                                    f.scheme.limiter);
   f.scheme.integrator = scheme.choice(
       "integrator", {{"rk4", fluid::Integrator::rk4}, {"ssprk3", fluid::Integrator::ssprk3}},

@@ -69,6 +69,10 @@ const char* name_of(fluid::Limiter l) {
     return "van_leer";
   case fluid::Limiter::mc:
     return "mc";
+  case fluid::Limiter::superbee:
+    return "superbee";
+  case fluid::Limiter::mp5:
+    return "mp5";
   }
   return "?";
 }

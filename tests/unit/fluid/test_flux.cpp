@@ -73,9 +73,38 @@ TEST(Limiter, Values) {
   EXPECT_DOUBLE_EQ(limited_slope(Limiter::van_leer, 1, 3), 1.5);
   EXPECT_DOUBLE_EQ(limited_slope(Limiter::mc, 1, 3), 2.0);
   EXPECT_DOUBLE_EQ(limited_slope(Limiter::mc, 1, 1.5), 1.25);
-  for (Limiter l : {Limiter::minmod, Limiter::van_leer, Limiter::mc}) {
+  EXPECT_DOUBLE_EQ(limited_slope(Limiter::superbee, 1, 3), 2.0);
+  EXPECT_DOUBLE_EQ(limited_slope(Limiter::superbee, 1, 1.5), 1.5);
+  EXPECT_DOUBLE_EQ(limited_slope(Limiter::superbee, -1, -0.25), -0.5);
+  for (Limiter l : {Limiter::minmod, Limiter::van_leer, Limiter::mc, Limiter::superbee}) {
     EXPECT_EQ(limited_slope(l, 1, -1), 0.0);
     EXPECT_EQ(limited_slope(l, 0, 2), 0.0);
     EXPECT_DOUBLE_EQ(limited_slope(l, 2, 2), 2.0); // linear data reconstructed exactly
   }
+}
+
+// MP5 face value: exact for smooth monotone data (cell averages of a quartic), bounded at a
+// step and at an extremum-free jump, mirror-symmetric.
+TEST(Reconstruction, Mp5ExactForSmoothDataAndBoundedAtSteps) {
+  // Cell averages over [i - 1/2, i + 1/2] of q(x) = x + 0.1 x^2 + 0.01 x^3 + 0.001 x^4
+  // (monotone on the stencil); the face value at x = 1/2 is q(1/2).
+  auto antiderivative = [](double x) {
+    return x * x / 2 + 0.1 * x * x * x / 3 + 0.01 * std::pow(x, 4) / 4 + 0.001 * std::pow(x, 5) / 5;
+  };
+  auto avg = [&](int i) { return antiderivative(i + 0.5) - antiderivative(i - 0.5); };
+  const double q_half = 0.5 + 0.1 * 0.25 + 0.01 * 0.125 + 0.001 * 0.0625;
+  EXPECT_NEAR(mp5_face(avg(-2), avg(-1), avg(0), avg(1), avg(2)), q_half, 1e-13);
+  // A step: the face value stays between the two cells next to the face.
+  for (double up : {1.0, 10.0}) {
+    const double v = mp5_face(0.0, 0.0, 0.0, up, up);
+    EXPECT_GE(v, 0.0);
+    EXPECT_LE(v, up);
+    const double w = mp5_face(0.0, 0.0, up, up, up);
+    EXPECT_GE(w, 0.0);
+    EXPECT_LE(w, up);
+  }
+  // Uniform data is reproduced; mirrored data gives the mirrored face value.
+  EXPECT_DOUBLE_EQ(mp5_face(3.0, 3.0, 3.0, 3.0, 3.0), 3.0);
+  EXPECT_NEAR(mp5_face(-avg(2), -avg(1), -avg(0), -avg(-1), -avg(-2)),
+              -mp5_face(avg(2), avg(1), avg(0), avg(-1), avg(-2)), 1e-15);
 }

@@ -87,14 +87,16 @@ TEST(Grid, IndexingAndInactiveAxes) {
   EXPECT_EQ(g.cells_per_axis()[1], 8);
   EXPECT_EQ(g.cells_per_axis()[2], 1);
   EXPECT_EQ(g.ghosts()[2], 0);
-  EXPECT_EQ(g.storage_cells(), 8u * 12u);
-  const std::size_t c = g.index(3, 5, 0);
-  EXPECT_EQ(g.coordinates(c), (std::array<int, 3>{3, 5, 0}));
+  const int gl = Grid::ghost_layers;
+  EXPECT_EQ(g.ghosts()[0], gl);
+  EXPECT_EQ(g.storage_cells(), std::size_t(4 + 2 * gl) * std::size_t(8 + 2 * gl));
+  const std::size_t c = g.index(gl + 1, gl + 3, 0);
+  EXPECT_EQ(g.coordinates(c), (std::array<int, 3>{gl + 1, gl + 3, 0}));
   EXPECT_NEAR(g.centre(c)[0], 0.375, 1e-15);
   EXPECT_NEAR(g.centre(c)[1], 0.875, 1e-15);
   EXPECT_EQ(g.nodes(2).size(), 1u);
   EXPECT_TRUE(g.is_interior(c));
-  EXPECT_FALSE(g.is_interior(g.index(1, 5, 0)));
+  EXPECT_FALSE(g.is_interior(g.index(gl - 1, 5, 0)));
 }
 
 TEST(Grid, BadOptionsAreRefusedWithTheKey) {

@@ -82,9 +82,10 @@ TEST(EmbeddedBoundary, FirstOrderWallEqualsSlipWallBoundary) {
   embedded.set_state(ic);
   walled.set_state(ic);
   std::vector<std::uint8_t> active(embedded.grid().storage_cells(), 1);
-  for (int i = 100; i < 120; ++i) active[embedded.grid().index(2 + i, 0, 0)] = 0;
+  for (int i = 100; i < 120; ++i) active[embedded.grid().index(Grid::ghost_layers + i, 0, 0)] = 0;
   embedded.set_active(active);
-  const Primitive inside = embedded.cell_state(embedded.grid().index(2 + 110, 0, 0));
+  const Primitive inside =
+      embedded.cell_state(embedded.grid().index(Grid::ghost_layers + 110, 0, 0));
   RestingWall hook(embedded.interface_faces());
   ASSERT_EQ(embedded.interface_faces().size(), 1u);
   const double dt = 0.4 * h / 1600;
@@ -94,14 +95,46 @@ TEST(EmbeddedBoundary, FirstOrderWallEqualsSlipWallBoundary) {
   }
   double diff = 0;
   for (int i = 0; i < 100; ++i) {
-    const Primitive a = embedded.cell_state(embedded.grid().index(2 + i, 0, 0));
-    const Primitive b = walled.cell_state(walled.grid().index(2 + i, 0, 0));
+    const Primitive a = embedded.cell_state(embedded.grid().index(Grid::ghost_layers + i, 0, 0));
+    const Primitive b = walled.cell_state(walled.grid().index(Grid::ghost_layers + i, 0, 0));
     diff = std::max({diff, std::abs(a.p - b.p) / 3e7, std::abs(a.u - b.u) / 20});
   }
   EXPECT_LT(diff, 1e-9);
   EXPECT_GT(walled.totals().max_overpressure, 3e7); // the reflected shock is there
   // The inactive cells kept their state.
-  EXPECT_EQ(embedded.cell_state(embedded.grid().index(2 + 110, 0, 0)).p, inside.p);
+  EXPECT_EQ(embedded.cell_state(embedded.grid().index(Grid::ghost_layers + 110, 0, 0)).p, inside.p);
+}
+
+// Reconstruction stencils never reach into inactive cells: what the body's cells hold (here a
+// huge pressure, density and velocity) does not change the fluid, for MUSCL and for MP5 (whose
+// five-cell stencils fall back to MUSCL next to the body).
+TEST(EmbeddedBoundary, StencilsNeverReadInactiveCells) {
+  for (Limiter l : {Limiter::van_leer, Limiter::mp5}) {
+    auto run = [&](Primitive inside) {
+      FluidOptions o = options(Geometry::two_d, {0, 0}, {4e-3, 1e-3}, 0.1e-3);
+      o.scheme.limiter = l;
+      FluidSolver s(o, std::nullopt);
+      s.set_state([&](const std::array<double, 3>& x) {
+        if (x[0] > 2e-3 && x[0] < 2.5e-3) return inside;
+        const double dp = 2e7 * std::exp(-std::pow((x[0] - 1e-3) / 0.3e-3, 2));
+        return Primitive{1000 + dp / 2.1e6, 0, 0, 0, 1e5 + dp};
+      });
+      std::vector<std::uint8_t> active(s.grid().storage_cells(), 1);
+      const auto g = s.grid().ghosts();
+      for (int j = 0; j < 10; ++j)
+        for (int i = 20; i < 25; ++i) active[s.grid().index(g[0] + i, g[1] + j, 0)] = 0;
+      s.set_active(active);
+      RestingWall wall(s.interface_faces());
+      const double dt = 0.4 * 0.1e-3 / 1600;
+      for (int n = 0; n < 30; ++n) s.advance(dt, &wall);
+      return s.sample({1.9e-3, 0.5e-3, 0});
+    };
+    const Primitive a = run({1000, 0, 0, 0, 1e5}), b = run({5000, 300, -200, 0, 1e15});
+    EXPECT_GT(a.p, 1e6) << "the pulse reached the wall";
+    EXPECT_EQ(a.p, b.p);
+    EXPECT_EQ(a.u, b.u);
+    EXPECT_EQ(a.v, b.v);
+  }
 }
 
 TEST(EmbeddedBoundary, SweptCellsTakeTheMeanOfActiveNeighbours) {

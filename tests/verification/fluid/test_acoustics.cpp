@@ -1,5 +1,6 @@
 // Smooth acoustic pulse in 1D: second-order convergence of the L1 error against the linear
-// exact solution; far-field reflection of a normal pulse leaving the domain.
+// exact solution (MUSCL), fourth order and more (MP5 with RK4); far-field reflection of a normal
+// pulse leaving the domain.
 #include "fluid_test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -56,6 +57,16 @@ TEST(AcousticPulse, SecondOrderConvergence) {
   // First order without a limiter (none): the order test must be able to tell.
   const double f2 = pulse_l1(400, Limiter::none), f3 = pulse_l1(800, Limiter::none);
   EXPECT_LT(order(f2, f3), 1.3);
+}
+
+TEST(AcousticPulse, Mp5ConvergesAtFourthOrderOrMore) {
+  const double e1 = pulse_l1(100, Limiter::mp5), e2 = pulse_l1(200, Limiter::mp5),
+               e3 = pulse_l1(400, Limiter::mp5);
+  std::printf("acoustic pulse L1 (MP5): %.3e %.3e %.3e, orders %.2f %.2f\n", e1, e2, e3,
+              order(e1, e2), order(e2, e3));
+  EXPECT_GE(order(e2, e3), 3.8);
+  // At 200 cells (10 cells per pulse width) MP5 is more accurate than van Leer at 800.
+  EXPECT_LT(e2, pulse_l1(800, Limiter::van_leer));
 }
 
 TEST(FarField, NormalPulseLeavesWithoutReflection) {

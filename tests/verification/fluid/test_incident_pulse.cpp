@@ -23,8 +23,10 @@ struct PulseResult {
   double spurious = 0;  // Pa: largest |p - p0| behind the right-running pulse at the end
 };
 
-PulseResult run_pulse(waveform::IncidentVelocity velocity, double h = 0.05e-3) {
+PulseResult run_pulse(waveform::IncidentVelocity velocity, double h = 0.05e-3,
+                      Limiter limiter = Limiter::van_leer) {
   FluidOptions o = options(Geometry::one_d, {-26e-3}, {11e-3}, h);
+  o.scheme.limiter = limiter;
   o.initial.type = InitialType::incident_shock;
   ShockOptions shock;
   shock.waveform.preset = "SW-A4";
@@ -91,6 +93,25 @@ TEST(IncidentPulse, PeakConvergesWithResolution) {
     EXPECT_LT(err, 0.8 * previous);
     previous = err;
   }
+}
+
+// MP5 keeps the peak that MUSCL clips: at h = 0.05 mm it does what van Leer does at 0.025 mm
+// (17.5 MPa against 16.1). Behind the converged shock the pressure is already 2.5 % below its
+// peak 50 um (one cell) back, so no shock-capturing scheme holds 2 % at this h.
+TEST(IncidentPulse, Mp5HoldsThePeakBetter) {
+  const auto simple = waveform::IncidentVelocity::simple_wave;
+  const PulseResult vl = run_pulse(simple), mp5 = run_pulse(simple, 0.05e-3, Limiter::mp5);
+  const PulseResult fine = run_pulse(simple, 0.025e-3, Limiter::mp5);
+  std::printf("SW-A4 peak at h = 0.05 mm: van Leer %.3f MPa, MP5 %.3f MPa; MP5 at 0.025 mm "
+              "%.3f MPa; MP5 spurious %.3f %%\n",
+              vl.max_gauge * 1e-6, mp5.max_gauge * 1e-6, fine.max_gauge * 1e-6,
+              100 * mp5.spurious / peak);
+  EXPECT_GT(mp5.max_gauge, 0.85 * peak);
+  EXPECT_GT(mp5.max_gauge, 1.06 * vl.max_gauge);
+  EXPECT_GT(fine.max_gauge, 0.91 * peak);
+  EXPECT_LT(fine.max_gauge, 1.02 * peak);
+  EXPECT_LT(mp5.spurious, 0.003 * peak);
+  EXPECT_NEAR(mp5.arrival, vl.arrival, 0.002 * vl.arrival);
 }
 
 TEST(IncidentPulse, LinearVelocityShedsALeftRunningWave) {

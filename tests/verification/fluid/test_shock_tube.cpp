@@ -20,7 +20,8 @@ struct Errors {
   double p = 0, rho = 0;
 };
 
-FluidOptions tube(int cells, FluxScheme flux = FluxScheme::hllc) {
+FluidOptions tube(int cells, FluxScheme flux = FluxScheme::hllc,
+                  Limiter limiter = Limiter::van_leer) {
   FluidOptions o = options(Geometry::one_d, {0}, {L}, L / cells);
   o.initial.type = InitialType::riemann;
   o.initial.x0 = L / 2;
@@ -28,6 +29,7 @@ FluidOptions tube(int cells, FluxScheme flux = FluxScheme::hllc) {
   o.initial.right = {right.rho, right.u, right.p};
   o.boundary.far_field = FarField::outflow;
   o.scheme.flux = flux;
+  o.scheme.limiter = limiter;
   o.cfl = 0.5;
   return o;
 }
@@ -57,8 +59,8 @@ Errors l1_errors(const FluidSolver& f, Position&& s) {
   return e;
 }
 
-Errors run_1d(int cells, FluxScheme flux = FluxScheme::hllc) {
-  FluidSolver f(tube(cells, flux), std::nullopt);
+Errors run_1d(int cells, FluxScheme flux = FluxScheme::hllc, Limiter limiter = Limiter::van_leer) {
+  FluidSolver f(tube(cells, flux, limiter), std::nullopt);
   run_to(f, t_end);
   return l1_errors(f, [](const std::array<double, 3>& x) { return x[0]; });
 }
@@ -84,6 +86,28 @@ TEST(WaterShockTube, ExactAndRoeFluxesAlsoConverge) {
     EXPECT_LT(e.p, 0.005);
     EXPECT_LT(e.rho, 0.0018);
   }
+}
+
+// MP5 through the same tube: within the MUSCL bounds, converging, and without new extrema (the
+// exact solution is monotone in p: every cell between the two initial pressures).
+TEST(WaterShockTube, Mp5BoundsConvergenceAndNoOvershoot) {
+  const Errors e400 = run_1d(400, FluxScheme::hllc, Limiter::mp5);
+  FluidSolver f(tube(800, FluxScheme::hllc, Limiter::mp5), std::nullopt);
+  run_to(f, t_end);
+  const Errors e800 = l1_errors(f, [](const std::array<double, 3>& x) { return x[0]; });
+  double over = 0;
+  const IndexBox b = f.grid().interior();
+  for (int i = b.lo[0]; i < b.hi[0]; ++i) {
+    const double p = f.cell_state(f.grid().index(i, 0, 0)).p;
+    over = std::max({over, (p - left.p) / 1e9, (right.p - p) / 1e9});
+  }
+  std::printf("water tube MP5 L1: 400 cells p %.5f rho %.6f; 800 cells p %.5f rho %.6f; "
+              "overshoot %.2e GPa\n",
+              e400.p, e400.rho, e800.p, e800.rho, over);
+  EXPECT_LT(e400.p, 0.005);
+  EXPECT_LT(e400.rho, 0.0018);
+  EXPECT_GE(e400.p / e800.p, 1.7);
+  EXPECT_LT(over, 1e-3);
 }
 
 TEST(WaterShockTube, DirectionIndependence) {
@@ -118,7 +142,7 @@ TEST(WaterShockTube, DirectionIndependence) {
   double max_diff = 0;
   const auto gh = y2.grid().ghosts();
   for (int j = 0; j < n; ++j) {
-    const Primitive a = x1b.cell_state(x1b.grid().index(2 + j, 0, 0));
+    const Primitive a = x1b.cell_state(x1b.grid().index(Grid::ghost_layers + j, 0, 0));
     for (int i = 0; i < 4; ++i) {
       const Primitive b = y2.cell_state(y2.grid().index(gh[0] + i, gh[1] + j, 0));
       max_diff = std::max({max_diff, std::abs(a.p - b.p) / 1e9, std::abs(a.rho - b.rho) / 1000,
