@@ -10,6 +10,7 @@ fluid:
     h: 0.1 mm
     refine: {min: [-18 mm, 0 mm, 0 mm], max: [11 mm, 5.2 mm, 5.2 mm]}
     stretch: 1.1
+  scheme: {limiter: mp5}   # as cases/validation.yaml
 solid:
   body: {shape: cylinder, length: 10.34 mm, diameter: 9.43 mm}
   h: 0.1 mm

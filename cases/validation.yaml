@@ -1,5 +1,7 @@
 # The validation experiment (physics.md 2.5): BegoStone S3 in an electromagnetic lithotripter's
-# focus, axisymmetric, solid h = 0.03 mm, fluid h = 0.05 mm near the body, 10 us.
+# focus, axisymmetric, solid h = 0.03 mm, fluid h = 0.05 mm near the body, 10 us. The fluid uses
+# MP5: van Leer MUSCL at this h flattens the incident peak by 11 % and moves the first fracture
+# from 6.8 to 5.0 mm (docs/validation.md).
 name: validation
 geometry: axisymmetric
 time: {end: 10 us, cfl: 0.5}
@@ -10,7 +12,7 @@ fluid:
     h: 0.05 mm
     refine: {min: [-18 mm, 0 mm], max: [11.5 mm, 5.5 mm]}
     stretch: 1.08
-  scheme: {flux: hllc, limiter: van_leer, integrator: rk4}
+  scheme: {flux: hllc, limiter: mp5, integrator: rk4}
   boundary: {far_field: non_reflecting}
 solid:
   body: {shape: cylinder, length: 10.34 mm, diameter: 9.43 mm}
