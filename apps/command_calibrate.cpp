@@ -25,21 +25,30 @@ void parse_range(const std::string& text, const char* option, double& lo, double
 } // namespace
 
 void add_calibrate_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("calibrate", "Fit Tuler-Butcher s and alpha to a measured fracture location");
+  auto* cmd = app.add_subcommand("calibrate",
+                                 "Fit Tuler-Butcher s and alpha to a measured fracture location");
   struct Args {
-    std::string case_file, target = "7.6 mm", s = "1.5,4,6", alpha = "1e-6,1e-5,6", out = "out/calibration";
+    std::string case_file, target = "7.6 mm", s = "1.5,4,6", alpha = "1e-6,1e-5,6",
+                           out = "out/calibration";
     std::vector<std::string> set;
     int iterations = 6, jobs = 0;
   };
   auto args = std::make_shared<Args>();
-  cmd->add_option("case", args->case_file, "Case file (YAML)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--target", args->target, "Measured fracture location from the proximal face")->capture_default_str();
+  cmd->add_option("case", args->case_file, "Case file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--target", args->target, "Measured fracture location from the proximal face")
+      ->capture_default_str();
   cmd->add_option("--s", args->s, "Scan of s: min,max,count")->capture_default_str();
-  cmd->add_option("--alpha", args->alpha, "Scan of alpha_bar (log-spaced): min,max,count")->capture_default_str();
-  cmd->add_option("--iterations", args->iterations, "Bisection steps along the ridge")->capture_default_str();
+  cmd->add_option("--alpha", args->alpha, "Scan of alpha_bar (log-spaced): min,max,count")
+      ->capture_default_str();
+  cmd->add_option("--iterations", args->iterations,
+                  "Bisection steps along the ridge, or compass-search steps without a bracket")
+      ->capture_default_str();
   cmd->add_option("--jobs", args->jobs, "Concurrent runs (default: the core count)");
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
-  cmd->add_option("--set", args->set, "Override a case key for every run: key.path=value (repeatable)");
+  cmd->add_option("--set", args->set,
+                  "Override a case key for every run: key.path=value (repeatable)");
   cmd->callback([args] {
     study::CalibrationOptions o;
     o.base = args->case_file;
@@ -51,14 +60,19 @@ void add_calibrate_command(CLI::App& app) {
     o.jobs = args->jobs;
     o.dir = args->out;
     const auto r = study::calibrate(o, "/proc/self/exe", stderr);
-    std::printf("calibration of %s against x = %.4g mm (%zu pairs tried)\n", args->case_file.c_str(),
-                o.target * 1e3, r.samples.size());
-    std::printf("  best: s = %.4g, alpha = %.4g Pa^-1 s^(-1/s): x = %.4g mm, residual %+.3g mm\n", r.best.s,
-                r.best.alpha, *r.best.location * 1e3, r.residual * 1e3);
-    if (!r.bracketed) std::printf("  the scan did not bracket the target: the best scanned pair is reported\n");
+    std::printf("calibration of %s against x = %.4g mm (%zu pairs tried)\n",
+                args->case_file.c_str(), o.target * 1e3, r.samples.size());
+    std::printf("  best: s = %.4g, alpha = %.4g Pa^-1 s^(-1/s): x = %.4g mm, residual %+.3g mm\n",
+                r.best.s, r.best.alpha, *r.best.location * 1e3, r.residual * 1e3);
+    if (!r.bracketed)
+      std::printf("  the scan did not bracket the target: %s\n",
+                  r.searched ? "a compass search from the closest scanned pair refined it"
+                             : "the closest scanned pair is reported");
     for (const auto& p : r.ridge)
-      std::printf("  ridge: s = %.4g, alpha = %.4g: x = %.4g mm\n", p.s, p.alpha, *p.location * 1e3);
-    std::printf("  table: %s\n  map: %s\n", r.csv.c_str(), r.map_png.empty() ? "(none)" : r.map_png.c_str());
+      std::printf("  ridge: s = %.4g, alpha = %.4g: x = %.4g mm\n", p.s, p.alpha,
+                  *p.location * 1e3);
+    std::printf("  table: %s\n  map: %s\n", r.csv.c_str(),
+                r.map_png.empty() ? "(none)" : r.map_png.c_str());
   });
 }
 

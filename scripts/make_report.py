@@ -96,15 +96,19 @@ def cell(text):
     return text.replace("|", "/")
 
 
+SUMMARY_HEADER = ["| run | status | D_avg | sigma_max (MPa) | first fracture (us) | location (mm) (miss) | wall (s) |",
+                  "|---|---|---|---|---|---|---|"]
+
+
 def summary_row(name, s):
     if not s:
         return f"| {name} | (no result) | | | | | |"
     fr = s.get("fracture", {})
     loc = fr.get("location_x")
     miss = f"{(loc - EXPERIMENT_LF) / EXPERIMENT_LF * 100:+.1f} %" if loc is not None else "-"
+    first = num(fr.get("first_time"), 1e6) if fr.get("occurred") else "none"
     return (f"| {name} | {s.get('status')} | {num(get(s, 'damage.D_avg'))} | "
-            f"{num(get(s, 'stress.sigma_max.value'), 1e-6)} | "
-            f"{'yes' if fr.get('occurred') else 'no'} | {num(loc, 1e3)} ({miss}) | "
+            f"{num(get(s, 'stress.sigma_max.value'), 1e-6)} | {first} | {num(loc, 1e3)} ({miss}) | "
             f"{num(get(s, 'performance.wall_s'), 1, 3)} |")
 
 
@@ -134,12 +138,23 @@ def main(out, docs):
     vc = load_json(os.path.join(out, "validation-calibrated", "summary.json"))
     v3 = load_json(os.path.join(out, "validation-3d", "summary.json"))
     md += [f"Experiment: fracture plane at L_f = {EXPERIMENT_LF * 1e3:.1f} +- {EXPERIMENT_STD * 1e3:.2f} mm "
-           "from the proximal face (8 specimens).", "",
-           "| run | status | D_avg | sigma_max (MPa) | fracture | location (mm) (miss) | wall (s) |",
-           "|---|---|---|---|---|---|---|",
+           "from the proximal face (8 specimens); the paper's simulation with the default parameters: 6.85 mm. "
+           "The axisymmetric runs use solid h = 0.03 mm and fluid h = 0.05 mm with MP5 unless stated.", "",
+           *SUMMARY_HEADER,
            summary_row("axisymmetric, default damage parameters", v),
            summary_row("axisymmetric, calibrated parameters", vc),
            summary_row("3D slice (coarser)", v3), ""]
+    vl = load_json(os.path.join(out, "validation-van-leer", "summary.json"))
+    vf = load_json(os.path.join(out, "validation-fluid-h025", "summary.json"))
+    md += ["### Fluid scheme and resolution", "",
+           "The predicted fracture hinges on the incident peak the fluid delivers to the stone. Van Leer "
+           "MUSCL (physics.md 3.1, the paper's scheme) flattens the peak of the steepening 52 MPa wave at "
+           "fluid h = 0.05 mm; MP5 keeps it (docs: README, tests/verification/fluid/test_incident_pulse.cpp). "
+           "Default damage parameters:", "",
+           *SUMMARY_HEADER,
+           summary_row("van Leer MUSCL, fluid h = 0.05 mm", vl),
+           summary_row("MP5, fluid h = 0.05 mm", v),
+           summary_row("MP5, fluid h = 0.025 mm", vf), ""]
     if v and "energy" in v:
         e = v["energy"]
         md += [f"Energy budget (axisymmetric, default parameters): E_p = {num(e['E_p'], 1e3)} mJ, "

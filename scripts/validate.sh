@@ -26,6 +26,10 @@ run_once() {  # name, case, extra args...
 "$bin" waveform --table --json > "$out/waveforms.json"
 "$bin" waveform --table --plot "$out/waveforms.png" > "$out/waveforms.txt"
 run_once validation cases/validation.yaml
+# The fluid scheme and resolution behind the incident peak (docs/validation.md): the paper's
+# MUSCL (van Leer) at the same h, and MP5 at half the fluid h.
+run_once validation-van-leer cases/validation.yaml --set fluid.scheme.limiter=van_leer
+[ "${SKIP_FINE:-0}" = 1 ] || run_once validation-fluid-h025 cases/validation.yaml --set fluid.grid.h=0.025mm
 [ "${SKIP_3D:-0}" = 1 ] || run_once validation-3d cases/validation-3d.yaml
 
 for study in cases/studies/*.yaml; do
@@ -40,7 +44,7 @@ done
 
 echo "== calibration"
 "$bin" calibrate cases/validation.yaml --target 7.6mm --out "$out/calibration" "${coarse[@]}" \
-  --s "${CAL_S:-1.5,4,4}" --alpha "${CAL_ALPHA:-1e-6,1e-5,5}" --iterations "${CAL_ITERATIONS:-4}" | tee "$out/calibration.txt"
+  --s "${CAL_S:-3,4,3}" --alpha "${CAL_ALPHA:-2e-6,8e-6,4}" --iterations "${CAL_ITERATIONS:-4}" | tee "$out/calibration.txt"
 best=$(awk '/best:/ {gsub(",", ""); print $4, $7}' "$out/calibration.txt")
 read -r s_best alpha_best <<< "$best"
 run_once validation-calibrated cases/validation.yaml --set solid.damage.s="$s_best" --set solid.damage.alpha="$alpha_best"

@@ -80,6 +80,7 @@ FractureSummary fracture_summary(const solid::SolidModel& model) {
     double x = 0.0;
     for (std::size_t i = 0; i < n; ++i) x += events[i].position[0];
     s.location_x = x / static_cast<double>(n);
+    s.critical_zone = model.first_critical_zone();
   }
   s.cracks = crack_count(model);
   s.area = fracture_area(model);

@@ -15,9 +15,10 @@ struct FractureSummary {
   std::optional<double> first_time;                    // s, first erosion
   std::optional<std::array<double, 3>> first_position; // m, centroid of the first eroded element
   std::optional<double> location_x; // m, mean x of the first fracture_elements eroded elements
-  std::size_t eroded = 0;           // eroded elements (modelled part)
-  std::size_t cracks = 0;           // connected components of eroded elements (sharing a node)
-  double area = 0.0;                // m^2, faces between eroded and intact elements, full body
+  std::optional<solid::CriticalZone> critical_zone; // near-critical elements at the first erosion
+  std::size_t eroded = 0;                           // eroded elements (modelled part)
+  std::size_t cracks = 0; // connected components of eroded elements (sharing a node)
+  double area = 0.0;      // m^2, faces between eroded and intact elements, full body
 };
 
 struct SolidSummary {

@@ -27,6 +27,15 @@ bool is_solid_field(std::string_view f) {
   return false;
 }
 
+// Where the first crack could almost equally have formed (null without fracture).
+nlohmann::json critical_zone_json(const std::optional<solid::CriticalZone>& z) {
+  if (!z) return nullptr;
+  return {{"damage_fraction", solid::CriticalZone::fraction},
+          {"elements", z->elements},
+          {"min", position(z->min)},
+          {"max", position(z->max)}};
+}
+
 } // namespace
 
 double solid_probe(const solid::SolidModel& model, std::string_view field,
@@ -74,6 +83,7 @@ void summarize_solid(const solid::SolidModel& model, nlohmann::json& s) {
                    {"first_time", optional_json(f.first_time)},
                    {"first_position", optional_json(f.first_position)},
                    {"location_x", optional_json(f.location_x)},
+                   {"critical_zone", critical_zone_json(f.critical_zone)},
                    {"eroded", f.eroded},
                    {"cracks", f.cracks},
                    {"area", f.area}};

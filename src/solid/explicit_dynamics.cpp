@@ -221,10 +221,26 @@ void SolidModel::Impl::node_pass(double dt, double dt_mid) {
   }
 }
 
+CriticalZone SolidModel::Impl::near_critical_zone() const {
+  CriticalZone z;
+  const double d_near = CriticalZone::fraction * options.damage.D_c;
+  for (std::size_t e = 0; e < states.size(); ++e) {
+    if (states[e].D < d_near) continue;
+    const Vec3 c = centroid(e);
+    for (int k = 0; k < 3; ++k) {
+      z.min[k] = z.elements ? std::min(z.min[k], c[k]) : c[k];
+      z.max[k] = z.elements ? std::max(z.max[k], c[k]) : c[k];
+    }
+    ++z.elements;
+  }
+  return z;
+}
+
 void SolidModel::Impl::process_erosions() {
   std::vector<std::uint32_t> eroded;
   for (const auto& sc : scratch) eroded.insert(eroded.end(), sc.eroded.begin(), sc.eroded.end());
   std::sort(eroded.begin(), eroded.end());
+  if (events.empty() && !eroded.empty()) critical_zone = near_critical_zone();
   const int npe = nodes_per_element(mesh.type);
   for (const auto e : eroded) {
     ErosionEvent ev;

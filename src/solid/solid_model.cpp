@@ -385,6 +385,9 @@ std::span<const ElasticDamageMaterial::State> SolidModel::states() const {
 std::span<const ErosionEvent> SolidModel::erosion_events() const {
   return impl_->events;
 }
+const std::optional<CriticalZone>& SolidModel::first_critical_zone() const {
+  return impl_->critical_zone;
+}
 std::size_t SolidModel::eroded_count() const {
   return impl_->events.size();
 }

@@ -10,6 +10,7 @@
 #include "solid/surface.hpp"
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -24,6 +25,14 @@ struct ErosionEvent {
   Vec3 position{};
   double mass_removed = 0.0;
   Vec3 momentum_removed{};
+};
+
+/// The elements close to fracture when the first one eroded (D >= fraction x D_c, the eroded
+/// ones included): where the first crack could almost equally have formed.
+struct CriticalZone {
+  static constexpr double fraction = 0.9;
+  std::size_t elements = 0;
+  Vec3 min{}, max{}; // m, bounding box of their centroids (modelled part)
 };
 
 struct StepReport {
@@ -88,6 +97,7 @@ public:
   std::span<const ElasticDamageMaterial::State> states() const;
   std::span<const ErosionEvent> erosion_events() const;
   std::size_t eroded_count() const;
+  const std::optional<CriticalZone>& first_critical_zone() const;
   /// Factor from the modelled part to the full body: 4 for the 90-degree slice, else 1.
   double body_factor() const;
   double volume() const;                      // m^3, full body

@@ -56,6 +56,7 @@ struct SolidModel::Impl {
   double strain_energy = 0.0; // modelled part, at `time`
   PeakStress current{}, peak{};
   std::vector<ErosionEvent> events;
+  std::optional<CriticalZone> critical_zone; // at the first erosion
   std::unique_ptr<PointLocator> locator;
 
   void set_threads(int n);
@@ -69,6 +70,7 @@ struct SolidModel::Impl {
   void element_pass(double dt); // internal force, energy, sigma_1, damage at u(time)
   void node_pass(double dt, double dt_mid);
   void process_erosions();
+  CriticalZone near_critical_zone() const;
 };
 
 } // namespace shockfrac::solid

@@ -192,9 +192,11 @@ StudyReport run_study(const StudyOptions& options, const fs::path& program, std:
       r.status = RunStatus::completed;
     } else {
       r.status = RunStatus::failed;
-      r.message = exit_code == -127
-                      ? "could not start " + program.string()
-                      : fmt::format("exit code {}; see {}", exit_code, commands[i].log.string());
+      const std::string error = r.summary.is_object() ? r.summary.value("error", "") : "";
+      r.message = exit_code == -127 ? "could not start " + program.string()
+                  : error.empty()
+                      ? fmt::format("exit code {}; see {}", exit_code, commands[i].log.string())
+                      : fmt::format("{}; see {}", error, commands[i].log.string());
       if (!r.summary.is_object()) r.summary = nullptr;
     }
     std::fprintf(log, "study: run %03d %s\n", r.point.index, status_name(r.status));

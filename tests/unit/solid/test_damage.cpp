@@ -81,6 +81,40 @@ TEST(SolidDamage, ErodedElementGivesNoForceAndKeepsDamageBounded) {
   EXPECT_EQ(m.wetted_faces().size(), 2u);
 }
 
+// The critical zone: when the first element erodes, every element within 90 % of D_c is where
+// the crack could almost equally have formed. A bar with elements 8..12 at 1 GPa (10 at
+// 1.02 GPa) and 6, 7 at 0.7 GPa: at these rates the stress field does not move before erosion.
+TEST(SolidDamage, CriticalZoneSpansTheNearlyCriticalElements) {
+  SolidOptions o;
+  o.body.length = 20 * 0.1e-3;
+  o.h = 0.1e-3;
+  SolidModel m(o, Geometry::one_d);
+  const double modulus = m.material().lambda0() + 2 * m.material().mu0();
+  std::vector<double> u(m.nodes(), 0.0);
+  for (int e = 0; e < 20; ++e) {
+    const double stress = e == 10               ? 1.02e9
+                          : (e >= 8 && e <= 12) ? 1e9
+                          : (e >= 6) && e < 8   ? 0.7e9
+                                                : 0;
+    u[e + 1] = u[e] + stress / modulus * 0.1e-3;
+  }
+  m.set_displacement(u);
+  EXPECT_FALSE(m.first_critical_zone().has_value());
+  while (m.eroded_count() == 0) m.step(1e-6 * m.stable_dt());
+  EXPECT_TRUE(m.states()[10].eroded);
+  ASSERT_TRUE(m.first_critical_zone().has_value());
+  const CriticalZone z = *m.first_critical_zone();
+  EXPECT_EQ(z.elements, 5u);
+  EXPECT_NEAR(z.min[0], 0.85e-3, 1e-12);
+  EXPECT_NEAR(z.max[0], 1.25e-3, 1e-12);
+  EXPECT_GT(m.states()[7].D, 0.0);
+  EXPECT_LT(m.states()[7].D, CriticalZone::fraction * o.damage.D_c);
+  // Fixed at the first erosion: later erosions do not move it.
+  while (m.eroded_count() < 3) m.step(1e-6 * m.stable_dt());
+  EXPECT_EQ(m.first_critical_zone()->elements, 5u);
+  EXPECT_EQ(diagnostics::fracture_summary(m).critical_zone->elements, 5u);
+}
+
 TEST(SolidDamage, HugeTensionCapsDamageAtOneAndFreezesOrphanNodes) {
   auto m = stretched_bar(10, 0, 2e9);
   m.set_uniform_pressure("proximal", 1e6);
