@@ -49,11 +49,17 @@ inline T minmod_(T a, T b) {
 }
 
 /// Face value at i + 1/2 of cell i from u_{i-2} .. u_{i+2}: the fifth-order interpolant held
-/// inside the monotonicity-preserving bounds of Suresh and Huynh (1997), alpha = 4.
+/// inside the monotonicity-preserving bounds of Suresh and Huynh (1997), alpha = 4 (their
+/// early acceptance with epsilon = 0: the fields carry units, so no absolute tolerance).
 template <class T>
 inline T mp5_face(T um2, T um1, T u0, T up1, T up2) {
   using namespace simd;
   const T ul = (2.0 * um2 - 13.0 * um1 + 47.0 * u0 + 27.0 * up1 - 3.0 * up2) * (1.0 / 60.0);
+  // Between u0 and the monotonicity-preserving value u0 + minmod(du+, 4 du-): no limiting. Most
+  // faces of a smooth or quiescent flow end here (all lanes at once).
+  const T ump = u0 + minmod_(up1 - u0, 4.0 * (u0 - um1));
+  const auto plain = (ul - u0) * (ul - ump) <= 0.0;
+  if (all_(plain)) return ul;
   const T dm = um2 - 2.0 * um1 + u0, d0 = um1 - 2.0 * u0 + up1, dp = u0 - 2.0 * up1 + up2;
   const T m4p = minmod_(minmod_(4.0 * d0 - dp, 4.0 * dp - d0), minmod_(d0, dp));
   const T m4m = minmod_(minmod_(4.0 * d0 - dm, 4.0 * dm - d0), minmod_(d0, dm));
@@ -62,7 +68,7 @@ inline T mp5_face(T um2, T um1, T u0, T up1, T up2) {
   const T ulc = u0 + 0.5 * (u0 - um1) + (4.0 / 3.0) * m4m;
   const T lo = max_(min_(min_(u0, up1), umd), min_(min_(u0, uul), ulc));
   const T hi = min_(max_(max_(u0, up1), umd), max_(max_(u0, uul), ulc));
-  return ul + minmod_(lo - ul, hi - ul);
+  return select_(plain, ul, ul + minmod_(lo - ul, hi - ul));
 }
 
 inline double limited_slope(Limiter l, double back, double fwd) {
