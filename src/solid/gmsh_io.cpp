@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <gmsh.h>
 #include <map>
+#include <omp.h>
 #include <set>
 
 namespace shockfrac::solid {
@@ -23,7 +24,7 @@ std::mutex& gmsh_mutex() {
 }
 } // namespace
 
-GmshSession::GmshSession() : lock_(gmsh_mutex()) {
+GmshSession::GmshSession() : lock_(gmsh_mutex()), omp_threads_(omp_get_max_threads()) {
   gmsh::initialize(0, nullptr, false);
   gmsh::option::setNumber("General.Terminal", 0);
   gmsh::option::setNumber("General.Verbosity", 0);
@@ -37,6 +38,7 @@ GmshSession::~GmshSession() {
     gmsh::finalize();
   } catch (...) {
   }
+  omp_set_num_threads(omp_threads_);
 }
 
 std::string GmshSession::last_error() {

@@ -1,5 +1,7 @@
 // Internal: the Gmsh API is a process-wide singleton. A session serialises its use, initialises it
 // silently (no config files, no terminal output) and finalises it on scope exit, even on throw.
+// Gmsh sets the OpenMP thread count to its General.NumThreads: the session restores the
+// caller's count on exit.
 #pragma once
 
 #include <mutex>
@@ -19,6 +21,7 @@ public:
 
 private:
   std::unique_lock<std::mutex> lock_;
+  int omp_threads_ = 1;
 };
 
 } // namespace shockfrac::solid::detail

@@ -8,6 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <map>
+#include <omp.h>
 #include <unistd.h>
 
 using namespace shockfrac;
@@ -58,6 +59,16 @@ TEST(SolidGmsh, CylinderSliceRoundTrips) {
   ASSERT_EQ(a.size(), 5u);
   for (const auto& [tag, area] : a) EXPECT_NEAR(b.at(tag), area, 1e-12 * area) << to_string(tag);
   fs::remove(path);
+}
+
+// Gmsh sets OpenMP's thread count to its own General.NumThreads: meshing must leave the
+// caller's count as it was (the 3D validation run went single-threaded before this).
+TEST(SolidGmsh, MeshingKeepsTheOpenMpThreadCount) {
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(3);
+  cylinder_mesh(Geometry::three_d, 1e-3, 1e-3, 0.4e-3);
+  EXPECT_EQ(omp_get_max_threads(), 3);
+  omp_set_num_threads(before);
 }
 
 TEST(SolidGmsh, AxisymmetricRoundTrips) {
