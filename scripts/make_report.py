@@ -198,7 +198,9 @@ def main(out, docs):
            *SUMMARY_HEADER,
            summary_row("axisymmetric, default damage parameters", v),
            summary_row("axisymmetric, calibrated parameters", vc),
-           summary_row("3D slice (coarser)", v3), ""]
+           summary_row("3D slice (solid and fluid h = 0.1 mm)", v3),
+           summary_row("axisymmetric at the 3D slice's h (validation-coarse)",
+                       load_json(os.path.join(out, "validation-coarse", "summary.json"))), ""]
     vl = load_json(os.path.join(out, "validation-van-leer", "summary.json"))
     vf = load_json(os.path.join(out, "validation-fluid-h025", "summary.json"))
     md += ["### Fluid scheme and resolution", "",

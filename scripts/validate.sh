@@ -20,7 +20,9 @@ run_once() {  # name, case, extra args...
   local name=$1 case=$2; shift 2
   if [ -f "$out/$name/summary.json" ]; then echo "== $name: done"; return; fi
   echo "== $name"
-  "$bin" run "$case" --out "$out/$name" --overwrite --plain-progress "$@"
+  # A failed run keeps its summary up to the stop (the report shows it); the others go on.
+  "$bin" run "$case" --out "$out/$name" --overwrite --plain-progress "$@" ||
+    echo "== $name FAILED (see $out/$name/log.txt)"
 }
 
 "$bin" waveform --table --json > "$out/waveforms.json"
@@ -31,6 +33,7 @@ run_once validation cases/validation.yaml
 run_once validation-van-leer cases/validation.yaml --set fluid.scheme.limiter=van_leer
 [ "${SKIP_FINE:-0}" = 1 ] || run_once validation-fluid-h025 cases/validation.yaml --set fluid.grid.h=0.025mm
 [ "${SKIP_3D:-0}" = 1 ] || run_once validation-3d cases/validation-3d.yaml
+run_once validation-coarse cases/validation-coarse.yaml  # axisymmetric at the 3D slice's h
 
 for study in cases/studies/*.yaml; do
   name=$(basename "$study" .yaml)
