@@ -201,6 +201,10 @@ def main(out, docs):
            summary_row("3D slice (solid and fluid h = 0.1 mm)", v3),
            summary_row("axisymmetric at the 3D slice's h (validation-coarse)",
                        load_json(os.path.join(out, "validation-coarse", "summary.json"))), ""]
+    for label, run in (("The 3D slice", v3), ("The calibrated run", vc), ("The default run", v)):
+        if run and run.get("status") != "completed":
+            md += [f"{label} stopped at t = {num(get(run, 'time.reached'), 1e6)} us: "
+                   f"{cell(run.get('error', ''))} Its summary up to the stop is in the table.", ""]
     vl = load_json(os.path.join(out, "validation-van-leer", "summary.json"))
     vf = load_json(os.path.join(out, "validation-fluid-h025", "summary.json"))
     md += ["### Fluid scheme and resolution", "",
