@@ -5,6 +5,7 @@
 #include "io/atomic_file.hpp"
 #include "study/study.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fmt/format.h>
