@@ -130,22 +130,26 @@ def monotone(pairs):
     return all(b > a for a, b in zip(ys, ys[1:]))
 
 
+def rise_sentence(label, pts, what, x_scale, unit):
+    """'D_avg rises monotonically with <what>, from .. to ..' for (x, D_avg) points."""
+    lo, hi = min(pts), max(pts)
+    trend = "rises monotonically" if monotone(pts) else "is not monotone"
+    return (f"- {label}: D_avg {trend} with {what}, from {lo[1]:.3g} at {lo[0] * x_scale:.3g} {unit} "
+            f"to {hi[1]:.3g} at {hi[0] * x_scale:.3g} {unit}.")
+
+
 def trends(out):
     """The studies' trends in words, each computed from its study.csv."""
     md = ["## Trends", ""]
     rows = study_rows(out, "tensile_phase")
     if rows:
         pts = [(float(r["energy.E_p_tensile"]), float(r["damage.D_avg"])) for r in rows]
-        md.append(f"- Tensile phase (SW-A1..A5): D_avg {'rises monotonically' if monotone(pts) else 'does not rise monotonically'} "
-                  f"with the tensile energy, from {min(pts)[1]:.4g} at {min(pts)[0] * 1e3:.3g} mJ to {max(pts)[1]:.4g} at "
-                  f"{max(pts)[0] * 1e3:.3g} mJ.")
+        md.append(rise_sentence("Tensile phase (SW-A1..A5)", pts, "the tensile energy", 1e3, "mJ"))
     for name in ("magnitude_sw-a1", "magnitude_sw-a4"):
         rows = study_rows(out, name)
         if rows:
             pts = [(float(r["shock.p_max"]), float(r["damage.D_avg"])) for r in rows]
-            md.append(f"- Magnitude ({name[-5:].upper()}): D_avg {'rises monotonically' if monotone(pts) else 'is not monotone'} "
-                      f"with p_max, {min(pts)[1]:.3g} at {min(pts)[0] * 1e-6:.3g} MPa to {max(pts)[1]:.3g} at "
-                      f"{max(pts)[0] * 1e-6:.3g} MPa.")
+            md.append(rise_sentence(f"Magnitude ({name[-5:].upper()})", pts, "p_max", 1e-6, "MPa"))
     for name in ("body_size_sw-a1", "body_size_sw-a4"):
         rows = study_rows(out, name)
         if rows:
@@ -207,6 +211,7 @@ def main(out, docs):
                    f"{cell(run.get('error', ''))} Its summary up to the stop is in the table.", ""]
     vl = load_json(os.path.join(out, "validation-van-leer", "summary.json"))
     vf = load_json(os.path.join(out, "validation-fluid-h025", "summary.json"))
+    vff = load_json(os.path.join(out, "validation-fluid-h0125", "summary.json"))
     md += ["### Fluid scheme and resolution", "",
            "The predicted fracture hinges on the incident peak the fluid delivers to the stone. Van Leer "
            "MUSCL (physics.md 3.1, the paper's scheme) flattens the peak of the steepening 52 MPa wave at "
@@ -215,7 +220,8 @@ def main(out, docs):
            *SUMMARY_HEADER,
            summary_row("van Leer MUSCL, fluid h = 0.05 mm", vl),
            summary_row("MP5, fluid h = 0.05 mm", v),
-           summary_row("MP5, fluid h = 0.025 mm", vf), "",
+           summary_row("MP5, fluid h = 0.025 mm", vf),
+           *([summary_row("MP5, fluid h = 0.0125 mm", vff)] if vff else []), "",
            "The critical zone is where every element was within 90 % of D_c when the first one eroded: "
            "a wide zone means the first crack could almost equally have formed anywhere in it, and the "
            "predicted location (the mean x of the first five erosions) is ill-conditioned.", ""]

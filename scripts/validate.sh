@@ -2,6 +2,7 @@
 # make validate: the long validation runs (not CI). Runs the validation case, the calibration and
 # the published studies, then writes docs/validation.md with figures from the actual results.
 # Everything is resumable: runs whose summary exists and whose case is unchanged are skipped.
+# FINEST=1 adds the validation case at fluid h = 0.0125 mm.
 # RESOLUTION=coarse (default: the studies and calibration at solid h = 0.06 mm, fluid h = 0.1 mm)
 # or full (the paper's h, much longer).
 set -euo pipefail
@@ -32,6 +33,9 @@ run_once validation cases/validation.yaml
 # MUSCL (van Leer) at the same h, and MP5 at half the fluid h.
 run_once validation-van-leer cases/validation.yaml --set fluid.scheme.limiter=van_leer
 [ "${SKIP_FINE:-0}" = 1 ] || run_once validation-fluid-h025 cases/validation.yaml --set fluid.grid.h=0.025mm
+if [ "${FINEST:-0}" = 1 ]; then  # about 40 min on 2 cores
+  run_once validation-fluid-h0125 cases/validation.yaml --set fluid.grid.h=0.0125mm --set output.every=2us
+fi
 [ "${SKIP_3D:-0}" = 1 ] || run_once validation-3d cases/validation-3d.yaml
 run_once validation-coarse cases/validation-coarse.yaml  # axisymmetric at the 3D slice's h
 
