@@ -97,8 +97,8 @@ def cell(text):
 
 
 SUMMARY_HEADER = ["| run | status | D_avg | sigma_max (MPa) | first fracture (us) | location (mm) (miss) "
-                  "| critical zone x (mm), elements | wall (s) |",
-                  "|---|---|---|---|---|---|---|---|"]
+                  "| critical zone x (mm), elements | largest crack at 10 us: mean x (range) (mm) | wall (s) |",
+                  "|---|---|---|---|---|---|---|---|---|"]
 
 
 def zone_cell(fr):
@@ -108,16 +108,23 @@ def zone_cell(fr):
     return f"{num(z['min'][0], 1e3, 3)} - {num(z['max'][0], 1e3, 3)}, {z['elements']}"
 
 
+def crack_cell(fr):
+    c = fr.get("largest_crack")
+    if not c:
+        return "-"
+    return f"{num(c['x_mean'], 1e3, 3)} ({num(c['x_min'], 1e3, 3)} - {num(c['x_max'], 1e3, 3)})"
+
+
 def summary_row(name, s):
     if not s:
-        return f"| {name} | (no result) | | | | | | |"
+        return f"| {name} | (no result) | | | | | | | |"
     fr = s.get("fracture", {})
     loc = fr.get("location_x")
     miss = f"{(loc - EXPERIMENT_LF) / EXPERIMENT_LF * 100:+.1f} %" if loc is not None else "-"
     first = num(fr.get("first_time"), 1e6) if fr.get("occurred") else "none"
     return (f"| {name} | {s.get('status')} | {num(get(s, 'damage.D_avg'))} | "
             f"{num(get(s, 'stress.sigma_max.value'), 1e-6)} | {first} | {num(loc, 1e3)} ({miss}) | "
-            f"{zone_cell(fr)} | {num(get(s, 'performance.wall_s'), 1, 3)} |")
+            f"{zone_cell(fr)} | {crack_cell(fr)} | {num(get(s, 'performance.wall_s'), 1, 3)} |")
 
 
 def study_rows(out, name):
@@ -224,7 +231,9 @@ def main(out, docs):
            *([summary_row("MP5, fluid h = 0.0125 mm", vff)] if vff else []), "",
            "The critical zone is where every element was within 90 % of D_c when the first one eroded: "
            "a wide zone means the first crack could almost equally have formed anywhere in it, and the "
-           "predicted location (the mean x of the first five erosions) is ill-conditioned.", ""]
+           "predicted location (the mean x of the first five erosions) is ill-conditioned. The largest "
+           "crack is the connected set of eroded elements with the most volume at the end of the run "
+           "(at the stop for a failed run).", ""]
     if v and "energy" in v:
         e = v["energy"]
         md += [f"Energy budget (axisymmetric, default parameters): E_p = {num(e['E_p'], 1e3)} mJ, "

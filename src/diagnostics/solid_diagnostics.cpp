@@ -23,7 +23,11 @@ double damage_max(const solid::SolidModel& model) {
   return d;
 }
 
-std::size_t crack_count(const solid::SolidModel& model) {
+namespace {
+
+// Component root of every element (eroded elements joined through shared nodes; intact
+// elements are their own roots and are ignored by the callers).
+std::vector<std::uint32_t> crack_roots(const solid::SolidModel& model) {
   const auto& mesh = model.mesh();
   const auto states = model.states();
   const int npe = solid::nodes_per_element(mesh.type);
@@ -45,10 +49,42 @@ std::size_t crack_count(const solid::SolidModel& model) {
         parent[find(e)] = find(o);
     }
   }
+  for (std::uint32_t e = 0; e < states.size(); ++e) parent[e] = find(e);
+  return parent;
+}
+
+} // namespace
+
+std::size_t crack_count(const solid::SolidModel& model) {
+  const auto states = model.states();
+  const auto root = crack_roots(model);
   std::size_t n = 0;
   for (std::uint32_t e = 0; e < states.size(); ++e)
-    if (states[e].eroded && find(e) == e) ++n;
+    if (states[e].eroded && root[e] == e) ++n;
   return n;
+}
+
+std::optional<CrackExtent> largest_crack(const solid::SolidModel& model) {
+  const auto states = model.states();
+  const auto root = crack_roots(model);
+  std::vector<double> volume(states.size(), 0.0);
+  for (std::size_t e = 0; e < states.size(); ++e)
+    if (states[e].eroded) volume[root[e]] += model.element_volume(e);
+  const auto top = std::max_element(volume.begin(), volume.end());
+  if (top == volume.end() || *top <= 0.0) return std::nullopt;
+  const auto id = static_cast<std::uint32_t>(top - volume.begin());
+  CrackExtent c;
+  c.x_min = std::numeric_limits<double>::max();
+  c.x_max = -c.x_min;
+  for (std::size_t e = 0; e < states.size(); ++e) {
+    if (!states[e].eroded || root[e] != id) continue;
+    const double x = model.centroid(e)[0];
+    c.x_mean += model.element_volume(e) * x / *top;
+    c.x_min = std::min(c.x_min, x);
+    c.x_max = std::max(c.x_max, x);
+    ++c.elements;
+  }
+  return c;
 }
 
 double fracture_area(const solid::SolidModel& model) {
@@ -83,6 +119,7 @@ FractureSummary fracture_summary(const solid::SolidModel& model) {
     s.critical_zone = model.first_critical_zone();
   }
   s.cracks = crack_count(model);
+  s.largest_crack = largest_crack(model);
   s.area = fracture_area(model);
   return s;
 }

@@ -10,6 +10,13 @@
 
 namespace shockfrac::diagnostics {
 
+/// One crack (a connected component of eroded elements): its size and where it lies along x.
+struct CrackExtent {
+  std::size_t elements = 0;
+  double x_mean = 0.0; // m, volume-weighted mean x of its element centroids
+  double x_min = 0.0, x_max = 0.0;
+};
+
 struct FractureSummary {
   bool occurred = false;                               // any element eroded
   std::optional<double> first_time;                    // s, first erosion
@@ -18,7 +25,8 @@ struct FractureSummary {
   std::optional<solid::CriticalZone> critical_zone; // near-critical elements at the first erosion
   std::size_t eroded = 0;                           // eroded elements (modelled part)
   std::size_t cracks = 0; // connected components of eroded elements (sharing a node)
-  double area = 0.0;      // m^2, faces between eroded and intact elements, full body
+  std::optional<CrackExtent> largest_crack; // the component with the most eroded volume
+  double area = 0.0; // m^2, faces between eroded and intact elements, full body
 };
 
 struct SolidSummary {
@@ -33,6 +41,8 @@ double damage_average(const solid::SolidModel& model);
 double damage_max(const solid::SolidModel& model);
 /// Connected components of the eroded elements (node adjacency).
 std::size_t crack_count(const solid::SolidModel& model);
+/// The crack with the most eroded volume (none without erosion).
+std::optional<CrackExtent> largest_crack(const solid::SolidModel& model);
 /// Area (m^2, full body) of the faces between eroded and intact elements.
 double fracture_area(const solid::SolidModel& model);
 /// The fracture block; the location averages the first `fracture_elements` (SolidOptions) erosions.

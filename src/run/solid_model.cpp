@@ -36,6 +36,12 @@ nlohmann::json critical_zone_json(const std::optional<solid::CriticalZone>& z) {
           {"max", position(z->max)}};
 }
 
+nlohmann::json crack_json(const std::optional<diagnostics::CrackExtent>& c) {
+  if (!c) return nullptr;
+  return {
+      {"elements", c->elements}, {"x_mean", c->x_mean}, {"x_min", c->x_min}, {"x_max", c->x_max}};
+}
+
 } // namespace
 
 double solid_probe(const solid::SolidModel& model, std::string_view field,
@@ -86,6 +92,7 @@ void summarize_solid(const solid::SolidModel& model, nlohmann::json& s) {
                    {"critical_zone", critical_zone_json(f.critical_zone)},
                    {"eroded", f.eroded},
                    {"cracks", f.cracks},
+                   {"largest_crack", crack_json(f.largest_crack)},
                    {"area", f.area}};
 }
 

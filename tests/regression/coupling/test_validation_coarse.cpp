@@ -235,7 +235,8 @@ TEST(ValidationCoarse, SummaryIsCompleteAndSelfConsistent) {
       {"solid", {"nodes", "elements", "volume"}},
       {"damage", {"D_avg", "D_max"}},
       {"fracture",
-       {"occurred", "first_time", "first_position", "location_x", "eroded", "cracks", "area"}},
+       {"occurred", "first_time", "first_position", "location_x", "critical_zone", "eroded",
+        "cracks", "largest_crack", "area"}},
       {"energy", {"E_p", "E_p_tensile", "E_T", "E_fr", "efficiency"}},
       {"performance",
        {"wall_s", "threads", "ns_per_cell_stage", "ns_per_element_step", "peak_rss_mb", "share"}}};

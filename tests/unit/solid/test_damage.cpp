@@ -115,6 +115,30 @@ TEST(SolidDamage, CriticalZoneSpansTheNearlyCriticalElements) {
   EXPECT_EQ(diagnostics::fracture_summary(m).critical_zone->elements, 5u);
 }
 
+// Two cracks: element 3 alone and elements 10-11 (sharing node 11); the largest is the pair.
+TEST(SolidDamage, LargestCrackIsTheBiggestConnectedComponent) {
+  SolidOptions o;
+  o.body.length = 20 * 0.1e-3;
+  o.h = 0.1e-3;
+  SolidModel m(o, Geometry::one_d);
+  const double modulus = m.material().lambda0() + 2 * m.material().mu0();
+  std::vector<double> u(m.nodes(), 0.0);
+  for (int e = 0; e < 20; ++e) {
+    const double stress = (e == 3 || e == 10 || e == 11) ? 1e9 : 0.0;
+    u[e + 1] = u[e] + stress / modulus * 0.1e-3;
+  }
+  m.set_displacement(u);
+  EXPECT_FALSE(diagnostics::largest_crack(m).has_value());
+  while (m.eroded_count() < 3) m.step(1e-6 * m.stable_dt());
+  EXPECT_EQ(diagnostics::crack_count(m), 2u);
+  const auto c = diagnostics::largest_crack(m);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(c->elements, 2u);
+  EXPECT_NEAR(c->x_mean, 1.1e-3, 1e-12);
+  EXPECT_NEAR(c->x_min, 1.05e-3, 1e-12);
+  EXPECT_NEAR(c->x_max, 1.15e-3, 1e-12);
+}
+
 TEST(SolidDamage, HugeTensionCapsDamageAtOneAndFreezesOrphanNodes) {
   auto m = stretched_bar(10, 0, 2e9);
   m.set_uniform_pressure("proximal", 1e6);
