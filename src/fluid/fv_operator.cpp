@@ -45,6 +45,9 @@ struct FaceFrame {
   double* f1;
   double* f2;
   double* f4;
+  // Limited slopes along the face normal, precomputed for a row of x faces (or null): the left
+  // cell of face m at index m, the right cell at m + 1; face-frame order.
+  std::array<const double*, 5> slope{};
 };
 
 template <class T>
@@ -73,8 +76,8 @@ inline FaceState<T> admissible_or(const FaceState<T>& rec, const FaceState<T>& a
 // inactive cell stays first order. MP5: a side whose five-cell stencil meets one falls back to
 // van Leer MUSCL. Inadmissible reconstructions fall back to the cell values.
 template <Limiter L, class T>
-inline void face_states(const FaceFrame& q, const double* act, Index c, Index off, double pinf,
-                        FaceState<T>& l, FaceState<T>& r) {
+inline void face_states(const FaceFrame& q, const double* act, Index c, Index off, int m,
+                        double pinf, FaceState<T>& l, FaceState<T>& r) {
   const Index cm = c - off, cmm = c - 2 * off, cp = c + off;
   if constexpr (L == Limiter::none) {
     l = cell_state<T>(q, cm);
@@ -87,7 +90,7 @@ inline void face_states(const FaceFrame& q, const double* act, Index c, Index of
       l = cell_state<T>(q, cm);
       r = cell_state<T>(q, c);
     } else {
-      face_states<Limiter::van_leer, T>(q, act, c, off, pinf, l, r);
+      face_states<Limiter::van_leer, T>(q, act, c, off, m, pinf, l, r);
     }
     const FaceState<T> l5 = per_field<T>(q, [&](const double* a) {
       return mp5_face<T>(ld<T>(a + cm3), ld<T>(a + cmm), ld<T>(a + cm), ld<T>(a + c),
@@ -100,16 +103,31 @@ inline void face_states(const FaceFrame& q, const double* act, Index c, Index of
     l = admissible_or(l5, l, full_l, pinf);
     r = admissible_or(r5, r, full_r, pinf);
   } else {
-    const FaceState<T> lr = per_field<T>(q, [&](const double* a) {
-      const T x = ld<T>(a + cm);
-      return x + face_increment<L, T>(x - ld<T>(a + cmm), ld<T>(a + c) - x);
-    });
-    const FaceState<T> rr = per_field<T>(q, [&](const double* a) {
-      const T x = ld<T>(a + c);
-      return x - face_increment<L, T>(ld<T>(a + cp) - x, x - ld<T>(a + cm));
-    });
-    l = admissible_or(lr, cell_state<T>(q, cm), ld<T>(act + cmm) * ld<T>(act + c), pinf);
-    r = admissible_or(rr, cell_state<T>(q, c), ld<T>(act + cm) * ld<T>(act + cp), pinf);
+    const FaceState<T> lc = cell_state<T>(q, cm), rc = cell_state<T>(q, c);
+    FaceState<T> sl, sr; // limited slopes of the left and right cells
+    if (q.slope[0]) {
+      auto at = [&](int k) {
+        return FaceState<T>{ld<T>(q.slope[0] + k), ld<T>(q.slope[1] + k), ld<T>(q.slope[2] + k),
+                            ld<T>(q.slope[3] + k), ld<T>(q.slope[4] + k)};
+      };
+      sl = at(m);
+      sr = at(m + 1);
+    } else {
+      sl = per_field<T>(q, [&](const double* a) {
+        const T x = ld<T>(a + cm);
+        return limited_slope<L, T>(x - ld<T>(a + cmm), ld<T>(a + c) - x);
+      });
+      sr = per_field<T>(q, [&](const double* a) {
+        const T x = ld<T>(a + c);
+        return limited_slope<L, T>(ld<T>(a + cp) - x, x - ld<T>(a + cm));
+      });
+    }
+    const FaceState<T> lr{lc.rho + 0.5 * sl.rho, lc.u + 0.5 * sl.u, lc.v + 0.5 * sl.v,
+                          lc.w + 0.5 * sl.w, lc.p + 0.5 * sl.p};
+    const FaceState<T> rr{rc.rho - 0.5 * sr.rho, rc.u - 0.5 * sr.u, rc.v - 0.5 * sr.v,
+                          rc.w - 0.5 * sr.w, rc.p - 0.5 * sr.p};
+    l = admissible_or(lr, lc, ld<T>(act + cmm) * ld<T>(act + c), pinf);
+    r = admissible_or(rr, rc, ld<T>(act + cm) * ld<T>(act + cp), pinf);
   }
 }
 
@@ -119,7 +137,7 @@ template <Limiter L, class T>
 inline void hllc_faces(const FaceFrame& q, const double* act, Index c, Index off, double g,
                        double pinf, int m) {
   FaceState<T> l, r;
-  face_states<L, T>(q, act, c, off, pinf, l, r);
+  face_states<L, T>(q, act, c, off, m, pinf, l, r);
   const FaceFlux<T> f = hllc<T>(l, r, g, pinf);
   const T mask = ld<T>(act + c - off) * ld<T>(act + c);
   st<T>(q.f0 + m, mask * f.rho);
@@ -131,13 +149,34 @@ inline void hllc_faces(const FaceFrame& q, const double* act, Index c, Index off
 
 // Fluxes through n faces along `axis`; face m lies between cells c0 + m - off and c0 + m. The
 // velocity is rotated into the face frame by choosing the normal and tangential components.
+// Limited slopes along x of the n + 1 cells c0 - 1 .. c0 + n - 1 (left and right cells of the n
+// x faces from c0), each computed once, into out[field][0 .. n].
+template <Limiter L>
+void row_slopes(const Fields& w, Index c0, int n, double* out) {
+  for (int f = 0; f < 5; ++f) {
+    const double* a = w[f].data() + c0 - 1;
+    double* s = out + std::size_t(f) * std::size_t(n + 1);
+    int k = 0;
+    for (; k + simd::lanes <= n + 1; k += simd::lanes) {
+      const simd::vd x = simd::load(a + k);
+      simd::store(s + k,
+                  limited_slope<L, simd::vd>(x - simd::load(a + k - 1), simd::load(a + k + 1) - x));
+    }
+    for (; k <= n; ++k) s[k] = limited_slope<L, double>(a[k] - a[k - 1], a[k + 1] - a[k]);
+  }
+}
+
 template <Limiter L, FluxScheme S>
 void face_kernel(const Fields& w, const double* __restrict act, Index c0, Index off, int n,
-                 int axis, const StiffenedGas eos, std::array<double*, 5> f) {
+                 int axis, const StiffenedGas eos, std::array<double*, 5> f, double* scratch) {
   const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
-  const FaceFrame q{
-      w[0].data(), w[1 + axis].data(), w[1 + a1].data(), w[1 + a2].data(), w[4].data(),
-      f[0],        f[1 + axis],        f[1 + a1],        f[1 + a2],        f[4]};
+  FaceFrame q{w[0].data(), w[1 + axis].data(), w[1 + a1].data(), w[1 + a2].data(), w[4].data(),
+              f[0],        f[1 + axis],        f[1 + a1],        f[1 + a2],        f[4]};
+  constexpr bool muscl = L != Limiter::none && L != Limiter::mp5;
+  if (muscl && scratch && axis == 0 && off == 1) {
+    row_slopes<L>(w, c0, n, scratch);
+    for (int k = 0; k < 5; ++k) q.slope[k] = scratch + std::size_t(k) * std::size_t(n + 1);
+  }
   if constexpr (S == FluxScheme::hllc) {
     int m = 0;
     for (; m + simd::lanes <= n; m += simd::lanes)
@@ -147,7 +186,7 @@ void face_kernel(const Fields& w, const double* __restrict act, Index c0, Index 
     for (int m = 0; m < n; ++m) {
       const Index c = c0 + m;
       FaceState<double> l, r;
-      face_states<L, double>(q, act, c, off, eos.p_inf, l, r);
+      face_states<L, double>(q, act, c, off, m, eos.p_inf, l, r);
       const Primitive pl{l.rho, l.u, l.v, l.w, l.p}, pr{r.rho, r.u, r.v, r.w, r.p};
       const Conserved flux =
           S == FluxScheme::exact ? exact_flux(pl, pr, eos) : roe_flux(pl, pr, eos);
@@ -163,16 +202,16 @@ void face_kernel(const Fields& w, const double* __restrict act, Index c0, Index 
 
 template <Limiter L>
 void dispatch_flux(FluxScheme s, const Fields& w, const double* act, Index c0, Index off, int n,
-                   int axis, const StiffenedGas& eos, std::array<double*, 5> f) {
+                   int axis, const StiffenedGas& eos, std::array<double*, 5> f, double* scratch) {
   switch (s) {
   case FluxScheme::hllc:
-    face_kernel<L, FluxScheme::hllc>(w, act, c0, off, n, axis, eos, f);
+    face_kernel<L, FluxScheme::hllc>(w, act, c0, off, n, axis, eos, f, scratch);
     break;
   case FluxScheme::exact:
-    face_kernel<L, FluxScheme::exact>(w, act, c0, off, n, axis, eos, f);
+    face_kernel<L, FluxScheme::exact>(w, act, c0, off, n, axis, eos, f, scratch);
     break;
   case FluxScheme::roe:
-    face_kernel<L, FluxScheme::roe>(w, act, c0, off, n, axis, eos, f);
+    face_kernel<L, FluxScheme::roe>(w, act, c0, off, n, axis, eos, f, scratch);
     break;
   }
 }
@@ -294,7 +333,7 @@ void FvOperator::ensure_workspaces() {
   if (workspaces_.size() >= threads) return;
   const std::size_t nx = std::size_t(grid_.cells_per_axis()[0]);
   workspaces_.resize(threads);
-  for (auto& ws : workspaces_) ws.data.assign(5 * (3 * slab_cells_ + 2 * nx + 1), 0.0);
+  for (auto& ws : workspaces_) ws.data.assign(5 * (3 * slab_cells_ + 3 * nx + 3), 0.0);
 }
 
 void FvOperator::set_active(std::span<const std::uint8_t> active) {
@@ -366,26 +405,32 @@ std::size_t FvOperator::finish(long bad) {
 }
 
 void FvOperator::face_fluxes(std::size_t c0, std::ptrdiff_t off, int n, int axis,
-                             std::array<double*, 5> f) const {
+                             std::array<double*, 5> f, double* scratch) const {
   const Index c = Index(c0);
   switch (scheme_.limiter) {
   case Limiter::none:
-    dispatch_flux<Limiter::none>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f);
+    dispatch_flux<Limiter::none>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f,
+                                 scratch);
     break;
   case Limiter::minmod:
-    dispatch_flux<Limiter::minmod>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f);
+    dispatch_flux<Limiter::minmod>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f,
+                                   scratch);
     break;
   case Limiter::van_leer:
-    dispatch_flux<Limiter::van_leer>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f);
+    dispatch_flux<Limiter::van_leer>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f,
+                                     scratch);
     break;
   case Limiter::mc:
-    dispatch_flux<Limiter::mc>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f);
+    dispatch_flux<Limiter::mc>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f,
+                               scratch);
     break;
   case Limiter::superbee:
-    dispatch_flux<Limiter::superbee>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f);
+    dispatch_flux<Limiter::superbee>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f,
+                                     scratch);
     break;
   case Limiter::mp5:
-    dispatch_flux<Limiter::mp5>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f);
+    dispatch_flux<Limiter::mp5>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f,
+                                scratch);
     break;
   }
 }
@@ -406,6 +451,7 @@ void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace&
     frow[q] = base + 15 * sc + std::size_t(q) * (nx + 1);
     fy[q] = base + 15 * sc + 5 * std::size_t(nx + 1) + std::size_t(q) * nx;
   }
+  double* slopes = base + 15 * sc + 10 * std::size_t(nx) + 5; // 5 (nx + 2): x slopes of a row
   const double* xlo = grid_.lo_weights(0).data() + g[0];
   const double* xhi = grid_.hi_weights(0).data() + g[0];
   const bool axisym = grid_.geometry() == Geometry::axisymmetric;
@@ -427,7 +473,7 @@ void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace&
     for (int q = 0; q < 5; ++q) std::fill(rs[q], rs[q] + sc, 0.0);
     // x faces, row by row.
     for (int r = 0; r < rows; ++r) {
-      face_fluxes(std::size_t(row_start(s, r)), 1, nx + 1, 0, frow);
+      face_fluxes(std::size_t(row_start(s, r)), 1, nx + 1, 0, frow, slopes);
       for (int q = 0; q < 5; ++q) {
         double* __restrict out = rs[q] + std::size_t(r) * nx;
         const double* __restrict fq = frow[q];

@@ -67,8 +67,10 @@ private:
   void sweep(Sink&& sink);
   template <class Sink>
   void slab_range(int s_begin, int s_end, int j0, int rows, Workspace& ws, Sink& sink);
-  void face_fluxes(std::size_t c0, std::ptrdiff_t off, int n, int axis,
-                   std::array<double*, 5> f) const;
+  /// Fluxes of n faces along `axis` from c0; `scratch` (5 (n + 1) doubles, or null) lets the x
+  /// faces compute each cell's MUSCL slope once.
+  void face_fluxes(std::size_t c0, std::ptrdiff_t off, int n, int axis, std::array<double*, 5> f,
+                   double* scratch = nullptr) const;
   void ensure_workspaces();
   std::size_t finish(long bad);
 

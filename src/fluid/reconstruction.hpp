@@ -36,12 +36,6 @@ inline T limited_slope(T back, T fwd) {
   }
 }
 
-/// Face value minus cell value toward the forward neighbour (MUSCL: half the limited slope).
-template <Limiter L, class T>
-inline T face_increment(T back, T fwd) {
-  return 0.5 * limited_slope<L, T>(back, fwd);
-}
-
 template <class T>
 inline T minmod_(T a, T b) {
   using namespace simd;
