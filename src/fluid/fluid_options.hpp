@@ -33,6 +33,8 @@ struct GridOptions {
 };
 
 enum class FluxScheme { hllc, exact, roe };
+/// Reconstruction: MUSCL with a slope limiter (none = first order), or mp5 (fifth-order
+/// monotonicity-preserving face values, three ghost layers).
 enum class Limiter { none, minmod, van_leer, mc, superbee, mp5 };
 enum class Integrator { rk4, ssprk3 };
 
