@@ -406,32 +406,23 @@ std::size_t FvOperator::finish(long bad) {
 
 void FvOperator::face_fluxes(std::size_t c0, std::ptrdiff_t off, int n, int axis,
                              std::array<double*, 5> f, double* scratch) const {
-  const Index c = Index(c0);
+  auto run = [&]<Limiter L>() {
+    dispatch_flux<L>(scheme_.flux, w_[cur_], act_.data(), Index(c0), off, n, axis, eos_, f,
+                     scratch);
+  };
   switch (scheme_.limiter) {
   case Limiter::none:
-    dispatch_flux<Limiter::none>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f,
-                                 scratch);
-    break;
+    return run.template operator()<Limiter::none>();
   case Limiter::minmod:
-    dispatch_flux<Limiter::minmod>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f,
-                                   scratch);
-    break;
+    return run.template operator()<Limiter::minmod>();
   case Limiter::van_leer:
-    dispatch_flux<Limiter::van_leer>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f,
-                                     scratch);
-    break;
+    return run.template operator()<Limiter::van_leer>();
   case Limiter::mc:
-    dispatch_flux<Limiter::mc>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f,
-                               scratch);
-    break;
+    return run.template operator()<Limiter::mc>();
   case Limiter::superbee:
-    dispatch_flux<Limiter::superbee>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f,
-                                     scratch);
-    break;
+    return run.template operator()<Limiter::superbee>();
   case Limiter::mp5:
-    dispatch_flux<Limiter::mp5>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, f,
-                                scratch);
-    break;
+    return run.template operator()<Limiter::mp5>();
   }
 }
 

@@ -26,18 +26,23 @@ TEST(SolidDamage, TulerButcherRatesMatchReference) {
 
 namespace {
 
-/// A bar whose element `k` alone is stretched to `stress` (Pa).
-SolidModel stretched_bar(int n, int k, double stress) {
+/// A 1D bar of n elements (0.1 mm) whose element e is stretched to stress(e) (Pa).
+template <class Stress>
+SolidModel stressed_bar(int n, Stress&& stress) {
   SolidOptions o;
   o.body.length = n * 0.1e-3;
   o.h = 0.1e-3;
   SolidModel m(o, Geometry::one_d);
-  const auto& mat = m.material();
-  const double delta = stress / (mat.lambda0() + 2 * mat.mu0()) * 0.1e-3;
+  const double modulus = m.material().lambda0() + 2 * m.material().mu0();
   std::vector<double> u(m.nodes(), 0.0);
-  for (std::size_t i = k + 1; i < m.nodes(); ++i) u[i] = delta;
+  for (int e = 0; e < n; ++e) u[e + 1] = u[e] + stress(e) / modulus * 0.1e-3;
   m.set_displacement(u);
   return m;
+}
+
+/// A bar whose element `k` alone is stretched to `stress` (Pa).
+SolidModel stretched_bar(int n, int k, double stress) {
+  return stressed_bar(n, [&](int e) { return e == k ? stress : 0.0; });
 }
 
 } // namespace
@@ -85,20 +90,9 @@ TEST(SolidDamage, ErodedElementGivesNoForceAndKeepsDamageBounded) {
 // the crack could almost equally have formed. A bar with elements 8..12 at 1 GPa (10 at
 // 1.02 GPa) and 6, 7 at 0.7 GPa: at these rates the stress field does not move before erosion.
 TEST(SolidDamage, CriticalZoneSpansTheNearlyCriticalElements) {
-  SolidOptions o;
-  o.body.length = 20 * 0.1e-3;
-  o.h = 0.1e-3;
-  SolidModel m(o, Geometry::one_d);
-  const double modulus = m.material().lambda0() + 2 * m.material().mu0();
-  std::vector<double> u(m.nodes(), 0.0);
-  for (int e = 0; e < 20; ++e) {
-    const double stress = e == 10               ? 1.02e9
-                          : (e >= 8 && e <= 12) ? 1e9
-                          : (e >= 6) && e < 8   ? 0.7e9
-                                                : 0;
-    u[e + 1] = u[e] + stress / modulus * 0.1e-3;
-  }
-  m.set_displacement(u);
+  auto m = stressed_bar(20, [](int e) {
+    return e == 10 ? 1.02e9 : (e >= 8 && e <= 12) ? 1e9 : (e >= 6 && e < 8) ? 0.7e9 : 0.0;
+  });
   EXPECT_FALSE(m.first_critical_zone().has_value());
   while (m.eroded_count() == 0) m.step(1e-6 * m.stable_dt());
   EXPECT_TRUE(m.states()[10].eroded);
@@ -108,7 +102,7 @@ TEST(SolidDamage, CriticalZoneSpansTheNearlyCriticalElements) {
   EXPECT_NEAR(z.min[0], 0.85e-3, 1e-12);
   EXPECT_NEAR(z.max[0], 1.25e-3, 1e-12);
   EXPECT_GT(m.states()[7].D, 0.0);
-  EXPECT_LT(m.states()[7].D, CriticalZone::fraction * o.damage.D_c);
+  EXPECT_LT(m.states()[7].D, CriticalZone::fraction * m.options().damage.D_c);
   // Fixed at the first erosion: later erosions do not move it.
   while (m.eroded_count() < 3) m.step(1e-6 * m.stable_dt());
   EXPECT_EQ(m.first_critical_zone()->elements, 5u);
@@ -117,17 +111,7 @@ TEST(SolidDamage, CriticalZoneSpansTheNearlyCriticalElements) {
 
 // Two cracks: element 3 alone and elements 10-11 (sharing node 11); the largest is the pair.
 TEST(SolidDamage, LargestCrackIsTheBiggestConnectedComponent) {
-  SolidOptions o;
-  o.body.length = 20 * 0.1e-3;
-  o.h = 0.1e-3;
-  SolidModel m(o, Geometry::one_d);
-  const double modulus = m.material().lambda0() + 2 * m.material().mu0();
-  std::vector<double> u(m.nodes(), 0.0);
-  for (int e = 0; e < 20; ++e) {
-    const double stress = (e == 3 || e == 10 || e == 11) ? 1e9 : 0.0;
-    u[e + 1] = u[e] + stress / modulus * 0.1e-3;
-  }
-  m.set_displacement(u);
+  auto m = stressed_bar(20, [](int e) { return (e == 3 || e == 10 || e == 11) ? 1e9 : 0.0; });
   EXPECT_FALSE(diagnostics::largest_crack(m).has_value());
   while (m.eroded_count() < 3) m.step(1e-6 * m.stable_dt());
   EXPECT_EQ(diagnostics::crack_count(m), 2u);
