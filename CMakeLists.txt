@@ -11,13 +11,18 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-# Instruction set: x86-64-v3 (AVX2, FMA) when the build machine has it, else the portable v2.
-set(SHOCKFRAC_ARCH "auto" CACHE STRING "Target -march (auto | x86-64-v2 | x86-64-v3 | native | none)")
+# Instruction set: the highest x86-64 level the build machine runs: v4 (AVX-512: the fluid
+# kernels take 8 doubles per vector), v3 (AVX2, FMA), else the portable v2.
+set(SHOCKFRAC_ARCH "auto" CACHE STRING "Target -march (auto | x86-64-v2 | x86-64-v3 | x86-64-v4 | native | none)")
 if(SHOCKFRAC_ARCH STREQUAL "auto")
   include(CheckCXXSourceRuns)
+  check_cxx_source_runs("int main(){return (__builtin_cpu_supports(\"avx512f\") && __builtin_cpu_supports(\"avx512vl\") && __builtin_cpu_supports(\"avx512bw\") && __builtin_cpu_supports(\"avx512dq\") && __builtin_cpu_supports(\"avx512cd\")) ? 0 : 1;}"
+                        SHOCKFRAC_HOST_HAS_AVX512)
   check_cxx_source_runs("int main(){return (__builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\")) ? 0 : 1;}"
                         SHOCKFRAC_HOST_HAS_AVX2)
-  if(SHOCKFRAC_HOST_HAS_AVX2)
+  if(SHOCKFRAC_HOST_HAS_AVX512)
+    set(SHOCKFRAC_ARCH_RESOLVED x86-64-v4)
+  elseif(SHOCKFRAC_HOST_HAS_AVX2)
     set(SHOCKFRAC_ARCH_RESOLVED x86-64-v3)
   else()
     set(SHOCKFRAC_ARCH_RESOLVED x86-64-v2)

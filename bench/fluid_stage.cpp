@@ -1,5 +1,6 @@
 // Residual + Runge-Kutta stage cost of the fluid solver (HLLC, RK4; MUSCL van Leer or MP5) on a
-// 3D box of 128^3 cells and an axisymmetric box of 1000 x 500, with 1 and 2 threads. Counter
+// 3D box of 128^3 cells, an axisymmetric box of 1000 x 500 and a cache-resident 32^3 box (the
+// cost without main-memory traffic), with 1 and 2 threads. Counter
 // core_ns_per_cell_stage = wall time x threads / (cells x stages).
 #include "fluid/fluid_solver.hpp"
 
@@ -63,6 +64,9 @@ void run(benchmark::State& state, FluidOptions o) {
 void BM_Stage3D(benchmark::State& state) {
   run(state, box(Geometry::three_d, {6.4e-3, 6.4e-3, 6.4e-3}, 0.05e-3));
 }
+void BM_Stage3DSmall(benchmark::State& state) {
+  run(state, box(Geometry::three_d, {1.6e-3, 1.6e-3, 1.6e-3}, 0.05e-3));
+}
 void BM_StageAxisymmetric(benchmark::State& state) {
   run(state, box(Geometry::axisymmetric, {50e-3, 25e-3}, 0.05e-3));
 }
@@ -78,3 +82,4 @@ void configure(benchmark::internal::Benchmark* b) {
 }
 BENCHMARK(BM_Stage3D)->Apply(configure);
 BENCHMARK(BM_StageAxisymmetric)->Apply(configure);
+BENCHMARK(BM_Stage3DSmall)->Apply(configure);

@@ -30,29 +30,30 @@ struct FaceFlux {
 template <class T>
 inline FaceFlux<T> hllc(const FaceState<T>& l, const FaceState<T>& r, double g, double pinf) {
   using namespace simd;
-  const double inv_gm1 = 1.0 / (g - 1.0), gpinf = g * pinf;
   const T zero{};
-  const T inv_l = 1.0 / l.rho, inv_r = 1.0 / r.rho;
-  const T cl = sqrt_(g * (l.p + pinf) * inv_l);
-  const T cr = sqrt_(g * (r.p + pinf) * inv_r);
-  const T el = (l.p + gpinf) * inv_gm1 + 0.5 * l.rho * (l.u * l.u + l.v * l.v + l.w * l.w);
-  const T er = (r.p + gpinf) * inv_gm1 + 0.5 * r.rho * (r.u * r.u + r.v * r.v + r.w * r.w);
+  const T inv_rho2 = 1.0 / (l.rho * r.rho); // 1/rho_l = rho_r inv_rho2, 1/rho_r = rho_l inv_rho2
+  const T cl = sqrt_(g * (l.p + pinf) * r.rho * inv_rho2);
+  const T cr = sqrt_(g * (r.p + pinf) * l.rho * inv_rho2);
   const T s_l = min_(l.u - cl, r.u - cr);
   const T s_r = max_(l.u + cl, r.u + cr);
   const T ml = l.rho * (s_l - l.u), mr = r.rho * (s_r - r.u);
-  const T s_star = (r.p - l.p + l.u * ml - r.u * mr) / (ml - mr);
-  // Upwind side of the contact; coefficient min(S_L, 0) or max(S_R, 0) selects F_K or F*_K.
-  const auto left = s_star >= 0.0;
+  // S* = num / den with den = ml - mr < 0 (ml <= -rho_l c_l, mr >= rho_r c_r).
+  const T num = r.p - l.p + l.u * ml - r.u * mr, den = ml - mr;
+  // Upwind side of the contact (S* >= 0); coefficient min(S_L, 0) or max(S_R, 0) selects F_K
+  // or F*_K. Only that side's state and energy enter the flux.
+  const auto left = num <= 0.0;
   const T rho = select_(left, l.rho, r.rho), u = select_(left, l.u, r.u);
   const T v = select_(left, l.v, r.v), w = select_(left, l.w, r.w), p = select_(left, l.p, r.p);
-  const T e = select_(left, el, er), sk = select_(left, s_l, s_r);
+  const T sk = select_(left, s_l, s_r);
   const T coef = select_(left, min_(s_l, zero), max_(s_r, zero));
-  // U*_K - U_K written with delta = (S* - u)/(S_K - S*): exactly zero when S* = u, so a uniform
-  // state keeps exactly its physical flux (free-stream preservation).
-  const T delta = (s_star - u) / (sk - s_star);
-  const T drho = rho * delta;
+  const T e = (p + g * pinf) * (1.0 / (g - 1.0)) + 0.5 * rho * (u * u + v * v + w * w);
+  // U*_K - U_K written with delta = (S* - u)/(S_K - S*) = t den and delta S* = t num, where
+  // t = (num - u den) / (den (S_K den - num)): one division, and exactly zero when S* = u, so
+  // that a uniform state keeps exactly its physical flux (free-stream preservation).
+  const T t = (num - u * den) / (den * (sk * den - num));
+  const T drho = rho * t * den;
   const T mu = rho * u;
-  const T de = delta * (e + rho * (sk - u) * s_star + p);
+  const T de = t * (den * (e + p) + rho * (sk - u) * num);
   return {mu + coef * drho, mu * u + p + coef * sk * drho, mu * v + coef * drho * v,
           mu * w + coef * drho * w, (e + p) * u + coef * de};
 }

@@ -16,6 +16,12 @@ namespace {
 
 using Index = std::ptrdiff_t;
 
+// Doubles a workspace array of `count` takes: rounded up to 64 bytes, plus 64 bytes, so that
+// arrays of a power-of-two size do not all map to the same L1 cache sets.
+constexpr std::size_t workspace_stride(std::size_t count) {
+  return (count + 7) / 8 * 8 + 8;
+}
+
 template <class T>
 inline T ld(const double* p) {
   if constexpr (std::is_same_v<T, double>) {
@@ -45,9 +51,9 @@ struct FaceFrame {
   double* f1;
   double* f2;
   double* f4;
-  // Limited slopes along the face normal, precomputed for a row of x faces (or null): the left
-  // cell of face m at index m, the right cell at m + 1; face-frame order.
-  std::array<const double*, 5> slope{};
+  // Limited slopes along the face normal, precomputed (or null: computed here): of the left
+  // cell of face m at left[field][m], of the right cell at right[field][m]; face-frame order.
+  std::array<const double*, 5> slope_l{}, slope_r{};
 };
 
 template <class T>
@@ -67,6 +73,7 @@ inline FaceState<T> admissible_or(const FaceState<T>& rec, const FaceState<T>& a
                                   double pinf) {
   using namespace simd;
   const auto ok = and_(and_(rec.rho > 0.0, rec.p + pinf > 0.0), use > 0.5);
+  if (all_(ok)) return rec;
   return {select_(ok, rec.rho, alt.rho), select_(ok, rec.u, alt.u), select_(ok, rec.v, alt.v),
           select_(ok, rec.w, alt.w), select_(ok, rec.p, alt.p)};
 }
@@ -105,13 +112,13 @@ inline void face_states(const FaceFrame& q, const double* act, Index c, Index of
   } else {
     const FaceState<T> lc = cell_state<T>(q, cm), rc = cell_state<T>(q, c);
     FaceState<T> sl, sr; // limited slopes of the left and right cells
-    if (q.slope[0]) {
-      auto at = [&](int k) {
-        return FaceState<T>{ld<T>(q.slope[0] + k), ld<T>(q.slope[1] + k), ld<T>(q.slope[2] + k),
-                            ld<T>(q.slope[3] + k), ld<T>(q.slope[4] + k)};
+    if (q.slope_l[0]) {
+      auto at = [&](const std::array<const double*, 5>& s) {
+        return FaceState<T>{ld<T>(s[0] + m), ld<T>(s[1] + m), ld<T>(s[2] + m), ld<T>(s[3] + m),
+                            ld<T>(s[4] + m)};
       };
-      sl = at(m);
-      sr = at(m + 1);
+      sl = at(q.slope_l);
+      sr = at(q.slope_r);
     } else {
       sl = per_field<T>(q, [&](const double* a) {
         const T x = ld<T>(a + cm);
@@ -147,35 +154,38 @@ inline void hllc_faces(const FaceFrame& q, const double* act, Index c, Index off
   st<T>(q.f4 + m, mask * f.E);
 }
 
-// Fluxes through n faces along `axis`; face m lies between cells c0 + m - off and c0 + m. The
-// velocity is rotated into the face frame by choosing the normal and tangential components.
-// Limited slopes along x of the n + 1 cells c0 - 1 .. c0 + n - 1 (left and right cells of the n
-// x faces from c0), each computed once, into out[field][0 .. n].
+// Limited slopes along `stride` of the n cells c0 .. c0 + n - 1 (consecutive in x), each field
+// into out[field][0 .. n - 1].
 template <Limiter L>
-void row_slopes(const Fields& w, Index c0, int n, double* out) {
+void cell_slopes(const Fields& w, Index c0, Index stride, int n, std::array<double*, 5> out) {
   for (int f = 0; f < 5; ++f) {
-    const double* a = w[f].data() + c0 - 1;
-    double* s = out + std::size_t(f) * std::size_t(n + 1);
+    const double* a = w[f].data() + c0;
+    double* __restrict s = out[f];
     int k = 0;
-    for (; k + simd::lanes <= n + 1; k += simd::lanes) {
+    for (; k + simd::lanes <= n; k += simd::lanes) {
       const simd::vd x = simd::load(a + k);
-      simd::store(s + k,
-                  limited_slope<L, simd::vd>(x - simd::load(a + k - 1), simd::load(a + k + 1) - x));
+      simd::store(s + k, limited_slope<L, simd::vd>(x - simd::load(a + k - stride),
+                                                    simd::load(a + k + stride) - x));
     }
-    for (; k <= n; ++k) s[k] = limited_slope<L, double>(a[k] - a[k - 1], a[k + 1] - a[k]);
+    for (; k < n; ++k) s[k] = limited_slope<L, double>(a[k] - a[k - stride], a[k + stride] - a[k]);
   }
 }
 
+// Fluxes through n faces along `axis`; face m lies between cells c0 + m - off and c0 + m. The
+// velocity is rotated into the face frame by choosing the normal and tangential components.
 template <Limiter L, FluxScheme S>
 void face_kernel(const Fields& w, const double* __restrict act, Index c0, Index off, int n,
-                 int axis, const StiffenedGas eos, std::array<double*, 5> f, double* scratch) {
+                 int axis, const StiffenedGas eos, std::array<double*, 5> f,
+                 const SlopeRows* slopes) {
   const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
   FaceFrame q{w[0].data(), w[1 + axis].data(), w[1 + a1].data(), w[1 + a2].data(), w[4].data(),
               f[0],        f[1 + axis],        f[1 + a1],        f[1 + a2],        f[4]};
-  constexpr bool muscl = L != Limiter::none && L != Limiter::mp5;
-  if (muscl && scratch && axis == 0 && off == 1) {
-    row_slopes<L>(w, c0, n, scratch);
-    for (int k = 0; k < 5; ++k) q.slope[k] = scratch + std::size_t(k) * std::size_t(n + 1);
+  if (slopes) {
+    const std::array<int, 5> frame{0, 1 + axis, 1 + a1, 1 + a2, 4};
+    for (int k = 0; k < 5; ++k) {
+      q.slope_l[k] = slopes->left[frame[k]];
+      q.slope_r[k] = slopes->right[frame[k]];
+    }
   }
   if constexpr (S == FluxScheme::hllc) {
     int m = 0;
@@ -202,16 +212,17 @@ void face_kernel(const Fields& w, const double* __restrict act, Index c0, Index 
 
 template <Limiter L>
 void dispatch_flux(FluxScheme s, const Fields& w, const double* act, Index c0, Index off, int n,
-                   int axis, const StiffenedGas& eos, std::array<double*, 5> f, double* scratch) {
+                   int axis, const StiffenedGas& eos, std::array<double*, 5> f,
+                   const SlopeRows* slopes) {
   switch (s) {
   case FluxScheme::hllc:
-    face_kernel<L, FluxScheme::hllc>(w, act, c0, off, n, axis, eos, f, scratch);
+    face_kernel<L, FluxScheme::hllc>(w, act, c0, off, n, axis, eos, f, slopes);
     break;
   case FluxScheme::exact:
-    face_kernel<L, FluxScheme::exact>(w, act, c0, off, n, axis, eos, f, scratch);
+    face_kernel<L, FluxScheme::exact>(w, act, c0, off, n, axis, eos, f, slopes);
     break;
   case FluxScheme::roe:
-    face_kernel<L, FluxScheme::roe>(w, act, c0, off, n, axis, eos, f, scratch);
+    face_kernel<L, FluxScheme::roe>(w, act, c0, off, n, axis, eos, f, slopes);
     break;
   }
 }
@@ -333,7 +344,13 @@ void FvOperator::ensure_workspaces() {
   if (workspaces_.size() >= threads) return;
   const std::size_t nx = std::size_t(grid_.cells_per_axis()[0]);
   workspaces_.resize(threads);
-  for (auto& ws : workspaces_) ws.data.assign(5 * (3 * slab_cells_ + 3 * nx + 3), 0.0);
+  const std::size_t rows = std::size_t(block_rows_), sc = slab_cells_;
+  // Per field (see slab_range): 3 slab planes, x and y face rows, x slopes, y slopes and two
+  // planes of outer slopes.
+  const std::size_t per_field = 5 * workspace_stride(sc) + workspace_stride(nx + 1) +
+                                workspace_stride(nx) + workspace_stride(nx + 2) +
+                                workspace_stride((rows + 2) * nx);
+  for (auto& ws : workspaces_) ws.data.assign(5 * per_field, 0.0);
 }
 
 void FvOperator::set_active(std::span<const std::uint8_t> active) {
@@ -404,13 +421,10 @@ std::size_t FvOperator::finish(long bad) {
   return npos_cell;
 }
 
-void FvOperator::face_fluxes(std::size_t c0, std::ptrdiff_t off, int n, int axis,
-                             std::array<double*, 5> f, double* scratch) const {
-  auto run = [&]<Limiter L>() {
-    dispatch_flux<L>(scheme_.flux, w_[cur_], act_.data(), Index(c0), off, n, axis, eos_, f,
-                     scratch);
-  };
-  switch (scheme_.limiter) {
+// Calls run.template operator()<L>() with the compile-time limiter L named by `limiter`.
+template <class Run>
+void with_limiter(Limiter limiter, Run&& run) {
+  switch (limiter) {
   case Limiter::none:
     return run.template operator()<Limiter::none>();
   case Limiter::minmod:
@@ -426,6 +440,21 @@ void FvOperator::face_fluxes(std::size_t c0, std::ptrdiff_t off, int n, int axis
   }
 }
 
+void FvOperator::face_fluxes(std::size_t c0, std::ptrdiff_t off, int n, int axis,
+                             std::array<double*, 5> f, const SlopeRows* slopes) const {
+  with_limiter(scheme_.limiter, [&]<Limiter L>() {
+    dispatch_flux<L>(scheme_.flux, w_[cur_], act_.data(), Index(c0), off, n, axis, eos_, f, slopes);
+  });
+}
+
+void FvOperator::slopes_along(std::size_t c0, std::ptrdiff_t stride, int n,
+                              std::array<double*, 5> out) const {
+  with_limiter(scheme_.limiter, [&]<Limiter L>() {
+    if constexpr (L != Limiter::none && L != Limiter::mp5)
+      cell_slopes<L>(w_[cur_], Index(c0), stride, n, out);
+  });
+}
+
 template <class Sink>
 void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace& ws, Sink& sink) {
   const auto n = grid_.cells_per_axis();
@@ -433,16 +462,33 @@ void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace&
   const auto st = grid_.strides();
   const int nx = n[0], dims = grid_.dimensions();
   const std::size_t sc = std::size_t(nx) * std::size_t(rows);
-  double* base = ws.data.data();
-  std::array<double*, 5> rs, frow, fy, flo, fhi;
-  for (int q = 0; q < 5; ++q) {
-    rs[q] = base + q * sc;
-    flo[q] = base + 5 * sc + q * sc;
-    fhi[q] = base + 10 * sc + q * sc;
-    frow[q] = base + 15 * sc + std::size_t(q) * (nx + 1);
-    fy[q] = base + 15 * sc + 5 * std::size_t(nx + 1) + std::size_t(q) * nx;
-  }
-  double* slopes = base + 15 * sc + 10 * std::size_t(nx) + 5; // 5 (nx + 2): x slopes of a row
+  // Workspace: residual, lower and upper outer face planes (sc each); x and y face rows; limited
+  // slopes of one x row (nx + 2 cells), of the y rows -1 .. rows of the slab (3D) and of the
+  // slab's cells along the outer axis for the planes s and s + 1.
+  double* next = ws.data.data();
+  auto take = [&](std::size_t count) { // padded: consecutive arrays 64 bytes apart mod 4 KiB
+    std::array<double*, 5> a;
+    for (double*& p : a) p = std::exchange(next, next + workspace_stride(count));
+    return a;
+  };
+  std::array<double*, 5> rs = take(sc), flo = take(sc), fhi = take(sc), frow = take(nx + 1),
+                         fy = take(nx);
+  const bool muscl = scheme_.limiter != Limiter::none && scheme_.limiter != Limiter::mp5;
+  const std::array<double*, 5> xsl = take(nx + 2), ysl = take(std::size_t(rows + 2) * nx);
+  std::array<double*, 5> osl_lo = take(sc), osl_hi = take(sc);
+  auto shifted = [](const std::array<double*, 5>& a, std::size_t count) {
+    std::array<double*, 5> out;
+    for (int q = 0; q < 5; ++q) out[q] = a[q] + count;
+    return out;
+  };
+  auto row_of = [&](const std::array<double*, 5>& a, int r) {
+    return shifted(a, std::size_t(r) * std::size_t(nx));
+  };
+  auto pair = [&](const std::array<double*, 5>& l, const std::array<double*, 5>& r) {
+    SlopeRows p;
+    for (int q = 0; q < 5; ++q) p.left[q] = l[q], p.right[q] = r[q];
+    return p;
+  };
   const double* xlo = grid_.lo_weights(0).data() + g[0];
   const double* xhi = grid_.hi_weights(0).data() + g[0];
   const bool axisym = grid_.geometry() == Geometry::axisymmetric;
@@ -452,19 +498,34 @@ void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace&
     if (dims == 2) return g[0] + st[1] * (g[1] + s);
     return g[0] + st[1] * (g[1] + j0 + r) + st[2] * (g[2] + s);
   };
-  auto outer_faces = [&](int s, std::array<double*, 5> f) {
+  // Slopes along the outer axis of the rows of slab s.
+  auto outer_slopes = [&](int s, const std::array<double*, 5>& out) {
+    if (!muscl) return;
+    for (int r = 0; r < rows; ++r)
+      slopes_along(std::size_t(row_start(s, r)), st[outer_], nx, row_of(out, r));
+  };
+  // Faces between slabs s - 1 and s; lo and hi hold the outer slopes of their cells.
+  auto outer_faces = [&](int s, std::array<double*, 5> f, const std::array<double*, 5>& lo,
+                         const std::array<double*, 5>& hi) {
     for (int r = 0; r < rows; ++r) {
-      std::array<double*, 5> fr;
-      for (int q = 0; q < 5; ++q) fr[q] = f[q] + std::size_t(r) * nx;
-      face_fluxes(std::size_t(row_start(s, r)), st[outer_], nx, outer_, fr);
+      const SlopeRows sl = pair(row_of(lo, r), row_of(hi, r));
+      face_fluxes(std::size_t(row_start(s, r)), st[outer_], nx, outer_, row_of(f, r),
+                  muscl ? &sl : nullptr);
     }
   };
-  if (outer_ >= 0) outer_faces(s_begin, flo);
+  if (outer_ >= 0) {
+    outer_slopes(s_begin - 1, osl_lo);
+    outer_slopes(s_begin, osl_hi);
+    outer_faces(s_begin, flo, osl_lo, osl_hi);
+  }
   for (int s = s_begin; s < s_end; ++s) {
     for (int q = 0; q < 5; ++q) std::fill(rs[q], rs[q] + sc, 0.0);
     // x faces, row by row.
     for (int r = 0; r < rows; ++r) {
-      face_fluxes(std::size_t(row_start(s, r)), 1, nx + 1, 0, frow, slopes);
+      const Index c = row_start(s, r);
+      if (muscl) slopes_along(std::size_t(c - 1), 1, nx + 2, xsl);
+      const SlopeRows xs = pair(xsl, shifted(xsl, 1)); // face m: cells m - 1 and m of the row
+      face_fluxes(std::size_t(c), 1, nx + 1, 0, frow, muscl ? &xs : nullptr);
       for (int q = 0; q < 5; ++q) {
         double* __restrict out = rs[q] + std::size_t(r) * nx;
         const double* __restrict fq = frow[q];
@@ -476,8 +537,12 @@ void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace&
     if (dims == 3) {
       const double* ylo = grid_.lo_weights(1).data() + g[1] + j0;
       const double* yhi = grid_.hi_weights(1).data() + g[1] + j0;
+      if (muscl)
+        for (int r = -1; r <= rows; ++r)
+          slopes_along(std::size_t(row_start(s, r)), st[1], nx, row_of(ysl, r + 1));
       for (int jf = 0; jf <= rows; ++jf) {
-        face_fluxes(std::size_t(row_start(s, jf)), st[1], nx, 1, fy);
+        const SlopeRows sl = pair(row_of(ysl, jf), row_of(ysl, jf + 1));
+        face_fluxes(std::size_t(row_start(s, jf)), st[1], nx, 1, fy, muscl ? &sl : nullptr);
         for (int q = 0; q < 5; ++q) {
           const double* __restrict fq = fy[q];
           if (jf > 0) {
@@ -497,7 +562,9 @@ void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace&
     }
     // Outer faces (y in 2D, z in 3D): the upper face plane becomes the next slab's lower one.
     if (outer_ >= 0) {
-      outer_faces(s + 1, fhi);
+      outer_slopes(s + 1, osl_lo);
+      outer_faces(s + 1, fhi, osl_hi, osl_lo);
+      std::swap(osl_lo, osl_hi);
       const double wl = grid_.lo_weights(outer_)[std::size_t(g[outer_] + s)];
       const double wh = grid_.hi_weights(outer_)[std::size_t(g[outer_] + s)];
       for (int q = 0; q < 5; ++q) {

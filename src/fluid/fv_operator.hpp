@@ -18,6 +18,12 @@
 
 namespace shockfrac::fluid {
 
+/// Limited slopes of the left and right cells of a row of faces, per primitive field (storage
+/// order): left[field][m] and right[field][m] for face m.
+struct SlopeRows {
+  std::array<const double*, 5> left{}, right{};
+};
+
 /// "No cell": returned by FvOperator::prepare when every active cell is admissible.
 inline constexpr std::size_t npos_cell = std::size_t(-1);
 
@@ -67,10 +73,12 @@ private:
   void sweep(Sink&& sink);
   template <class Sink>
   void slab_range(int s_begin, int s_end, int j0, int rows, Workspace& ws, Sink& sink);
-  /// Fluxes of n faces along `axis` from c0; `scratch` (5 (n + 1) doubles, or null) lets the x
-  /// faces compute each cell's MUSCL slope once.
+  /// Fluxes of n faces along `axis` from c0, with the MUSCL slopes of their cells precomputed
+  /// (or null: computed on the way).
   void face_fluxes(std::size_t c0, std::ptrdiff_t off, int n, int axis, std::array<double*, 5> f,
-                   double* scratch = nullptr) const;
+                   const SlopeRows* slopes) const;
+  /// MUSCL slopes along `stride` of the n cells from c0 (consecutive in x) into out[field].
+  void slopes_along(std::size_t c0, std::ptrdiff_t stride, int n, std::array<double*, 5> out) const;
   void ensure_workspaces();
   std::size_t finish(long bad);
 
@@ -82,7 +90,7 @@ private:
   FarFieldState far_field_;
   std::array<Fields, 2> w_; // primitives of the current and the next stage state
   int cur_ = 0;
-  std::vector<double> act_;
+  CellArray act_;
   std::vector<Workspace> workspaces_;
   int slabs_ = 1, block_rows_ = 1, outer_ = -1;
   std::size_t slab_cells_ = 1;

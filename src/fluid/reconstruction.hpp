@@ -22,10 +22,9 @@ inline T limited_slope(T back, T fwd) {
     const T m = min_(abs_(back), abs_(fwd));
     return select_(back * fwd > 0.0, select_(back > 0.0, m, -m), zero);
   } else if constexpr (L == Limiter::van_leer) {
-    // 2 a b / (a + b) where a b > 0, else 0; written without a division under a branch.
-    const T prod = max_(back * fwd, zero);
-    const T m = 2.0 * prod / (abs_(back) + abs_(fwd) + 1e-300);
-    return select_(back > 0.0, m, -m);
+    // 2 a b / (a + b) where a b > 0, else 0 (the quotient of the other lanes is discarded).
+    const T prod = back * fwd;
+    return select_(prod > 0.0, (2.0 * prod) / (back + fwd), zero);
   } else if constexpr (L == Limiter::superbee) {
     const T a = abs_(back), b = abs_(fwd);
     const T m = max_(min_(2.0 * a, b), min_(a, 2.0 * b));

@@ -1,6 +1,7 @@
-// Minimal SIMD layer for the face kernels: a GCC vector type of 4 (AVX) or 2 (SSE2) doubles and
-// the few operations the generic kernels need, with scalar overloads so that the same templates
-// serve both. (GCC keeps an errno branch around std::sqrt, which blocks auto-vectorization.)
+// Minimal SIMD layer for the face kernels: a GCC vector type of 8 (AVX-512), 4 (AVX) or 2 (SSE2)
+// doubles and the few operations the generic kernels need, with scalar overloads so that the same
+// templates serve both. (GCC keeps an errno branch around std::sqrt, which blocks
+// auto-vectorization.)
 #pragma once
 
 #include <algorithm>
@@ -9,7 +10,14 @@
 
 namespace shockfrac::fluid::simd {
 
-#if defined(__AVX__)
+#if defined(__AVX512F__)
+inline constexpr int lanes = 8;
+using vd = double __attribute__((vector_size(64)));
+using vmask = decltype(vd{} < vd{});
+inline vd sqrt_(vd x) {
+  return __builtin_ia32_sqrtpd512_mask(x, x, char(-1), 4); // all lanes, current rounding mode
+}
+#elif defined(__AVX__)
 inline constexpr int lanes = 4;
 using vd = double __attribute__((vector_size(32)));
 using vmask = decltype(vd{} < vd{});
