@@ -345,10 +345,10 @@ void FvOperator::ensure_workspaces() {
   const std::size_t nx = std::size_t(grid_.cells_per_axis()[0]);
   workspaces_.resize(threads);
   const std::size_t rows = std::size_t(block_rows_), sc = slab_cells_;
-  // Per field (see slab_range): 3 slab planes, x and y face rows, x slopes, y slopes and two
-  // planes of outer slopes.
-  const std::size_t per_field = 5 * workspace_stride(sc) + workspace_stride(nx + 1) +
-                                workspace_stride(nx) + workspace_stride(nx + 2) +
+  // Per field (see slab_range): a residual row, two face planes, x and y face rows, x slopes,
+  // y slopes and two planes of outer slopes.
+  const std::size_t per_field = 4 * workspace_stride(sc) + 3 * workspace_stride(nx) +
+                                workspace_stride(nx + 1) + workspace_stride(nx + 2) +
                                 workspace_stride((rows + 2) * nx);
   for (auto& ws : workspaces_) ws.data.assign(5 * per_field, 0.0);
 }
@@ -462,17 +462,17 @@ void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace&
   const auto st = grid_.strides();
   const int nx = n[0], dims = grid_.dimensions();
   const std::size_t sc = std::size_t(nx) * std::size_t(rows);
-  // Workspace: residual, lower and upper outer face planes (sc each); x and y face rows; limited
-  // slopes of one x row (nx + 2 cells), of the y rows -1 .. rows of the slab (3D) and of the
-  // slab's cells along the outer axis for the planes s and s + 1.
+  // Workspace: the residual of a row; lower and upper outer face planes (sc each); x and two y
+  // face rows; limited slopes of one x row (nx + 2 cells), of the y rows -1 .. rows of the slab
+  // (3D) and of the slab's cells along the outer axis for the planes s and s + 1.
   double* next = ws.data.data();
   auto take = [&](std::size_t count) { // padded: consecutive arrays 64 bytes apart mod 4 KiB
     std::array<double*, 5> a;
     for (double*& p : a) p = std::exchange(next, next + workspace_stride(count));
     return a;
   };
-  std::array<double*, 5> rs = take(sc), flo = take(sc), fhi = take(sc), frow = take(nx + 1),
-                         fy = take(nx);
+  std::array<double*, 5> rs = take(nx), flo = take(sc), fhi = take(sc), frow = take(nx + 1),
+                         fy_lo = take(nx), fy_hi = take(nx);
   const bool muscl = scheme_.limiter != Limiter::none && scheme_.limiter != Limiter::mp5;
   const std::array<double*, 5> xsl = take(nx + 2), ysl = take(std::size_t(rows + 2) * nx);
   std::array<double*, 5> osl_lo = take(sc), osl_hi = take(sc);
@@ -518,76 +518,76 @@ void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace&
     outer_slopes(s_begin, osl_hi);
     outer_faces(s_begin, flo, osl_lo, osl_hi);
   }
+  const double* ylo = dims == 3 ? grid_.lo_weights(1).data() + g[1] + j0 : nullptr;
+  const double* yhi = dims == 3 ? grid_.hi_weights(1).data() + g[1] + j0 : nullptr;
+  auto y_faces = [&](int s, int jf, const std::array<double*, 5>& f) { // below row jf
+    const SlopeRows sl = pair(row_of(ysl, jf), row_of(ysl, jf + 1));
+    face_fluxes(std::size_t(row_start(s, jf)), st[1], nx, 1, f, muscl ? &sl : nullptr);
+  };
   for (int s = s_begin; s < s_end; ++s) {
-    for (int q = 0; q < 5; ++q) std::fill(rs[q], rs[q] + sc, 0.0);
-    // x faces, row by row.
+    if (dims == 3) {
+      if (muscl)
+        for (int r = -1; r <= rows; ++r)
+          slopes_along(std::size_t(row_start(s, r)), st[1], nx, row_of(ysl, r + 1));
+      y_faces(s, 0, fy_lo);
+    }
+    if (outer_ >= 0) outer_slopes(s + 1, osl_lo); // the next slab's, over the previous one's
+    double wl = 0.0, wh = 0.0;
+    if (outer_ >= 0) {
+      wl = grid_.lo_weights(outer_)[std::size_t(g[outer_] + s)];
+      wh = grid_.hi_weights(outer_)[std::size_t(g[outer_] + s)];
+    }
+    // Row by row: the residual of a row from its x faces, the y faces below and above it (3D)
+    // and its outer faces, then the stage update of the row.
     for (int r = 0; r < rows; ++r) {
       const Index c = row_start(s, r);
       if (muscl) slopes_along(std::size_t(c - 1), 1, nx + 2, xsl);
       const SlopeRows xs = pair(xsl, shifted(xsl, 1)); // face m: cells m - 1 and m of the row
       face_fluxes(std::size_t(c), 1, nx + 1, 0, frow, muscl ? &xs : nullptr);
       for (int q = 0; q < 5; ++q) {
-        double* __restrict out = rs[q] + std::size_t(r) * nx;
+        double* __restrict out = rs[q];
         const double* __restrict fq = frow[q];
 #pragma omp simd
-        for (int i = 0; i < nx; ++i) out[i] += fq[i] * xlo[i] - fq[i + 1] * xhi[i];
+        for (int i = 0; i < nx; ++i) out[i] = fq[i] * xlo[i] - fq[i + 1] * xhi[i];
       }
-    }
-    // y faces inside a 3D slab: each face row goes to the rows below and above it.
-    if (dims == 3) {
-      const double* ylo = grid_.lo_weights(1).data() + g[1] + j0;
-      const double* yhi = grid_.hi_weights(1).data() + g[1] + j0;
-      if (muscl)
-        for (int r = -1; r <= rows; ++r)
-          slopes_along(std::size_t(row_start(s, r)), st[1], nx, row_of(ysl, r + 1));
-      for (int jf = 0; jf <= rows; ++jf) {
-        const SlopeRows sl = pair(row_of(ysl, jf), row_of(ysl, jf + 1));
-        face_fluxes(std::size_t(row_start(s, jf)), st[1], nx, 1, fy, muscl ? &sl : nullptr);
+      if (dims == 3) {
+        y_faces(s, r + 1, fy_hi);
+        const double wa = ylo[r], wb = yhi[r];
         for (int q = 0; q < 5; ++q) {
-          const double* __restrict fq = fy[q];
-          if (jf > 0) {
-            double* __restrict below = rs[q] + std::size_t(jf - 1) * nx;
-            const double wb = yhi[jf - 1];
+          double* __restrict out = rs[q];
+          const double* __restrict lo = fy_lo[q];
+          const double* __restrict hi = fy_hi[q];
 #pragma omp simd
-            for (int i = 0; i < nx; ++i) below[i] -= wb * fq[i];
-          }
-          if (jf < rows) {
-            double* __restrict above = rs[q] + std::size_t(jf) * nx;
-            const double wa = ylo[jf];
+          for (int i = 0; i < nx; ++i) out[i] += wa * lo[i] - wb * hi[i];
+        }
+        std::swap(fy_lo, fy_hi);
+      }
+      // Outer faces (y in 2D, z in 3D): the upper face plane becomes the next slab's lower one.
+      if (outer_ >= 0) {
+        const SlopeRows sl = pair(row_of(osl_hi, r), row_of(osl_lo, r));
+        face_fluxes(std::size_t(row_start(s + 1, r)), st[outer_], nx, outer_, row_of(fhi, r),
+                    muscl ? &sl : nullptr);
+        for (int q = 0; q < 5; ++q) {
+          double* __restrict out = rs[q];
+          const double* __restrict lo = flo[q] + std::size_t(r) * nx;
+          const double* __restrict hi = fhi[q] + std::size_t(r) * nx;
 #pragma omp simd
-            for (int i = 0; i < nx; ++i) above[i] += wa * fq[i];
-          }
+          for (int i = 0; i < nx; ++i) out[i] += wl * lo[i] - wh * hi[i];
         }
       }
-    }
-    // Outer faces (y in 2D, z in 3D): the upper face plane becomes the next slab's lower one.
-    if (outer_ >= 0) {
-      outer_slopes(s + 1, osl_lo);
-      outer_faces(s + 1, fhi, osl_hi, osl_lo);
-      std::swap(osl_lo, osl_hi);
-      const double wl = grid_.lo_weights(outer_)[std::size_t(g[outer_] + s)];
-      const double wh = grid_.hi_weights(outer_)[std::size_t(g[outer_] + s)];
-      for (int q = 0; q < 5; ++q) {
-        double* __restrict out = rs[q];
-        const double* __restrict lo = flo[q];
-        const double* __restrict hi = fhi[q];
+      // Axisymmetric source: +p dx dr in the radial momentum, i.e. p / r per volume.
+      if (axisym) {
+        const double wsrc = grid_.source_weights()[std::size_t(g[1] + s)];
+        const double* __restrict p = w_[cur_][4].data() + c;
+        double* __restrict out = rs[2];
 #pragma omp simd
-        for (std::size_t i = 0; i < sc; ++i) out[i] += wl * lo[i] - wh * hi[i];
+        for (int i = 0; i < nx; ++i) out[i] += wsrc * p[i];
       }
+      sink(c, nx, {rs[0], rs[1], rs[2], rs[3], rs[4]});
+    }
+    if (outer_ >= 0) {
       std::swap(flo, fhi);
-    }
-    // Axisymmetric source: +p dx dr in the radial momentum, i.e. p / r per volume.
-    if (axisym) {
-      const double wsrc = grid_.source_weights()[std::size_t(g[1] + s)];
-      const double* __restrict p = w_[cur_][4].data() + row_start(s, 0);
-      double* __restrict out = rs[2];
-#pragma omp simd
-      for (int i = 0; i < nx; ++i) out[i] += wsrc * p[i];
-    }
-    for (int r = 0; r < rows; ++r) {
-      std::array<const double*, 5> rr;
-      for (int q = 0; q < 5; ++q) rr[q] = rs[q] + std::size_t(r) * nx;
-      sink(row_start(s, r), nx, rr);
+      std::swap(osl_lo, osl_hi);
     }
   }
 }
