@@ -2,6 +2,8 @@
 // classification, interface faces, refresh (physics.md 3.2).
 #include "coupling/intersector.hpp"
 
+#include "coupling/fluid_reach.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -56,8 +58,9 @@ std::pair<int, int> index_range(const std::vector<double>& c, double lo, double 
 
 } // namespace
 
-Intersector::Intersector(Lattice lattice, double research_fraction)
-    : lattice_(std::move(lattice)), research_fraction_(research_fraction) {
+Intersector::Intersector(Lattice lattice, double research_fraction, int min_gap_cells)
+    : lattice_(std::move(lattice)), research_fraction_(research_fraction),
+      min_gap_cells_(min_gap_cells) {
   min_width_ = std::numeric_limits<double>::infinity();
   for (int a = 0; a < 3; ++a) {
     const auto& c = lattice_.centre[a];
@@ -174,6 +177,7 @@ void Intersector::search(const Surface& s) {
   std::fill(active_.begin(), active_.end(), std::uint8_t(1));
   edges_.clear();
   for (int a = 0; a < dimensions(lattice_.geometry); ++a) cast_rays(s, a, a == 0, edges_);
+  closed_ = close_unreachable_fluid(lattice_, min_gap_cells_, active_);
   build_interface();
   swept_.clear();
   if (!first)

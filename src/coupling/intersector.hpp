@@ -66,9 +66,12 @@ struct InterfaceCrossing {
 
 class Intersector {
 public:
-  explicit Intersector(Lattice lattice, double research_fraction = 0.25);
+  /// min_gap_cells: fluid gaps narrower than this many cells stay inactive (fluid_reach.hpp).
+  explicit Intersector(Lattice lattice, double research_fraction = 0.25, int min_gap_cells = 2);
 
-  /// Full search and classification. Cells inactive before and active now are listed in swept().
+  /// Full search and classification: ray parity, then the fluid cells the grid cannot fill from
+  /// the far field are closed (fluid_reach.hpp). Cells inactive before and active now are listed
+  /// in swept().
   void search(const Surface& surface);
   /// Refreshes points, normals and wall velocities from the known crossings, or runs a full search
   /// when `topology_changed`, on the first call, or when a node moved more than
@@ -83,6 +86,8 @@ public:
   /// Interior cells classified inactive, and their total volume weight (sum of dx dy dz; in
   /// axisymmetry per radian, r dx dr).
   std::size_t inactive_cells() const { return inactive_; }
+  /// Cells outside the body that the last search kept inactive (narrow gaps, closed pockets).
+  std::size_t closed_cells() const { return closed_; }
   double inactive_volume() const;
   int searches() const { return searches_; }
   /// Active/inactive pairs with no crossing on their own edge (the surface within round-off of
@@ -102,13 +107,14 @@ private:
 
   Lattice lattice_;
   double research_fraction_ = 0.25;
+  int min_gap_cells_ = 2;
   double min_width_ = 0.0;
   std::vector<std::uint8_t> active_;
   std::vector<EdgeHits> edges_;
   std::vector<InterfaceCrossing> faces_;
   std::vector<std::size_t> swept_;
   std::vector<Vec3> x_search_;
-  std::size_t faces_at_search_ = 0, inactive_ = 0, unmatched_ = 0, borrowed_ = 0;
+  std::size_t faces_at_search_ = 0, inactive_ = 0, closed_ = 0, unmatched_ = 0, borrowed_ = 0;
   int searches_ = 0;
 };
 

@@ -38,7 +38,8 @@ double now() {
 StaggeredIntegrator::StaggeredIntegrator(fluid::FluidSolver& fluid, solid::SolidModel& solid,
                                          StaggeredOptions o)
     : fluid_(fluid), solid_(solid), options_(o) {
-  x_ = std::make_unique<Intersector>(make_lattice(fluid_.grid()), options_.research_fraction);
+  x_ = std::make_unique<Intersector>(make_lattice(fluid_.grid()), options_.research_fraction,
+                                     options_.min_gap_cells);
   fluxes_ = std::make_unique<FiverFluxes>(*x_, options_.order);
   bin_ = 1.5 * fluid_.grid().min_width();
   const SolidSurface s = make_surface(solid_, solid_.displacements(), solid_.velocities());

@@ -432,6 +432,11 @@ CaseOptions read_case(MapReader top, const std::filesystem::path& base_dir) {
       {{"first_order", InterfaceFlux::first_order}, {"second_order", InterfaceFlux::second_order}},
       c.coupling.flux);
   c.coupling.research_fraction = coupling.number("research_fraction", c.coupling.research_fraction);
+  c.coupling.min_gap_cells = coupling.integer("min_gap_cells", c.coupling.min_gap_cells);
+  if (c.coupling.min_gap_cells < 1 || c.coupling.min_gap_cells > 4)
+    coupling.fail("min_gap_cells",
+                  fmt::format("got {}, expected 1 (only closed pockets stay inactive) to 4 cells",
+                              c.coupling.min_gap_cells));
   coupling.refuse_unknown_keys();
   c.output = read_output(top.map("output"), c.name, dimensions(c.geometry));
   top.refuse_unknown_keys();

@@ -191,6 +191,7 @@ std::string resolved_case_yaml(const CaseOptions& c) {
     root["coupling"]["flux"] =
         c.coupling.flux == InterfaceFlux::first_order ? "first_order" : "second_order";
     root["coupling"]["research_fraction"] = exact(c.coupling.research_fraction);
+    root["coupling"]["min_gap_cells"] = c.coupling.min_gap_cells;
   }
   root["output"] = output_node(c.output);
   YAML::Emitter out;

@@ -14,7 +14,7 @@ namespace {
 coupling::StaggeredOptions staggered_options(const io::CouplingOptions& c) {
   return {c.flux == io::InterfaceFlux::first_order ? coupling::InterfaceOrder::first
                                                    : coupling::InterfaceOrder::second,
-          c.research_fraction};
+          c.research_fraction, c.min_gap_cells};
 }
 
 } // namespace

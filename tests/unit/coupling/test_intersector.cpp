@@ -29,6 +29,7 @@ Check classify(const Surface& s, const Lattice& l, double body_volume, double ar
   Check c;
   c.volume_error = std::abs(x.inactive_volume() - body_volume) / body_volume;
   EXPECT_EQ(x.unmatched(), 0u);
+  EXPECT_EQ(x.closed_cells(), 0u); // an intact convex body leaves no gap or pocket to close
   c.layer_bound = area * h / body_volume;
   const auto n = l.cells();
   for (int k = 0; k < n[2]; ++k)

@@ -1,0 +1,143 @@
+// Fluid cells the grid cannot fill from the far field: gaps narrower than min_gap cells and
+// closed pockets stay inactive; wide gaps, the far field and intact bodies are untouched; the
+// axis and the symmetry planes are not far field.
+#include "coupling/fluid_reach.hpp"
+#include "coupling/intersector.hpp"
+#include "shapes.hpp"
+
+#include <gtest/gtest.h>
+
+namespace shockfrac::coupling {
+namespace {
+
+std::vector<double> uniform(int n, double h) {
+  std::vector<double> c;
+  for (int i = 0; i < n; ++i) c.push_back((i + 0.5) * h);
+  return c;
+}
+
+// A 2D (x, r) lattice of 16 x 10 cells with a body on the axis: i in [3, 12], j in [0, 5].
+struct Slab {
+  Lattice l = Lattice::dense(Geometry::axisymmetric, {uniform(16, 1.0), uniform(10, 1.0), {}});
+  std::vector<std::uint8_t> active = std::vector<std::uint8_t>(l.storage, 1);
+  Slab() {
+    for (int j = 0; j <= 5; ++j)
+      for (int i = 3; i <= 12; ++i) set(i, j, 0);
+  }
+  void set(int i, int j, std::uint8_t v) { active[l.index(i, j, 0)] = v; }
+  int at(int i, int j) const { return active[l.index(i, j, 0)]; }
+};
+
+TEST(FluidReach, NarrowSlotClosesWideSlotStays) {
+  Slab s;
+  for (int j = 3; j <= 5; ++j) {
+    s.set(5, j, 1);                  // one cell wide, open to the exterior at j = 6
+    s.set(9, j, 1), s.set(10, j, 1); // two cells wide
+  }
+  Slab one = s;
+  EXPECT_EQ(close_unreachable_fluid(s.l, 2, s.active), 3u);
+  for (int j = 3; j <= 5; ++j) {
+    EXPECT_EQ(s.at(5, j), 0) << j;
+    EXPECT_EQ(s.at(9, j), 1) << j;
+    EXPECT_EQ(s.at(10, j), 1) << j;
+  }
+  // min_gap 1: nothing but closed pockets; these slots are open.
+  EXPECT_EQ(close_unreachable_fluid(one.l, 1, one.active), 0u);
+  EXPECT_EQ(one.at(5, 4), 1);
+}
+
+TEST(FluidReach, ClosedPocketAndAxisPocketClose) {
+  Slab s;
+  s.set(6, 2, 1), s.set(7, 2, 1), s.set(6, 3, 1), s.set(7, 3, 1); // 2 x 2, sealed
+  s.set(4, 0, 1), s.set(5, 0, 1), s.set(4, 1, 1), s.set(5, 1, 1); // on the axis, sealed
+  const std::size_t fluid_before = std::size_t(std::count(s.active.begin(), s.active.end(), 1));
+  EXPECT_EQ(close_unreachable_fluid(s.l, 2, s.active), 8u);
+  EXPECT_EQ(std::size_t(std::count(s.active.begin(), s.active.end(), 1)), fluid_before - 8);
+  EXPECT_EQ(s.at(6, 2) + s.at(7, 3) + s.at(4, 0) + s.at(5, 1), 0);
+  EXPECT_EQ(s.at(0, 0), 1); // the far field, on the axis too
+  EXPECT_EQ(s.at(15, 9), 1);
+}
+
+TEST(FluidReach, ThreeDSymmetryPlanesAreNotFarField) {
+  Lattice l =
+      Lattice::dense(Geometry::three_d, {uniform(8, 1.0), uniform(8, 1.0), uniform(8, 1.0)});
+  std::vector<std::uint8_t> a(l.storage, 1);
+  // A body filling i in [2, 5] and j, k < 6, with a 2 x 2 x 2 chamber touching the planes y = 0
+  // and z = 0 only, and a one-cell channel from the top (j = 6) down into the body.
+  for (int k = 0; k < 6; ++k)
+    for (int j = 0; j < 6; ++j)
+      for (int i = 2; i <= 5; ++i) a[l.index(i, j, k)] = 0;
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 3; i <= 4; ++i) a[l.index(i, j, k)] = 1;
+  for (int j = 3; j < 6; ++j) a[l.index(3, j, 3)] = 1;
+  EXPECT_EQ(close_unreachable_fluid(l, 2, a), 8u + 3u);
+  EXPECT_EQ(a[l.index(3, 0, 0)], 0);
+  EXPECT_EQ(a[l.index(3, 4, 3)], 0);
+  EXPECT_EQ(a[l.index(0, 0, 0)], 1);
+  EXPECT_EQ(a[l.index(7, 7, 7)], 1);
+  EXPECT_EQ(a[l.index(2, 6, 0)], 1); // fluid on top of the body, one cell above it
+}
+
+// The cylinder's (x, r) contour with notches cut into the lateral surface: each notch is a
+// polyline from (x_right, R) down and back up to (x_left, R), in the contour's direction.
+Surface notched_cylinder(double L, double R, const std::vector<std::vector<Vec3>>& notches) {
+  Surface s;
+  s.geometry = Geometry::axisymmetric;
+  s.x.push_back({L, 0, 0});
+  s.x.push_back({L, R, 0});
+  for (const auto& n : notches)
+    for (const Vec3& p : n) s.x.push_back(p);
+  s.x.push_back({0, R, 0});
+  s.x.push_back({0, 0, 0});
+  for (std::uint32_t k = 0; k + 1 < s.x.size(); ++k) s.faces.push_back({k, k + 1, 0});
+  s.v.assign(s.x.size(), Vec3{});
+  return s;
+}
+
+TEST(FluidReach, IntersectorClosesCracksTheGridCannotCarry) {
+  const double h = 0.1, L = 6.0, R = 3.0;
+  const Lattice l =
+      Lattice::dense(Geometry::axisymmetric,
+                     {test::stretched_centres(-2, 8, h, 0, 1), test::half_centres(5, h, 0, 1), {}});
+  // Cell centres at (m + 0.5) h (x from -2): a notch over [4.0, 4.1] holds one column of centres,
+  // [2.0, 2.4] four. The keyhole: a neck [1.07, 1.13] between centres, chamber [0.8, 1.3] below.
+  const std::vector<std::vector<Vec3>> notches = {
+      {{4.1, R, 0}, {4.1, R - 0.5, 0}, {4.0, R - 0.5, 0}, {4.0, R, 0}},
+      {{2.4, R, 0}, {2.4, R - 0.5, 0}, {2.0, R - 0.5, 0}, {2.0, R, 0}},
+      {{1.13, R, 0},
+       {1.13, R - 0.3, 0},
+       {1.3, R - 0.3, 0},
+       {1.3, R - 0.8, 0},
+       {0.8, R - 0.8, 0},
+       {0.8, R - 0.3, 0},
+       {1.07, R - 0.3, 0},
+       {1.07, R, 0}}};
+  const Surface s = notched_cylinder(L, R, notches);
+  auto active_at = [&](const Intersector& x, double px, double pr) {
+    const auto& cx = l.centre[0];
+    const auto& cr = l.centre[1];
+    const int i = int(std::lower_bound(cx.begin(), cx.end(), px - 0.5 * h) - cx.begin());
+    const int j = int(std::lower_bound(cr.begin(), cr.end(), pr - 0.5 * h) - cr.begin());
+    return x.active()[l.index(i, j, 0)] != 0;
+  };
+  Intersector closing(l, 0.25, 2), open(l, 0.25, 1);
+  closing.search(s);
+  open.search(s);
+  EXPECT_FALSE(active_at(closing, 4.05, R - 0.25)); // one cell wide
+  EXPECT_TRUE(active_at(open, 4.05, R - 0.25));
+  EXPECT_TRUE(active_at(closing, 2.15, R - 0.25)); // four cells wide
+  EXPECT_TRUE(active_at(closing, 2.35, R - 0.45));
+  EXPECT_FALSE(active_at(closing, 1.05, R - 0.55)); // the chamber behind the neck
+  EXPECT_FALSE(active_at(open, 1.05, R - 0.55));
+  EXPECT_TRUE(active_at(closing, 3.05, R + 0.05)); // the water next to the body
+  // 5 cells of the slot; the chamber: 5 x 5 centres.
+  EXPECT_EQ(closing.closed_cells(), 5u + 25u);
+  EXPECT_EQ(open.closed_cells(), 25u);
+  // Every new active/inactive face has a crossing: borrowed from the crack walls or at the face
+  // midpoint, with the normal into the fluid.
+  for (const auto& f : closing.interface_faces()) EXPECT_LT(f.hit.normal[f.axis] * f.side, 1e-12);
+}
+
+} // namespace
+} // namespace shockfrac::coupling
