@@ -133,6 +133,9 @@ TEST(CaseFile, WrongTypeAndBadValuesAreRefused) {
             std::string::npos);
   EXPECT_NE(error_of("solid: {material: {nu: 0.5}}\n").find("solid.material.nu"),
             std::string::npos);
+  EXPECT_NE(error_of("coupling: {min_gap_cells: 0}\n")
+                .find("case.yaml:1: coupling.min_gap_cells: got 0, expected 1"),
+            std::string::npos);
 }
 
 TEST(CaseFile, MissingRequiredValueIsRefused) {
@@ -161,7 +164,8 @@ TEST(CaseFile, SetOverridesAnyKey) {
 
 TEST(CaseFile, ResolvedYamlLoadsBackToTheSameOptions) {
   io::CaseOptions a =
-      io::parse_case(example, "case.yaml", std::vector<std::string>{"solid.element=quad4"});
+      io::parse_case(example, "case.yaml",
+                     std::vector<std::string>{"solid.element=quad4", "coupling.min_gap_cells=3"});
   std::string text = io::resolved_case_yaml(a);
   io::CaseOptions b = io::parse_case(text, "case.resolved.yaml");
   EXPECT_EQ(io::resolved_case_yaml(b), text);
@@ -169,6 +173,7 @@ TEST(CaseFile, ResolvedYamlLoadsBackToTheSameOptions) {
   EXPECT_EQ(b.solid->damage.alpha, a.solid->damage.alpha);
   EXPECT_EQ(b.output.probes[0].every, a.output.probes[0].every);
   EXPECT_EQ(b.shock->waveform.p_max, a.shock->waveform.p_max);
+  EXPECT_EQ(b.coupling.min_gap_cells, 3);
 }
 
 TEST(CaseFile, LateralFarFieldSides) {
