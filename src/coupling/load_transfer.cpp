@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace shockfrac::coupling {
 
@@ -40,17 +41,45 @@ GaussLoads gauss_loads(std::span<const solid::SurfaceFace> faces,
     const auto k = std::int64_t(std::floor(x[2] / bin)) + dz;
     return std::uint64_t((i * 73856093) ^ (j * 19349663) ^ (k * 83492791));
   };
+  constexpr int max_ring = 8;
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> bins;
-  for (std::size_t s = 0; s < stars.size(); ++s)
+  // Coarse bins of max_ring bins: a point whose 3 x 3 (x 3) coarse neighbourhood holds no star
+  // has none within the largest ring, and skips the search (crack faces far from any crossing).
+  // (From the bin indices, so that the coarse cells hold exactly max_ring^3 bins.)
+  std::unordered_set<std::uint64_t> coarse;
+  auto coarse_key = [bin](const Vec3& x, int dx, int dy, int dz) {
+    auto coarse_index = [&](double c) {
+      const auto b = std::int64_t(std::floor(c / bin));
+      return (b >= 0 ? b : b - (max_ring - 1)) / max_ring; // floor division
+    };
+    const auto i = coarse_index(x[0]) + dx, j = coarse_index(x[1]) + dy;
+    const auto k = coarse_index(x[2]) + dz;
+    return std::uint64_t((i * 73856093) ^ (j * 19349663) ^ (k * 83492791));
+  };
+  bool planar = true; // (x, r) or (x, y) problems: every star at z = 0, no search along z
+  for (std::size_t s = 0; s < stars.size(); ++s) {
     bins[key(stars[s].point, 0, 0, 0)].push_back(std::uint32_t(s));
+    coarse.insert(coarse_key(stars[s].point, 0, 0, 0));
+    planar = planar && stars[s].point[2] == 0.0;
+  }
+  auto star_near = [&](const Vec3& x) {
+    const int zr = planar ? 0 : 1;
+    for (int dz = -zr; dz <= zr; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+          if (coarse.count(coarse_key(x, dx, dy, dz))) return true;
+    return false;
+  };
   const double eps2 = 1e-6 * bin * bin;
   for (const auto& f : faces) {
     for (int g = 0; g < f.n_gauss; ++g) {
       const Vec3& x = f.gauss[g].x;
+      if (!star_near(x)) continue;
       double wsum = 0.0, psum = 0.0, zsum = 0.0;
-      for (int ring = 1; ring <= 8 && wsum == 0.0; ring *= 2) {
+      for (int ring = 1; ring <= max_ring && wsum == 0.0; ring *= 2) {
         const double r2 = std::pow(ring * bin, 2);
-        for (int dz = -ring; dz <= ring; ++dz)
+        const int zring = planar && x[2] == 0.0 ? 0 : ring;
+        for (int dz = -zring; dz <= zring; ++dz)
           for (int dy = -ring; dy <= ring; ++dy)
             for (int dx = -ring; dx <= ring; ++dx) {
               const auto it = bins.find(key(x, dx, dy, dz));
