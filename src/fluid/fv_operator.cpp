@@ -16,6 +16,21 @@ namespace {
 
 using Index = std::ptrdiff_t;
 
+// out += w_lo f_lo - w_hi f_hi for the five fields of a row of n cells: the residual of the faces
+// below and above it along one axis (weights: face area / cell volume).
+inline void add_face_difference(const std::array<double*, 5>& out,
+                                const std::array<double*, 5>& f_lo,
+                                const std::array<double*, 5>& f_hi, double w_lo, double w_hi,
+                                int n) {
+  for (int q = 0; q < 5; ++q) {
+    double* __restrict o = out[q];
+    const double* __restrict lo = f_lo[q];
+    const double* __restrict hi = f_hi[q];
+#pragma omp simd
+    for (int i = 0; i < n; ++i) o[i] += w_lo * lo[i] - w_hi * hi[i];
+  }
+}
+
 // Doubles a workspace array of `count` takes: rounded up to 64 bytes, plus 64 bytes, so that
 // arrays of a power-of-two size do not all map to the same L1 cache sets.
 constexpr std::size_t workspace_stride(std::size_t count) {
@@ -552,14 +567,7 @@ void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace&
       }
       if (dims == 3) {
         y_faces(s, r + 1, fy_hi);
-        const double wa = ylo[r], wb = yhi[r];
-        for (int q = 0; q < 5; ++q) {
-          double* __restrict out = rs[q];
-          const double* __restrict lo = fy_lo[q];
-          const double* __restrict hi = fy_hi[q];
-#pragma omp simd
-          for (int i = 0; i < nx; ++i) out[i] += wa * lo[i] - wb * hi[i];
-        }
+        add_face_difference(rs, fy_lo, fy_hi, ylo[r], yhi[r], nx);
         std::swap(fy_lo, fy_hi);
       }
       // Outer faces (y in 2D, z in 3D): the upper face plane becomes the next slab's lower one.
@@ -567,13 +575,7 @@ void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace&
         const SlopeRows sl = pair(row_of(osl_hi, r), row_of(osl_lo, r));
         face_fluxes(std::size_t(row_start(s + 1, r)), st[outer_], nx, outer_, row_of(fhi, r),
                     muscl ? &sl : nullptr);
-        for (int q = 0; q < 5; ++q) {
-          double* __restrict out = rs[q];
-          const double* __restrict lo = flo[q] + std::size_t(r) * nx;
-          const double* __restrict hi = fhi[q] + std::size_t(r) * nx;
-#pragma omp simd
-          for (int i = 0; i < nx; ++i) out[i] += wl * lo[i] - wh * hi[i];
-        }
+        add_face_difference(rs, row_of(flo, r), row_of(fhi, r), wl, wh, nx);
       }
       // Axisymmetric source: +p dx dr in the radial momentum, i.e. p / r per volume.
       if (axisym) {
