@@ -1,5 +1,5 @@
-// Opening of the fluid region by min_gap^d blocks (separable erosion and dilation) and a
-// breadth-first flood fill from the far-field sides.
+// Opening of the fluid region by min_gap^d blocks (separable erosion and dilation on the lattice
+// padded with water or its mirror image) and a breadth-first flood fill from the far-field sides.
 #include "coupling/fluid_reach.hpp"
 
 #include <array>
@@ -7,7 +7,7 @@
 namespace shockfrac::coupling {
 namespace {
 
-// Dense interior index of (i, j, k) and back.
+// Dense index of (i, j, k) on a box of n cells per axis.
 struct Dense {
   std::array<int, 3> n;
   std::size_t at(int i, int j, int k) const {
@@ -17,7 +17,7 @@ struct Dense {
 };
 
 // One pass along `axis` with window w: erode (every cell of [x, x + w) set) or dilate (some cell
-// of (x - w, x] set), in place.
+// of (x - w, x] set), in place; cells beyond the box count as unset.
 void window_pass(const Dense& d, int axis, int w, bool erode, std::vector<std::uint8_t>& f) {
   const std::array<std::size_t, 3> stride{1, std::size_t(d.n[0]),
                                           std::size_t(d.n[0]) * std::size_t(d.n[1])};
@@ -43,6 +43,43 @@ void window_pass(const Dense& d, int axis, int w, bool erode, std::vector<std::u
       }
 }
 
+// The opening of the fluid cells by blocks of w cells per axis, on the lattice padded by w - 1
+// cells per side: water beyond a far-field side, the mirror image beyond the axis or a symmetry
+// plane (lower y in axisymmetric and 3D, lower z in 3D), so that the sides close nothing.
+std::vector<std::uint8_t> opened(const Lattice& lattice, const std::vector<std::uint8_t>& active,
+                                 int w) {
+  const auto n = lattice.cells();
+  const int dims = dimensions(lattice.geometry), pad = w - 1;
+  Dense p{n};
+  for (int a = 0; a < dims; ++a) p.n[a] += 2 * pad;
+  auto mirrored = [&](int a) {
+    return (a == 1 && lattice.geometry != Geometry::two_d && dims >= 2) || (a == 2 && dims == 3);
+  };
+  std::vector<std::uint8_t> f(p.size());
+  for (int k = 0; k < p.n[2]; ++k)
+    for (int j = 0; j < p.n[1]; ++j)
+      for (int i = 0; i < p.n[0]; ++i) {
+        std::array<int, 3> c{i, j, k};
+        bool water = false;
+        for (int a = 0; a < dims; ++a) {
+          c[a] -= pad;
+          if (c[a] < 0 && mirrored(a)) c[a] = -1 - c[a];
+          if (c[a] < 0 || c[a] >= n[a]) water = true;
+        }
+        f[p.at(i, j, k)] = water ? 1 : active[lattice.index(c[0], c[1], c[2])];
+      }
+  for (int a = 0; a < dims; ++a) window_pass(p, a, w, true, f);
+  for (int a = 0; a < dims; ++a) window_pass(p, a, w, false, f);
+  std::vector<std::uint8_t> out(Dense{n}.size());
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        const int pi = i + pad, pj = dims >= 2 ? j + pad : j, pk = dims == 3 ? k + pad : k;
+        out[Dense{n}.at(i, j, k)] = f[p.at(pi, pj, pk)];
+      }
+  return out;
+}
+
 } // namespace
 
 std::size_t close_unreachable_fluid(const Lattice& lattice, int min_gap,
@@ -50,12 +87,12 @@ std::size_t close_unreachable_fluid(const Lattice& lattice, int min_gap,
   const Dense d{lattice.cells()};
   const int dims = dimensions(lattice.geometry);
   std::vector<std::uint8_t> keep(d.size());
-  for (int k = 0; k < d.n[2]; ++k)
-    for (int j = 0; j < d.n[1]; ++j)
-      for (int i = 0; i < d.n[0]; ++i) keep[d.at(i, j, k)] = active[lattice.index(i, j, k)];
   if (min_gap > 1) {
-    for (int a = 0; a < dims; ++a) window_pass(d, a, min_gap, true, keep);
-    for (int a = 0; a < dims; ++a) window_pass(d, a, min_gap, false, keep);
+    keep = opened(lattice, active, min_gap);
+  } else {
+    for (int k = 0; k < d.n[2]; ++k)
+      for (int j = 0; j < d.n[1]; ++j)
+        for (int i = 0; i < d.n[0]; ++i) keep[d.at(i, j, k)] = active[lattice.index(i, j, k)];
   }
   // Flood fill from the fluid cells on the far-field sides.
   const bool lower_y_far = lattice.geometry == Geometry::two_d;

@@ -67,7 +67,7 @@ struct InterfaceCrossing {
 class Intersector {
 public:
   /// min_gap_cells: fluid gaps narrower than this many cells stay inactive (fluid_reach.hpp).
-  explicit Intersector(Lattice lattice, double research_fraction = 0.25, int min_gap_cells = 2);
+  explicit Intersector(Lattice lattice, double research_fraction = 0.25, int min_gap_cells = 4);
 
   /// Full search and classification: ray parity, then the fluid cells the grid cannot fill from
   /// the far field are closed (fluid_reach.hpp). Cells inactive before and active now are listed
@@ -107,7 +107,7 @@ private:
 
   Lattice lattice_;
   double research_fraction_ = 0.25;
-  int min_gap_cells_ = 2;
+  int min_gap_cells_ = 4;
   double min_width_ = 0.0;
   std::vector<std::uint8_t> active_;
   std::vector<EdgeHits> edges_;

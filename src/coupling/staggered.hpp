@@ -31,7 +31,7 @@ namespace shockfrac::coupling {
 struct StaggeredOptions {
   InterfaceOrder order = InterfaceOrder::second;
   double research_fraction = 0.25;
-  int min_gap_cells = 2;        // fluid gaps narrower than this many cells stay inactive
+  int min_gap_cells = 4;        // fluid gaps narrower than this many cells stay inactive
   bool extrapolate_load = true; // extrapolate q across sub-steps (second order when sub-cycled)
   // Wall velocity of the loads at their own time level (extrapolated from the last two half-step
   // velocities) instead of half a step behind: second order in time.

@@ -433,9 +433,9 @@ CaseOptions read_case(MapReader top, const std::filesystem::path& base_dir) {
       c.coupling.flux);
   c.coupling.research_fraction = coupling.number("research_fraction", c.coupling.research_fraction);
   c.coupling.min_gap_cells = coupling.integer("min_gap_cells", c.coupling.min_gap_cells);
-  if (c.coupling.min_gap_cells < 1 || c.coupling.min_gap_cells > 4)
+  if (c.coupling.min_gap_cells < 1 || c.coupling.min_gap_cells > 8)
     coupling.fail("min_gap_cells",
-                  fmt::format("got {}, expected 1 (only closed pockets stay inactive) to 4 cells",
+                  fmt::format("got {}, expected 1 (only closed pockets stay inactive) to 8 cells",
                               c.coupling.min_gap_cells));
   coupling.refuse_unknown_keys();
   c.output = read_output(top.map("output"), c.name, dimensions(c.geometry));

@@ -42,7 +42,7 @@ enum class InterfaceFlux { first_order, second_order };
 struct CouplingOptions {
   InterfaceFlux flux = InterfaceFlux::second_order;
   double research_fraction = 0.25; // full re-intersection when the body moved this fraction of h
-  int min_gap_cells = 2;           // fluid gaps (opened cracks) narrower than this stay inactive
+  int min_gap_cells = 4;           // fluid gaps (opened cracks) narrower than this stay inactive
 };
 
 struct CaseOptions {

@@ -46,6 +46,18 @@ TEST(FluidReach, NarrowSlotClosesWideSlotStays) {
   EXPECT_EQ(one.at(5, 4), 1);
 }
 
+TEST(FluidReach, WaterAgainstTheDomainSidesStays) {
+  // Three columns of water between the body and the far-field side x = 0, four rows above it:
+  // thinner than 4-cell blocks, but the far field beyond the side is water.
+  Slab s;
+  EXPECT_EQ(close_unreachable_fluid(s.l, 4, s.active), 0u);
+  // On the axis a one-cell slit is two cells wide with its mirror image: it stays at min_gap 2.
+  Slab axis;
+  for (int i = 3; i <= 12; ++i) axis.set(i, 0, 1);
+  EXPECT_EQ(close_unreachable_fluid(axis.l, 2, axis.active), 0u);
+  EXPECT_EQ(close_unreachable_fluid(axis.l, 3, axis.active), 10u);
+}
+
 TEST(FluidReach, ClosedPocketAndAxisPocketClose) {
   Slab s;
   s.set(6, 2, 1), s.set(7, 2, 1), s.set(6, 3, 1), s.set(7, 3, 1); // 2 x 2, sealed
@@ -134,6 +146,10 @@ TEST(FluidReach, IntersectorClosesCracksTheGridCannotCarry) {
   // 5 cells of the slot; the chamber: 5 x 5 centres.
   EXPECT_EQ(closing.closed_cells(), 5u + 25u);
   EXPECT_EQ(open.closed_cells(), 25u);
+  Intersector standard(l); // the default, 4 cells: the four-cell notch still fills
+  standard.search(s);
+  EXPECT_TRUE(active_at(standard, 2.15, R - 0.25));
+  EXPECT_EQ(standard.closed_cells(), 5u + 25u);
   // Every new active/inactive face has a crossing: borrowed from the crack walls or at the face
   // midpoint, with the normal into the fluid.
   for (const auto& f : closing.interface_faces()) EXPECT_LT(f.hit.normal[f.axis] * f.side, 1e-12);
