@@ -80,22 +80,12 @@ std::vector<std::uint8_t> opened(const Lattice& lattice, const std::vector<std::
   return out;
 }
 
-} // namespace
-
-std::size_t close_unreachable_fluid(const Lattice& lattice, int min_gap,
-                                    std::vector<std::uint8_t>& active) {
-  const Dense d{lattice.cells()};
-  const int dims = dimensions(lattice.geometry);
-  std::vector<std::uint8_t> keep(d.size());
-  if (min_gap > 1) {
-    keep = opened(lattice, active, min_gap);
-  } else {
-    for (int k = 0; k < d.n[2]; ++k)
-      for (int j = 0; j < d.n[1]; ++j)
-        for (int i = 0; i < d.n[0]; ++i) keep[d.at(i, j, k)] = active[lattice.index(i, j, k)];
-  }
-  // Flood fill from the fluid cells on the far-field sides.
-  const bool lower_y_far = lattice.geometry == Geometry::two_d;
+// The cells of `fluid` that a face-connected path of fluid cells joins to a far-field side (all
+// of `fluid` when no fluid cell lies on one).
+std::vector<std::uint8_t> reached_from_far_field(Geometry geometry, const Dense& d,
+                                                 const std::vector<std::uint8_t>& fluid) {
+  const int dims = dimensions(geometry);
+  const bool lower_y_far = geometry == Geometry::two_d;
   std::vector<std::size_t> queue;
   std::vector<std::uint8_t> reached(d.size(), 0);
   for (int k = 0; k < d.n[2]; ++k)
@@ -105,31 +95,46 @@ std::size_t close_unreachable_fluid(const Lattice& lattice, int min_gap,
                           (dims >= 2 && (j == d.n[1] - 1 || (lower_y_far && j == 0))) ||
                           (dims == 3 && k == d.n[2] - 1);
         const std::size_t c = d.at(i, j, k);
-        if (side && keep[c]) {
+        if (side && fluid[c]) {
           reached[c] = 1;
           queue.push_back(c);
         }
       }
-  if (!queue.empty()) {
-    const std::array<std::size_t, 3> stride{1, std::size_t(d.n[0]),
-                                            std::size_t(d.n[0]) * std::size_t(d.n[1])};
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      const std::size_t c = queue[head];
-      std::array<int, 3> ijk{int(c % std::size_t(d.n[0])),
-                             int((c / stride[1]) % std::size_t(d.n[1])), int(c / stride[2])};
-      for (int a = 0; a < dims; ++a)
-        for (int dir = -1; dir <= 1; dir += 2) {
-          const int q = ijk[a] + dir;
-          if (q < 0 || q >= d.n[a]) continue;
-          const std::size_t nb = dir < 0 ? c - stride[a] : c + stride[a];
-          if (keep[nb] && !reached[nb]) {
-            reached[nb] = 1;
-            queue.push_back(nb);
-          }
+  if (queue.empty()) return fluid;
+  const std::array<std::size_t, 3> stride{1, std::size_t(d.n[0]),
+                                          std::size_t(d.n[0]) * std::size_t(d.n[1])};
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const std::size_t c = queue[head];
+    const std::array<int, 3> ijk{int(c % stride[1]), int((c / stride[1]) % std::size_t(d.n[1])),
+                                 int(c / stride[2])};
+    for (int a = 0; a < dims; ++a)
+      for (int dir = -1; dir <= 1; dir += 2) {
+        const int q = ijk[a] + dir;
+        if (q < 0 || q >= d.n[a]) continue;
+        const std::size_t nb = dir < 0 ? c - stride[a] : c + stride[a];
+        if (fluid[nb] && !reached[nb]) {
+          reached[nb] = 1;
+          queue.push_back(nb);
         }
-    }
-    keep.swap(reached);
+      }
   }
+  return reached;
+}
+
+} // namespace
+
+std::size_t close_unreachable_fluid(const Lattice& lattice, int min_gap,
+                                    std::vector<std::uint8_t>& active) {
+  const Dense d{lattice.cells()};
+  std::vector<std::uint8_t> keep(d.size());
+  if (min_gap > 1) {
+    keep = opened(lattice, active, min_gap);
+  } else {
+    for (int k = 0; k < d.n[2]; ++k)
+      for (int j = 0; j < d.n[1]; ++j)
+        for (int i = 0; i < d.n[0]; ++i) keep[d.at(i, j, k)] = active[lattice.index(i, j, k)];
+  }
+  keep = reached_from_far_field(lattice.geometry, d, keep);
   std::size_t closed = 0;
   for (int k = 0; k < d.n[2]; ++k)
     for (int j = 0; j < d.n[1]; ++j)
