@@ -35,11 +35,13 @@ GaussLoads gauss_loads(std::span<const solid::SurfaceFace> faces,
   for (const auto& f : faces) total = std::max<std::size_t>(total, f.first_gauss + f.n_gauss);
   GaussLoads out{std::vector<double>(total, 0.0), std::vector<double>(total, 0.0)};
   if (stars.empty()) return out;
-  auto key = [bin](const Vec3& x, int dx, int dy, int dz) {
-    const auto i = std::int64_t(std::floor(x[0] / bin)) + dx;
-    const auto j = std::int64_t(std::floor(x[1] / bin)) + dy;
-    const auto k = std::int64_t(std::floor(x[2] / bin)) + dz;
+  auto hash = [](std::int64_t i, std::int64_t j, std::int64_t k) {
     return std::uint64_t((i * 73856093) ^ (j * 19349663) ^ (k * 83492791));
+  };
+  auto key = [bin, hash](const Vec3& x, int dx, int dy, int dz) {
+    return hash(std::int64_t(std::floor(x[0] / bin)) + dx,
+                std::int64_t(std::floor(x[1] / bin)) + dy,
+                std::int64_t(std::floor(x[2] / bin)) + dz);
   };
   constexpr int max_ring = 8;
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> bins;
@@ -47,14 +49,12 @@ GaussLoads gauss_loads(std::span<const solid::SurfaceFace> faces,
   // has none within the largest ring, and skips the search (crack faces far from any crossing).
   // (From the bin indices, so that the coarse cells hold exactly max_ring^3 bins.)
   std::unordered_set<std::uint64_t> coarse;
-  auto coarse_key = [bin](const Vec3& x, int dx, int dy, int dz) {
+  auto coarse_key = [bin, hash](const Vec3& x, int dx, int dy, int dz) {
     auto coarse_index = [&](double c) {
       const auto b = std::int64_t(std::floor(c / bin));
       return (b >= 0 ? b : b - (max_ring - 1)) / max_ring; // floor division
     };
-    const auto i = coarse_index(x[0]) + dx, j = coarse_index(x[1]) + dy;
-    const auto k = coarse_index(x[2]) + dz;
-    return std::uint64_t((i * 73856093) ^ (j * 19349663) ^ (k * 83492791));
+    return hash(coarse_index(x[0]) + dx, coarse_index(x[1]) + dy, coarse_index(x[2]) + dz);
   };
   bool planar = true; // (x, r) or (x, y) problems: every star at z = 0, no search along z
   for (std::size_t s = 0; s < stars.size(); ++s) {

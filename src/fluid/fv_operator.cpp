@@ -519,19 +519,17 @@ void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace&
     for (int r = 0; r < rows; ++r)
       slopes_along(std::size_t(row_start(s, r)), st[outer_], nx, row_of(out, r));
   };
-  // Faces between slabs s - 1 and s; lo and hi hold the outer slopes of their cells.
-  auto outer_faces = [&](int s, std::array<double*, 5> f, const std::array<double*, 5>& lo,
-                         const std::array<double*, 5>& hi) {
-    for (int r = 0; r < rows; ++r) {
-      const SlopeRows sl = pair(row_of(lo, r), row_of(hi, r));
-      face_fluxes(std::size_t(row_start(s, r)), st[outer_], nx, outer_, row_of(f, r),
-                  muscl ? &sl : nullptr);
-    }
+  // Row r of the faces between slabs s - 1 and s; lo and hi hold the outer slopes of their cells.
+  auto outer_face_row = [&](int s, int r, const std::array<double*, 5>& f,
+                            const std::array<double*, 5>& lo, const std::array<double*, 5>& hi) {
+    const SlopeRows sl = pair(row_of(lo, r), row_of(hi, r));
+    face_fluxes(std::size_t(row_start(s, r)), st[outer_], nx, outer_, row_of(f, r),
+                muscl ? &sl : nullptr);
   };
   if (outer_ >= 0) {
     outer_slopes(s_begin - 1, osl_lo);
     outer_slopes(s_begin, osl_hi);
-    outer_faces(s_begin, flo, osl_lo, osl_hi);
+    for (int r = 0; r < rows; ++r) outer_face_row(s_begin, r, flo, osl_lo, osl_hi);
   }
   const double* ylo = dims == 3 ? grid_.lo_weights(1).data() + g[1] + j0 : nullptr;
   const double* yhi = dims == 3 ? grid_.hi_weights(1).data() + g[1] + j0 : nullptr;
@@ -572,9 +570,7 @@ void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace&
       }
       // Outer faces (y in 2D, z in 3D): the upper face plane becomes the next slab's lower one.
       if (outer_ >= 0) {
-        const SlopeRows sl = pair(row_of(osl_hi, r), row_of(osl_lo, r));
-        face_fluxes(std::size_t(row_start(s + 1, r)), st[outer_], nx, outer_, row_of(fhi, r),
-                    muscl ? &sl : nullptr);
+        outer_face_row(s + 1, r, fhi, osl_hi, osl_lo);
         add_face_difference(rs, row_of(flo, r), row_of(fhi, r), wl, wh, nx);
       }
       // Axisymmetric source: +p dx dr in the radial momentum, i.e. p / r per volume.
