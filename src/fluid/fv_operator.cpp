@@ -84,11 +84,10 @@ inline FaceState<T> per_field(const FaceFrame& q, F&& f) {
 
 // `rec` where `use` (1 or 0) allows it and it is admissible (rho > 0, p + p_inf > 0), else `alt`.
 template <class T>
-inline FaceState<T> admissible_or(const FaceState<T>& rec, const FaceState<T>& alt, T use,
-                                  double pinf) {
+[[gnu::always_inline]] inline FaceState<T>
+admissible_or(const FaceState<T>& rec, const FaceState<T>& alt, T use, double pinf) {
   using namespace simd;
   const auto ok = and_(and_(rec.rho > 0.0, rec.p + pinf > 0.0), use > 0.5);
-  if (all_(ok)) return rec;
   return {select_(ok, rec.rho, alt.rho), select_(ok, rec.u, alt.u), select_(ok, rec.v, alt.v),
           select_(ok, rec.w, alt.w), select_(ok, rec.p, alt.p)};
 }
@@ -242,6 +241,43 @@ void dispatch_flux(FluxScheme s, const Fields& w, const double* act, Index c0, I
   }
 }
 
+// The primitives (rho, u, v, w, p) of T-many cells from their conserved variables (physics.md
+// 1.1); the mask of the admissible ones: finite, rho > 0 and p + p_inf > 0.
+template <class T>
+inline auto primitive_of(const std::array<T, 5>& u, double g, double pinf, std::array<T, 5>& w) {
+  using namespace simd;
+  const double inf = std::numeric_limits<double>::infinity();
+  const T inv = 1.0 / u[0];
+  w[0] = u[0];
+  w[1] = u[1] * inv;
+  w[2] = u[2] * inv;
+  w[3] = u[3] * inv;
+  w[4] = (g - 1.0) * (u[4] - 0.5 * (u[1] * w[1] + u[2] * w[2] + u[3] * w[3])) - g * pinf;
+  const auto rho_ok = and_(u[0] > 0.0, u[0] < inf);
+  const auto p_ok = and_(w[4] + pinf > 0.0, w[4] < inf);
+  return and_(and_(rho_ok, p_ok), abs_(w[1]) + abs_(w[2]) + abs_(w[3]) < inf);
+}
+
+// Primitives of the n cells from storage index c into w, from conserved rows u (u[q][0 .. n-1]);
+// returns how many of them are active (mk[i] > 0) and inadmissible.
+long primitives_row(std::array<const double*, 5> u, const double* mk, Fields& w, Index c, int n,
+                    double g, double pinf) {
+  std::array<double*, 5> out;
+  for (int q = 0; q < 5; ++q) out[q] = w[q].data() + c;
+  long bad = 0;
+  auto cells = [&]<class T>(int i) {
+    std::array<T, 5> cu, cw;
+    for (int q = 0; q < 5; ++q) cu[q] = ld<T>(u[q] + i);
+    const auto ok = primitive_of<T>(cu, g, pinf, cw);
+    for (int q = 0; q < 5; ++q) st<T>(out[q] + i, cw[q]);
+    bad += simd::count_(simd::and_(simd::not_(ok), ld<T>(mk + i) > 0.0));
+  };
+  int i = 0;
+  for (; i + simd::lanes <= n; i += simd::lanes) cells.template operator()<simd::vd>(i);
+  for (; i < n; ++i) cells.template operator()<double>(i);
+  return bad;
+}
+
 // One conserved component of the new stage state from U0, the stored stage, the accumulator
 // and the masked residual rr (see StageKind).
 template <StageKind K>
@@ -270,8 +306,7 @@ inline double stage_value(double& u0, double* st, double* acc, double rr, double
 template <StageKind K>
 long update_row_t(const StageUpdate& up, Index c, int nx, std::array<const double*, 5> r,
                   const double* __restrict act, Fields& w, double g, double pinf) {
-  const double a = up.a, b = up.b, d = up.d, e = up.e, gm1 = g - 1.0;
-  const double inf = std::numeric_limits<double>::infinity();
+  const double a = up.a, b = up.b, d = up.d, e = up.e;
   const bool has_st = !up.stage->at(0).empty(), has_acc = !up.acc->at(0).empty();
   constexpr int chunk = 256;
   double buf[5][chunk];
@@ -291,26 +326,7 @@ long update_row_t(const StageUpdate& up, Index c, int nx, std::array<const doubl
       for (int i = 0; i < m; ++i)
         out[i] = stage_value<K>(u0[i], st + i, acc + i, mk[i] * rq[i], a, b, d, e);
     }
-    double* __restrict wr = w[0].data() + c0;
-    double* __restrict wu = w[1].data() + c0;
-    double* __restrict wv = w[2].data() + c0;
-    double* __restrict ww = w[3].data() + c0;
-    double* __restrict wp = w[4].data() + c0;
-#pragma omp simd reduction(+ : bad)
-    for (int i = 0; i < m; ++i) {
-      const double rho = buf[0][i], mx = buf[1][i], my = buf[2][i], mz = buf[3][i], en = buf[4][i];
-      const double inv = 1.0 / rho;
-      const double u = mx * inv, v = my * inv, wz = mz * inv;
-      const double p = gm1 * (en - 0.5 * (mx * u + my * v + mz * wz)) - g * pinf;
-      wr[i] = rho;
-      wu[i] = u;
-      wv[i] = v;
-      ww[i] = wz;
-      wp[i] = p;
-      const bool ok = rho > 0.0 && rho < inf && p + pinf > 0.0 && p < inf &&
-                      std::abs(u) + std::abs(v) + std::abs(wz) < inf;
-      bad += (!ok && mk[i] > 0.0) ? 1 : 0;
-    }
+    bad += primitives_row({buf[0], buf[1], buf[2], buf[3], buf[4]}, mk, w, c0, m, g, pinf);
   }
   return bad;
 }
@@ -374,45 +390,16 @@ void FvOperator::set_active(std::span<const std::uint8_t> active) {
 
 std::size_t FvOperator::prepare(const Fields& u) {
   const IndexBox box = grid_.interior();
-  const double g = eos_.gamma, gm1 = g - 1.0, pinf = eos_.p_inf;
-  const double inf = std::numeric_limits<double>::infinity();
   const Index sy = grid_.strides()[1], sz = grid_.strides()[2];
-  Fields& w = w_[cur_];
   long bad = 0;
 #pragma omp parallel for if (grid_.parallel()) collapse(2) schedule(static) reduction(+ : bad)
-  for (int k = box.lo[2]; k < box.hi[2]; ++k) {
+  for (int k = box.lo[2]; k < box.hi[2]; ++k)
     for (int j = box.lo[1]; j < box.hi[1]; ++j) {
-      const Index c0 = box.lo[0] + sy * j + sz * k;
-      const int nx = box.hi[0] - box.lo[0];
-      const double* __restrict r = u[0].data() + c0;
-      const double* __restrict mx = u[1].data() + c0;
-      const double* __restrict my = u[2].data() + c0;
-      const double* __restrict mz = u[3].data() + c0;
-      const double* __restrict e = u[4].data() + c0;
-      double* __restrict wr = w[0].data() + c0;
-      double* __restrict wu = w[1].data() + c0;
-      double* __restrict wv = w[2].data() + c0;
-      double* __restrict ww = w[3].data() + c0;
-      double* __restrict wp = w[4].data() + c0;
-      const double* __restrict m = act_.data() + c0;
-      long row_bad = 0;
-#pragma omp simd reduction(+ : row_bad)
-      for (int i = 0; i < nx; ++i) {
-        const double inv = 1.0 / r[i];
-        const double uu = mx[i] * inv, vv = my[i] * inv, wv_ = mz[i] * inv;
-        const double p = gm1 * (e[i] - 0.5 * (mx[i] * uu + my[i] * vv + mz[i] * wv_)) - g * pinf;
-        wr[i] = r[i];
-        wu[i] = uu;
-        wv[i] = vv;
-        ww[i] = wv_;
-        wp[i] = p;
-        const bool ok = r[i] > 0.0 && r[i] < inf && p + pinf > 0.0 && p < inf &&
-                        std::abs(uu) + std::abs(vv) + std::abs(wv_) < inf;
-        row_bad += (!ok && m[i] > 0.0) ? 1 : 0;
-      }
-      bad += row_bad;
+      const Index c = box.lo[0] + sy * j + sz * k;
+      bad += primitives_row(
+          {u[0].data() + c, u[1].data() + c, u[2].data() + c, u[3].data() + c, u[4].data() + c},
+          act_.data() + c, w_[cur_], c, box.hi[0] - box.lo[0], eos_.gamma, eos_.p_inf);
     }
-  }
   return finish(bad);
 }
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <immintrin.h>
 
 namespace shockfrac::fluid::simd {
 
@@ -59,10 +60,24 @@ inline vd select_(vmask m, vd a, vd b) {
 inline vmask and_(vmask a, vmask b) {
   return a & b;
 }
+// Bit i set where lane i of m is set.
+inline unsigned bits_(vmask m) {
+#if defined(__AVX512F__)
+  return _mm512_test_epi64_mask(__m512i(m), __m512i(m));
+#elif defined(__AVX__)
+  return unsigned(_mm256_movemask_pd(__m256d(m)));
+#else
+  return unsigned(_mm_movemask_pd(__m128d(m)));
+#endif
+}
 inline bool all_(vmask m) {
-  for (int i = 0; i < lanes; ++i)
-    if (!m[i]) return false;
-  return true;
+  return bits_(m) == (1u << lanes) - 1;
+}
+inline vmask not_(vmask m) {
+  return ~m;
+}
+inline int count_(vmask m) { // lanes set
+  return __builtin_popcount(bits_(m));
 }
 
 inline double sqrt_(double x) {
@@ -85,6 +100,12 @@ inline bool and_(bool a, bool b) {
 }
 inline bool all_(bool m) {
   return m;
+}
+inline bool not_(bool m) {
+  return !m;
+}
+inline int count_(bool m) {
+  return m ? 1 : 0;
 }
 
 } // namespace shockfrac::fluid::simd
