@@ -16,18 +16,31 @@ namespace {
 
 using Index = std::ptrdiff_t;
 
-// out += w_lo f_lo - w_hi f_hi for the five fields of a row of n cells: the residual of the faces
-// below and above it along one axis (weights: face area / cell volume).
-inline void add_face_difference(const std::array<double*, 5>& out,
-                                const std::array<double*, 5>& f_lo,
-                                const std::array<double*, 5>& f_hi, double w_lo, double w_hi,
-                                int n) {
+// The faces below and above a row of cells along one axis: flux rows (five fields) and their
+// weights (face area / cell volume).
+struct FaceRows {
+  std::array<double*, 5> lo, hi;
+  double w_lo = 0.0, w_hi = 0.0;
+};
+
+// The residual of a row of n cells into out (physics.md 3.1): the x faces fx[field][0 .. n]
+// (face m below cell m) and the faces along the other axes.
+template <std::size_t Axes>
+inline void row_residual(const std::array<double*, 5>& out, const std::array<double*, 5>& fx,
+                         const double* __restrict xlo, const double* __restrict xhi,
+                         const std::array<FaceRows, Axes>& other, int n) {
   for (int q = 0; q < 5; ++q) {
     double* __restrict o = out[q];
-    const double* __restrict lo = f_lo[q];
-    const double* __restrict hi = f_hi[q];
+    const double* __restrict f = fx[q];
+    std::array<const double*, Axes> lo, hi;
+    for (std::size_t k = 0; k < Axes; ++k) lo[k] = other[k].lo[q], hi[k] = other[k].hi[q];
 #pragma omp simd
-    for (int i = 0; i < n; ++i) o[i] += w_lo * lo[i] - w_hi * hi[i];
+    for (int i = 0; i < n; ++i) {
+      double v = f[i] * xlo[i] - f[i + 1] * xhi[i];
+      for (std::size_t k = 0; k < Axes; ++k)
+        v += other[k].w_lo * lo[k][i] - other[k].w_hi * hi[k][i];
+      o[i] = v;
+    }
   }
 }
 
@@ -544,21 +557,19 @@ void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace&
       if (muscl) slopes_along(std::size_t(c - 1), 1, nx + 2, xsl);
       const SlopeRows xs = pair(xsl, shifted(xsl, 1)); // face m: cells m - 1 and m of the row
       face_fluxes(std::size_t(c), 1, nx + 1, 0, frow, muscl ? &xs : nullptr);
-      for (int q = 0; q < 5; ++q) {
-        double* __restrict out = rs[q];
-        const double* __restrict fq = frow[q];
-#pragma omp simd
-        for (int i = 0; i < nx; ++i) out[i] = fq[i] * xlo[i] - fq[i + 1] * xhi[i];
-      }
+      // The y faces above the row (3D), the outer faces (y in 2D, z in 3D) above it: the upper
+      // face plane becomes the next slab's lower one.
+      if (dims == 3) y_faces(s, r + 1, fy_hi);
+      if (outer_ >= 0) outer_face_row(s + 1, r, fhi, osl_hi, osl_lo);
+      const FaceRows outer_rows{row_of(flo, r), row_of(fhi, r), wl, wh};
       if (dims == 3) {
-        y_faces(s, r + 1, fy_hi);
-        add_face_difference(rs, fy_lo, fy_hi, ylo[r], yhi[r], nx);
+        row_residual<2>(rs, frow, xlo, xhi, {FaceRows{fy_lo, fy_hi, ylo[r], yhi[r]}, outer_rows},
+                        nx);
         std::swap(fy_lo, fy_hi);
-      }
-      // Outer faces (y in 2D, z in 3D): the upper face plane becomes the next slab's lower one.
-      if (outer_ >= 0) {
-        outer_face_row(s + 1, r, fhi, osl_hi, osl_lo);
-        add_face_difference(rs, row_of(flo, r), row_of(fhi, r), wl, wh, nx);
+      } else if (dims == 2) {
+        row_residual<1>(rs, frow, xlo, xhi, {outer_rows}, nx);
+      } else {
+        row_residual<0>(rs, frow, xlo, xhi, {}, nx);
       }
       // Axisymmetric source: +p dx dr in the radial momentum, i.e. p / r per volume.
       if (axisym) {
