@@ -363,6 +363,19 @@ long update_row(const StageUpdate& up, Index c, int nx, std::array<const double*
   return 0;
 }
 
+// y-rows per column of a 3D sweep. The kernels run over a slab's rows at once; measured on
+// 128^3: spans of about 8192 cells amortize their start-up best with MUSCL (16 rows of 128 cells
+// cost 5-8 % more per cell), while MP5, whose wider stencil reads more planes, is best at about
+// 2048. As many columns as threads, or a multiple of them.
+int column_rows(int ny, int pitch, bool parallel, Limiter limiter) {
+  const int threads = parallel ? std::max(1, omp_get_max_threads()) : 1;
+  const int rows = std::max(1, (limiter == Limiter::mp5 ? 2048 : 8192) / pitch);
+  int columns = (ny + rows - 1) / rows;
+  if (columns < 4 * threads) columns = std::max(threads, columns / threads * threads);
+  columns = std::min(columns, ny);
+  return (ny + columns - 1) / columns;
+}
+
 } // namespace
 
 FvOperator::FvOperator(const Grid& grid, const StiffenedGas& eos, const SchemeOptions& scheme,
@@ -374,8 +387,8 @@ FvOperator::FvOperator(const Grid& grid, const StiffenedGas& eos, const SchemeOp
   const int dims = grid.dimensions();
   outer_ = dims == 1 ? -1 : dims - 1;
   slabs_ = dims == 1 ? 1 : n[dims - 1];
-  block_rows_ = dims == 3 ? std::min(n[1], 16) : 1;
-  slab_cells_ = std::size_t(n[0]) * std::size_t(block_rows_);
+  if (dims == 3)
+    block_rows_ = column_rows(n[1], int(grid.strides()[1]), grid.parallel(), scheme.limiter);
   for (Fields& w : w_) {
     std::fill(w[0].begin(), w[0].end(), ambient.rho);
     std::fill(w[4].begin(), w[4].end(), ambient.p);
@@ -388,12 +401,14 @@ void FvOperator::ensure_workspaces() {
   if (workspaces_.size() >= threads) return;
   const std::size_t nx = std::size_t(grid_.cells_per_axis()[0]);
   workspaces_.resize(threads);
-  const std::size_t rows = std::size_t(block_rows_), sc = slab_cells_;
-  // Per field (see slab_range): a residual row, two face planes, x and y face rows, x slopes,
-  // y slopes and two planes of outer slopes.
-  const std::size_t per_field = 4 * workspace_stride(sc) + 3 * workspace_stride(nx) +
-                                workspace_stride(nx + 1) + workspace_stride(nx + 2) +
-                                workspace_stride((rows + 2) * nx);
+  // Per field (see slab_range): a residual row, the x, y and two outer face arrays, the x, y and
+  // two outer slope arrays, for the largest slab.
+  const std::size_t rows = std::size_t(block_rows_);
+  const std::size_t pitch = grid_.dimensions() == 3 ? std::size_t(grid_.strides()[1]) : nx;
+  const std::size_t span = (rows - 1) * pitch + nx, y_span = rows * pitch + nx;
+  const std::size_t per_field = workspace_stride(nx) + workspace_stride(span + 1) +
+                                workspace_stride(y_span) + 4 * workspace_stride(span) +
+                                workspace_stride(span + 2) + workspace_stride(y_span + pitch);
   for (auto& ws : workspaces_) ws.data.assign(5 * per_field, 0.0);
 }
 
@@ -476,28 +491,31 @@ void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace&
   const auto g = grid_.ghosts();
   const auto st = grid_.strides();
   const int nx = n[0], dims = grid_.dimensions();
-  const std::size_t sc = std::size_t(nx) * std::size_t(rows);
-  // Workspace: the residual of a row; lower and upper outer face planes (sc each); x and two y
-  // face rows; limited slopes of one x row (nx + 2 cells), of the y rows -1 .. rows of the slab
-  // (3D) and of the slab's cells along the outer axis for the planes s and s + 1.
+  // The kernels run once per slab over the storage range of its rows: in 3D the rows of a slab
+  // lie one y-stride (`pitch`) apart, and the values computed for the x ghosts in between are
+  // not used. `span` cells cover the slab's rows.
+  const Index pitch = dims == 3 ? st[1] : nx;
+  const int span = int((rows - 1) * pitch + nx);
+  // Workspace: the residual of a row; the face fluxes of the slab along x, along y (the faces
+  // below rows 0 .. rows, 3D) and along the outer axis (lower and upper face planes); limited
+  // slopes along x (cells -1 .. span), along y (rows -1 .. rows) and along the outer axis (the
+  // slab's cells in the planes s and s + 1).
   double* next = ws.data.data();
   auto take = [&](std::size_t count) { // padded: consecutive arrays 64 bytes apart mod 4 KiB
     std::array<double*, 5> a;
     for (double*& p : a) p = std::exchange(next, next + workspace_stride(count));
     return a;
   };
-  std::array<double*, 5> rs = take(nx), flo = take(sc), fhi = take(sc), frow = take(nx + 1),
-                         fy_lo = take(nx), fy_hi = take(nx);
+  const std::size_t y_span = std::size_t(rows * pitch + nx);
+  std::array<double*, 5> rs = take(nx), fx = take(span + 1), fy = take(y_span), flo = take(span),
+                         fhi = take(span);
   const bool muscl = scheme_.limiter != Limiter::none && scheme_.limiter != Limiter::mp5;
-  const std::array<double*, 5> xsl = take(nx + 2), ysl = take(std::size_t(rows + 2) * nx);
-  std::array<double*, 5> osl_lo = take(sc), osl_hi = take(sc);
-  auto shifted = [](const std::array<double*, 5>& a, std::size_t count) {
+  const std::array<double*, 5> xsl = take(span + 2), ysl = take(y_span + pitch);
+  std::array<double*, 5> osl_lo = take(span), osl_hi = take(span);
+  auto shifted = [](const std::array<double*, 5>& a, Index count) {
     std::array<double*, 5> out;
     for (int q = 0; q < 5; ++q) out[q] = a[q] + count;
     return out;
-  };
-  auto row_of = [&](const std::array<double*, 5>& a, int r) {
-    return shifted(a, std::size_t(r) * std::size_t(nx));
   };
   auto pair = [&](const std::array<double*, 5>& l, const std::array<double*, 5>& r) {
     SlopeRows p;
@@ -513,63 +531,54 @@ void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace&
     if (dims == 2) return g[0] + st[1] * (g[1] + s);
     return g[0] + st[1] * (g[1] + j0 + r) + st[2] * (g[2] + s);
   };
-  // Slopes along the outer axis of the rows of slab s.
+  // Slopes along the outer axis of the cells of slab s.
   auto outer_slopes = [&](int s, const std::array<double*, 5>& out) {
-    if (!muscl) return;
-    for (int r = 0; r < rows; ++r)
-      slopes_along(std::size_t(row_start(s, r)), st[outer_], nx, row_of(out, r));
+    if (muscl) slopes_along(std::size_t(row_start(s, 0)), st[outer_], span, out);
   };
-  // Row r of the faces between slabs s - 1 and s; lo and hi hold the outer slopes of their cells.
-  auto outer_face_row = [&](int s, int r, const std::array<double*, 5>& f,
-                            const std::array<double*, 5>& lo, const std::array<double*, 5>& hi) {
-    const SlopeRows sl = pair(row_of(lo, r), row_of(hi, r));
-    face_fluxes(std::size_t(row_start(s, r)), st[outer_], nx, outer_, row_of(f, r),
-                muscl ? &sl : nullptr);
+  // The faces between slabs s - 1 and s; lo and hi hold the outer slopes of their cells.
+  auto outer_faces = [&](int s, const std::array<double*, 5>& f, const std::array<double*, 5>& lo,
+                         const std::array<double*, 5>& hi) {
+    const SlopeRows sl = pair(lo, hi);
+    face_fluxes(std::size_t(row_start(s, 0)), st[outer_], span, outer_, f, muscl ? &sl : nullptr);
   };
   if (outer_ >= 0) {
     outer_slopes(s_begin - 1, osl_lo);
     outer_slopes(s_begin, osl_hi);
-    for (int r = 0; r < rows; ++r) outer_face_row(s_begin, r, flo, osl_lo, osl_hi);
+    outer_faces(s_begin, flo, osl_lo, osl_hi);
   }
   const double* ylo = dims == 3 ? grid_.lo_weights(1).data() + g[1] + j0 : nullptr;
   const double* yhi = dims == 3 ? grid_.hi_weights(1).data() + g[1] + j0 : nullptr;
-  auto y_faces = [&](int s, int jf, const std::array<double*, 5>& f) { // below row jf
-    const SlopeRows sl = pair(row_of(ysl, jf), row_of(ysl, jf + 1));
-    face_fluxes(std::size_t(row_start(s, jf)), st[1], nx, 1, f, muscl ? &sl : nullptr);
-  };
   for (int s = s_begin; s < s_end; ++s) {
+    const Index c0 = row_start(s, 0);
+    if (muscl) slopes_along(std::size_t(c0 - 1), 1, span + 2, xsl);
+    const SlopeRows xs = pair(xsl, shifted(xsl, 1)); // face m: cells m - 1 and m
+    face_fluxes(std::size_t(c0), 1, span + 1, 0, fx, muscl ? &xs : nullptr);
     if (dims == 3) {
-      if (muscl)
-        for (int r = -1; r <= rows; ++r)
-          slopes_along(std::size_t(row_start(s, r)), st[1], nx, row_of(ysl, r + 1));
-      y_faces(s, 0, fy_lo);
+      if (muscl) slopes_along(std::size_t(c0 - pitch), st[1], int(y_span + pitch), ysl);
+      const SlopeRows ys = pair(ysl, shifted(ysl, pitch)); // face m: below cell c0 + m
+      face_fluxes(std::size_t(c0), st[1], int(y_span), 1, fy, muscl ? &ys : nullptr);
     }
-    if (outer_ >= 0) outer_slopes(s + 1, osl_lo); // the next slab's, over the previous one's
+    // Outer faces (y in 2D, z in 3D): the upper face plane becomes the next slab's lower one.
+    if (outer_ >= 0) {
+      outer_slopes(s + 1, osl_lo); // the next slab's, over the previous one's
+      outer_faces(s + 1, fhi, osl_hi, osl_lo);
+    }
     double wl = 0.0, wh = 0.0;
     if (outer_ >= 0) {
       wl = grid_.lo_weights(outer_)[std::size_t(g[outer_] + s)];
       wh = grid_.hi_weights(outer_)[std::size_t(g[outer_] + s)];
     }
-    // Row by row: the residual of a row from its x faces, the y faces below and above it (3D)
-    // and its outer faces, then the stage update of the row.
+    // Row by row: the residual of a row from its faces, then the stage update of the row.
     for (int r = 0; r < rows; ++r) {
-      const Index c = row_start(s, r);
-      if (muscl) slopes_along(std::size_t(c - 1), 1, nx + 2, xsl);
-      const SlopeRows xs = pair(xsl, shifted(xsl, 1)); // face m: cells m - 1 and m of the row
-      face_fluxes(std::size_t(c), 1, nx + 1, 0, frow, muscl ? &xs : nullptr);
-      // The y faces above the row (3D), the outer faces (y in 2D, z in 3D) above it: the upper
-      // face plane becomes the next slab's lower one.
-      if (dims == 3) y_faces(s, r + 1, fy_hi);
-      if (outer_ >= 0) outer_face_row(s + 1, r, fhi, osl_hi, osl_lo);
-      const FaceRows outer_rows{row_of(flo, r), row_of(fhi, r), wl, wh};
+      const Index c = row_start(s, r), o = r * pitch;
+      const FaceRows outer_rows{shifted(flo, o), shifted(fhi, o), wl, wh};
       if (dims == 3) {
-        row_residual<2>(rs, frow, xlo, xhi, {FaceRows{fy_lo, fy_hi, ylo[r], yhi[r]}, outer_rows},
-                        nx);
-        std::swap(fy_lo, fy_hi);
+        const FaceRows y_rows{shifted(fy, o), shifted(fy, o + pitch), ylo[r], yhi[r]};
+        row_residual<2>(rs, shifted(fx, o), xlo, xhi, {y_rows, outer_rows}, nx);
       } else if (dims == 2) {
-        row_residual<1>(rs, frow, xlo, xhi, {outer_rows}, nx);
+        row_residual<1>(rs, shifted(fx, o), xlo, xhi, {outer_rows}, nx);
       } else {
-        row_residual<0>(rs, frow, xlo, xhi, {}, nx);
+        row_residual<0>(rs, shifted(fx, o), xlo, xhi, {}, nx);
       }
       // Axisymmetric source: +p dx dr in the radial momentum, i.e. p / r per volume.
       if (axisym) {

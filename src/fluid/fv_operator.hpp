@@ -94,7 +94,6 @@ private:
   CellArray act_;
   std::vector<Workspace> workspaces_;
   int slabs_ = 1, block_rows_ = 1, outer_ = -1;
-  std::size_t slab_cells_ = 1;
 };
 
 } // namespace shockfrac::fluid
