@@ -37,9 +37,10 @@ Primitive characteristic_ghost(const Primitive& in, const Primitive& ext, const 
   const double incoming = sign * ext_vel[axis] - k * c_ext;
   const double ung = 0.5 * (outgoing + incoming);
   const double cg = std::max(0.25 * (g - 1.0) * (outgoing - incoming), 1e-3 * c);
-  const double ratio = cg / c;
-  const double rho = in.rho * std::pow(ratio, k);
-  const double p = (in.p + eos.p_inf) * std::pow(ratio, g * k) - eos.p_inf;
+  // Isentrope: rho ~ c^k and p + p_inf ~ c^(g k) = c^(k + 2), since k (g - 1) = 2.
+  const double ratio = cg / c, rho_ratio = std::pow(ratio, k);
+  const double rho = in.rho * rho_ratio;
+  const double p = (in.p + eos.p_inf) * (rho_ratio * ratio * ratio) - eos.p_inf;
   double v[3] = {in.u, in.v, in.w};
   if (ung < 0.0) v[0] = ext.u, v[1] = ext.v, v[2] = ext.w; // inflow: the exterior's tangential
   v[axis] = sign * ung;
