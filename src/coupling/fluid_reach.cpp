@@ -1,7 +1,11 @@
 // Opening of the fluid region by min_gap^d blocks (separable erosion and dilation on the lattice
-// padded with water or its mirror image) and a breadth-first flood fill from the far-field sides.
+// padded with water or its mirror image) and a breadth-first flood fill from the far-field sides,
+// both on the box of the inactive cells grown by one cell: outside it every cell is fluid, kept
+// by the opening and reached from the far field, so the box's faces inside the lattice are
+// reached too (the same result as on the whole lattice, at the cost of the body's box).
 #include "coupling/fluid_reach.hpp"
 
+#include <algorithm>
 #include <array>
 
 namespace shockfrac::coupling {
@@ -43,18 +47,48 @@ void window_pass(const Dense& d, int axis, int w, bool erode, std::vector<std::u
       }
 }
 
-// The opening of the fluid cells by blocks of w cells per axis, on the lattice padded by w - 1
-// cells per side: water beyond a far-field side, the mirror image beyond the axis or a symmetry
-// plane (lower y in axisymmetric and 3D, lower z in 3D), so that the sides close nothing.
+// A box of lattice cells [lo, hi).
+struct Box {
+  std::array<int, 3> lo{}, hi{};
+  Dense dense() const { return {{hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}}; }
+  bool empty() const { return hi[0] <= lo[0] || hi[1] <= lo[1] || hi[2] <= lo[2]; }
+};
+
+// The box of the inactive cells grown by one cell per side (clipped to the lattice); empty
+// when every cell is active.
+Box inactive_box(const Lattice& lattice, const std::vector<std::uint8_t>& active) {
+  const auto n = lattice.cells();
+  Box b{n, {0, 0, 0}};
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i)
+        if (!active[lattice.index(i, j, k)]) {
+          const std::array<int, 3> c{i, j, k};
+          for (int a = 0; a < 3; ++a)
+            b.lo[a] = std::min(b.lo[a], c[a]), b.hi[a] = std::max(b.hi[a], c[a] + 1);
+        }
+  if (b.empty()) return b;
+  for (int a = 0; a < 3; ++a)
+    b.lo[a] = std::max(0, b.lo[a] - 1), b.hi[a] = std::min(n[a], b.hi[a] + 1);
+  return b;
+}
+
+// Whether the lower (upper = false) or upper lattice side along `axis` is far field: not the
+// axis or a symmetry plane (lower y in axisymmetric and 3D, lower z in 3D).
+bool far_field_side(Geometry geometry, int axis, bool upper) {
+  return upper || axis == 0 || (axis == 1 && geometry == Geometry::two_d);
+}
+
+// The opening of the fluid cells of `box` by blocks of w cells per axis, on the box padded by
+// w - 1 cells per side: the lattice's cells, water beyond a far-field side, the mirror image
+// beyond the axis or a symmetry plane, so that the sides close nothing.
 std::vector<std::uint8_t> opened(const Lattice& lattice, const std::vector<std::uint8_t>& active,
-                                 int w) {
+                                 const Box& box, int w) {
   const auto n = lattice.cells();
   const int dims = dimensions(lattice.geometry), pad = w - 1;
-  Dense p{n};
+  const Dense d = box.dense();
+  Dense p = d;
   for (int a = 0; a < dims; ++a) p.n[a] += 2 * pad;
-  auto mirrored = [&](int a) {
-    return (a == 1 && lattice.geometry != Geometry::two_d && dims >= 2) || (a == 2 && dims == 3);
-  };
   std::vector<std::uint8_t> f(p.size());
   for (int k = 0; k < p.n[2]; ++k)
     for (int j = 0; j < p.n[1]; ++j)
@@ -62,42 +96,51 @@ std::vector<std::uint8_t> opened(const Lattice& lattice, const std::vector<std::
         std::array<int, 3> c{i, j, k};
         bool water = false;
         for (int a = 0; a < dims; ++a) {
-          c[a] -= pad;
-          if (c[a] < 0 && mirrored(a)) c[a] = -1 - c[a];
+          c[a] += box.lo[a] - pad;
+          if (c[a] < 0 && !far_field_side(lattice.geometry, a, false)) c[a] = -1 - c[a];
           if (c[a] < 0 || c[a] >= n[a]) water = true;
         }
         f[p.at(i, j, k)] = water ? 1 : active[lattice.index(c[0], c[1], c[2])];
       }
   for (int a = 0; a < dims; ++a) window_pass(p, a, w, true, f);
   for (int a = 0; a < dims; ++a) window_pass(p, a, w, false, f);
-  std::vector<std::uint8_t> out(Dense{n}.size());
-  for (int k = 0; k < n[2]; ++k)
-    for (int j = 0; j < n[1]; ++j)
-      for (int i = 0; i < n[0]; ++i) {
+  std::vector<std::uint8_t> out(d.size());
+  for (int k = 0; k < d.n[2]; ++k)
+    for (int j = 0; j < d.n[1]; ++j)
+      for (int i = 0; i < d.n[0]; ++i) {
         const int pi = i + pad, pj = dims >= 2 ? j + pad : j, pk = dims == 3 ? k + pad : k;
-        out[Dense{n}.at(i, j, k)] = f[p.at(pi, pj, pk)];
+        out[d.at(i, j, k)] = f[p.at(pi, pj, pk)];
       }
   return out;
 }
 
-// The cells of `fluid` that a face-connected path of fluid cells joins to a far-field side (all
-// of `fluid` when no fluid cell lies on one).
-std::vector<std::uint8_t> reached_from_far_field(Geometry geometry, const Dense& d,
+// The cells of `fluid` (the cells of `box`) that a face-connected path of fluid cells joins to a
+// far-field side or to the lattice outside the box (all of `fluid` when no such cell lies on the
+// box's faces).
+std::vector<std::uint8_t> reached_from_far_field(Geometry geometry, std::array<int, 3> n,
+                                                 const Box& box,
                                                  const std::vector<std::uint8_t>& fluid) {
   const int dims = dimensions(geometry);
-  const bool lower_y_far = geometry == Geometry::two_d;
+  const Dense d = box.dense();
+  // Per axis and side: whether the box's face there is a seed (inside the lattice or far field).
+  std::array<std::array<bool, 2>, 3> seed{};
+  for (int a = 0; a < dims; ++a) {
+    seed[a][0] = box.lo[a] > 0 || far_field_side(geometry, a, false);
+    seed[a][1] = box.hi[a] < n[a] || far_field_side(geometry, a, true);
+  }
   std::vector<std::size_t> queue;
   std::vector<std::uint8_t> reached(d.size(), 0);
   for (int k = 0; k < d.n[2]; ++k)
     for (int j = 0; j < d.n[1]; ++j)
       for (int i = 0; i < d.n[0]; ++i) {
-        const bool side = i == 0 || i == d.n[0] - 1 ||
-                          (dims >= 2 && (j == d.n[1] - 1 || (lower_y_far && j == 0))) ||
-                          (dims == 3 && k == d.n[2] - 1);
-        const std::size_t c = d.at(i, j, k);
-        if (side && fluid[c]) {
-          reached[c] = 1;
-          queue.push_back(c);
+        const std::array<int, 3> c{i, j, k};
+        bool side = false;
+        for (int a = 0; a < dims; ++a)
+          side = side || (c[a] == 0 && seed[a][0]) || (c[a] == d.n[a] - 1 && seed[a][1]);
+        const std::size_t at = d.at(i, j, k);
+        if (side && fluid[at]) {
+          reached[at] = 1;
+          queue.push_back(at);
         }
       }
   if (queue.empty()) return fluid;
@@ -125,21 +168,26 @@ std::vector<std::uint8_t> reached_from_far_field(Geometry geometry, const Dense&
 
 std::size_t close_unreachable_fluid(const Lattice& lattice, int min_gap,
                                     std::vector<std::uint8_t>& active) {
-  const Dense d{lattice.cells()};
+  const Box box = inactive_box(lattice, active);
+  if (box.empty()) return 0; // all fluid: every cell is in a block and reached
+  const Dense d = box.dense();
+  auto cell = [&](int i, int j, int k) -> std::uint8_t& {
+    return active[lattice.index(box.lo[0] + i, box.lo[1] + j, box.lo[2] + k)];
+  };
   std::vector<std::uint8_t> keep(d.size());
   if (min_gap > 1) {
-    keep = opened(lattice, active, min_gap);
+    keep = opened(lattice, active, box, min_gap);
   } else {
     for (int k = 0; k < d.n[2]; ++k)
       for (int j = 0; j < d.n[1]; ++j)
-        for (int i = 0; i < d.n[0]; ++i) keep[d.at(i, j, k)] = active[lattice.index(i, j, k)];
+        for (int i = 0; i < d.n[0]; ++i) keep[d.at(i, j, k)] = cell(i, j, k);
   }
-  keep = reached_from_far_field(lattice.geometry, d, keep);
+  keep = reached_from_far_field(lattice.geometry, lattice.cells(), box, keep);
   std::size_t closed = 0;
   for (int k = 0; k < d.n[2]; ++k)
     for (int j = 0; j < d.n[1]; ++j)
       for (int i = 0; i < d.n[0]; ++i) {
-        std::uint8_t& a = active[lattice.index(i, j, k)];
+        std::uint8_t& a = cell(i, j, k);
         if (a && !keep[d.at(i, j, k)]) {
           a = 0;
           ++closed;

@@ -14,11 +14,12 @@ namespace shockfrac::coupling {
 /// Deactivates, in `active` (storage-indexed like the lattice), (1) the fluid cells that lie in
 /// no block of min_gap^d fluid cells (a morphological opening; min_gap <= 1: none; beyond a
 /// far-field side the blocks see water, beyond the axis or a symmetry plane the mirror image),
-/// then (2) the
-/// fluid cells that no face-connected path of fluid cells joins to a far-field side: the
-/// lattice's sides except the lower y bound (axis or symmetry plane) in axisymmetric and 3D
+/// then (2) the fluid cells that no face-connected path of fluid cells joins to a far-field side:
+/// the lattice's sides except the lower y bound (axis or symmetry plane) in axisymmetric and 3D
 /// geometry and the lower z bound (symmetry plane) in 3D. Returns the number of cells
-/// deactivated. Without any fluid cell on a far-field side, (2) is skipped.
+/// deactivated. Works on the box of the inactive cells (plus one cell); nothing to do without
+/// any. Without any fluid cell on the box's faces that are far field or inside the lattice, (2)
+/// is skipped.
 std::size_t close_unreachable_fluid(const Lattice& lattice, int min_gap,
                                     std::vector<std::uint8_t>& active);
 

@@ -6,6 +6,7 @@
 #include "shapes.hpp"
 
 #include <gtest/gtest.h>
+#include <random>
 
 namespace shockfrac::coupling {
 namespace {
@@ -89,6 +90,111 @@ TEST(FluidReach, ThreeDSymmetryPlanesAreNotFarField) {
   EXPECT_EQ(a[l.index(0, 0, 0)], 1);
   EXPECT_EQ(a[l.index(7, 7, 7)], 1);
   EXPECT_EQ(a[l.index(2, 6, 0)], 1); // fluid on top of the body, one cell above it
+}
+
+// A direct reference: a fluid cell stays if some w^d block of cells around it is all fluid
+// (water beyond a far-field side, the mirror image beyond the axis or a symmetry plane) and a
+// face-connected path of such cells joins it to a far-field side.
+std::vector<std::uint8_t> reference_closing(const Lattice& l, int w,
+                                            const std::vector<std::uint8_t>& active) {
+  const auto n = l.cells();
+  const int dims = dimensions(l.geometry);
+  auto far = [&](int a, bool upper) {
+    return upper || a == 0 || (a == 1 && l.geometry == Geometry::two_d);
+  };
+  auto fluid = [&](std::array<int, 3> c) {
+    for (int a = 0; a < dims; ++a) {
+      if (c[a] < 0 && !far(a, false)) c[a] = -1 - c[a];
+      if (c[a] < 0 || c[a] >= n[a]) return true;
+    }
+    return active[l.index(c[0], c[1], c[2])] != 0;
+  };
+  const int wy = dims >= 2 ? w : 1, wz = dims == 3 ? w : 1;
+  std::vector<std::uint8_t> keep(l.storage, 0);
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        if (!active[l.index(i, j, k)]) continue;
+        bool in_block = false;
+        for (int ok = 0; ok < wz && !in_block; ++ok)
+          for (int oj = 0; oj < wy && !in_block; ++oj)
+            for (int oi = 0; oi < w && !in_block; ++oi) {
+              bool all = true; // the block with corner (i - oi, j - oj, k - ok)
+              for (int c = 0; c < wz && all; ++c)
+                for (int b = 0; b < wy && all; ++b)
+                  for (int a = 0; a < w && all; ++a)
+                    all = fluid({i - oi + a, j - oj + b, k - ok + c});
+              in_block = all;
+            }
+        keep[l.index(i, j, k)] = in_block ? 1 : 0;
+      }
+  std::vector<std::uint8_t> reached(l.storage, 0);
+  std::vector<std::array<int, 3>> stack;
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      for (int i = 0; i < n[0]; ++i) {
+        const std::array<int, 3> c{i, j, k};
+        bool side = false;
+        for (int a = 0; a < dims; ++a)
+          side = side || (c[a] == 0 && far(a, false)) || c[a] == n[a] - 1;
+        if (side && keep[l.index(i, j, k)]) reached[l.index(i, j, k)] = 1, stack.push_back(c);
+      }
+  while (!stack.empty()) {
+    const auto c = stack.back();
+    stack.pop_back();
+    for (int a = 0; a < dims; ++a)
+      for (int d = -1; d <= 1; d += 2) {
+        auto q = c;
+        q[a] += d;
+        if (q[a] < 0 || q[a] >= n[a]) continue;
+        const std::size_t at = l.index(q[0], q[1], q[2]);
+        if (keep[at] && !reached[at]) reached[at] = 1, stack.push_back(q);
+      }
+  }
+  return reached;
+}
+
+TEST(FluidReach, MatchesADirectReferenceOnRandomBodies) {
+  // Porous bodies (a box of solid with random fluid cells and slits) anywhere in the lattice:
+  // inside, on the axis or symmetry planes, against a far-field side. The solver works on the
+  // body's box only; the reference on the whole lattice, cell by cell.
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const std::array<Lattice, 3> lattices = {
+      Lattice::dense(Geometry::axisymmetric, {uniform(22, 1.0), uniform(14, 1.0), {}}),
+      Lattice::dense(Geometry::two_d, {uniform(18, 1.0), uniform(16, 1.0), {}}),
+      Lattice::dense(Geometry::three_d, {uniform(12, 1.0), uniform(11, 1.0), uniform(10, 1.0)})};
+  int closed_total = 0, cases = 0;
+  for (const Lattice& l : lattices) {
+    const auto n = l.cells();
+    for (int trial = 0; trial < 12; ++trial) {
+      std::array<int, 3> lo{}, hi{};
+      for (int a = 0; a < 3; ++a) {
+        const int len = std::max(1, int(n[a] * (0.3 + 0.5 * u(rng))));
+        lo[a] = trial % 3 == 0 ? 0 : int(u(rng) * (n[a] - len + 1)); // on the lower sides
+        if (trial % 4 == 1) lo[a] = n[a] - len;                      // on the upper sides
+        hi[a] = lo[a] + len;
+      }
+      std::vector<std::uint8_t> active(l.storage, 1);
+      const double porosity = 0.15 + 0.3 * u(rng);
+      for (int k = lo[2]; k < hi[2]; ++k)
+        for (int j = lo[1]; j < hi[1]; ++j)
+          for (int i = lo[0]; i < hi[0]; ++i) active[l.index(i, j, k)] = u(rng) < porosity ? 1 : 0;
+      for (int w = 1; w <= 4; ++w) {
+        std::vector<std::uint8_t> a = active;
+        const auto expected = reference_closing(l, w, active);
+        const std::size_t closed = close_unreachable_fluid(l, w, a);
+        std::size_t expected_closed = 0;
+        for (std::size_t c = 0; c < l.storage; ++c) expected_closed += active[c] && !expected[c];
+        EXPECT_EQ(closed, expected_closed) << int(l.geometry) << " trial " << trial << " w " << w;
+        EXPECT_TRUE(a == expected) << int(l.geometry) << " trial " << trial << " w " << w;
+        closed_total += int(closed);
+        ++cases;
+      }
+    }
+  }
+  EXPECT_EQ(cases, 3 * 12 * 4);
+  EXPECT_GT(closed_total, 1000); // the cases close many cells, not none
 }
 
 // The cylinder's (x, r) contour with notches cut into the lateral surface: each notch is a
