@@ -1,10 +1,10 @@
-// Load transfer: star pressures at the crossings, hashed bins, inverse-distance weights.
+// Load transfer: star pressures at the crossings, binned, inverse-distance weights.
 #include "coupling/load_transfer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
-#include <unordered_set>
 
 namespace shockfrac::coupling {
 
@@ -35,8 +35,14 @@ GaussLoads gauss_loads(std::span<const solid::SurfaceFace> faces,
   for (const auto& f : faces) total = std::max<std::size_t>(total, f.first_gauss + f.n_gauss);
   GaussLoads out{std::vector<double>(total, 0.0), std::vector<double>(total, 0.0)};
   if (stars.empty()) return out;
+  // The bin index triple packed into one key, 21 bits per axis: distinct bins never share a key
+  // (a lossy hash would sum a bin's stars twice when two bins of a ring collide).
   auto hash = [](std::int64_t i, std::int64_t j, std::int64_t k) {
-    return std::uint64_t((i * 73856093) ^ (j * 19349663) ^ (k * 83492791));
+    constexpr std::int64_t half = std::int64_t(1) << 20;
+    auto field = [](std::int64_t v) {
+      return std::uint64_t(std::clamp(v + half, std::int64_t(0), 2 * half - 1));
+    };
+    return (field(i) << 42) | (field(j) << 21) | field(k);
   };
   auto key = [bin, hash](const Vec3& x, int dx, int dy, int dz) {
     return hash(std::int64_t(std::floor(x[0] / bin)) + dx,
@@ -45,10 +51,11 @@ GaussLoads gauss_loads(std::span<const solid::SurfaceFace> faces,
   };
   constexpr int max_ring = 8;
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> bins;
-  // Coarse bins of max_ring bins: a point whose 3 x 3 (x 3) coarse neighbourhood holds no star
-  // has none within the largest ring, and skips the search (crack faces far from any crossing).
-  // (From the bin indices, so that the coarse cells hold exactly max_ring^3 bins.)
-  std::unordered_set<std::uint64_t> coarse;
+  // Coarse bins of max_ring bins (from the bin indices, so that they hold exactly max_ring^3
+  // bins). The 3 x 3 (x 3) coarse cells around a point hold every star within the largest ring:
+  // without any, the point skips the search (crack faces far from any crossing); the rings of
+  // 4 and 8 bins search them instead of up to 17^3 bins.
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> coarse;
   auto coarse_key = [bin, hash](const Vec3& x, int dx, int dy, int dz) {
     auto coarse_index = [&](double c) {
       const auto b = std::int64_t(std::floor(c / bin));
@@ -59,45 +66,48 @@ GaussLoads gauss_loads(std::span<const solid::SurfaceFace> faces,
   bool planar = true; // (x, r) or (x, y) problems: every star at z = 0, no search along z
   for (std::size_t s = 0; s < stars.size(); ++s) {
     bins[key(stars[s].point, 0, 0, 0)].push_back(std::uint32_t(s));
-    coarse.insert(coarse_key(stars[s].point, 0, 0, 0));
+    coarse[coarse_key(stars[s].point, 0, 0, 0)].push_back(std::uint32_t(s));
     planar = planar && stars[s].point[2] == 0.0;
   }
-  auto star_near = [&](const Vec3& x) {
-    const int zr = planar ? 0 : 1;
-    for (int dz = -zr; dz <= zr; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx)
-          if (coarse.count(coarse_key(x, dx, dy, dz))) return true;
-    return false;
-  };
   const double eps2 = 1e-6 * bin * bin;
+  std::vector<std::uint32_t> near; // the stars of the coarse cells around a point
   for (const auto& f : faces) {
     for (int g = 0; g < f.n_gauss; ++g) {
       const Vec3& x = f.gauss[g].x;
-      if (!star_near(x)) continue;
+      near.clear();
+      const int zr = planar ? 0 : 1;
+      for (int dz = -zr; dz <= zr; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+            if (const auto it = coarse.find(coarse_key(x, dx, dy, dz)); it != coarse.end())
+              near.insert(near.end(), it->second.begin(), it->second.end());
+      if (near.empty()) continue;
       double wsum = 0.0, psum = 0.0, zsum = 0.0;
+      // Inverse-distance weights of the stars within r2 that face the same way.
+      auto add = [&](const InterfaceStar& st, double r2) {
+        const double c =
+            st.normal[0] * f.normal[0] + st.normal[1] * f.normal[1] + st.normal[2] * f.normal[2];
+        if (c < 0.34) return;
+        const double d2 = std::pow(st.point[0] - x[0], 2) + std::pow(st.point[1] - x[1], 2) +
+                          std::pow(st.point[2] - x[2], 2);
+        if (d2 > r2) return;
+        const double w = 1.0 / (d2 + eps2);
+        wsum += w;
+        psum += w * st.p;
+        zsum += w * st.impedance;
+      };
       for (int ring = 1; ring <= max_ring && wsum == 0.0; ring *= 2) {
         const double r2 = std::pow(ring * bin, 2);
+        if (ring > 2) { // the coarse cells' stars: fewer than the bins of the ring
+          for (const std::uint32_t s : near) add(stars[s], r2);
+          continue;
+        }
         const int zring = planar && x[2] == 0.0 ? 0 : ring;
         for (int dz = -zring; dz <= zring; ++dz)
           for (int dy = -ring; dy <= ring; ++dy)
-            for (int dx = -ring; dx <= ring; ++dx) {
-              const auto it = bins.find(key(x, dx, dy, dz));
-              if (it == bins.end()) continue;
-              for (const std::uint32_t s : it->second) {
-                const auto& st = stars[s];
-                const double c = st.normal[0] * f.normal[0] + st.normal[1] * f.normal[1] +
-                                 st.normal[2] * f.normal[2];
-                if (c < 0.34) continue;
-                const double d2 = std::pow(st.point[0] - x[0], 2) +
-                                  std::pow(st.point[1] - x[1], 2) + std::pow(st.point[2] - x[2], 2);
-                if (d2 > r2) continue;
-                const double w = 1.0 / (d2 + eps2);
-                wsum += w;
-                psum += w * st.p;
-                zsum += w * st.impedance;
-              }
-            }
+            for (int dx = -ring; dx <= ring; ++dx)
+              if (const auto it = bins.find(key(x, dx, dy, dz)); it != bins.end())
+                for (const std::uint32_t s : it->second) add(stars[s], r2);
       }
       if (wsum > 0.0) {
         out.p[f.first_gauss + g] = psum / wsum - p_reference;
@@ -106,12 +116,6 @@ GaussLoads gauss_loads(std::span<const solid::SurfaceFace> faces,
     }
   }
   return out;
-}
-
-std::vector<double> gauss_pressures(std::span<const solid::SurfaceFace> faces,
-                                    std::span<const InterfaceStar> stars, double bin,
-                                    double p_reference) {
-  return gauss_loads(faces, stars, bin, p_reference).p;
 }
 
 } // namespace shockfrac::coupling

@@ -37,9 +37,5 @@ struct GaussLoads {
 /// `bin` (m): the search radius step, about the fluid cell size.
 GaussLoads gauss_loads(std::span<const solid::SurfaceFace> faces,
                        std::span<const InterfaceStar> stars, double bin, double p_reference);
-/// The pressures of gauss_loads alone.
-std::vector<double> gauss_pressures(std::span<const solid::SurfaceFace> faces,
-                                    std::span<const InterfaceStar> stars, double bin,
-                                    double p_reference);
 
 } // namespace shockfrac::coupling
