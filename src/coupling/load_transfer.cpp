@@ -74,20 +74,29 @@ GaussLoads gauss_loads(std::span<const solid::SurfaceFace> faces,
   for (const auto& f : faces) {
     for (int g = 0; g < f.n_gauss; ++g) {
       const Vec3& x = f.gauss[g].x;
-      near.clear();
       const int zr = planar ? 0 : 1;
-      for (int dz = -zr; dz <= zr; ++dz)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx)
-            if (const auto it = coarse.find(coarse_key(x, dx, dy, dz)); it != coarse.end())
-              near.insert(near.end(), it->second.begin(), it->second.end());
-      if (near.empty()) continue;
+      // The coarse cells around x; their stars only when the rings of 1 and 2 bins find none.
+      auto coarse_cells = [&](auto&& visit) {
+        for (int dz = -zr; dz <= zr; ++dz)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx)
+              if (const auto it = coarse.find(coarse_key(x, dx, dy, dz)); it != coarse.end())
+                if (visit(it->second)) return;
+      };
+      bool any = false;
+      coarse_cells([&](const std::vector<std::uint32_t>&) {
+        any = true;
+        return true; // stop at the first
+      });
+      if (!any) continue;
       double wsum = 0.0, psum = 0.0, zsum = 0.0;
-      // Inverse-distance weights of the stars within r2 that face the same way.
+      auto facing = [&](const InterfaceStar& st) { // normals within 70 degrees
+        return st.normal[0] * f.normal[0] + st.normal[1] * f.normal[1] +
+                   st.normal[2] * f.normal[2] >=
+               0.34;
+      };
+      // Inverse-distance weights of the stars within r2 (that face the same way).
       auto add = [&](const InterfaceStar& st, double r2) {
-        const double c =
-            st.normal[0] * f.normal[0] + st.normal[1] * f.normal[1] + st.normal[2] * f.normal[2];
-        if (c < 0.34) return;
         const double d2 = std::pow(st.point[0] - x[0], 2) + std::pow(st.point[1] - x[1], 2) +
                           std::pow(st.point[2] - x[2], 2);
         if (d2 > r2) return;
@@ -96,9 +105,16 @@ GaussLoads gauss_loads(std::span<const solid::SurfaceFace> faces,
         psum += w * st.p;
         zsum += w * st.impedance;
       };
+      near.clear();
       for (int ring = 1; ring <= max_ring && wsum == 0.0; ring *= 2) {
         const double r2 = std::pow(ring * bin, 2);
-        if (ring > 2) { // the coarse cells' stars: fewer than the bins of the ring
+        if (ring > 2) {  // the coarse cells' stars: fewer than the ring's bins
+          if (ring == 4) // once, and only the stars that face the same way
+            coarse_cells([&](const std::vector<std::uint32_t>& c) {
+              for (const std::uint32_t s : c)
+                if (facing(stars[s])) near.push_back(s);
+              return false;
+            });
           for (const std::uint32_t s : near) add(stars[s], r2);
           continue;
         }
@@ -107,7 +123,8 @@ GaussLoads gauss_loads(std::span<const solid::SurfaceFace> faces,
           for (int dy = -ring; dy <= ring; ++dy)
             for (int dx = -ring; dx <= ring; ++dx)
               if (const auto it = bins.find(key(x, dx, dy, dz)); it != bins.end())
-                for (const std::uint32_t s : it->second) add(stars[s], r2);
+                for (const std::uint32_t s : it->second)
+                  if (facing(stars[s])) add(stars[s], r2);
       }
       if (wsum > 0.0) {
         out.p[f.first_gauss + g] = psum / wsum - p_reference;

@@ -365,7 +365,7 @@ long update_row(const StageUpdate& up, Index c, int nx, std::array<const double*
 
 // y-rows per column of a 3D sweep. The kernels run over a slab's rows at once; measured on
 // 128^3: spans of about 8192 cells amortize their start-up best with MUSCL (16 rows of 128 cells
-// cost 5-8 % more per cell), while MP5, whose wider stencil reads more planes, is best at about
+// cost 2-4 % more per cell), while MP5, whose wider stencil reads more planes, is best at about
 // 2048. As many columns as threads, or a multiple of them.
 int column_rows(int ny, int pitch, bool parallel, Limiter limiter) {
   const int threads = parallel ? std::max(1, omp_get_max_threads()) : 1;

@@ -1,8 +1,8 @@
 // The finite-volume operator (physics.md 3.1): primitives and admissibility, ghost states, and the
 // residual dU/dt of MUSCL + Riemann-flux faces with the axisymmetric source, computed slab by
-// slab (a slab: one x-row in 2D; in 3D a block of 16 y-rows of one z-plane, swept along z) and
-// row by row, with the Runge-Kutta stage update and the next primitives fused in. Each cell's
-// limited slope along each axis is computed once (row and plane buffers).
+// slab (a slab: one x-row in 2D; in 3D a block of y-rows of one z-plane, swept along z; the
+// kernels run over a whole slab), then row by row with the Runge-Kutta stage update and the next
+// primitives fused in. Each cell's limited slope along each axis is computed once.
 // Faces between an active and an inactive cell carry no flux; inactive cells do not change.
 #pragma once
 
