@@ -37,15 +37,15 @@ GaussLoads gauss_loads(std::span<const solid::SurfaceFace> faces,
   if (stars.empty()) return out;
   // The bin index triple packed into one key, 21 bits per axis: distinct bins never share a key
   // (a lossy hash would sum a bin's stars twice when two bins of a ring collide).
-  auto hash = [](std::int64_t i, std::int64_t j, std::int64_t k) {
+  auto pack = [](std::int64_t i, std::int64_t j, std::int64_t k) {
     constexpr std::int64_t half = std::int64_t(1) << 20;
     auto field = [](std::int64_t v) {
       return std::uint64_t(std::clamp(v + half, std::int64_t(0), 2 * half - 1));
     };
     return (field(i) << 42) | (field(j) << 21) | field(k);
   };
-  auto key = [bin, hash](const Vec3& x, int dx, int dy, int dz) {
-    return hash(std::int64_t(std::floor(x[0] / bin)) + dx,
+  auto key = [bin, pack](const Vec3& x, int dx, int dy, int dz) {
+    return pack(std::int64_t(std::floor(x[0] / bin)) + dx,
                 std::int64_t(std::floor(x[1] / bin)) + dy,
                 std::int64_t(std::floor(x[2] / bin)) + dz);
   };
@@ -56,12 +56,12 @@ GaussLoads gauss_loads(std::span<const solid::SurfaceFace> faces,
   // without any, the point skips the search (crack faces far from any crossing); the rings of
   // 4 and 8 bins search them instead of up to 17^3 bins.
   std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> coarse;
-  auto coarse_key = [bin, hash](const Vec3& x, int dx, int dy, int dz) {
+  auto coarse_key = [bin, pack](const Vec3& x, int dx, int dy, int dz) {
     auto coarse_index = [&](double c) {
       const auto b = std::int64_t(std::floor(c / bin));
       return (b >= 0 ? b : b - (max_ring - 1)) / max_ring; // floor division
     };
-    return hash(coarse_index(x[0]) + dx, coarse_index(x[1]) + dy, coarse_index(x[2]) + dz);
+    return pack(coarse_index(x[0]) + dx, coarse_index(x[1]) + dy, coarse_index(x[2]) + dz);
   };
   bool planar = true; // (x, r) or (x, y) problems: every star at z = 0, no search along z
   for (std::size_t s = 0; s < stars.size(); ++s) {
