@@ -31,9 +31,7 @@ template <class T>
 inline FaceFlux<T> hllc(const FaceState<T>& l, const FaceState<T>& r, double g, double pinf) {
   using namespace simd;
   const T zero{};
-  const T inv_rho2 = 1.0 / (l.rho * r.rho); // 1/rho_l = rho_r inv_rho2, 1/rho_r = rho_l inv_rho2
-  const T cl = sqrt_(g * (l.p + pinf) * r.rho * inv_rho2);
-  const T cr = sqrt_(g * (r.p + pinf) * l.rho * inv_rho2);
+  const T cl = sqrt_ratio_(g * (l.p + pinf), l.rho), cr = sqrt_ratio_(g * (r.p + pinf), r.rho);
   const T s_l = min_(l.u - cl, r.u - cr);
   const T s_r = max_(l.u + cl, r.u + cr);
   const T ml = l.rho * (s_l - l.u), mr = r.rho * (s_r - r.u);

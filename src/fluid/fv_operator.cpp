@@ -105,6 +105,19 @@ admissible_or(const FaceState<T>& rec, const FaceState<T>& alt, T use, double pi
           select_(ok, rec.w, alt.w), select_(ok, rec.p, alt.p)};
 }
 
+template <Limiter L, class T>
+void face_states(const FaceFrame& q, const double* act, Index c, Index off, int m, double pinf,
+                 FaceState<T>& l, FaceState<T>& r);
+
+// MP5's van Leer fallback next to inactive cells, out of line: inlined, it would crowd the
+// registers of the MP5 kernel (measured 10-25 % slower).
+template <class T>
+[[gnu::noinline]] void muscl_fallback_states(const FaceFrame& q, const double* act, Index c,
+                                             Index off, int m, double pinf, FaceState<T>& l,
+                                             FaceState<T>& r) {
+  face_states<Limiter::van_leer, T>(q, act, c, off, m, pinf, l, r);
+}
+
 // Left and right states of the T-many faces (T = double: one; simd::vd: simd::lanes) between
 // cells c - off and c (physics.md 3.1). MUSCL: a side whose three-cell stencil meets an
 // inactive cell stays first order. MP5: a side whose five-cell stencil meets one falls back to
@@ -124,7 +137,7 @@ inline void face_states(const FaceFrame& q, const double* act, Index c, Index of
       l = cell_state<T>(q, cm);
       r = cell_state<T>(q, c);
     } else {
-      face_states<Limiter::van_leer, T>(q, act, c, off, m, pinf, l, r);
+      muscl_fallback_states<T>(q, act, c, off, m, pinf, l, r);
     }
     const FaceState<T> l5 = per_field<T>(q, [&](const double* a) {
       return mp5_face<T>(ld<T>(a + cm3), ld<T>(a + cmm), ld<T>(a + cm), ld<T>(a + c),

@@ -34,6 +34,21 @@ inline vd sqrt_(vd x) {
 }
 #endif
 
+// sqrt(a / rho) for a, rho > 0, as a / sqrt(a rho): with AVX-512 from the 14-bit reciprocal
+// square root and two Newton steps (relative error about 1e-16, no divide or square-root unit);
+// otherwise exactly.
+inline vd sqrt_ratio_(vd a, vd rho) {
+#if defined(__AVX512F__)
+  const vd x = a * rho;
+  vd y = vd(_mm512_rsqrt14_pd(__m512d(x)));
+  y = y * (1.5 - 0.5 * x * y * y);
+  y = y * (1.5 - 0.5 * x * y * y);
+  return a * y;
+#else
+  return sqrt_(a / rho);
+#endif
+}
+
 inline vd load(const double* p) {
   vd v;
   std::memcpy(&v, p, sizeof v);
@@ -82,6 +97,9 @@ inline int count_(vmask m) { // lanes set
 
 inline double sqrt_(double x) {
   return std::sqrt(x);
+}
+inline double sqrt_ratio_(double a, double rho) {
+  return std::sqrt(a / rho);
 }
 inline double min_(double a, double b) {
   return std::min(a, b);

@@ -108,3 +108,32 @@ TEST(Reconstruction, Mp5ExactForSmoothDataAndBoundedAtSteps) {
   EXPECT_NEAR(mp5_face(-avg(2), -avg(1), -avg(0), -avg(-1), -avg(-2)),
               -mp5_face(avg(2), avg(1), avg(0), avg(-1), avg(-2)), 1e-15);
 }
+
+// The vector sound speed sqrt(a / rho) (a reciprocal-square-root estimate and two Newton steps
+// with AVX-512) agrees with the scalar one to a few ulp over the states of water and gas, and so
+// does the vector HLLC flux with the scalar one.
+TEST(Flux, VectorSoundSpeedAndHllcMatchScalar) {
+  double worst = 0;
+  for (double a = 1e3; a < 1e11; a *= 1.37)
+    for (double rho = 1e-3; rho < 1e4; rho *= 1.91) {
+      simd::vd va = simd::splat(a), vr = simd::splat(rho);
+      for (int i = 0; i < simd::lanes; ++i) va[i] *= 1 + 0.1 * i;
+      const simd::vd c = simd::sqrt_ratio_(va, vr);
+      for (int i = 0; i < simd::lanes; ++i) {
+        const double exact = std::sqrt(va[i] / rho);
+        worst = std::max(worst, std::abs(c[i] - exact) / exact);
+      }
+    }
+  EXPECT_LT(worst, 4e-16);
+  const FaceState<double> l{1100, 12, -3, 4, 1e9}, r{1000, -5, 2, 1, 1e5};
+  const FaceFlux<double> s = hllc<double>(l, r, water.gamma, water.p_inf);
+  auto lanes = [](const FaceState<double>& f) {
+    return FaceState<simd::vd>{simd::splat(f.rho), simd::splat(f.u), simd::splat(f.v),
+                               simd::splat(f.w), simd::splat(f.p)};
+  };
+  const FaceFlux<simd::vd> v = hllc<simd::vd>(lanes(l), lanes(r), water.gamma, water.p_inf);
+  EXPECT_NEAR(v.rho[0], s.rho, 1e-14 * std::abs(s.rho));
+  EXPECT_NEAR(v.mn[0], s.mn, 1e-14 * std::abs(s.mn));
+  EXPECT_NEAR(v.mt1[0], s.mt1, 1e-14 * std::abs(s.mt1));
+  EXPECT_NEAR(v.E[0], s.E, 1e-14 * std::abs(s.E));
+}
