@@ -40,7 +40,11 @@ inline vd sqrt_(vd x) {
 inline vd sqrt_ratio_(vd a, vd rho) {
 #if defined(__AVX512F__)
   const vd x = a * rho;
-  vd y = __builtin_ia32_rsqrt14pd512_mask(x, x, char(-1)); // all lanes
+#pragma GCC diagnostic push // GCC 12's intrinsic passes an undefined source for the masked lanes
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+  vd y = vd(_mm512_rsqrt14_pd(__m512d(x)));
+#pragma GCC diagnostic pop
   y = y * (1.5 - 0.5 * x * y * y);
   y = y * (1.5 - 0.5 * x * y * y);
   return a * y;
