@@ -71,10 +71,10 @@ GaussLoads gauss_loads(std::span<const solid::SurfaceFace> faces,
   }
   const double eps2 = 1e-6 * bin * bin;
   std::vector<std::uint32_t> near; // the stars of the coarse cells around a point
+  const int zr = planar ? 0 : 1;   // coarse cells searched along z
   for (const auto& f : faces) {
     for (int g = 0; g < f.n_gauss; ++g) {
       const Vec3& x = f.gauss[g].x;
-      const int zr = planar ? 0 : 1;
       // The coarse cells around x; their stars only when the rings of 1 and 2 bins find none.
       auto coarse_cells = [&](auto&& visit) {
         for (int dz = -zr; dz <= zr; ++dz)
@@ -95,7 +95,7 @@ GaussLoads gauss_loads(std::span<const solid::SurfaceFace> faces,
                    st.normal[2] * f.normal[2] >=
                0.34;
       };
-      // Inverse-distance weights of the stars within r2 (that face the same way).
+      // Inverse-distance weight of a star within r2 (the callers keep those that face the way).
       auto add = [&](const InterfaceStar& st, double r2) {
         const double d2 = std::pow(st.point[0] - x[0], 2) + std::pow(st.point[1] - x[1], 2) +
                           std::pow(st.point[2] - x[2], 2);
