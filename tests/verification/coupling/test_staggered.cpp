@@ -1,7 +1,6 @@
 // Coupled FIVER runs against exact answers (verification.md 3, issue 5): plane transmission into
 // a slab (transmitted stress, arrival, reflection), quiescence of a body at rest in fluid at rest,
-// exact loads of a uniform pressure per face, and second-order convergence in dt of the staggered
-// scheme.
+// exact loads of a uniform pressure per face.
 #include "coupling/staggered.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "solid/mesh_generation.hpp"
@@ -32,17 +31,6 @@ solid::SolidOptions stone() {
   solid::SolidOptions s;
   s.damage.model = solid::DamageModel::none;
   return s;
-}
-
-fluid::ShockOptions smooth_pulse(double front) {
-  fluid::ShockOptions sh;
-  sh.waveform.alpha = 3.0;
-  sh.waveform.beta = 1.0;
-  sh.waveform.t1 = 0.02;
-  sh.waveform.duration = 2e-6;
-  sh.waveform.p_max = 20e6;
-  sh.front = front;
-  return sh;
 }
 
 // A bar so heavy (rho 1e12 kg/m3, Z2 ~ 1e5 Z1) that the fluid cannot move it: a rigid wall, or a
@@ -307,52 +295,8 @@ TEST(Coupled, UniformPressureLoadsPerFace3D) {
   uniform_pressure_loads(Geometry::three_d);
 }
 
-// Fixed-dt runs of the 1D slab in a smooth pulse (one solid step per fluid step: a solid mesh
-// coarser than the fluid grid): the slab's front displacement and the wall load at 1.2 us.
-struct SlabResult {
-  double u_front = 0.0, load = 0.0;
-};
-SlabResult slab_run(double dt, bool predict) {
-  const double h = 0.04e-3;
-  auto fo = water_1d(-6e-3, 6e-3, h);
-  fo.initial.type = fluid::InitialType::incident_shock;
-  auto shock = smooth_pulse(-0.5e-3);
-  shock.waveform.t1 = 0.1; // a slow rise: smooth in time
-  fluid::FluidSolver fluid(fo, shock);
-  solid::SolidModel solid(solid::bar_mesh(4e-3, 40), stone());
-  StaggeredOptions o{InterfaceOrder::first, 0.25};
-  o.predict_wall_velocity = predict;
-  StaggeredIntegrator run(fluid, solid, o);
-  const int n = int(std::lround(1.2e-6 / dt));
-  for (int k = 0; k < n; ++k) run.step(dt);
-  EXPECT_EQ(run.last_substeps(), 1);
-  return {solid.displacements()[0], run.loads()[0]};
-}
-
-struct Orders {
-  double u = 0.0, load = 0.0;
-};
-Orders time_orders(bool predict) {
-  const double dt = 1.2e-8;
-  const SlabResult r1 = slab_run(dt, predict), r2 = slab_run(dt / 2, predict),
-                   r3 = slab_run(dt / 4, predict);
-  const Orders o{std::log2(std::abs(r1.u_front - r2.u_front) / std::abs(r2.u_front - r3.u_front)),
-                 std::log2(std::abs(r1.load - r2.load) / std::abs(r2.load - r3.load))};
-  std::printf("time order (%s): u_front %.9g %.9g %.9g m, differences %.3g %.3g, order %.3f\n",
-              predict ? "predicted wall velocity" : "lagged wall velocity", r1.u_front, r2.u_front,
-              r3.u_front, r1.u_front - r2.u_front, r2.u_front - r3.u_front, o.u);
-  std::printf("time order: load %.9g %.9g %.9g Pa, differences %.3g %.3g, order %.3f\n", r1.load,
-              r2.load, r3.load, r1.load - r2.load, r2.load - r3.load, o.load);
-  return o;
-}
-
-// The staggered scheme is second order in dt at a fixed grid (dt = 12, 6, 3 ns); the load with
-// the wall velocity half a step behind is first order (the check that the measure can fail).
-TEST(Coupled, SecondOrderInTime) {
-  const Orders o = time_orders(true);
-  EXPECT_GE(o.u, 1.8); // the load at one instant carries step-to-step noise of ~1e-4: reported only
-  EXPECT_LT(time_orders(false).u, 1.5);
-}
+// The staggered scheme's order in dt (load and stress, 1D and axisymmetric, both interface
+// variants, 4 step sizes) is measured in test_coupled_time_order.cpp.
 
 } // namespace
 } // namespace shockfrac::coupling

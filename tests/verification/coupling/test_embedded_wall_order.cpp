@@ -1,0 +1,107 @@
+// Spatial order of the embedded-boundary flux (physics.md 3.2): a linear acoustic pulse reflects
+// from a rigid wall that sits inside a cell, at several sub-cell offsets. The exact answer is the
+// incident pulse plus its mirror image about the wall; the first-order flux (W* on the crossed
+// face) puts the wall on the face, (theta - 1/2) h from where it is, the enhanced second-order
+// flux (W_mid = W_i + (W* - W_i) / (2 theta)) puts it where it is while theta >= theta_min.
+// The fluid interior runs MP5 (fifth order on this pulse), so the wall's error dominates the L1
+// error from 100 cells up (with van Leer the interior's own second-order error blurs the first
+// pair: second-order orders 1.77-1.98, first-order 1.08-1.91 measured).
+#include "coupling/staggered.hpp"
+#include "fluid/fluid_solver.hpp"
+#include "solid/mesh_generation.hpp"
+#include "solid/solid_model.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <gtest/gtest.h>
+#include <optional>
+#include <vector>
+
+namespace shockfrac::coupling {
+namespace {
+
+constexpr double rho0 = 1000.0, p0 = 1e5, gam = 6.12, p_inf = 343e6;
+const double c0 = std::sqrt(gam * (p0 + p_inf) / rho0);
+constexpr double a = 1e3, xc = -2e-3, w = 0.3e-3; // Pa, m: a linear Gaussian pulse
+constexpr double fluid_length = 5e-3;             // m of fluid in front of the wall at x = 0
+const double t_end = 2.0 * -xc / c0;              // the reflected pulse back at xc
+
+double gauss(double x) {
+  return a * std::exp(-(x - xc) * (x - xc) / (w * w));
+}
+
+// L1 error of p (over the pulse's amplitude and the fluid length) after the reflection; the wall
+// at x = 0 sits `offset` of a cell past the last face before it.
+double reflection_error(int cells, double offset, InterfaceOrder order, fluid::Limiter limiter) {
+  const double h = fluid_length / cells;
+  fluid::FluidOptions fo;
+  fo.geometry = Geometry::one_d;
+  fo.grid.min = {-(cells + offset) * h};
+  fo.grid.max = {fo.grid.min[0] + (cells + 10) * h};
+  fo.grid.h = h;
+  fo.initial.type = fluid::InitialType::ambient;
+  fo.scheme.limiter = limiter;
+  fluid::FluidSolver fluid(fo, std::nullopt);
+  fluid.set_state([](const std::array<double, 3>& x) {
+    const double dp = gauss(x[0]);
+    return fluid::Primitive{rho0 + dp / (c0 * c0), dp / (rho0 * c0), 0, 0, p0 + dp};
+  });
+  // A bar so heavy (rho 1e12 kg/m3) that the pulse cannot move it: a rigid wall.
+  solid::SolidOptions so;
+  so.damage.model = solid::DamageModel::none;
+  so.material.rho = 1e12;
+  solid::SolidModel wall(solid::bar_mesh(1e-3, 10), so);
+  StaggeredIntegrator run(fluid, wall, {order, 0.25});
+  while (run.time() < t_end * (1 - 1e-14)) run.step(std::min(run.stable_dt(), t_end - run.time()));
+  double err = 0.0;
+  const fluid::IndexBox b = fluid.grid().interior();
+  for (int i = b.lo[0]; i < b.hi[0]; ++i) {
+    const std::size_t c = fluid.grid().index(i, 0, 0);
+    const double x = fluid.grid().centre(c)[0];
+    if (!fluid.active()[c]) continue;
+    const double exact = gauss(x - c0 * t_end) + gauss(-x - c0 * t_end);
+    err += std::abs(fluid.cell_state(c).p - p0 - exact) * h;
+  }
+  return err / (a * fluid_length);
+}
+
+// The three orders of four resolutions (h = 50, 25, 12.5, 6.25 um; the pulse half-width is 6 to
+// 48 cells) at a sub-cell offset of the wall.
+std::array<double, 3> orders(double offset, InterfaceOrder order) {
+  std::array<double, 4> e{};
+  for (int k = 0; k < 4; ++k) e[k] = reflection_error(100 << k, offset, order, fluid::Limiter::mp5);
+  const std::array<double, 3> o{std::log2(e[0] / e[1]), std::log2(e[1] / e[2]),
+                                std::log2(e[2] / e[3])};
+  const double theta = offset < 0.5 ? offset + 0.5 : offset - 0.5;
+  std::printf("wall at offset %.1f (theta %.1f), %s-order flux: L1 %.3e %.3e %.3e %.3e, orders "
+              "%.2f %.2f %.2f\n",
+              offset, theta, order == InterfaceOrder::first ? "first" : "second", e[0], e[1], e[2],
+              e[3], o[0], o[1], o[2]);
+  return o;
+}
+
+// Offsets 0.2, 0.4, 0.8: theta 0.7, 0.9, 0.3 (an active cell centre on either side of the wall
+// cell's centre). Measured: second order 1.92-2.12, first order 1.00-1.28 (the coarse pair
+// reads above 1 where the interior's error still counts).
+TEST(EmbeddedWallOrder, SecondOrderFluxIsSecondOrderFirstOrderFluxFirstOrder) {
+  for (double offset : {0.2, 0.4, 0.8}) {
+    for (double o : orders(offset, InterfaceOrder::second)) EXPECT_GE(o, 1.8) << offset;
+    const auto first = orders(offset, InterfaceOrder::first);
+    for (double o : first) EXPECT_GT(o, 0.85) << offset;
+    for (double o : first) EXPECT_LT(o, 1.5) << offset;
+    EXPECT_LT(first[2], 1.15) << offset;
+  }
+}
+
+// Below theta_min (0.25) the enhanced form extrapolates with theta_min instead of theta: the wall
+// sits (theta_min - theta) h from where it is, and the flux is first order (measured 1.07, 1.02,
+// 1.01 at theta = 0.1). The documented price of bounding the extrapolation.
+TEST(EmbeddedWallOrder, SecondOrderFluxIsFirstOrderBelowThetaMin) {
+  const auto o = orders(0.6, InterfaceOrder::second);
+  EXPECT_LT(o[2], 1.3);
+  EXPECT_GT(o[2], 0.85);
+}
+
+} // namespace
+} // namespace shockfrac::coupling
