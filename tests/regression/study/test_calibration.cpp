@@ -6,8 +6,10 @@
 #include "study/calibration.hpp"
 #include "support/temp_dir.hpp"
 
+#include <cstdio>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <string>
 
 using namespace shockfrac;
 namespace fs = std::filesystem;
@@ -69,4 +71,18 @@ output: {every: 0 us}
   std::fclose(again);
   EXPECT_EQ(r2.best.s, r.best.s);
   EXPECT_EQ(r2.best.alpha, r.best.alpha);
+  // ... every one of them: each batch's closing line counts its runs, none completed anew.
+  std::ifstream lines(root / "log2.txt");
+  int completed = 0, skipped = 0, failed = 0, batches = 0;
+  for (std::string line; std::getline(lines, line);) {
+    int c = 0, s = 0, f = 0;
+    if (std::sscanf(line.c_str(), "study: %d completed, %d skipped (unchanged), %d failed", &c, &s,
+                    &f) == 3)
+      completed += c, skipped += s, failed += f, ++batches;
+  }
+  EXPECT_GT(batches, 1);
+  EXPECT_EQ(completed, 0);
+  EXPECT_EQ(failed, 0);
+  EXPECT_EQ(skipped, int(r.samples.size()));
+  EXPECT_EQ(r2.samples.size(), r.samples.size());
 }

@@ -6,6 +6,7 @@
 
 #include <fstream>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 using namespace shockfrac;
@@ -80,6 +81,40 @@ TEST(Study, RunsSkipsRerunsAndReportsFailures) {
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[2].substr(0, 9), "1,failed,");
   EXPECT_NE(rows[2].find("fluid.grid.h: expected a positive spacing"), std::string::npos);
+}
+
+// Resume: a point whose folder holds no summary (the run was interrupted) and one whose stored
+// summary says failed both run again; the completed one is skipped.
+TEST(Study, ResumeRerunsAnInterruptedAndAFailedRun) {
+  fs::remove_all(root);
+  write(root / "base.yaml", base_case);
+  const std::string study = "base: base.yaml\nvary:\n  fluid.grid.h: [0.1 mm, 0.05 mm, 0.04 mm]\n";
+  const auto first = run(study);
+  ASSERT_EQ(first.completed, 3);
+  // Interrupted: the run folder exists, its summary does not.
+  fs::remove(first.runs[0].point.folder / "summary.json");
+  ASSERT_TRUE(fs::exists(first.runs[0].point.folder / "case.resolved.yaml"));
+  // Failed: the stored summary of run 2 says so.
+  const fs::path failed = first.runs[2].point.folder / "summary.json";
+  nlohmann::json summary = nlohmann::json::parse(std::ifstream(failed));
+  ASSERT_EQ(summary["status"], "completed");
+  summary["status"] = "failed";
+  summary["error"] = "solver diverged (written by the test)";
+  write(failed, summary.dump(2));
+
+  const auto resumed = run(study);
+  EXPECT_EQ(resumed.completed, 2);
+  EXPECT_EQ(resumed.skipped, 1);
+  EXPECT_EQ(resumed.failed, 0);
+  ASSERT_EQ(resumed.runs.size(), 3u);
+  EXPECT_EQ(resumed.runs[0].status, study::RunStatus::completed);
+  EXPECT_EQ(resumed.runs[1].status, study::RunStatus::skipped);
+  EXPECT_EQ(resumed.runs[2].status, study::RunStatus::completed);
+  EXPECT_TRUE(fs::exists(first.runs[0].point.folder / "summary.json"));
+  const auto csv = lines_of(resumed.csv);
+  ASSERT_EQ(csv.size(), 4u);
+  for (std::size_t k = 1; k < csv.size(); ++k)
+    EXPECT_NE(csv[k].find(",completed,"), std::string::npos) << csv[k];
 }
 
 TEST(Study, ListValuesStayOnOneLine) {
