@@ -7,6 +7,7 @@
 #include "waveform/waveform.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <gtest/gtest.h>
 
 namespace sw = shockfrac::waveform;
@@ -104,14 +105,27 @@ TEST(EmLithotripter, PublishedFeatures) {
   EXPECT_DOUBLE_EQ(planar.area, M_PI * d_S3 * d_S3 / 4);
 }
 
+// Eq. 24 maximises (1 - exp(-t/t1)) exp(-(alpha + beta) t): it replaces the polynomial
+// P = (beta - 1) t^2 - beta t + 1 by exp(-beta t), i.e. drops c2 t^2 from ln P = -beta t + c2 t^2
+// + O(t^3), c2 = beta - 1 - beta^2 / 2 (t in units of T). With S = alpha + beta and
+// A(t) = ln(1 - exp(-t/t1)), both maxima solve A' = S (Eq. 24) and A' = S - 2 c2 t (Eq. 25), and
+// A'' = -S (S + 1/t1) at Eq. 24's root; so, to first order, t_24 - t_25 = -2 c2 t_r / (S (S +
+// 1/t1)): 0.63 % for SW-A4 (c2 = -12.0), 0.03 % for SW-A1 (c2 = -0.5). The next-order remainder
+// measures at most 0.031 % of t_r (SW-A5: 0.887 % against 0.856 %); asserted within 0.05 %.
 TEST(Eq22RiseTime, ApproximationEq24CloseToEq25) {
-  // Observed: Eq. 24 exceeds Eq. 25 by 0.03-0.9 % (0.03-0.73 ns) over the presets.
   for (const auto& name : sw::preset_names()) {
     SCOPED_TRACE(name);
-    const auto f = sw::features(preset(name.c_str()));
+    const sw::Waveform w = preset(name.c_str());
+    const auto f = sw::features(w);
     ASSERT_TRUE(f.t_r_approx);
-    EXPECT_NEAR(*f.t_r_approx, f.t_r, 0.01 * f.t_r);
-    EXPECT_NEAR(*f.t_r_approx, f.t_r, 1e-9);
+    ASSERT_TRUE(w.params());
+    const auto& q = *w.params();
+    const double S = q.alpha + q.beta, c2 = q.beta - 1 - 0.5 * q.beta * q.beta;
+    const double predicted = -2 * c2 / (S * (S + 1 / q.t1));
+    const double measured = (*f.t_r_approx - f.t_r) / f.t_r;
+    std::printf("%s: Eq. 24 - Eq. 25 = %.4f %% of t_r (first-order prediction %.4f %%)\n",
+                name.c_str(), 100 * measured, 100 * predicted);
+    EXPECT_NEAR(measured, predicted, 5e-4);
   }
 }
 

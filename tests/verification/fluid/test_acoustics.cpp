@@ -48,10 +48,15 @@ Primitive simple_pulse(double x, double a, double xc, double w) {
 } // namespace
 
 TEST(AcousticPulse, SecondOrderConvergence) {
+  // Both pairs of 400, 800 and 1600 cells (the pulse's half-width w is 20 to 80 cells). At 200
+  // cells (10 per w) the limiter still clips the peak over a sizeable share of the pulse: the
+  // pair 200/400 reads 1.76 (van Leer) and 1.75 (MC), reported only.
   for (Limiter l : {Limiter::van_leer, Limiter::mc}) {
-    const double e1 = pulse_l1(200, l), e2 = pulse_l1(400, l), e3 = pulse_l1(800, l);
-    std::printf("acoustic pulse L1 (limiter %d): %.3e %.3e %.3e, orders %.2f %.2f\n", int(l), e1,
-                e2, e3, order(e1, e2), order(e2, e3));
+    const double e0 = pulse_l1(200, l), e1 = pulse_l1(400, l), e2 = pulse_l1(800, l),
+                 e3 = pulse_l1(1600, l);
+    std::printf("acoustic pulse L1 (limiter %d): %.3e %.3e %.3e %.3e, orders %.2f %.2f %.2f\n",
+                int(l), e0, e1, e2, e3, order(e0, e1), order(e1, e2), order(e2, e3));
+    EXPECT_GE(order(e1, e2), 1.8);
     EXPECT_GE(order(e2, e3), 1.8);
   }
   // First order without a limiter (none): the order test must be able to tell.
@@ -64,6 +69,7 @@ TEST(AcousticPulse, Mp5ConvergesAtFourthOrderOrMore) {
                e3 = pulse_l1(400, Limiter::mp5);
   std::printf("acoustic pulse L1 (MP5): %.3e %.3e %.3e, orders %.2f %.2f\n", e1, e2, e3,
               order(e1, e2), order(e2, e3));
+  EXPECT_GE(order(e1, e2), 3.8);
   EXPECT_GE(order(e2, e3), 3.8);
   // At 200 cells (10 cells per pulse width) MP5 is more accurate than van Leer at 800.
   EXPECT_LT(e2, pulse_l1(800, Limiter::van_leer));

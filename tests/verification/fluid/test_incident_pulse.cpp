@@ -106,9 +106,11 @@ TEST(IncidentPulse, Mp5HoldsThePeakBetter) {
               "%.3f MPa; MP5 spurious %.3f %%\n",
               vl.max_gauge * 1e-6, mp5.max_gauge * 1e-6, fine.max_gauge * 1e-6,
               100 * mp5.spurious / peak);
-  EXPECT_GT(mp5.max_gauge, 0.85 * peak);
-  EXPECT_GT(mp5.max_gauge, 1.06 * vl.max_gauge);
-  EXPECT_GT(fine.max_gauge, 0.91 * peak);
+  // Floors 0.3-0.5 % under the measured 0.874 peak, 1.084 van Leer and 0.927 peak (the runs are
+  // deterministic; a change of the reconstruction that loses more of the peak must be looked at).
+  EXPECT_GT(mp5.max_gauge, 0.87 * peak);
+  EXPECT_GT(mp5.max_gauge, 1.08 * vl.max_gauge);
+  EXPECT_GT(fine.max_gauge, 0.924 * peak);
   EXPECT_LT(fine.max_gauge, 1.02 * peak);
   EXPECT_LT(mp5.spurious, 0.003 * peak);
   EXPECT_NEAR(mp5.arrival, vl.arrival, 0.002 * vl.arrival);

@@ -55,32 +55,44 @@ TEST(SolidEnergy, SliceDriftBelowHalfPercent) {
   EXPECT_LT(drift, 0.005);
 }
 
-// Bulk viscosity only dissipates: the total energy never grows; a standing wave 40 elements long
-// loses 7.6 % in 10 us (about 10 periods), the price of the linear term on resolved motion.
+// Bulk viscosity only dissipates: a standing wave 40 elements long loses 7.6 % in 10 us (about
+// 10 periods), the price of the linear term on resolved motion. E_k + E_s read at whole steps is
+// not an invariant of the central-difference scheme (E_k from the velocities estimated at t^n):
+// it oscillates from step to step. That oscillation, measured on the same wave without
+// viscosity, bounds any one-step growth with it.
 TEST(SolidEnergy, AxisymmetricWithBulkViscosityOnlyDissipates) {
-  SolidOptions o;
-  o.damage.model = DamageModel::none;
-  o.bulk_viscosity = {0.06, 1.5};
   const double L = 2e-3;
-  SolidModel model(axisymmetric_rectangle(L, 1e-3, 20, 10), o);
-  const int nc = model.components();
-  std::vector<double> v(nc * model.nodes(), 0.0);
-  for (std::size_t i = 0; i < model.nodes(); ++i)
-    v[nc * i] = std::cos(std::numbers::pi * model.mesh().nodes[i][0] / L); // m/s
-  model.set_velocity(v);
-  const double E0 = model.kinetic_energy() + model.strain_energy();
-  double E = E0, growth = 0.0;
-  const int steps = 1000;
-  for (int n = 0; n < steps; ++n) {
-    model.step(model.stable_dt());
-    const double En = model.kinetic_energy() + model.strain_energy();
-    growth = std::max(growth, (En - E) / E0);
-    E = En;
-  }
-  std::printf("[ solid ] bulk viscosity (0.06, 1.5), axisymmetric, %d steps (%.1f us): energy "
-              "loss %.3f %%, largest one-step growth %.2e of E0\n",
-              steps, model.time() * 1e6, 100 * (E0 - E) / E0, growth);
-  EXPECT_LT(E, E0);
-  EXPECT_LT(growth, 1e-3);
-  EXPECT_GT(E, 0.9 * E0);
+  struct Run {
+    double E0 = 0, E = 0, growth = 0, t = 0;
+  };
+  auto run = [&](BulkViscosityOptions q) {
+    SolidOptions o;
+    o.damage.model = DamageModel::none;
+    o.bulk_viscosity = q;
+    SolidModel model(axisymmetric_rectangle(L, 1e-3, 20, 10), o);
+    const int nc = model.components();
+    std::vector<double> v(nc * model.nodes(), 0.0);
+    for (std::size_t i = 0; i < model.nodes(); ++i)
+      v[nc * i] = std::cos(std::numbers::pi * model.mesh().nodes[i][0] / L); // m/s
+    model.set_velocity(v);
+    Run r;
+    r.E0 = r.E = model.kinetic_energy() + model.strain_energy();
+    for (int n = 0; n < 1000; ++n) {
+      model.step(model.stable_dt());
+      const double En = model.kinetic_energy() + model.strain_energy();
+      r.growth = std::max(r.growth, (En - r.E) / r.E0);
+      r.E = En;
+    }
+    r.t = model.time();
+    return r;
+  };
+  const Run viscous = run({0.06, 1.5}), inviscid = run({});
+  std::printf("[ solid ] bulk viscosity (0.06, 1.5), axisymmetric, 1000 steps (%.1f us): energy "
+              "loss %.3f %%, largest one-step growth %.2e of E0 (without viscosity %.2e)\n",
+              viscous.t * 1e6, 100 * (viscous.E0 - viscous.E) / viscous.E0, viscous.growth,
+              inviscid.growth);
+  EXPECT_LT(viscous.E, viscous.E0);
+  EXPECT_LE(viscous.growth, inviscid.growth);
+  EXPECT_GT(inviscid.growth, 0.0); // the oscillation the bound stands on
+  EXPECT_GT(viscous.E, 0.9 * viscous.E0);
 }
