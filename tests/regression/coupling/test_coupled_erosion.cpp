@@ -24,12 +24,12 @@ struct ErosionStats {
   std::size_t eroded = 0, erosion_steps = 0, rebuilt = 0, swept = 0, closed_max = 0;
 };
 
-// The run with min_gap_cells = min_gap; gtest assertions inside.
-ErosionStats eroding_run(int min_gap) {
+// The run of `case_file` with min_gap_cells = min_gap; gtest assertions inside.
+ErosionStats eroding_run(const std::string& case_file, const std::vector<std::string>& overrides,
+                         int min_gap, bool crack_reaches_the_water = true) {
   ErosionStats st;
   const io::CaseOptions o =
-      io::load_case(std::filesystem::path(SHOCKFRAC_SOURCE_DIR) / "cases/validation-coarse.yaml",
-                    test::eroding_run_overrides());
+      io::load_case(std::filesystem::path(SHOCKFRAC_SOURCE_DIR) / case_file, overrides);
   fluid::FluidSolver fluid(o.fluid, o.shock);
   solid::SolidModel solid(*o.solid, o.geometry);
   coupling::StaggeredIntegrator run(
@@ -75,24 +75,38 @@ ErosionStats eroding_run(int min_gap) {
     EXPECT_EQ(m1.inactive_cells() - m1.closed_cells(), m4.inactive_cells() - m4.closed_cells());
     st.closed_max = std::max(st.closed_max, x.closed_cells());
   }
-  std::printf("[ coupled ] erosion, min_gap_cells %d: %zu elements in %zu steps, wetted faces "
+  std::printf("[ coupled ] %s erosion, min_gap_cells %d: %zu elements in %zu steps, wetted faces "
               "rebuilt %zu times, %zu swept cells, closed cells up to %zu\n",
-              min_gap, st.eroded, st.erosion_steps, st.rebuilt, st.swept, st.closed_max);
+              case_file.c_str(), min_gap, st.eroded, st.erosion_steps, st.rebuilt, st.swept,
+              st.closed_max);
   EXPECT_GT(st.eroded, 20u);
-  EXPECT_GT(st.rebuilt, 0u);
+  if (crack_reaches_the_water) EXPECT_GT(st.rebuilt, 0u);
   return st;
 }
+
+const std::string axisymmetric_case = "cases/validation-coarse.yaml";
 
 } // namespace
 
 // The default: the crack's narrow gaps stay closed (dry) and no cell is swept.
 TEST(CoupledErosion, NarrowCracksStayClosedWithMinGapFour) {
-  const ErosionStats st = eroding_run(4);
+  const ErosionStats st = eroding_run(axisymmetric_case, test::eroding_run_overrides(), 4);
   EXPECT_GT(st.closed_max, 0u);
 }
 
 // m = 1 closes only sealed pockets: the crack opens to the water, its cells are swept in.
 TEST(CoupledErosion, CracksFillWithMinGapOne) {
-  const ErosionStats st = eroding_run(1);
+  const ErosionStats st = eroding_run(axisymmetric_case, test::eroding_run_overrides(), 1);
   EXPECT_GT(st.swept, 0u);
+}
+
+// The 3D slice at solid and fluid h = 0.5 mm (first erosion near 7.1 us; about 110 elements by
+// 8 us): the step-by-step checks in 3D, symmetry planes included. At this resolution the crack
+// stays inside the body up to 10 us (an interior cavity is not wetted: no face rebuilt, no cell
+// swept or closed), so the rebuild and the swept cells are covered by the axisymmetric runs.
+TEST(CoupledErosion, ThreeDimensionalSliceErodes) {
+  eroding_run("cases/validation-3d.yaml",
+              {"solid.h=0.5 mm", "fluid.grid.h=0.5 mm", "time.end=8 us", "output.every=8 us",
+               "output.probes=[]"},
+              4, false);
 }
