@@ -3,6 +3,7 @@
 // incident pulse plus its mirror image about the wall; the first-order flux (W* on the crossed
 // face) puts the wall on the face, (theta - 1/2) h from where it is, the enhanced second-order
 // flux (W_mid = W_i + (W* - W_i) / (2 theta)) puts it where it is while theta >= theta_min.
+// Also in axisymmetry: the radial mode of a rigid tube whose bore sits inside a cell.
 // The fluid interior runs MP5 (fifth order on this pulse), so the wall's error dominates the L1
 // error from 100 cells up (with van Leer the interior's own second-order error blurs the first
 // pair: second-order orders 1.77-1.98, first-order 1.08-1.91 measured).
@@ -15,7 +16,9 @@
 #include <cmath>
 #include <cstdio>
 #include <gtest/gtest.h>
+#include <numbers>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace shockfrac::coupling {
@@ -101,6 +104,75 @@ TEST(EmbeddedWallOrder, SecondOrderFluxIsFirstOrderBelowThetaMin) {
   const auto o = orders(0.6, InterfaceOrder::second);
   EXPECT_LT(o[2], 1.3);
   EXPECT_GT(o[2], 0.85);
+}
+
+// The first radial mode of water in a rigid tube (verification.md 6): p' = a J0(k r) cos(w t),
+// k R = 3.831706, w = c0 k; the wall r = R sits `offset` of a cell past a radial face. A heavy
+// tube (rho 1e12 kg/m3) from x = 0 to 3 mm holds the mode, open at both ends; the error is read
+// over 1.2 < x < 1.8 mm after half a period (0.57 us), before the ends' disturbance (0.82 mm
+// at c0) arrives. Returns the r-weighted L1 error of p over a and the cell size.
+std::pair<double, double> tube_mode_error(int cells, double offset, InterfaceOrder order) {
+  const double R = 1e-3, kR = 3.831706, k = kR / R, omega = c0 * k, L = 3e-3;
+  const double h = R / (cells + offset), t = std::numbers::pi / omega;
+  fluid::FluidOptions fo;
+  fo.geometry = Geometry::axisymmetric;
+  fo.grid.h = h;
+  const int nx = int(std::ceil(3.8e-3 / h));
+  fo.grid.min = {-0.4e-3, 0.0};
+  fo.grid.max = {-0.4e-3 + nx * h, (cells + 5) * h};
+  fo.initial.type = fluid::InitialType::ambient;
+  fo.scheme.limiter = fluid::Limiter::mp5;
+  fo.boundary.sides[3] = fluid::SideCondition::slip_wall;
+  fluid::FluidSolver fluid(fo, std::nullopt);
+  fluid.set_state([&](const std::array<double, 3>& x) {
+    const double dp = x[0] > 0 && x[0] < L && x[1] < R ? a * std::cyl_bessel_j(0.0, k * x[1]) : 0;
+    return fluid::Primitive{rho0 + dp / (c0 * c0), 0, 0, 0, p0 + dp};
+  });
+  solid::Mesh tube = solid::axisymmetric_rectangle(L, 1e-3, 30, 10);
+  for (auto& node : tube.nodes) node[1] += R;
+  solid::tag_cylinder_faces(tube, L, 2 * (R + 1e-3)); // every face wetted, the bore lateral
+  solid::SolidOptions so;
+  so.damage.model = solid::DamageModel::none;
+  so.material.rho = 1e12;
+  solid::SolidModel wall(std::move(tube), so);
+  StaggeredIntegrator run(fluid, wall, {order, 0.25});
+  while (run.time() < t * (1 - 1e-14)) run.step(std::min(run.stable_dt(), t - run.time()));
+  double err = 0.0, volume = 0.0;
+  const fluid::IndexBox b = fluid.grid().interior();
+  for (int j = b.lo[1]; j < b.hi[1]; ++j)
+    for (int i = b.lo[0]; i < b.hi[0]; ++i) {
+      const std::size_t c = fluid.grid().index(i, j, 0);
+      const auto x = fluid.grid().centre(c);
+      if (!fluid.active()[c] || x[0] < 1.2e-3 || x[0] > 1.8e-3 || x[1] > R) continue;
+      const double exact = a * std::cyl_bessel_j(0.0, k * x[1]) * std::cos(omega * t);
+      err += std::abs(fluid.cell_state(c).p - p0 - exact) * x[1];
+      volume += x[1];
+    }
+  return {err / (a * volume), h};
+}
+
+// 10, 20, 40 cells across the bore (theta 0.7 and 0.3). Measured: second order 2.02-2.34, first
+// order 1.01-1.25.
+TEST(EmbeddedWallOrder, RadialModeInATube) {
+  for (double offset : {0.2, 0.8})
+    for (auto order : {InterfaceOrder::first, InterfaceOrder::second}) {
+      std::array<std::pair<double, double>, 3> e{};
+      for (int k = 0; k < 3; ++k) e[k] = tube_mode_error(10 << k, offset, order);
+      auto o = [&](int k) {
+        return std::log(e[k].first / e[k + 1].first) / std::log(e[k].second / e[k + 1].second);
+      };
+      std::printf("tube wall at offset %.1f, %s-order flux: L1 %.3e %.3e %.3e, orders %.2f %.2f\n",
+                  offset, order == InterfaceOrder::first ? "first" : "second", e[0].first,
+                  e[1].first, e[2].first, o(0), o(1));
+      for (int k = 0; k < 2; ++k) {
+        if (order == InterfaceOrder::second) {
+          EXPECT_GE(o(k), 1.8) << offset;
+        } else {
+          EXPECT_GT(o(k), 0.85) << offset;
+          EXPECT_LT(o(k), 1.5) << offset;
+        }
+      }
+    }
 }
 
 } // namespace
