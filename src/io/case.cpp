@@ -6,6 +6,7 @@
 #include "waveform/presets.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
@@ -302,7 +303,34 @@ solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::p
       "model",
       {{"tuler_butcher", solid::DamageModel::tuler_butcher}, {"none", solid::DamageModel::none}},
       s.damage.model);
-  s.damage.sigma_star = damage.quantity("sigma_star", dim::pressure, s.damage.sigma_star);
+  if (damage.is_map("sigma_star")) { // physics.md 6.5: a statistical specimen
+    MapReader strength = damage.map("sigma_star");
+    auto& sc = s.damage.scatter;
+    sc.distribution = strength.choice("distribution",
+                                      {{"weibull", solid::StrengthDistribution::weibull},
+                                       {"uniform", solid::StrengthDistribution::uniform}},
+                                      solid::StrengthDistribution::weibull);
+    s.damage.sigma_star = strength.quantity("median", dim::pressure, s.damage.sigma_star);
+    sc.modulus = strength.number("modulus", sc.modulus);
+    sc.correlation_length = strength.quantity("correlation_length", dim::length, 0.0);
+    const double seed = strength.number("seed", 1.0);
+    if (!(s.damage.sigma_star > 0.0))
+      strength.fail("median", fmt::format("expected a positive threshold, got {} Pa",
+                                          s.damage.sigma_star));
+    if (!(sc.modulus > 0.0) || !std::isfinite(sc.modulus))
+      strength.fail("modulus",
+                    fmt::format("expected a positive Weibull modulus, got {}", sc.modulus));
+    if (!(sc.correlation_length >= 0.0) || !std::isfinite(sc.correlation_length))
+      strength.fail("correlation_length",
+                    fmt::format("expected a length >= 0 (0: independent per element), got {} m",
+                                sc.correlation_length));
+    if (!(seed >= 0.0) || seed != std::floor(seed) || seed > 9007199254740992.0)
+      strength.fail("seed", fmt::format("expected a whole number from 0 to 2^53, got {}", seed));
+    sc.seed = static_cast<std::uint64_t>(seed);
+    strength.refuse_unknown_keys();
+  } else {
+    s.damage.sigma_star = damage.quantity("sigma_star", dim::pressure, s.damage.sigma_star);
+  }
   s.damage.s = damage.number("s", s.damage.s);
   s.damage.alpha = damage.number("alpha", s.damage.alpha);
   s.damage.D_c = damage.number("D_c", s.damage.D_c);

@@ -46,6 +46,8 @@ bool MapReader::has(const std::string& key) {
   return value.IsDefined() && !value.IsNull();
 }
 
+bool MapReader::is_map(const std::string& key) { return has(key) && child(key).IsMap(); }
+
 MapReader MapReader::map(const std::string& key) {
   return MapReader(has(key) ? child(key) : YAML::Node(), key_path(key), source_);
 }

@@ -19,6 +19,7 @@ public:
 
   const std::string& path() const { return path_; }
   bool has(const std::string& key);
+  bool is_map(const std::string& key); // present and a block of keys
   MapReader map(const std::string& key);
   std::vector<MapReader> list_of_maps(const std::string& key);
 

@@ -127,7 +127,16 @@ YAML::Node solid_node(const solid::SolidOptions& s) {
   n["material"]["nu"] = exact(s.material.nu);
   n["material"]["rho"] = with_unit(s.material.rho, dim::density);
   n["damage"]["model"] = s.damage.model == solid::DamageModel::none ? "none" : "tuler_butcher";
-  n["damage"]["sigma_star"] = with_unit(s.damage.sigma_star, dim::pressure);
+  if (const auto& sc = s.damage.scatter; sc.scattered()) {
+    auto st = n["damage"]["sigma_star"];
+    st["distribution"] = "weibull";
+    st["median"] = with_unit(s.damage.sigma_star, dim::pressure);
+    st["modulus"] = exact(sc.modulus);
+    st["correlation_length"] = with_unit(sc.correlation_length, dim::length);
+    st["seed"] = sc.seed;
+  } else {
+    n["damage"]["sigma_star"] = with_unit(s.damage.sigma_star, dim::pressure);
+  }
   n["damage"]["s"] = exact(s.damage.s);
   n["damage"]["alpha"] = exact(s.damage.alpha);
   n["damage"]["D_c"] = exact(s.damage.D_c);

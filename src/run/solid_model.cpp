@@ -58,10 +58,11 @@ WrittenField write_solid_fields(const solid::SolidModel& model, const std::files
   const solid::SolidFields f = model.fields();
   const std::vector<io::VtkField> points{{"displacement", 3, f.displacement},
                                          {"velocity", 3, f.velocity}};
-  const std::vector<io::VtkField> cells{{"stress", 6, f.stress},
-                                        {"sigma1", 1, f.sigma1},
-                                        {"D", 1, f.damage},
-                                        {"eroded", 1, f.eroded}};
+  std::vector<io::VtkField> cells{{"stress", 6, f.stress},
+                                  {"sigma1", 1, f.sigma1},
+                                  {"D", 1, f.damage},
+                                  {"eroded", 1, f.eroded}};
+  if (!f.strength.empty()) cells.push_back({"sigma_star", 1, f.strength}); // physics.md 6.5
   const std::string name = fmt::format("solid_{:04d}.vtu", index);
   io::write_vtu(dir / name, {f.points, f.connectivity, f.offsets, f.types}, points, cells);
   return {"solid", name};

@@ -119,8 +119,10 @@ void element_loop(SolidModel::Impl& m, double dt) {
   using K = Kernel<T>;
   const double lam0 = m.material.lambda0(), mu0 = m.material.mu0();
   const bool damage = m.material.damage.enabled && dt > 0.0;
-  const double threshold =
-      damage ? m.material.damage.sigma_star : std::numeric_limits<double>::infinity();
+  const bool scattered = !m.strength.empty(); // physics.md 6.5: a threshold per element
+  const double threshold = !damage    ? std::numeric_limits<double>::infinity()
+                           : scattered ? m.strength_min
+                                       : m.material.damage.sigma_star;
   const auto& bv = m.options.bulk_viscosity;
   const bool viscous = bv.enabled();
   const bool track_stiffness = !m.stiffness_k.empty(); // physics.md 6.2: E_d
@@ -190,12 +192,14 @@ void element_loop(SolidModel::Impl& m, double dt) {
         if (dt > 0.0) m.sigma1_sum[e] += s1;
         m.nonlocal->note(t, e, s1);
         if (s1 > s1max) s1max = s1, s1e = static_cast<std::uint32_t>(e);
-        fails = pending_dt > 0.0 && m.sigma_bar[e] > threshold &&
-                m.material.advance_damage(st, m.sigma_bar[e], pending_dt);
+        const double own = scattered ? m.strength[e] : threshold;
+        fails = pending_dt > 0.0 && m.sigma_bar[e] > own &&
+                m.material.advance_damage(st, m.sigma_bar[e], pending_dt, own);
       } else if (max_principal_may_exceed(s, std::min(threshold, s1max))) {
         const double s1 = K::sigma1(s);
         if (s1 > s1max) s1max = s1, s1e = static_cast<std::uint32_t>(e);
-        fails = damage && m.material.advance_damage(st, s1, dt);
+        fails = damage && (scattered ? m.material.advance_damage(st, s1, dt, m.strength[e])
+                                     : m.material.advance_damage(st, s1, dt));
       }
       if (fails && m.release_rate.empty()) { // the paper's erosion: removed at once
         erode();
@@ -308,7 +312,8 @@ void SolidModel::Impl::finish_nonlocal_pass(double dt) {
   if (dt > 0.0) ++window_passes, window_dt += dt;
   if (window_passes < window_length) return;
   nonlocal->finish_pass(); // bin maxima of the window
-  const double threshold = material.damage.sigma_star, inv_n = 1.0 / window_passes;
+  const double threshold = strength.empty() ? material.damage.sigma_star : strength_min;
+  const double inv_n = 1.0 / window_passes;
   const auto ne = static_cast<std::ptrdiff_t>(states.size());
   const int nt = ne >= parallel_min_elements ? static_cast<int>(fint.size()) : 1;
 #pragma omp parallel for num_threads(nt) schedule(static)

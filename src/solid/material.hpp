@@ -18,8 +18,10 @@ struct TulerButcher {
   double D_c = 0.5;           // critical damage (erosion)
 
   /// 1/s at maximum principal stress sigma1 (Pa).
-  double rate(double sigma1) const {
-    const double x = alpha * (sigma1 - sigma_star);
+  double rate(double sigma1) const { return rate(sigma1, sigma_star); }
+  /// 1/s with an element's own threshold (statistical specimens, physics.md 6.5).
+  double rate(double sigma1, double threshold) const {
+    const double x = alpha * (sigma1 - threshold);
     return x > 0.0 ? std::pow(x, s) : 0.0;
   }
   /// Pa^s s: the equivalent K_f = D_c / alpha^s.
@@ -59,8 +61,12 @@ struct ElasticDamageMaterial {
   /// Advances the damage of one intact element over dt at sigma1; returns true when it fails
   /// (D reaches D_c).
   bool advance_damage(State& st, double sigma1, double dt) const {
-    if (!damage.enabled || st.eroded || failed(st) || sigma1 <= damage.sigma_star) return false;
-    st.D = std::min(1.0, st.D + dt * damage.rate(sigma1));
+    return advance_damage(st, sigma1, dt, damage.sigma_star);
+  }
+  /// The same with the element's own threshold (Pa).
+  bool advance_damage(State& st, double sigma1, double dt, double threshold) const {
+    if (!damage.enabled || st.eroded || failed(st) || sigma1 <= threshold) return false;
+    st.D = std::min(1.0, st.D + dt * damage.rate(sigma1, threshold));
     return failed(st);
   }
 };

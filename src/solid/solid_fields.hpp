@@ -17,6 +17,7 @@ struct SolidFields {
   std::vector<double> sigma1; // per cell, Pa
   std::vector<double> damage; // per cell, D
   std::vector<double> eroded; // per cell, 0 or 1
+  std::vector<double> strength; // per cell, sigma_star (Pa) of a statistical specimen; else empty
 };
 
 } // namespace shockfrac::solid

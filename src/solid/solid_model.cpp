@@ -27,6 +27,13 @@ void validate(const SolidOptions& o) {
   need(o.material.nu > -1.0 && o.material.nu < 0.5, "material.nu", o.material.nu, "-1 < nu < 0.5");
   need(o.material.rho > 0, "material.rho", o.material.rho, "a positive density");
   need(o.damage.sigma_star >= 0, "damage.sigma_star", o.damage.sigma_star, "a threshold >= 0");
+  const auto& sc = o.damage.scatter;
+  if (sc.scattered()) {
+    need(sc.modulus > 0 && std::isfinite(sc.modulus), "damage.sigma_star.modulus", sc.modulus,
+         "a positive Weibull modulus");
+    need(sc.correlation_length >= 0 && std::isfinite(sc.correlation_length),
+         "damage.sigma_star.correlation_length", sc.correlation_length, "a length >= 0 (m)");
+  }
   need(o.damage.s > 0, "damage.s", o.damage.s, "a positive exponent");
   need(o.damage.alpha > 0, "damage.alpha", o.damage.alpha, "a positive rate coefficient");
   need(o.damage.D_c > 0 && o.damage.D_c <= 1, "damage.D_c", o.damage.D_c, "0 < D_c <= 1");
@@ -136,6 +143,13 @@ SolidModel::SolidModel(Mesh mesh, const SolidOptions& options) : impl_(std::make
   m.critical_dt = 2.0 / std::sqrt(*std::max_element(omega2.begin(), omega2.end()));
   m.h_min = *std::min_element(size.begin(), size.end());
   m.erode_dangling = erode_dangling(options);
+  if (options.damage.scatter.scattered()) { // physics.md 6.5
+    std::vector<Vec3> centroids(ne);
+    for (std::size_t e = 0; e < ne; ++e) centroids[e] = m.centroid(e);
+    m.strength = element_strengths(centroids, dimensions(m.mesh.geometry),
+                                   options.damage.sigma_star, options.damage.scatter);
+    m.strength_min = *std::min_element(m.strength.begin(), m.strength.end());
+  }
   if (const double t_r = release_time(options); t_r > 0.0) m.release_rate.assign(ne, 1.0 / t_r);
   if (options.bulk_viscosity.enabled()) {
     const double K = lam + 2.0 * mu / 3.0;
@@ -410,6 +424,8 @@ std::span<const double> SolidModel::velocities() const {
 std::span<const double> SolidModel::nodal_masses() const {
   return impl_->mass;
 }
+std::span<const double> SolidModel::strengths() const { return impl_->strength; }
+
 std::span<const ElasticDamageMaterial::State> SolidModel::states() const {
   return impl_->states;
 }

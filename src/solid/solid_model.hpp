@@ -112,6 +112,8 @@ public:
   std::span<const double> nodal_masses() const;  // kg (0: frozen node)
   std::span<const ElasticDamageMaterial::State> states() const;
   std::span<const ErosionEvent> erosion_events() const;
+  /// sigma_star per element (Pa) of a statistical specimen (physics.md 6.5); empty: uniform.
+  std::span<const double> strengths() const;
   std::size_t eroded_count() const;
   const std::optional<CriticalZone>& first_critical_zone() const;
   /// Factor from the modelled part to the full body: 4 for the 90-degree slice, else 1.

@@ -28,6 +28,9 @@ struct SolidModel::Impl {
   // ratio of the element's highest mode per m/s of c1 C_L + c2 h |d| (K: bulk modulus).
   std::vector<double> element_size, viscous_xi_per_speed;
   std::vector<ElasticDamageMaterial::State> states;
+  // Statistical specimens (physics.md 6.5): sigma_star per element (Pa); empty: uniform.
+  std::vector<double> strength;
+  double strength_min = 0.0; // Pa, the smallest threshold (the skip tests' bound)
   // Release of failed elements: 1 / release time (1/s) per element; empty: eroded at once.
   std::vector<double> release_rate;
   // Nonlocal damage (physics.md 6.1), updated once per window of passes: sigma_1 summed over the

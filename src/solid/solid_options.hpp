@@ -1,6 +1,7 @@
 // Options of the solid model (case file `solid:` block); defaults from physics.md (BegoStone S3).
 #pragma once
 
+#include "solid/strength_field.hpp"
 #include "waveform/waveform_spec.hpp"
 
 #include <cmath>
@@ -41,7 +42,8 @@ struct RegularizationOptions {
 /// Tuler-Butcher (physics.md 1.4): dD/dt = (alpha max(sigma_1 - sigma_star, 0))^s, erosion at D_c.
 struct DamageOptions {
   DamageModel model = DamageModel::tuler_butcher;
-  double sigma_star = 16.3e6;    // Pa
+  double sigma_star = 16.3e6;    // Pa (the median when it scatters)
+  StrengthScatter scatter{};     // physics.md 6.5: statistical specimens
   double s = 3.5;                // exponent
   double alpha = 4.05e-6;        // Pa^-1 s^(-1/s)
   double D_c = 0.5;              // critical damage

@@ -108,6 +108,7 @@ SolidFields SolidModel::fields() const {
   out.sigma1.resize(ne);
   out.damage.resize(ne);
   out.eroded.resize(ne);
+  out.strength = m.strength;
   for (std::size_t e = 0; e < ne; ++e) {
     out.offsets[e] = static_cast<std::int64_t>((e + 1) * npe);
     const Sym6 s = m.element_stress(e);
