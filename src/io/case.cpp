@@ -315,8 +315,8 @@ solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::p
     sc.correlation_length = strength.quantity("correlation_length", dim::length, 0.0);
     const double seed = strength.number("seed", 1.0);
     if (!(s.damage.sigma_star > 0.0))
-      strength.fail("median", fmt::format("expected a positive threshold, got {} Pa",
-                                          s.damage.sigma_star));
+      strength.fail("median",
+                    fmt::format("expected a positive threshold, got {} Pa", s.damage.sigma_star));
     if (!(sc.modulus > 0.0) || !std::isfinite(sc.modulus))
       strength.fail("modulus",
                     fmt::format("expected a positive Weibull modulus, got {}", sc.modulus));

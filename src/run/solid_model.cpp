@@ -4,6 +4,7 @@
 #include "diagnostics/solid_diagnostics.hpp"
 #include "io/vtk.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <fmt/format.h>
 #include <limits>
@@ -105,6 +106,19 @@ void summarize_solid(const solid::SolidModel& model, nlohmann::json& s) {
                 {"min_element_size", model.min_element_size()}};
   s["time"]["dt_solid"] = model.stable_dt();
   s["damage"] = {{"D_avg", d.D_avg}, {"D_max", d.D_max}};
+  if (const auto strength = model.strengths(); !strength.empty()) { // physics.md 6.5
+    std::vector<double> sorted(strength.begin(), strength.end());
+    std::sort(sorted.begin(), sorted.end());
+    const auto& sc = model.options().damage.scatter;
+    s["damage"]["sigma_star"] = {{"distribution", "weibull"},
+                                 {"median", model.options().damage.sigma_star},
+                                 {"modulus", sc.modulus},
+                                 {"correlation_length", sc.correlation_length},
+                                 {"seed", sc.seed},
+                                 {"sample_min", sorted.front()},
+                                 {"sample_median", sorted[sorted.size() / 2]},
+                                 {"sample_max", sorted.back()}};
+  }
   s["stress"]["sigma_max"] = {{"value", d.sigma_max.value},
                               {"position", position(d.sigma_max.position)},
                               {"time", d.sigma_max.time}};

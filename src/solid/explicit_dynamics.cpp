@@ -120,7 +120,7 @@ void element_loop(SolidModel::Impl& m, double dt) {
   const double lam0 = m.material.lambda0(), mu0 = m.material.mu0();
   const bool damage = m.material.damage.enabled && dt > 0.0;
   const bool scattered = !m.strength.empty(); // physics.md 6.5: a threshold per element
-  const double threshold = !damage    ? std::numeric_limits<double>::infinity()
+  const double threshold = !damage     ? std::numeric_limits<double>::infinity()
                            : scattered ? m.strength_min
                                        : m.material.damage.sigma_star;
   const auto& bv = m.options.bulk_viscosity;

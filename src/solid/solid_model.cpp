@@ -424,7 +424,9 @@ std::span<const double> SolidModel::velocities() const {
 std::span<const double> SolidModel::nodal_masses() const {
   return impl_->mass;
 }
-std::span<const double> SolidModel::strengths() const { return impl_->strength; }
+std::span<const double> SolidModel::strengths() const {
+  return impl_->strength;
+}
 
 std::span<const ElasticDamageMaterial::State> SolidModel::states() const {
   return impl_->states;

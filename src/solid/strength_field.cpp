@@ -21,7 +21,9 @@ constexpr std::uint64_t mix(std::uint64_t z) {
 }
 
 /// A uniform number in (0, 1) from 53 bits of the hash.
-double open_unit(std::uint64_t h) { return (static_cast<double>(h >> 11) + 0.5) * 0x1.0p-53; }
+double open_unit(std::uint64_t h) {
+  return (static_cast<double>(h >> 11) + 0.5) * 0x1.0p-53;
+}
 
 std::uint64_t lattice_key(std::int64_t i, std::int64_t j, std::int64_t k) {
   return mix(mix(mix(static_cast<std::uint64_t>(i)) ^ static_cast<std::uint64_t>(j)) ^
@@ -35,7 +37,9 @@ std::uint64_t position_key(const Vec3& x) {
                      std::bit_cast<std::int64_t>(x[2]));
 }
 
-double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::numbers::sqrt2); }
+double normal_cdf(double z) {
+  return 0.5 * std::erfc(-z / std::numbers::sqrt2);
+}
 
 } // namespace
 
@@ -74,9 +78,8 @@ double CorrelatedNormalField::at(const Vec3& x) const {
   for (int d = 0; d < dims_; ++d) {
     lo[d] = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::ceil((x[d] - reach_) / a_)) -
                                           origin_[d]);
-    hi[d] = std::min<std::int64_t>(extent_[d] - 1,
-                                   static_cast<std::int64_t>(std::floor((x[d] + reach_) / a_)) -
-                                       origin_[d]);
+    hi[d] = std::min<std::int64_t>(
+        extent_[d] - 1, static_cast<std::int64_t>(std::floor((x[d] + reach_) / a_)) - origin_[d]);
   }
   double sum = 0.0, sum_w2 = 0.0;
   for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
@@ -108,8 +111,8 @@ std::vector<double> element_strengths(std::span<const Vec3> centroids, int dims,
   const auto ne = static_cast<std::ptrdiff_t>(centroids.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t e = 0; e < ne; ++e) {
-    const double z = field ? field->at(centroids[e])
-                           : hashed_normal(scatter.seed, position_key(centroids[e]));
+    const double z =
+        field ? field->at(centroids[e]) : hashed_normal(scatter.seed, position_key(centroids[e]));
     // The normal CDF maps z to (0, 1); clamp away from 0 and 1 where erfc underflows.
     const double u = std::clamp(normal_cdf(z), 0x1.0p-53, 1.0 - 0x1.0p-53);
     out[e] = weibull_quantile(median, scatter.modulus, u);

@@ -50,7 +50,7 @@ private:
 
 /// Per-element sigma_star (Pa) at the element centroids: Weibull(median, m) through the normal
 /// CDF of the correlated field (lc > 0) or of an independent draw per element (lc = 0).
-std::vector<double> element_strengths(std::span<const Vec3> centroids, int dims,
-                                      double median, const StrengthScatter& scatter);
+std::vector<double> element_strengths(std::span<const Vec3> centroids, int dims, double median,
+                                      const StrengthScatter& scatter);
 
 } // namespace shockfrac::solid

@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case.hpp"
+#include "study/ensemble.hpp"
 #include "study/process_pool.hpp"
 
 #include <algorithm>
@@ -55,6 +56,12 @@ void write_csv(const StudyOptions& options, const StudyReport& report) {
       for (const auto& [key, value] : r.point.values) out << ',' << csv_cell(value);
       for (const auto& c : summary_columns()) out << ',' << csv_value(summary_value(r.summary, c));
       out << ',' << csv_cell(r.message) << '\n';
+    }
+    for (const auto& e : ensemble_rows(options, report)) { // physics.md 6.5: over the seeds
+      out << e.statistic << ",ensemble";
+      for (const auto& value : e.values) out << ',' << csv_cell(value);
+      for (const auto& v : e.column) out << ',' << (v ? fmt::format("{:.10g}", *v) : "");
+      out << ',' << fmt::format("{} specimens", e.members) << '\n';
     }
   });
 }

@@ -23,13 +23,15 @@ bool contains(const std::string& text, const std::string& part) {
 }
 
 const std::string coupled = "geometry: axisymmetric\nshock: {}\n";
-const std::string weibull = coupled + "solid: {damage: {sigma_star: {distribution: weibull, median: 15 MPa, "
+const std::string weibull = coupled +
+                            "solid: {damage: {sigma_star: {distribution: weibull, median: 15 MPa, "
                             "modulus: 8, correlation_length: 0.2 mm, seed: 42}}}\n";
 
 } // namespace
 
 TEST(CaseStrength, AScalarThresholdIsUniformAndAMapIsWeibull) {
-  const io::CaseOptions uniform = io::parse_case(coupled + "solid: {damage: {sigma_star: 12 MPa}}\n", "c");
+  const io::CaseOptions uniform =
+      io::parse_case(coupled + "solid: {damage: {sigma_star: 12 MPa}}\n", "c");
   EXPECT_FALSE(uniform.solid->damage.scatter.scattered());
   EXPECT_EQ(uniform.solid->damage.sigma_star, 12e6);
   const io::CaseOptions c = io::parse_case(weibull, "case.yaml");
@@ -62,8 +64,7 @@ TEST(CaseStrength, BadSpecimensAreRefusedWithKeyAndValue) {
   EXPECT_TRUE(contains(seed, "1.5")) << seed;
   const std::string negative = error_of("solid: {damage: {sigma_star: {seed: -1}}}\n");
   EXPECT_TRUE(contains(negative, "expected a whole number")) << negative;
-  const std::string lc =
-      error_of("solid: {damage: {sigma_star: {correlation_length: -1 mm}}}\n");
+  const std::string lc = error_of("solid: {damage: {sigma_star: {correlation_length: -1 mm}}}\n");
   EXPECT_TRUE(contains(lc, "solid.damage.sigma_star.correlation_length")) << lc;
   const std::string typo = error_of("solid: {damage: {sigma_star: {medain: 10 MPa}}}\n");
   EXPECT_TRUE(contains(typo, "did you mean 'median'?")) << typo;

@@ -41,8 +41,7 @@ TEST(StrengthField, WeibullQuantileHasTheMedianAndTheModulus) {
   const double x1 = weibull_quantile(median, modulus, 0.1), x2 = weibull_quantile(median, 4, 0.9);
   EXPECT_NEAR(std::log(-std::log(0.9)), modulus * std::log(x1 / median) + std::log(std::log(2.0)),
               1e-12);
-  EXPECT_NEAR(std::log(-std::log(0.1)), 4 * std::log(x2 / median) + std::log(std::log(2.0)),
-              1e-12);
+  EXPECT_NEAR(std::log(-std::log(0.1)), 4 * std::log(x2 / median) + std::log(std::log(2.0)), 1e-12);
 }
 
 TEST(StrengthField, IndependentSampleRecoversMedianAndModulusWithinSamplingError) {
@@ -83,7 +82,8 @@ TEST(StrengthField, CorrelatedFieldIsStandardNormalWithItsCorrelationLength) {
             sa += za, sb += zb, saa += za * za, sbb += zb * zb, sab += za * zb, ++n;
           }
       const double var_a = saa / n - (sa / n) * (sa / n);
-      const double rho = (sab / n - sa / n * sb / n) / std::sqrt(var_a * (sbb / n - sb / n * sb / n));
+      const double rho =
+          (sab / n - sa / n * sb / n) / std::sqrt(var_a * (sbb / n - sb / n * sb / n));
       const double expected = std::exp(-r * r / (lc * lc));
       // Standard errors: variance sqrt(2 / n), correlation (1 - rho^2) / sqrt(n).
       EXPECT_NEAR(var_a, 1.0, 4.0 * std::sqrt(2.0 / n)) << dims << "d";
@@ -111,8 +111,9 @@ TEST(StrengthField, SameFieldForAnyThreadCountAndAnyBox) {
 }
 
 TEST(StrengthField, EachElementDamagesAtItsOwnThreshold) {
-  // A bar under uniform tension 18 MPa (about the median): one step of dt gives each element D = dt rate(25 MPa,
-  // sigma_star_e) away from its free ends, with a local and a nonlocal (the average of a uniform stress is uniform) law.
+  // A bar under uniform tension 18 MPa (about the median): one step of dt gives each element D = dt
+  // rate(25 MPa, sigma_star_e) away from its free ends, with a local and a nonlocal (the average of
+  // a uniform stress is uniform) law.
   for (auto reg : {Regularization::local, Regularization::nonlocal}) {
     SolidOptions o;
     o.damage.regularization.type = reg;
