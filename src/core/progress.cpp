@@ -7,8 +7,9 @@
 
 namespace shockfrac::core {
 
-Progress::Progress(double end, Mode mode, std::FILE* out)
-    : end_(end), mode_(mode), out_(out), start_(std::chrono::steady_clock::now()) {
+Progress::Progress(double end, Mode mode, std::FILE* out, std::string label)
+    : end_(end), label_(label.empty() ? label : label + ": "), mode_(mode), out_(out),
+      start_(std::chrono::steady_clock::now()) {
   if (mode_ == Mode::automatic) mode_ = isatty(fileno(out_)) ? Mode::terminal : Mode::plain;
 }
 
@@ -26,9 +27,11 @@ std::string Progress::line(double t, long steps) const {
   const double wall = elapsed();
   const double fraction = end_ > 0 ? t / end_ : 1.0;
   std::string eta = fraction > 1e-6 ? format_duration(wall * (1 - fraction) / fraction) : "?";
-  return fmt::format(
-      "t = {:.4g} us / {:.4g} us ({:3.0f} %), step {}, {:.0f} steps/s, elapsed {}, ETA {}", t * 1e6,
-      end_ * 1e6, 100 * fraction, steps, wall > 0 ? steps / wall : 0.0, format_duration(wall), eta);
+  return label_ +
+         fmt::format(
+             "t = {:.4g} us / {:.4g} us ({:3.0f} %), step {}, {:.0f} steps/s, elapsed {}, ETA {}",
+             t * 1e6, end_ * 1e6, 100 * fraction, steps, wall > 0 ? steps / wall : 0.0,
+             format_duration(wall), eta);
 }
 
 void Progress::update(double t, long steps) {

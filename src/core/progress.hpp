@@ -11,7 +11,9 @@ class Progress {
 public:
   enum class Mode { automatic, terminal, plain, quiet };
   /// `end` in the simulation's time unit (s); writes to `out` (stderr by default).
-  Progress(double end, Mode mode = Mode::automatic, std::FILE* out = stderr);
+  /// `label` starts every line ("shot 2/5").
+  Progress(double end, Mode mode = Mode::automatic, std::FILE* out = stderr,
+           std::string label = "");
 
   /// Reports simulated time t after `steps` steps (rate-limited internally).
   void update(double t, long steps);
@@ -26,6 +28,7 @@ private:
   double elapsed() const;
 
   double end_;
+  std::string label_;
   Mode mode_;
   std::FILE* out_;
   std::chrono::steady_clock::time_point start_;

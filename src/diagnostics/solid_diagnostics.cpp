@@ -107,7 +107,7 @@ double fracture_area(const solid::SolidModel& model) {
 FractureSummary fracture_summary(const solid::SolidModel& model) {
   FractureSummary s;
   const auto events = model.erosion_events();
-  s.eroded = events.size();
+  s.eroded = model.eroded_count(); // with those of earlier shots
   s.occurred = !events.empty();
   const auto states = model.states();
   for (std::size_t e = 0; e < states.size(); ++e)

@@ -499,6 +499,16 @@ CaseOptions read_case(MapReader top, const std::filesystem::path& base_dir) {
                   fmt::format("got {}, expected 1 (only closed pockets stay inactive) to 8 cells",
                               c.coupling.min_gap_cells));
   coupling.refuse_unknown_keys();
+  MapReader shots = top.map("shots");
+  c.shots.count = shots.integer("count", c.shots.count);
+  if (c.shots.count < 1)
+    shots.fail("count", fmt::format("got {}, expected at least 1 shot", c.shots.count));
+  if (c.shots.count > 1 && !c.solid)
+    shots.fail("count", fmt::format("{} shots need a solid body: the damage is what a shot "
+                                    "leaves for the next",
+                                    c.shots.count));
+  c.shots.stop_at_fracture = shots.boolean("stop_at_fracture", c.shots.stop_at_fracture);
+  shots.refuse_unknown_keys();
   c.output = read_output(top.map("output"), c.name, dimensions(c.geometry));
   top.refuse_unknown_keys();
   return c;

@@ -45,6 +45,12 @@ struct CouplingOptions {
   int min_gap_cells = 4;           // fluid gaps (opened cracks) narrower than this stay inactive
 };
 
+/// Many shots (physics.md 6.4): identical shots, the damage carried from one to the next.
+struct ShotOptions {
+  int count = 1;                 // shots in the sequence
+  bool stop_at_fracture = false; // end the sequence after the first shot that erodes an element
+};
+
 struct CaseOptions {
   std::string name = "case";
   Geometry geometry = Geometry::axisymmetric;
@@ -54,6 +60,7 @@ struct CaseOptions {
   std::optional<solid::SolidOptions> solid; // none: a fluid-only run
   std::optional<fluid::ShockOptions> shock; // none: no incident wave
   CouplingOptions coupling{};
+  ShotOptions shots{};
   OutputOptions output{};
 };
 

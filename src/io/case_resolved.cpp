@@ -211,6 +211,8 @@ std::string resolved_case_yaml(const CaseOptions& c) {
     root["coupling"]["research_fraction"] = exact(c.coupling.research_fraction);
     root["coupling"]["min_gap_cells"] = c.coupling.min_gap_cells;
   }
+  root["shots"]["count"] = c.shots.count;
+  root["shots"]["stop_at_fracture"] = c.shots.stop_at_fracture;
   root["output"] = output_node(c.output);
   YAML::Emitter out;
   out << root;

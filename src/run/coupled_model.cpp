@@ -22,9 +22,8 @@ coupling::StaggeredOptions staggered_options(const io::CouplingOptions& c) {
 
 } // namespace
 
-CoupledModel::CoupledModel(const io::CaseOptions& options)
-    : options_(options), fluid_(options.fluid, options.shock),
-      solid_(*options.solid, options.geometry),
+CoupledModel::CoupledModel(const io::CaseOptions& options, const solid::DamageHistory* carried)
+    : options_(options), fluid_(options.fluid, options.shock), solid_(make_solid(options, carried)),
       integrator_(fluid_, solid_, staggered_options(options.coupling)),
       fluid_initial_(diagnostics::fluid_energy(fluid_)),
       outflow_rate_(diagnostics::far_field_outflow(fluid_)) {

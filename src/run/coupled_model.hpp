@@ -15,7 +15,9 @@ namespace shockfrac::run {
 
 class CoupledModel : public PhysicsModel {
 public:
-  explicit CoupledModel(const io::CaseOptions& options);
+  /// `carried`: the damage of the previous shot (physics.md 6.4), or null.
+  explicit CoupledModel(const io::CaseOptions& options,
+                        const solid::DamageHistory* carried = nullptr);
 
   double time() const override { return integrator_.time(); }
   double stable_dt() const override { return integrator_.stable_dt(); }
@@ -30,6 +32,9 @@ public:
   double solid_element_steps() const override { return element_steps_; }
   TimeShares time_shares() const override;
   std::vector<Notice> take_notices() override { return std::exchange(notices_, {}); }
+  std::optional<solid::DamageHistory> damage_history() const override {
+    return solid_.damage_history();
+  }
 
 private:
   void watch_cavitation(bool hit_before);

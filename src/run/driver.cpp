@@ -13,8 +13,10 @@
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
+#include <functional>
 #include <map>
 #include <omp.h>
+#include <optional>
 #include <ostream>
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_sinks.h>
@@ -66,12 +68,18 @@ std::shared_ptr<spdlog::logger> make_logger(const fs::path& dir, bool echo) {
   return logger;
 }
 
+/// history.csv: t, dt and the model's columns; a shot sequence adds the shot first (the time axis
+/// restarts within each shot, physics.md 6.4).
 class History {
 public:
-  explicit History(std::vector<std::string> model_columns) : columns_{"t", "dt"} {
+  History(std::vector<std::string> model_columns, bool shots) : shots_(shots) {
+    if (shots_) columns_.push_back("shot");
+    columns_.insert(columns_.end(), {"t", "dt"});
     columns_.insert(columns_.end(), model_columns.begin(), model_columns.end());
   }
+  void set_shot(int shot) { shot_ = shot; }
   void add(double t, double dt, const std::vector<double>& values) {
+    if (shots_) rows_.push_back(shot_);
     rows_.push_back(t);
     rows_.push_back(dt);
     rows_.insert(rows_.end(), values.begin(), values.end());
@@ -89,39 +97,43 @@ public:
   }
 
 private:
+  bool shots_;
+  int shot_ = 1;
   std::vector<std::string> columns_;
   std::vector<double> rows_;
 };
 
-} // namespace
+/// What a run writes into its folder, shared by the shots of a sequence.
+struct RunOutputs {
+  fs::path dir;
+  std::shared_ptr<spdlog::logger> log;
+  double output_seconds = 0;
+};
 
-RunResult run_model(const io::CaseOptions& options, PhysicsModel& model,
-                    const RunControl& control) {
-  const auto wall_start = Clock::now();
-  RunResult result;
-  result.dir = control.out_dir.empty() ? fs::path(options.output.dir) : control.out_dir;
-  prepare_output_dir(result.dir, control.overwrite);
-  auto log = make_logger(result.dir, control.echo_log);
-  io::write_text_atomically(result.dir / "case.resolved.yaml", io::resolved_case_yaml(options));
-  log->info("shockfrac {}: case '{}' ({}), output in {}", SHOCKFRAC_VERSION, options.name,
-            to_string(options.geometry), result.dir.string());
-  for (const auto& w : case_warnings(options)) log->warn("warning: {}", w);
+struct ShotOutcome {
+  bool completed = true;
+  std::string message;
+  long steps = 0;
+};
 
+/// The time loop of one shot (the whole run when there is one): steps `model` to time.end with
+/// its snapshots into `fields`, its probes into `probes` and its rows into `history`.
+ShotOutcome run_shot(const io::CaseOptions& options, PhysicsModel& model, const RunControl& control,
+                     RunOutputs& out, const fs::path& fields, const fs::path& probe_dir,
+                     History& history, const std::string& label) {
   const double end = options.time.end;
   OutputSchedule snapshots(options.output.every, options.output.at, end, true);
   OutputSchedule history_schedule(options.output.history_every, {}, end, true);
   std::vector<ProbeRecorder> probes;
   for (const auto& p : options.output.probes) probes.emplace_back(p, end);
-  History history(model.history_columns());
   std::map<std::string, io::PvdCollection> collections;
-  double output_seconds = 0;
   int snapshot_index = 0;
-  long steps = 0;
+  ShotOutcome shot;
   double last_dt = 0;
 
   auto write_tables = [&] {
-    history.write(result.dir / "history.csv");
-    for (const auto& p : probes) p.write(result.dir / "probes");
+    history.write(out.dir / "history.csv");
+    for (const auto& p : probes) p.write(probe_dir);
   };
   auto do_outputs = [&] {
     const auto start = Clock::now();
@@ -129,21 +141,19 @@ RunResult run_model(const io::CaseOptions& options, PhysicsModel& model,
     if (options.output.history_every <= 0 || history_schedule.due(model.time()))
       history.add(model.time(), last_dt, model.history_values());
     if (snapshots.due(model.time())) {
-      for (const auto& written : model.write_fields(result.dir / "fields", snapshot_index)) {
-        auto it = collections
-                      .try_emplace(written.collection,
-                                   result.dir / "fields" / (written.collection + ".pvd"))
-                      .first;
+      for (const auto& written : model.write_fields(fields, snapshot_index)) {
+        auto it =
+            collections.try_emplace(written.collection, fields / (written.collection + ".pvd"))
+                .first;
         it->second.add(model.time(), written.file);
       }
       ++snapshot_index;
       write_tables();
     }
-    output_seconds += seconds_since(start);
+    out.output_seconds += seconds_since(start);
   };
 
-  core::Progress progress(end, control.progress);
-  result.completed = true;
+  core::Progress progress(end, control.progress, stderr, label);
   try {
     do_outputs();
     while (model.time() < end * (1 - schedule_tolerance)) {
@@ -164,56 +174,184 @@ RunResult run_model(const io::CaseOptions& options, PhysicsModel& model,
       model.advance(dt);
       for (const Notice& n : model.take_notices()) {
         if (n.warning)
-          log->warn("{}", n.text);
+          out.log->warn("{}", n.text);
         else
-          log->info("{}", n.text);
+          out.log->info("{}", n.text);
       }
       last_dt = dt;
-      ++steps;
+      ++shot.steps;
       do_outputs();
-      progress.update(model.time(), steps);
+      progress.update(model.time(), shot.steps);
     }
   } catch (const NumericalError& e) {
-    result.completed = false;
-    result.message = e.what();
-    log->error("run stopped: {}", e.what());
-    log->error("the outputs written up to t = {} s are kept", model.time());
+    shot.completed = false;
+    shot.message = e.what();
+    out.log->error("run stopped: {}", e.what());
+    out.log->error("the outputs written up to t = {} s are kept", model.time());
   }
-  progress.finish(model.time(), steps);
+  progress.finish(model.time(), shot.steps);
   write_tables();
+  return shot;
+}
 
+RunOutputs open_outputs(const io::CaseOptions& options, const RunControl& control) {
+  RunOutputs out;
+  out.dir = control.out_dir.empty() ? fs::path(options.output.dir) : control.out_dir;
+  prepare_output_dir(out.dir, control.overwrite);
+  out.log = make_logger(out.dir, control.echo_log);
+  io::write_text_atomically(out.dir / "case.resolved.yaml", io::resolved_case_yaml(options));
+  out.log->info("shockfrac {}: case '{}' ({}), output in {}", SHOCKFRAC_VERSION, options.name,
+                to_string(options.geometry), out.dir.string());
+  for (const auto& w : case_warnings(options)) out.log->warn("warning: {}", w);
+  return out;
+}
+
+/// The summary's common blocks, the model's, and the performance block; written last.
+void finish_summary(const io::CaseOptions& options, const PhysicsModel& model, RunResult& result,
+                    const RunOutputs& out, long steps, Clock::time_point wall_start,
+                    const TimeShares& shares, double cell_stages, double element_steps,
+                    const std::function<void(nlohmann::json&)>& add) {
   nlohmann::json& s = result.summary;
   s["case"] = options.name;
   s["geometry"] = std::string(to_string(options.geometry));
   s["shockfrac_version"] = SHOCKFRAC_VERSION;
   s["status"] = result.completed ? "completed" : "failed";
   if (!result.completed) s["error"] = result.message;
-  s["time"] = {{"end", end}, {"reached", model.time()}, {"steps", steps}};
+  s["time"] = {{"end", options.time.end}, {"reached", model.time()}, {"steps", steps}};
   model.summarize(s);
+  if (add) add(s);
 
   const double wall = seconds_since(wall_start);
   const int threads = omp_get_max_threads();
-  const TimeShares shares = model.time_shares();
   nlohmann::json perf = {
       {"wall_s", wall}, {"threads", threads}, {"peak_rss_mb", peak_rss_mb()}, {"steps", steps}};
-  if (model.fluid_cell_stages() > 0)
-    perf["ns_per_cell_stage"] = shares.fluid * threads * 1e9 / model.fluid_cell_stages();
-  if (model.solid_element_steps() > 0)
-    perf["ns_per_element_step"] = shares.solid * threads * 1e9 / model.solid_element_steps();
+  if (cell_stages > 0) perf["ns_per_cell_stage"] = shares.fluid * threads * 1e9 / cell_stages;
+  if (element_steps > 0) perf["ns_per_element_step"] = shares.solid * threads * 1e9 / element_steps;
   const double total = std::max(wall, 1e-300);
   perf["share"] = {{"fluid", shares.fluid / total},
                    {"solid", shares.solid / total},
                    {"intersector", shares.intersector / total},
                    {"load_transfer", shares.load_transfer / total},
-                   {"output", output_seconds / total}};
+                   {"output", out.output_seconds / total}};
   s["performance"] = perf;
   io::write_text_atomically(result.dir / "summary.json", s.dump(2) + "\n");
-  log->info("{} after {} steps, t = {} s, wall {}", result.completed ? "completed" : "FAILED",
-            steps, model.time(), core::Progress::format_duration(wall));
+  out.log->info("{} after {} steps, t = {} s, wall {}", result.completed ? "completed" : "FAILED",
+                steps, model.time(), core::Progress::format_duration(wall));
+}
+
+/// One shot's entry of summary.shots (physics.md 6.4), from that shot's model summary.
+nlohmann::json shot_entry(int shot, const ShotOutcome& outcome, const nlohmann::json& s) {
+  const auto& f = s["fracture"];
+  return {{"shot", shot},
+          {"status", outcome.completed ? "completed" : "failed"},
+          {"steps", outcome.steps},
+          {"D_avg", s["damage"]["D_avg"]},
+          {"D_max", s["damage"]["D_max"]},
+          {"eroded", f["eroded"]}, // so far, with the earlier shots
+          {"fracture",
+           {{"occurred", f["occurred"]},
+            {"first_time", f["first_time"]},
+            {"first_position", f["first_position"]},
+            {"location_x", f["location_x"]}}},
+          {"largest_crack", f["largest_crack"]},
+          {"sigma_max", s["stress"]["sigma_max"]},
+          {"W_in", s["energy"]["W_in"]}};
+}
+
+/// A sequence of identical shots (physics.md 6.4): each a fresh model (new incident wave, solid
+/// at rest) that inherits the damage and the erosion of the one before.
+RunResult run_shots(const io::CaseOptions& options, const RunControl& control) {
+  const auto wall_start = Clock::now();
+  RunResult result;
+  RunOutputs out = open_outputs(options, control);
+  result.dir = out.dir;
+  const int count = options.shots.count;
+  std::unique_ptr<PhysicsModel> model = make_model(options);
+  std::optional<solid::DamageHistory> carried;
+  History history(model->history_columns(), true);
+  nlohmann::json shots = nlohmann::json::array(), first_fracture;
+  std::vector<double> d_avg, eroded;
+  long steps = 0;
+  TimeShares shares;
+  double cell_stages = 0, element_steps = 0;
+  std::optional<int> first_shot;
+  result.completed = true;
+  for (int k = 1; k <= count; ++k) {
+    if (k > 1) {
+      model.reset(); // one shot's memory at a time
+      model = make_model(options, &*carried);
+    }
+    out.log->info("shot {} of {}", k, count);
+    history.set_shot(k);
+    const std::string tag = fmt::format("shot_{:02d}", k);
+    fs::create_directories(out.dir / "fields" / tag);
+    fs::create_directories(out.dir / "probes" / tag);
+    const ShotOutcome shot =
+        run_shot(options, *model, control, out, out.dir / "fields" / tag, out.dir / "probes" / tag,
+                 history, fmt::format("shot {}/{}", k, count));
+    steps += shot.steps;
+    const TimeShares t = model->time_shares();
+    shares.fluid += t.fluid, shares.solid += t.solid, shares.intersector += t.intersector,
+        shares.load_transfer += t.load_transfer;
+    cell_stages += model->fluid_cell_stages(), element_steps += model->solid_element_steps();
+    nlohmann::json s;
+    model->summarize(s);
+    shots.push_back(shot_entry(k, shot, s));
+    d_avg.push_back(s["damage"]["D_avg"].get<double>());
+    eroded.push_back(s["fracture"]["eroded"].get<double>());
+    if (!first_shot && s["fracture"]["occurred"].get<bool>()) {
+      first_shot = k;
+      first_fracture = s;
+    }
+    if (!shot.completed) {
+      result.completed = false;
+      result.message = fmt::format("shot {}: {}", k, shot.message);
+      break;
+    }
+    if (first_shot && options.shots.stop_at_fracture) {
+      out.log->info("shot {} fractured the body: the sequence stops (shots.stop_at_fracture)", k);
+      break;
+    }
+    carried = model->damage_history();
+  }
+  const int done = static_cast<int>(shots.size());
+  finish_summary(
+      options, *model, result, out, steps, wall_start, shares, cell_stages, element_steps,
+      [&](nlohmann::json& s) {
+        s["shots"] = shots;
+        s["time"]["shots"] = done;
+        s["damage"]["D_avg_after_shot"] = d_avg;
+        auto& f = s["fracture"];
+        f["eroded_after_shot"] = eroded;
+        f["occurred"] = first_shot.has_value();
+        f["first_shot"] = first_shot ? nlohmann::json(*first_shot) : nlohmann::json();
+        // The sequence's first fracture is that of the first shot that eroded.
+        for (const char* key : {"first_time", "first_position", "location_x", "critical_zone"})
+          f[key] = first_shot ? first_fracture["fracture"][key] : nlohmann::json();
+      });
+  return result;
+}
+
+} // namespace
+
+RunResult run_model(const io::CaseOptions& options, PhysicsModel& model,
+                    const RunControl& control) {
+  const auto wall_start = Clock::now();
+  RunResult result;
+  RunOutputs out = open_outputs(options, control);
+  result.dir = out.dir;
+  History history(model.history_columns(), false);
+  const ShotOutcome shot =
+      run_shot(options, model, control, out, out.dir / "fields", out.dir / "probes", history, "");
+  result.completed = shot.completed;
+  result.message = shot.message;
+  finish_summary(options, model, result, out, shot.steps, wall_start, model.time_shares(),
+                 model.fluid_cell_stages(), model.solid_element_steps(), nullptr);
   return result;
 }
 
 RunResult run_case(const io::CaseOptions& options, const RunControl& control) {
+  if (options.shots.count > 1) return run_shots(options, control);
   auto model = make_model(options);
   return run_model(options, *model, control);
 }

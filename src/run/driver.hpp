@@ -28,7 +28,9 @@ struct RunResult {
 };
 
 /// Builds the model a case asks for (fluid only, solid only, or coupled).
-std::unique_ptr<PhysicsModel> make_model(const io::CaseOptions& options);
+/// `carried`: the damage of the previous shot of a sequence (physics.md 6.4), or null.
+std::unique_ptr<PhysicsModel> make_model(const io::CaseOptions& options,
+                                         const solid::DamageHistory* carried = nullptr);
 
 /// Runs `model` to options.time.end, writing every output. Throws InputError for a bad output
 /// folder; a NumericalError during the run ends it with completed = false and the outputs kept.

@@ -9,10 +9,11 @@
 
 namespace shockfrac::run {
 
-std::unique_ptr<PhysicsModel> make_model(const io::CaseOptions& options) {
+std::unique_ptr<PhysicsModel> make_model(const io::CaseOptions& options,
+                                         const solid::DamageHistory* carried) {
   if (options.has_fluid && !options.solid) return std::make_unique<FluidModel>(options);
-  if (!options.has_fluid && options.solid) return std::make_unique<SolidModel>(options);
-  if (options.has_fluid && options.solid) return std::make_unique<CoupledModel>(options);
+  if (!options.has_fluid && options.solid) return std::make_unique<SolidModel>(options, carried);
+  if (options.has_fluid && options.solid) return std::make_unique<CoupledModel>(options, carried);
   throw InputError(
       fmt::format("case '{}': nothing to simulate (no fluid and no solid)", options.name));
 }

@@ -2,9 +2,12 @@
 // sample it, write its fields, summarise it. Adapters in src/run/*_model.cpp implement it.
 #pragma once
 
+#include "solid/solid_model.hpp"
+
 #include <array>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -56,6 +59,9 @@ public:
   virtual double fluid_cell_stages() const { return 0; }
   virtual double solid_element_steps() const { return 0; }
   virtual TimeShares time_shares() const { return {}; }
+  /// Many shots (physics.md 6.4): the damage the body carries into the next shot (none without
+  /// a solid).
+  virtual std::optional<solid::DamageHistory> damage_history() const { return std::nullopt; }
   /// The notices raised since the last call (the driver logs them after every step).
   virtual std::vector<Notice> take_notices() { return {}; }
 };

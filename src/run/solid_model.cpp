@@ -155,8 +155,14 @@ void summarize_solid(const solid::SolidModel& model, nlohmann::json& s) {
   energy["efficiency"] = e.W_in > 0 ? f.area * model.options().surface_energy / e.W_in : 0.0;
 }
 
-SolidModel::SolidModel(const io::CaseOptions& options)
-    : model_(*options.solid, options.geometry),
+solid::SolidModel make_solid(const io::CaseOptions& options, const solid::DamageHistory* carried) {
+  solid::SolidModel model(*options.solid, options.geometry);
+  if (carried) model.inherit_damage(*carried);
+  return model;
+}
+
+SolidModel::SolidModel(const io::CaseOptions& options, const solid::DamageHistory* carried)
+    : model_(make_solid(options, carried)),
       load_(waveform::make_waveform(options.solid->load.waveform)),
       faces_(options.solid->load.faces) {}
 

@@ -21,12 +21,17 @@ WrittenField write_solid_fields(const solid::SolidModel& model, const std::files
 std::vector<std::string> solid_history_columns();
 std::vector<double> solid_history_values(const solid::SolidModel& model);
 
+/// The solid of a case, with the damage of the previous shot when one is carried.
+solid::SolidModel make_solid(const io::CaseOptions& options, const solid::DamageHistory* carried);
+
 /// The summary's solid, damage, stress and fracture blocks (design.md 5).
 void summarize_solid(const solid::SolidModel& model, nlohmann::json& summary);
 
 class SolidModel : public PhysicsModel {
 public:
-  explicit SolidModel(const io::CaseOptions& options);
+  /// `carried`: the damage of the previous shot (physics.md 6.4), or null.
+  explicit SolidModel(const io::CaseOptions& options,
+                      const solid::DamageHistory* carried = nullptr);
 
   double time() const override { return model_.time(); }
   double stable_dt() const override { return model_.stable_dt(); }
@@ -43,6 +48,9 @@ public:
   void summarize(nlohmann::json& summary) const override;
   double solid_element_steps() const override { return element_steps_; }
   TimeShares time_shares() const override { return {0, solid_seconds_, 0, 0}; }
+  std::optional<solid::DamageHistory> damage_history() const override {
+    return model_.damage_history();
+  }
 
 private:
   solid::SolidModel model_;

@@ -397,19 +397,27 @@ void SolidModel::Impl::remove_elements(std::vector<std::uint32_t> eroded) {
       ev.mass_removed += dm;
       for (int c = 0; c < nc; ++c) ev.momentum_removed[c] += dm * v[n * nc + c];
       for (int c = 0; c < nc; ++c) ledger.eroded_new += 0.5 * dm * v[n * nc + c] * v[n * nc + c];
-      if (--intact[n] == 0) {
-        mass[n] = 0.0;
-        for (int c = 0; c < nc; ++c) inv_mass[n * nc + c] = 0.0, v[n * nc + c] = 0.0;
-      } else {
-        mass[n] -= dm;
-        for (int c = 0; c < nc; ++c)
-          if (inv_mass[n * nc + c] != 0.0) inv_mass[n * nc + c] = 1.0 / mass[n];
-      }
     }
+    detach(e);
     events.push_back(ev);
-    if (nonlocal) nonlocal->remove(e);
   }
   rebuild_surface();
+}
+
+void SolidModel::Impl::detach(std::uint32_t e) {
+  const int npe = nodes_per_element(mesh.type);
+  for (int a = 0; a < npe; ++a) {
+    const auto n = mesh.node(e, a);
+    if (--intact[n] == 0) {
+      mass[n] = 0.0;
+      for (int c = 0; c < nc; ++c) inv_mass[n * nc + c] = 0.0, v[n * nc + c] = 0.0;
+    } else {
+      mass[n] -= element_mass[e * npe + a];
+      for (int c = 0; c < nc; ++c)
+        if (inv_mass[n * nc + c] != 0.0) inv_mass[n * nc + c] = 1.0 / mass[n];
+    }
+  }
+  if (nonlocal) nonlocal->remove(e);
 }
 
 StepReport SolidModel::step(double dt) {
@@ -468,6 +476,42 @@ void SolidModel::fail(std::span<const std::uint32_t> elements) {
     auto& st = m.states[e];
     if (!st.eroded) st.D = std::max(st.D, m.material.damage.D_c); // the next step releases it
   }
+}
+
+} // namespace shockfrac::solid
+
+namespace shockfrac::solid {
+
+DamageHistory SolidModel::damage_history() const {
+  const auto& m = *impl_;
+  DamageHistory h;
+  h.D.resize(m.states.size());
+  h.removed.resize(m.states.size());
+  for (std::size_t e = 0; e < m.states.size(); ++e) {
+    h.D[e] = m.states[e].D;
+    h.removed[e] = m.states[e].eroded || m.material.failed(m.states[e]);
+  }
+  return h;
+}
+
+void SolidModel::inherit_damage(const DamageHistory& h) {
+  auto& m = *impl_;
+  if (m.steps > 0)
+    throw InputError("solid: damage can be inherited only before the first step (a new shot)");
+  if (h.D.size() != m.states.size() || h.removed.size() != m.states.size())
+    throw InputError(fmt::format("solid: the inherited damage has {} elements, the mesh {}",
+                                 h.D.size(), m.states.size()));
+  for (std::size_t e = 0; e < m.states.size(); ++e) {
+    auto& st = m.states[e];
+    st.D = h.D[e];
+    if (h.removed[e]) {
+      st.eroded = true;
+      m.detach(static_cast<std::uint32_t>(e));
+      ++m.inherited_removed;
+    }
+    if (!m.stiffness_k.empty()) m.stiffness_k[e] = m.material.stiffness_factor(st);
+  }
+  m.rebuild_surface();
 }
 
 } // namespace shockfrac::solid

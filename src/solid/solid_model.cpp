@@ -438,7 +438,7 @@ const std::optional<CriticalZone>& SolidModel::first_critical_zone() const {
   return impl_->critical_zone;
 }
 std::size_t SolidModel::eroded_count() const {
-  return impl_->events.size();
+  return impl_->inherited_removed + impl_->events.size();
 }
 double SolidModel::body_factor() const {
   return geometry() == Geometry::three_d ? 4.0 : 1.0;

@@ -56,6 +56,13 @@ struct EnergyBalance {
   double residual() const { return W_in + E_0 - (E_k + E_s + E_d + E_er + E_q); }
 };
 
+/// The damage one shot leaves for the next (physics.md 6.4): D per element and which elements
+/// are gone (eroded, or failed and still releasing: at rest both are removed).
+struct DamageHistory {
+  std::vector<double> D;
+  std::vector<std::uint8_t> removed;
+};
+
 /// Maximum principal stress with where (element centroid) and when.
 struct PeakStress {
   double value = 0.0; // Pa
@@ -114,7 +121,7 @@ public:
   std::span<const ErosionEvent> erosion_events() const;
   /// sigma_star per element (Pa) of a statistical specimen (physics.md 6.5); empty: uniform.
   std::span<const double> strengths() const;
-  std::size_t eroded_count() const;
+  std::size_t eroded_count() const; // removed elements, those inherited from earlier shots too
   const std::optional<CriticalZone>& first_critical_zone() const;
   /// Factor from the modelled part to the full body: 4 for the 90-degree slice, else 1.
   double body_factor() const;
@@ -144,6 +151,13 @@ public:
   /// The given elements fail now, as if their damage had reached D_c (pre-cracked bodies, tests):
   /// eroded by the next step, or released over the next steps when the release time is > 0.
   void fail(std::span<const std::uint32_t> elements);
+
+  /// Many shots (physics.md 6.4): the damage state to carry over, and, before the first step of a
+  /// model built from the same options, taking it: D kept (the stiffness degraded with it), the
+  /// removed elements taken off (mass, wetted surface) without erosion events. InputError after
+  /// a step or for another mesh.
+  DamageHistory damage_history() const;
+  void inherit_damage(const DamageHistory& history);
 
   struct Impl; // implementation detail (solid_model_impl.hpp)
 

@@ -72,6 +72,7 @@ struct SolidModel::Impl {
   PeakStress current{}, peak{};
   std::optional<PeakStress> peak_before_fracture; // peak when the first element eroded
   std::vector<ErosionEvent> events;
+  std::size_t inherited_removed = 0;         // elements a previous shot removed (physics.md 6.4)
   std::optional<CriticalZone> critical_zone; // at the first erosion
 
   // Energy budget (physics.md 6.2), modelled part. Totals are at the budget level (the level
@@ -102,7 +103,8 @@ struct SolidModel::Impl {
   void node_pass(double dt, double dt_mid);
   void process_erosions();
   void remove_elements(std::vector<std::uint32_t> elements); // mass, events, lists, surface
-  void close_ledger(); // after a step: initial energy, running maxima
+  void detach(std::uint32_t e); // its mass off its nodes (frozen when none is left), nonlocal lists
+  void close_ledger();          // after a step: initial energy, running maxima
   // Dangling elements (docs/model.md 5.3): left by erosion with no intact face neighbour (held
   // by edges or corners only), or with one and a corner no other intact element holds; they fail.
   bool erode_dangling = false;
