@@ -93,6 +93,7 @@ const std::vector<std::string>& summary_columns() {
                                                 "fracture.location_x",
                                                 "fracture.eroded",
                                                 "fracture.area",
+                                                "fracture.first_shot",
                                                 "energy.E_p",
                                                 "energy.E_p_tensile",
                                                 "energy.E_T",
