@@ -261,6 +261,24 @@ def main(out, docs):
                "rule on). Volumes and areas for the full body; efficiency = E_fr / W_in.", "",
                *convergence_table.table(conv), ""]
 
+    shots = load_json(os.path.join(out, "validation-shots", "summary.json"))
+    if shots and shots.get("shots"):
+        md += ["## Many shots (docs/model.md 5.6)", "",
+               "The validation case shot five times, the damage carried from shot to shot; D_avg and "
+               "the eroded elements are those of the body after each shot, the fracture columns that "
+               "shot's own first erosion.", "",
+               "| shot | status | D_avg | eroded (so far) | first fracture (us) | location (mm) | largest crack (mm^3) | W_in (mJ) |",
+               "|---|---|---|---|---|---|---|---|"]
+        for k in shots["shots"]:
+            fr, lc = k.get("fracture", {}), k.get("largest_crack") or {}
+            md.append(f"| {k['shot']} | {k['status']} | {num(k.get('D_avg'))} | {k.get('eroded')} | "
+                      f"{num(fr.get('first_time'), 1e6)} | {num(fr.get('location_x'), 1e3)} | "
+                      f"{num(lc.get('volume'), 1e9)} | {num(k.get('W_in'), 1e3)} |")
+        first = get(shots, "fracture.first_shot")
+        md += ["", f"First fracture in shot {first if first is not None else '(none)'}; wall "
+               f"{num(get(shots, 'performance.wall_s'), 1, 4)} s on {get(shots, 'performance.threads')} "
+               "threads for the sequence.", ""]
+
     md += ["## Calibration (model.md 6.6)", ""]
     cal_txt = os.path.join(out, "calibration.txt")
     if os.path.exists(cal_txt):

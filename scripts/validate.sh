@@ -38,6 +38,9 @@ if [ "${FINEST:-0}" = 1 ]; then  # about 40 min on 2 cores
 fi
 [ "${SKIP_3D:-0}" = 1 ] || run_once validation-3d cases/validation-3d.yaml
 run_once validation-coarse cases/validation-coarse.yaml  # axisymmetric at the 3D slice's h
+# Five identical shots with the damage carried over (docs/model.md 5.6): about 5 min on 2 cores.
+run_once validation-shots cases/validation.yaml --set "shots={count: 5}" --set output.every=0us \
+  --set output.at=[]
 # Mesh convergence of fracture (solid h = 0.06 / 0.03 / 0.015 mm, local and nonlocal damage):
 # about 15 min on 2 cores.
 [ "${SKIP_CONVERGENCE:-0}" = 1 ] || bash scripts/convergence.sh "$bin" "$out/convergence"
