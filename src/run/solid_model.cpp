@@ -4,6 +4,7 @@
 #include "diagnostics/solid_diagnostics.hpp"
 #include "io/vtk.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <fmt/format.h>
 #include <limits>
@@ -58,10 +59,11 @@ WrittenField write_solid_fields(const solid::SolidModel& model, const std::files
   const solid::SolidFields f = model.fields();
   const std::vector<io::VtkField> points{{"displacement", 3, f.displacement},
                                          {"velocity", 3, f.velocity}};
-  const std::vector<io::VtkField> cells{{"stress", 6, f.stress},
-                                        {"sigma1", 1, f.sigma1},
-                                        {"D", 1, f.damage},
-                                        {"eroded", 1, f.eroded}};
+  std::vector<io::VtkField> cells{{"stress", 6, f.stress},
+                                  {"sigma1", 1, f.sigma1},
+                                  {"D", 1, f.damage},
+                                  {"eroded", 1, f.eroded}};
+  if (!f.strength.empty()) cells.push_back({"sigma_star", 1, f.strength}); // physics.md 6.5
   const std::string name = fmt::format("solid_{:04d}.vtu", index);
   io::write_vtu(dir / name, {f.points, f.connectivity, f.offsets, f.types}, points, cells);
   return {"solid", name};
@@ -104,6 +106,19 @@ void summarize_solid(const solid::SolidModel& model, nlohmann::json& s) {
                 {"min_element_size", model.min_element_size()}};
   s["time"]["dt_solid"] = model.stable_dt();
   s["damage"] = {{"D_avg", d.D_avg}, {"D_max", d.D_max}};
+  if (const auto strength = model.strengths(); !strength.empty()) { // physics.md 6.5
+    std::vector<double> sorted(strength.begin(), strength.end());
+    std::sort(sorted.begin(), sorted.end());
+    const auto& sc = model.options().damage.scatter;
+    s["damage"]["sigma_star"] = {{"distribution", "weibull"},
+                                 {"median", model.options().damage.sigma_star},
+                                 {"modulus", sc.modulus},
+                                 {"correlation_length", sc.correlation_length},
+                                 {"seed", sc.seed},
+                                 {"sample_min", sorted.front()},
+                                 {"sample_median", sorted[sorted.size() / 2]},
+                                 {"sample_max", sorted.back()}};
+  }
   s["stress"]["sigma_max"] = {{"value", d.sigma_max.value},
                               {"position", position(d.sigma_max.position)},
                               {"time", d.sigma_max.time}};
@@ -140,8 +155,14 @@ void summarize_solid(const solid::SolidModel& model, nlohmann::json& s) {
   energy["efficiency"] = e.W_in > 0 ? f.area * model.options().surface_energy / e.W_in : 0.0;
 }
 
-SolidModel::SolidModel(const io::CaseOptions& options)
-    : model_(*options.solid, options.geometry),
+solid::SolidModel make_solid(const io::CaseOptions& options, const solid::DamageHistory* carried) {
+  solid::SolidModel model(*options.solid, options.geometry);
+  if (carried) model.inherit_damage(*carried);
+  return model;
+}
+
+SolidModel::SolidModel(const io::CaseOptions& options, const solid::DamageHistory* carried)
+    : model_(make_solid(options, carried)),
       load_(waveform::make_waveform(options.solid->load.waveform)),
       faces_(options.solid->load.faces) {}
 

@@ -119,8 +119,10 @@ void element_loop(SolidModel::Impl& m, double dt) {
   using K = Kernel<T>;
   const double lam0 = m.material.lambda0(), mu0 = m.material.mu0();
   const bool damage = m.material.damage.enabled && dt > 0.0;
-  const double threshold =
-      damage ? m.material.damage.sigma_star : std::numeric_limits<double>::infinity();
+  const bool scattered = !m.strength.empty(); // physics.md 6.5: a threshold per element
+  const double threshold = !damage     ? std::numeric_limits<double>::infinity()
+                           : scattered ? m.strength_min
+                                       : m.material.damage.sigma_star;
   const auto& bv = m.options.bulk_viscosity;
   const bool viscous = bv.enabled();
   const bool track_stiffness = !m.stiffness_k.empty(); // physics.md 6.2: E_d
@@ -190,12 +192,14 @@ void element_loop(SolidModel::Impl& m, double dt) {
         if (dt > 0.0) m.sigma1_sum[e] += s1;
         m.nonlocal->note(t, e, s1);
         if (s1 > s1max) s1max = s1, s1e = static_cast<std::uint32_t>(e);
-        fails = pending_dt > 0.0 && m.sigma_bar[e] > threshold &&
-                m.material.advance_damage(st, m.sigma_bar[e], pending_dt);
+        const double own = scattered ? m.strength[e] : threshold;
+        fails = pending_dt > 0.0 && m.sigma_bar[e] > own &&
+                m.material.advance_damage(st, m.sigma_bar[e], pending_dt, own);
       } else if (max_principal_may_exceed(s, std::min(threshold, s1max))) {
         const double s1 = K::sigma1(s);
         if (s1 > s1max) s1max = s1, s1e = static_cast<std::uint32_t>(e);
-        fails = damage && m.material.advance_damage(st, s1, dt);
+        fails = damage && (scattered ? m.material.advance_damage(st, s1, dt, m.strength[e])
+                                     : m.material.advance_damage(st, s1, dt));
       }
       if (fails && m.release_rate.empty()) { // the paper's erosion: removed at once
         erode();
@@ -308,7 +312,8 @@ void SolidModel::Impl::finish_nonlocal_pass(double dt) {
   if (dt > 0.0) ++window_passes, window_dt += dt;
   if (window_passes < window_length) return;
   nonlocal->finish_pass(); // bin maxima of the window
-  const double threshold = material.damage.sigma_star, inv_n = 1.0 / window_passes;
+  const double threshold = strength.empty() ? material.damage.sigma_star : strength_min;
+  const double inv_n = 1.0 / window_passes;
   const auto ne = static_cast<std::ptrdiff_t>(states.size());
   const int nt = ne >= parallel_min_elements ? static_cast<int>(fint.size()) : 1;
 #pragma omp parallel for num_threads(nt) schedule(static)
@@ -392,19 +397,27 @@ void SolidModel::Impl::remove_elements(std::vector<std::uint32_t> eroded) {
       ev.mass_removed += dm;
       for (int c = 0; c < nc; ++c) ev.momentum_removed[c] += dm * v[n * nc + c];
       for (int c = 0; c < nc; ++c) ledger.eroded_new += 0.5 * dm * v[n * nc + c] * v[n * nc + c];
-      if (--intact[n] == 0) {
-        mass[n] = 0.0;
-        for (int c = 0; c < nc; ++c) inv_mass[n * nc + c] = 0.0, v[n * nc + c] = 0.0;
-      } else {
-        mass[n] -= dm;
-        for (int c = 0; c < nc; ++c)
-          if (inv_mass[n * nc + c] != 0.0) inv_mass[n * nc + c] = 1.0 / mass[n];
-      }
     }
+    detach(e);
     events.push_back(ev);
-    if (nonlocal) nonlocal->remove(e);
   }
   rebuild_surface();
+}
+
+void SolidModel::Impl::detach(std::uint32_t e) {
+  const int npe = nodes_per_element(mesh.type);
+  for (int a = 0; a < npe; ++a) {
+    const auto n = mesh.node(e, a);
+    if (--intact[n] == 0) {
+      mass[n] = 0.0;
+      for (int c = 0; c < nc; ++c) inv_mass[n * nc + c] = 0.0, v[n * nc + c] = 0.0;
+    } else {
+      mass[n] -= element_mass[e * npe + a];
+      for (int c = 0; c < nc; ++c)
+        if (inv_mass[n * nc + c] != 0.0) inv_mass[n * nc + c] = 1.0 / mass[n];
+    }
+  }
+  if (nonlocal) nonlocal->remove(e);
 }
 
 StepReport SolidModel::step(double dt) {
@@ -463,6 +476,42 @@ void SolidModel::fail(std::span<const std::uint32_t> elements) {
     auto& st = m.states[e];
     if (!st.eroded) st.D = std::max(st.D, m.material.damage.D_c); // the next step releases it
   }
+}
+
+} // namespace shockfrac::solid
+
+namespace shockfrac::solid {
+
+DamageHistory SolidModel::damage_history() const {
+  const auto& m = *impl_;
+  DamageHistory h;
+  h.D.resize(m.states.size());
+  h.removed.resize(m.states.size());
+  for (std::size_t e = 0; e < m.states.size(); ++e) {
+    h.D[e] = m.states[e].D;
+    h.removed[e] = m.states[e].eroded || m.material.failed(m.states[e]);
+  }
+  return h;
+}
+
+void SolidModel::inherit_damage(const DamageHistory& h) {
+  auto& m = *impl_;
+  if (m.steps > 0)
+    throw InputError("solid: damage can be inherited only before the first step (a new shot)");
+  if (h.D.size() != m.states.size() || h.removed.size() != m.states.size())
+    throw InputError(fmt::format("solid: the inherited damage has {} elements, the mesh {}",
+                                 h.D.size(), m.states.size()));
+  for (std::size_t e = 0; e < m.states.size(); ++e) {
+    auto& st = m.states[e];
+    st.D = h.D[e];
+    if (h.removed[e]) {
+      st.eroded = true;
+      m.detach(static_cast<std::uint32_t>(e));
+      ++m.inherited_removed;
+    }
+    if (!m.stiffness_k.empty()) m.stiffness_k[e] = m.material.stiffness_factor(st);
+  }
+  m.rebuild_surface();
 }
 
 } // namespace shockfrac::solid

@@ -28,6 +28,9 @@ struct SolidModel::Impl {
   // ratio of the element's highest mode per m/s of c1 C_L + c2 h |d| (K: bulk modulus).
   std::vector<double> element_size, viscous_xi_per_speed;
   std::vector<ElasticDamageMaterial::State> states;
+  // Statistical specimens (physics.md 6.5): sigma_star per element (Pa); empty: uniform.
+  std::vector<double> strength;
+  double strength_min = 0.0; // Pa, the smallest threshold (the skip tests' bound)
   // Release of failed elements: 1 / release time (1/s) per element; empty: eroded at once.
   std::vector<double> release_rate;
   // Nonlocal damage (physics.md 6.1), updated once per window of passes: sigma_1 summed over the
@@ -69,6 +72,7 @@ struct SolidModel::Impl {
   PeakStress current{}, peak{};
   std::optional<PeakStress> peak_before_fracture; // peak when the first element eroded
   std::vector<ErosionEvent> events;
+  std::size_t inherited_removed = 0;         // elements a previous shot removed (physics.md 6.4)
   std::optional<CriticalZone> critical_zone; // at the first erosion
 
   // Energy budget (physics.md 6.2), modelled part. Totals are at the budget level (the level
@@ -99,7 +103,8 @@ struct SolidModel::Impl {
   void node_pass(double dt, double dt_mid);
   void process_erosions();
   void remove_elements(std::vector<std::uint32_t> elements); // mass, events, lists, surface
-  void close_ledger(); // after a step: initial energy, running maxima
+  void detach(std::uint32_t e); // its mass off its nodes (frozen when none is left), nonlocal lists
+  void close_ledger();          // after a step: initial energy, running maxima
   // Dangling elements (docs/model.md 5.3): left by erosion with no intact face neighbour (held
   // by edges or corners only), or with one and a corner no other intact element holds; they fail.
   bool erode_dangling = false;
