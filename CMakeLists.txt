@@ -62,6 +62,24 @@ target_compile_definitions(shockfrac PUBLIC
   SHOCKFRAC_VERSION="${PROJECT_VERSION}"
   SHOCKFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Provenance (src/run/provenance.cpp): commit, dirty tree and build configuration, refreshed at
+# every build into build/generated/build_info.hpp.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" SHOCKFRAC_BUILD_TYPE_UPPER)
+set(SHOCKFRAC_FLAGS_USED "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${SHOCKFRAC_BUILD_TYPE_UPPER}} -fno-math-errno")
+if(NOT SHOCKFRAC_ARCH_RESOLVED STREQUAL "none")
+  string(APPEND SHOCKFRAC_FLAGS_USED " -march=${SHOCKFRAC_ARCH_RESOLVED}")
+endif()
+add_custom_target(shockfrac_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUTPUT=${CMAKE_BINARY_DIR}/generated/build_info.hpp
+          "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+          -DBUILD_TYPE=${CMAKE_BUILD_TYPE} "-DFLAGS=${SHOCKFRAC_FLAGS_USED}"
+          -DSIMD_TARGET=${SHOCKFRAC_ARCH_RESOLVED} -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/build_info.hpp
+  COMMENT "Build provenance")
+add_dependencies(shockfrac shockfrac_build_info)
+target_include_directories(shockfrac PRIVATE ${CMAKE_BINARY_DIR}/generated)
+
 # The command-line program: build/bin/shockfrac.
 file(GLOB SHOCKFRAC_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cpp)
 add_executable(shockfrac_cli ${SHOCKFRAC_APP_SOURCES})

@@ -1,6 +1,7 @@
-// `shockfrac run CASE [--out DIR] [--set key=value ...] [--overwrite] [--quiet]`.
+// `shockfrac run CASE [--out DIR] [--set key=value ...] [--overwrite] [--force] [--quiet]`.
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "io/case.hpp"
 #include "run/driver.hpp"
 
@@ -14,7 +15,7 @@ void add_run_command(CLI::App& app) {
   struct Args {
     std::string case_file, out;
     std::vector<std::string> set;
-    bool overwrite = false, quiet = false, plain = false;
+    bool overwrite = false, quiet = false, plain = false, force = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("case", args->case_file, "Case file (YAML)")
@@ -24,6 +25,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--set", args->set, "Override a case key: key.path=value (repeatable)");
   cmd->add_flag("--overwrite", args->overwrite,
                 "Replace an output folder that already holds a run");
+  cmd->add_flag("--force", args->force,
+                "Run even if the memory preflight estimates more than the memory available");
   cmd->add_flag("--quiet", args->quiet, "No progress line or log on the terminal");
   cmd->add_flag("--plain-progress", args->plain, "Periodic progress lines even on a terminal");
   cmd->callback([args] {
@@ -31,11 +34,17 @@ void add_run_command(CLI::App& app) {
     run::RunControl control;
     control.out_dir = args->out;
     control.overwrite = args->overwrite;
+    control.force = args->force;
     control.progress = args->quiet   ? core::Progress::Mode::quiet
                        : args->plain ? core::Progress::Mode::plain
                                      : core::Progress::Mode::automatic;
     control.echo_log = !args->quiet;
+    core::catch_interrupts();
     const run::RunResult result = run::run_case(options, control);
+    if (result.signal)
+      throw Interrupted(
+          fmt::format("{} (outputs so far are in {})", result.message, result.dir.string()),
+          result.signal);
     if (!result.completed)
       throw NumericalError(
           fmt::format("{} (outputs so far are in {})", result.message, result.dir.string()));

@@ -1,6 +1,7 @@
 // shockfrac command line: parses arguments and dispatches to the subcommands (apps/command_*.cpp).
 #include "commands.hpp"
-#include "core/error.hpp"
+#include "core/error_exit.hpp"
+#include "core/exit_codes.hpp"
 
 #include <cstdio>
 #include <exception>
@@ -19,13 +20,13 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  } catch (const shockfrac::Error& e) {
-    std::fprintf(stderr, "shockfrac: error: %s\n", e.what());
-    return 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "shockfrac: internal error: %s\n", e.what());
-    return 2;
+    // --help and --version end with 0; every command-line mistake is an input error (not
+    // CLI11's own codes 100-127).
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::fprintf(stderr, "shockfrac: error: %s (see shockfrac --help)\n", e.what());
+    return shockfrac::exit_code::input_error;
+  } catch (...) {
+    return shockfrac::core::report_error(std::current_exception());
   }
-  return 0;
+  return shockfrac::exit_code::ok;
 }

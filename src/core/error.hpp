@@ -1,5 +1,7 @@
-// Error types: InputError for bad user input (names key, value, expectation), NumericalError for
-// a simulation that went non-finite or left the EOS's admissible range.
+// Error types: InputError for bad user input (names key, value, expectation), IOError and
+// OutOfMemory for a file system or memory that cannot serve the run, NumericalError for a
+// simulation that went non-finite or left the EOS's admissible range, Interrupted for a run stopped
+// by a signal.
 #pragma once
 
 #include <stdexcept>
@@ -23,6 +25,34 @@ public:
 class NumericalError : public Error {
 public:
   using Error::Error;
+};
+
+/// The machine's fault, not the case's: a file system or memory that cannot serve the run.
+class EnvironmentError : public Error {
+public:
+  using Error::Error;
+};
+
+/// A file or folder that could not be read, written, created or renamed (names path and operation).
+class IOError : public EnvironmentError {
+public:
+  using EnvironmentError::EnvironmentError;
+};
+
+/// Not enough memory for a case: refused by the preflight, or an allocation that failed anyway.
+class OutOfMemory : public EnvironmentError {
+public:
+  using EnvironmentError::EnvironmentError;
+};
+
+/// A run stopped by SIGINT or SIGTERM (its outputs and a summary with status interrupted kept).
+class Interrupted : public Error {
+public:
+  Interrupted(const std::string& message, int signal) : Error(message), signal_(signal) {}
+  int signal() const { return signal_; }
+
+private:
+  int signal_;
 };
 
 } // namespace shockfrac

@@ -46,7 +46,10 @@ std::string dimension_name(Dimension d);
 /// The SI unit symbol of a dimension ("m", "Pa", "kg/m3", "" for none).
 std::string si_unit(Dimension d);
 
-/// A value in SI written with its unit, re-parseable by parse_quantity ("0.01034 m").
+/// A value written with its unit in the fewest digits that parse back to exactly the same
+/// double: lengths in mm, times in us, pressures in MPa (GPa from 1 GPa), energies in mJ (SI for
+/// large and tiny magnitudes), frequencies in Hz, kHz or MHz ("10.34 mm", "10 us", "0.1 MPa"),
+/// other dimensions in SI ("1000 kg/m3").
 std::string format_quantity(double si_value, Dimension d);
 
 } // namespace shockfrac::core

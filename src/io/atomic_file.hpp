@@ -9,7 +9,11 @@
 
 namespace shockfrac::io {
 
-/// Calls `write` on a stream to `path`.partial, then renames it to `path`. Throws Error on failure.
+/// create_directories, or an IOError naming the folder and the reason.
+void create_folder(const std::filesystem::path& dir);
+
+/// Calls `write` on a stream to `path`.partial, then renames it to `path`. Throws IOError on
+/// failure (the .partial removed, a previous `path` left as it was).
 void write_atomically(const std::filesystem::path& path,
                       const std::function<void(std::ostream&)>& write, bool binary = false);
 

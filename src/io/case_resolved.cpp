@@ -1,4 +1,4 @@
-// The resolved case: every parameter a run used, as YAML in SI units, loadable again.
+// The resolved case: every parameter a run used, as YAML with units, loadable again.
 #include "core/units.hpp"
 #include "io/case.hpp"
 
@@ -205,8 +205,8 @@ std::string resolved_case_yaml(const CaseOptions& c) {
   root["output"] = output_node(c.output);
   YAML::Emitter out;
   out << root;
-  return std::string("# shockfrac resolved case: every parameter used, SI units\n") + out.c_str() +
-         "\n";
+  return std::string("# shockfrac resolved case: every parameter used, with units\n") +
+         out.c_str() + "\n";
 }
 
 } // namespace shockfrac::io

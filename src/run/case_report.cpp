@@ -3,6 +3,7 @@
 
 #include "fluid/fluid_solver.hpp"
 #include "fluid/grid.hpp"
+#include "run/memory_estimate.hpp"
 #include "solid/solid_model.hpp"
 #include "waveform/acoustic_energy.hpp"
 #include "waveform/features.hpp"
@@ -14,6 +15,7 @@
 namespace shockfrac::run {
 
 std::string case_report(const io::CaseOptions& c) {
+  const MemoryEstimate need = estimate_memory(c); // before the solid mesh below is built
   std::string r = "# derived\n";
   if (c.has_fluid) {
     const auto& eos = c.fluid.eos;
@@ -75,6 +77,7 @@ std::string case_report(const io::CaseOptions& c) {
     r += fmt::format("solid stable step: {:.4g} us (dt_safety {} x {:.4g} us)\n",
                      model.stable_dt() * 1e6, c.solid->dt_safety, model.critical_dt() * 1e6);
   }
+  r += memory_line(need) + "\n";
   return r;
 }
 

@@ -2,18 +2,22 @@
 #include "run/driver.hpp"
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case.hpp"
 #include "io/vtk.hpp"
 #include "run/case_warnings.hpp"
+#include "run/memory_preflight.hpp"
 #include "run/output_schedule.hpp"
 #include "run/probe_recorder.hpp"
+#include "run/provenance.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 #include <map>
+#include <new>
 #include <omp.h>
 #include <ostream>
 #include <spdlog/sinks/basic_file_sink.h>
@@ -38,27 +42,35 @@ double peak_rss_mb() {
 }
 
 // Refuses to overwrite a previous run unless asked to: nothing a user produced is lost silently.
+// A folder the file system refuses is an IOError naming it.
 void prepare_output_dir(const fs::path& dir, bool overwrite) {
-  if (fs::exists(dir) && !fs::is_directory(dir))
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw InputError(fmt::format("output.dir: '{}' exists and is not a folder", dir.string()));
-  if (fs::exists(dir / "summary.json") || fs::exists(dir / "case.resolved.yaml")) {
+  if (fs::exists(dir / "summary.json", ec) || fs::exists(dir / "case.resolved.yaml", ec)) {
     if (!overwrite)
       throw InputError(fmt::format("output.dir: '{}' already holds a run; choose another folder "
                                    "(--out DIR) or pass --overwrite to replace it",
                                    dir.string()));
-    for (const char* old : {"summary.json", "history.csv", "case.resolved.yaml", "log.txt"})
-      fs::remove(dir / old);
-    fs::remove_all(dir / "fields");
-    fs::remove_all(dir / "probes");
+    for (const char* old :
+         {"summary.json", "history.csv", "case.resolved.yaml", "log.txt", "fields", "probes"})
+      if (fs::remove_all(dir / old, ec); ec)
+        throw IOError(fmt::format("cannot remove '{}' of the previous run: {}",
+                                  (dir / old).string(), ec.message()));
   }
-  fs::create_directories(dir / "fields");
-  fs::create_directories(dir / "probes");
+  io::create_folder(dir / "fields");
+  io::create_folder(dir / "probes");
 }
 
 std::shared_ptr<spdlog::logger> make_logger(const fs::path& dir, bool echo) {
   std::vector<spdlog::sink_ptr> sinks;
-  sinks.push_back(
-      std::make_shared<spdlog::sinks::basic_file_sink_mt>((dir / "log.txt").string(), true));
+  try {
+    sinks.push_back(
+        std::make_shared<spdlog::sinks::basic_file_sink_mt>((dir / "log.txt").string(), true));
+  } catch (const spdlog::spdlog_ex& e) {
+    throw IOError(
+        fmt::format("cannot open '{}' for writing: {}", (dir / "log.txt").string(), e.what()));
+  }
   if (echo) sinks.push_back(std::make_shared<spdlog::sinks::stderr_sink_mt>());
   auto logger = std::make_shared<spdlog::logger>("shockfrac", sinks.begin(), sinks.end());
   logger->set_pattern("[%H:%M:%S] %v");
@@ -98,6 +110,7 @@ private:
 RunResult run_model(const io::CaseOptions& options, PhysicsModel& model,
                     const RunControl& control) {
   const auto wall_start = Clock::now();
+  const RunStart start = run_start();
   RunResult result;
   result.dir = control.out_dir.empty() ? fs::path(options.output.dir) : control.out_dir;
   prepare_output_dir(result.dir, control.overwrite);
@@ -105,6 +118,7 @@ RunResult run_model(const io::CaseOptions& options, PhysicsModel& model,
   io::write_text_atomically(result.dir / "case.resolved.yaml", io::resolved_case_yaml(options));
   log->info("shockfrac {}: case '{}' ({}), output in {}", SHOCKFRAC_VERSION, options.name,
             to_string(options.geometry), result.dir.string());
+  log->info("{}", provenance_line(start));
   for (const auto& w : case_warnings(options)) log->warn("warning: {}", w);
 
   const double end = options.time.end;
@@ -172,12 +186,24 @@ RunResult run_model(const io::CaseOptions& options, PhysicsModel& model,
       ++steps;
       do_outputs();
       progress.update(model.time(), steps);
+      if (const int signal = core::pending_interrupt())
+        throw Interrupted(fmt::format("{} received", core::signal_name(signal)), signal);
     }
   } catch (const NumericalError& e) {
     result.completed = false;
     result.message = e.what();
     log->error("run stopped: {}", e.what());
     log->error("the outputs written up to t = {} s are kept", model.time());
+  } catch (const Interrupted& e) {
+    result.completed = false;
+    result.signal = e.signal();
+    result.message = fmt::format("{} at t = {} s", e.what(), model.time());
+    log->error("run interrupted: {}", result.message);
+    log->error("the outputs written up to t = {} s are kept", model.time());
+  } catch (const std::bad_alloc&) {
+    throw OutOfMemory(fmt::format("out of memory in the time loop at t = {} s, step {} (the "
+                                  "outputs written so far are in {})",
+                                  model.time(), steps, result.dir.string()));
   }
   progress.finish(model.time(), steps);
   write_tables();
@@ -186,7 +212,7 @@ RunResult run_model(const io::CaseOptions& options, PhysicsModel& model,
   s["case"] = options.name;
   s["geometry"] = std::string(to_string(options.geometry));
   s["shockfrac_version"] = SHOCKFRAC_VERSION;
-  s["status"] = result.completed ? "completed" : "failed";
+  s["status"] = result.completed ? "completed" : result.signal ? "interrupted" : "failed";
   if (!result.completed) s["error"] = result.message;
   s["time"] = {{"end", end}, {"reached", model.time()}, {"steps", steps}};
   model.summarize(s);
@@ -196,6 +222,7 @@ RunResult run_model(const io::CaseOptions& options, PhysicsModel& model,
   const TimeShares shares = model.time_shares();
   nlohmann::json perf = {
       {"wall_s", wall}, {"threads", threads}, {"peak_rss_mb", peak_rss_mb()}, {"steps", steps}};
+  if (control.memory_estimate > 0) perf["memory_estimate_mb"] = control.memory_estimate / 1048576.0;
   if (model.fluid_cell_stages() > 0)
     perf["ns_per_cell_stage"] = shares.fluid * threads * 1e9 / model.fluid_cell_stages();
   if (model.solid_element_steps() > 0)
@@ -207,15 +234,31 @@ RunResult run_model(const io::CaseOptions& options, PhysicsModel& model,
                    {"load_transfer", shares.load_transfer / total},
                    {"output", output_seconds / total}};
   s["performance"] = perf;
+  s["provenance"] = provenance(start, io::resolved_case_yaml(options));
   io::write_text_atomically(result.dir / "summary.json", s.dump(2) + "\n");
-  log->info("{} after {} steps, t = {} s, wall {}", result.completed ? "completed" : "FAILED",
+  log->info("{} after {} steps, t = {} s, wall {}",
+            result.completed ? "completed"
+            : result.signal  ? "INTERRUPTED"
+                             : "FAILED",
             steps, model.time(), core::Progress::format_duration(wall));
   return result;
 }
 
 RunResult run_case(const io::CaseOptions& options, const RunControl& control) {
-  auto model = make_model(options);
-  return run_model(options, *model, control);
+  // Issue 19: refuse before any large allocation a case the memory cannot hold.
+  const MemoryEstimate need = estimate_memory(options);
+  if (!control.force) refuse_if_too_large(need, available_memory());
+  std::unique_ptr<PhysicsModel> model;
+  try {
+    model = make_model(options);
+  } catch (const std::bad_alloc&) {
+    throw OutOfMemory(fmt::format("out of memory while building the model (fluid arrays, solid "
+                                  "mesh); {}",
+                                  memory_line(need)));
+  }
+  RunControl with_estimate = control;
+  with_estimate.memory_estimate = need.total();
+  return run_model(options, *model, with_estimate);
 }
 
 } // namespace shockfrac::run

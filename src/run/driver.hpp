@@ -17,11 +17,14 @@ struct RunControl {
   std::filesystem::path out_dir; // overrides output.dir when not empty
   bool overwrite = false;        // replace a folder that already holds a run
   core::Progress::Mode progress = core::Progress::Mode::automatic;
-  bool echo_log = true; // log lines also on stderr
+  bool echo_log = true;       // log lines also on stderr
+  bool force = false;         // run even when the memory preflight says the case does not fit
+  double memory_estimate = 0; // bytes, the preflight's peak estimate (summary.json), 0: none
 };
 
 struct RunResult {
-  bool completed = false; // false: stopped by a numerical failure (message says where and when)
+  bool completed = false; // false: stopped by a numerical failure or a signal (see message)
+  int signal = 0;         // SIGINT or SIGTERM that stopped the run (status interrupted), else 0
   std::string message;
   std::filesystem::path dir;
   nlohmann::json summary;

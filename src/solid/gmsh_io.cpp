@@ -144,7 +144,8 @@ Mesh read_msh(const std::filesystem::path& path, Geometry geometry) {
                                  src, to_string(geometry)));
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
-    throw InputError(fmt::format("solid.body.file: cannot open '{}'", src));
+    throw IOError(fmt::format("solid.body.file: cannot open '{}' for reading: {}", src,
+                              ec ? ec.message() : "no such regular file"));
   const bool three_d = geometry == Geometry::three_d;
   const int dim = three_d ? 3 : 2;
   const int npf = three_d ? 3 : 2;

@@ -5,8 +5,10 @@
 
 #include <array>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fmt/format.h>
 #include <fstream>
 #include <optional>
@@ -79,7 +81,11 @@ double pressure_unit_factor(const std::string& unit) {
 
 TraceSamples read_trace_csv(const std::string& path, const TraceUnits& units) {
   std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("trace '{}': cannot open the file", path));
+  // The case checked that the file exists: one that cannot be opened now vanished or is
+  // unreadable, the machine's fault (IOError).
+  if (!in)
+    throw IOError(fmt::format("trace '{}': cannot open the file for reading: {}", path,
+                              std::strerror(errno)));
   const auto fail = [&](int line, const std::string& why) {
     throw InputError(fmt::format("trace '{}', line {}: {}", path, line, why));
   };
@@ -119,6 +125,9 @@ TraceSamples read_trace_csv(const std::string& path, const TraceUnits& units) {
     s.t.push_back(ts);
     s.p.push_back(*p * pf);
   }
+  if (in.bad())
+    throw IOError(
+        fmt::format("trace '{}': reading the file failed: {}", path, std::strerror(errno)));
   if (s.t.size() < 2)
     throw InputError(
         fmt::format("trace '{}': expected at least 2 samples, got {}", path, s.t.size()));

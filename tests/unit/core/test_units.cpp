@@ -74,3 +74,25 @@ TEST(Units, FormatRoundTrips) {
   EXPECT_EQ(si_unit(dim::velocity), "m/s");
   EXPECT_EQ(si_unit(dim::frequency), "1/s");
 }
+
+// Issue 17: a value reads back in the unit a user would write, with the fewest digits that give
+// the same double: 10 us is 10 / 1e6 (not 10 * 1e-6 = 9.999999999999999e-06).
+TEST(Units, PrefixesDivideAndFormatsAreShortest) {
+  EXPECT_EQ(parse_quantity("10 us").value, 1e-05);
+  EXPECT_EQ(parse_quantity("0.1 mm").value, 1e-04);
+  EXPECT_EQ(parse_quantity("1 g/cm3").value, 1000.0);
+  EXPECT_EQ(format_quantity(parse_quantity("10 us").value, dim::time), "10 us");
+  EXPECT_EQ(format_quantity(parse_quantity("10.34 mm").value, dim::length), "10.34 mm");
+  EXPECT_EQ(format_quantity(parse_quantity("52 MPa").value, dim::pressure), "52 MPa");
+  EXPECT_EQ(format_quantity(parse_quantity("0.03 mm").value, dim::length), "0.03 mm");
+  EXPECT_EQ(format_quantity(parse_quantity("101325 Pa").value, dim::pressure), "0.101325 MPa");
+  EXPECT_EQ(format_quantity(parse_quantity("27.4 GPa").value, dim::pressure), "27.4 GPa");
+  EXPECT_EQ(format_quantity(parse_quantity("7.6e-4 us").value, dim::time), "0.00076 us");
+  EXPECT_EQ(format_quantity(parse_quantity("40 mJ").value, dim::energy), "40 mJ");
+  EXPECT_EQ(format_quantity(0.0, dim::time), "0 s");
+  EXPECT_EQ(format_quantity(-3e-3, dim::length), "-3 mm");
+  EXPECT_EQ(format_quantity(1000.0, dim::density), "1000 kg/m3");
+  for (const double v : {1e-5 / 3, 0.1 + 0.2, 6.62607015e-34, 1.7976931348623157e308, 5e-324})
+    for (const Dimension d : {dim::time, dim::length, dim::pressure, dim::energy, dim::frequency})
+      EXPECT_EQ(parse_quantity(format_quantity(v, d)).value, v) << format_quantity(v, d);
+}

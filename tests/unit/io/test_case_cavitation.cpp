@@ -31,7 +31,7 @@ TEST(CaseCavitation, DefaultIsTheCutoffAtMinus27MPa) {
   const std::string resolved = io::resolved_case_yaml(c);
   EXPECT_TRUE(contains(resolved, "cavitation:")) << resolved;
   EXPECT_TRUE(contains(resolved, "model: cutoff")) << resolved;
-  EXPECT_TRUE(contains(resolved, "p_min: -27000000 Pa")) << resolved;
+  EXPECT_TRUE(contains(resolved, "p_min: -27 MPa")) << resolved;
 }
 
 TEST(CaseCavitation, NoneAndACustomFloorAreRead) {

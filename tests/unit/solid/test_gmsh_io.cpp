@@ -38,7 +38,7 @@ double total_measure(const Mesh& m) {
 std::string error_of(const fs::path& p, Geometry g) {
   try {
     read_msh(p, g);
-  } catch (const InputError& e) {
+  } catch (const Error& e) {
     return e.what();
   }
   return "";
@@ -106,4 +106,9 @@ TEST(SolidGmsh, InvertedElementAndMissingFileAreRefused) {
   EXPECT_THAT(error_of(temp_file("absent.msh"), Geometry::three_d),
               testing::HasSubstr("cannot open"));
   fs::remove(path);
+}
+
+// Issue 19: a mesh file that vanished before the run reads it is an I/O error (exit 3).
+TEST(SolidGmsh, VanishedFileIsAnIOError) {
+  EXPECT_THROW(read_msh(temp_file("vanished.msh"), Geometry::three_d), IOError);
 }

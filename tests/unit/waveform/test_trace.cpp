@@ -22,7 +22,7 @@ std::string data(const char* name) {
 std::string error_of(const std::string& path) {
   try {
     sw::read_trace_csv(path);
-  } catch (const shockfrac::InputError& e) {
+  } catch (const shockfrac::Error& e) {
     return e.what();
   }
   return "no error";
@@ -125,4 +125,16 @@ TEST(TraceWaveform, TimeOriginIsTheFirstSample) {
                shockfrac::InputError);
   EXPECT_THROW(sw::Waveform::trace({{0.0, 0.0}, {1.0, 2.0}}, sw::Interpolation::spline),
                shockfrac::InputError);
+}
+
+// Issue 19: a trace the case named that is gone when the run reads it is an I/O error (exit 3)
+// naming the path and the operation.
+TEST(Trace, VanishedFileIsAnIOError) {
+  const std::string path = data("missing.csv");
+  try {
+    sw::read_trace_csv(path);
+    FAIL() << "read a missing trace";
+  } catch (const shockfrac::IOError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("'" + path + "': cannot open the file for reading"));
+  }
 }
