@@ -94,3 +94,23 @@ TEST(ExitCodes, SignalsStopTheRunWithASummary) {
     EXPECT_THAT(r.err, HasSubstr(signal == SIGTERM ? "SIGTERM" : "SIGINT"));
   }
 }
+
+TEST(ExitCodes, NumericalStopIsFourWithAFailedSummary) {
+  // Water pulled apart at 8 km/s without a cavitation model: p + p_inf < 0 in the first steps.
+  const auto c = test::write_case("numerical_stop", R"(
+name: numerical_stop
+geometry: 1d
+time: {end: 2 us, cfl: 1}
+fluid:
+  grid: {min: [-5 mm], max: [5 mm], h: 0.05 mm}
+  cavitation: {model: none}
+  initial: {type: riemann, x0: 0 mm, left: {rho: 1000 kg/m3, u: -4000 m/s, p: 0.1 MPa},
+            right: {rho: 1000 kg/m3, u: 4000 m/s, p: 0.1 MPa}}
+output: {every: 1 us}
+)");
+  const auto dir = fresh("cli_numerical_stop");
+  const auto r = test::run_program({"run", c.string(), "--quiet", "--out", dir.string()});
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("p + p_inf"));
+  EXPECT_EQ(summary_of(dir)["status"], "failed");
+}

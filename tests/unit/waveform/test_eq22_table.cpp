@@ -212,7 +212,10 @@ TEST(MakeWaveform, RejectsBadSpecs) {
   bad([](sw::WaveformSpec& s) { s.scale = -2.0; });
   bad([](sw::WaveformSpec& s) { s.preset = "SW-C9"; });
   bad([](sw::WaveformSpec& s) { s.preset = "SW-A1", s.trace = "x.csv"; });
-  bad([](sw::WaveformSpec& s) { s.trace = "/nonexistent/trace.csv"; });
+  // A trace the case validated but that is gone when the waveform is built: an I/O error.
+  sw::WaveformSpec vanished;
+  vanished.trace = "/nonexistent/trace.csv";
+  EXPECT_THROW(sw::make_waveform(vanished), shockfrac::IOError);
   try {
     sw::WaveformSpec spec;
     spec.beta = 0.5;
