@@ -3,7 +3,7 @@
 
 #include "fluid/fluid_solver.hpp"
 #include "fluid/grid.hpp"
-#include "run/memory_estimate.hpp"
+#include "run/memory_preflight.hpp"
 #include "solid/solid_model.hpp"
 #include "waveform/acoustic_energy.hpp"
 #include "waveform/features.hpp"
@@ -78,6 +78,11 @@ std::string case_report(const io::CaseOptions& c) {
                      model.stable_dt() * 1e6, c.solid->dt_safety, model.critical_dt() * 1e6);
   }
   r += memory_line(need) + "\n";
+  if (const auto free = available_memory())
+    r += fmt::format("memory available to this process: {:.0f} MB ({}){}\n",
+                     free->bytes / 1048576.0, free->source,
+                     need.case_bytes() > free->bytes ? ": run refuses this case without --force"
+                                                     : "");
   return r;
 }
 

@@ -119,6 +119,9 @@ RunResult run_model(const io::CaseOptions& options, PhysicsModel& model,
   log->info("shockfrac {}: case '{}' ({}), output in {}", SHOCKFRAC_VERSION, options.name,
             to_string(options.geometry), result.dir.string());
   log->info("{}", provenance_line(start));
+  if (control.memory_estimate > 0)
+    log->info("memory: the preflight estimated a peak of {:.0f} MB",
+              control.memory_estimate / 1048576.0);
   for (const auto& w : case_warnings(options)) log->warn("warning: {}", w);
 
   const double end = options.time.end;
