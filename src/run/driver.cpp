@@ -2,12 +2,15 @@
 #include "run/driver.hpp"
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case.hpp"
 #include "io/vtk.hpp"
 #include "run/case_warnings.hpp"
+#include "run/memory_preflight.hpp"
 #include "run/output_schedule.hpp"
 #include "run/probe_recorder.hpp"
+#include "run/provenance.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -15,6 +18,7 @@
 #include <fmt/format.h>
 #include <functional>
 #include <map>
+#include <new>
 #include <omp.h>
 #include <optional>
 #include <ostream>
@@ -40,27 +44,35 @@ double peak_rss_mb() {
 }
 
 // Refuses to overwrite a previous run unless asked to: nothing a user produced is lost silently.
+// A folder the file system refuses is an IOError naming it.
 void prepare_output_dir(const fs::path& dir, bool overwrite) {
-  if (fs::exists(dir) && !fs::is_directory(dir))
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw InputError(fmt::format("output.dir: '{}' exists and is not a folder", dir.string()));
-  if (fs::exists(dir / "summary.json") || fs::exists(dir / "case.resolved.yaml")) {
+  if (fs::exists(dir / "summary.json", ec) || fs::exists(dir / "case.resolved.yaml", ec)) {
     if (!overwrite)
       throw InputError(fmt::format("output.dir: '{}' already holds a run; choose another folder "
                                    "(--out DIR) or pass --overwrite to replace it",
                                    dir.string()));
-    for (const char* old : {"summary.json", "history.csv", "case.resolved.yaml", "log.txt"})
-      fs::remove(dir / old);
-    fs::remove_all(dir / "fields");
-    fs::remove_all(dir / "probes");
+    for (const char* old :
+         {"summary.json", "history.csv", "case.resolved.yaml", "log.txt", "fields", "probes"})
+      if (fs::remove_all(dir / old, ec); ec)
+        throw IOError(fmt::format("cannot remove '{}' of the previous run: {}",
+                                  (dir / old).string(), ec.message()));
   }
-  fs::create_directories(dir / "fields");
-  fs::create_directories(dir / "probes");
+  io::create_folder(dir / "fields");
+  io::create_folder(dir / "probes");
 }
 
 std::shared_ptr<spdlog::logger> make_logger(const fs::path& dir, bool echo) {
   std::vector<spdlog::sink_ptr> sinks;
-  sinks.push_back(
-      std::make_shared<spdlog::sinks::basic_file_sink_mt>((dir / "log.txt").string(), true));
+  try {
+    sinks.push_back(
+        std::make_shared<spdlog::sinks::basic_file_sink_mt>((dir / "log.txt").string(), true));
+  } catch (const spdlog::spdlog_ex& e) {
+    throw IOError(
+        fmt::format("cannot open '{}' for writing: {}", (dir / "log.txt").string(), e.what()));
+  }
   if (echo) sinks.push_back(std::make_shared<spdlog::sinks::stderr_sink_mt>());
   auto logger = std::make_shared<spdlog::logger>("shockfrac", sinks.begin(), sinks.end());
   logger->set_pattern("[%H:%M:%S] %v");
@@ -105,6 +117,7 @@ private:
 
 /// What a run writes into its folder, shared by the shots of a sequence.
 struct RunOutputs {
+  RunStart start; // when and on what the run started (provenance)
   fs::path dir;
   std::shared_ptr<spdlog::logger> log;
   double output_seconds = 0;
@@ -112,6 +125,7 @@ struct RunOutputs {
 
 struct ShotOutcome {
   bool completed = true;
+  int signal = 0; // SIGINT or SIGTERM that stopped it
   std::string message;
   long steps = 0;
 };
@@ -182,12 +196,24 @@ ShotOutcome run_shot(const io::CaseOptions& options, PhysicsModel& model, const 
       ++shot.steps;
       do_outputs();
       progress.update(model.time(), shot.steps);
+      if (const int signal = core::pending_interrupt())
+        throw Interrupted(fmt::format("{} received", core::signal_name(signal)), signal);
     }
   } catch (const NumericalError& e) {
     shot.completed = false;
     shot.message = e.what();
     out.log->error("run stopped: {}", e.what());
     out.log->error("the outputs written up to t = {} s are kept", model.time());
+  } catch (const Interrupted& e) {
+    shot.completed = false;
+    shot.signal = e.signal();
+    shot.message = fmt::format("{} at t = {} s", e.what(), model.time());
+    out.log->error("run interrupted: {}", shot.message);
+    out.log->error("the outputs written up to t = {} s are kept", model.time());
+  } catch (const std::bad_alloc&) {
+    throw OutOfMemory(fmt::format("out of memory in the time loop at t = {} s, step {} (the "
+                                  "outputs written so far are in {})",
+                                  model.time(), shot.steps, out.dir.string()));
   }
   progress.finish(model.time(), shot.steps);
   write_tables();
@@ -196,26 +222,31 @@ ShotOutcome run_shot(const io::CaseOptions& options, PhysicsModel& model, const 
 
 RunOutputs open_outputs(const io::CaseOptions& options, const RunControl& control) {
   RunOutputs out;
+  out.start = run_start();
   out.dir = control.out_dir.empty() ? fs::path(options.output.dir) : control.out_dir;
   prepare_output_dir(out.dir, control.overwrite);
   out.log = make_logger(out.dir, control.echo_log);
   io::write_text_atomically(out.dir / "case.resolved.yaml", io::resolved_case_yaml(options));
   out.log->info("shockfrac {}: case '{}' ({}), output in {}", SHOCKFRAC_VERSION, options.name,
                 to_string(options.geometry), out.dir.string());
+  out.log->info("{}", provenance_line(out.start));
+  if (control.memory_estimate > 0)
+    out.log->info("memory: the preflight estimated a peak of {:.0f} MB",
+                  control.memory_estimate / 1048576.0);
   for (const auto& w : case_warnings(options)) out.log->warn("warning: {}", w);
   return out;
 }
 
 /// The summary's common blocks, the model's, and the performance block; written last.
-void finish_summary(const io::CaseOptions& options, const PhysicsModel& model, RunResult& result,
-                    const RunOutputs& out, long steps, Clock::time_point wall_start,
-                    const TimeShares& shares, double cell_stages, double element_steps,
-                    const std::function<void(nlohmann::json&)>& add) {
+void finish_summary(const io::CaseOptions& options, const RunControl& control,
+                    const PhysicsModel& model, RunResult& result, const RunOutputs& out, long steps,
+                    Clock::time_point wall_start, const TimeShares& shares, double cell_stages,
+                    double element_steps, const std::function<void(nlohmann::json&)>& add) {
   nlohmann::json& s = result.summary;
   s["case"] = options.name;
   s["geometry"] = std::string(to_string(options.geometry));
   s["shockfrac_version"] = SHOCKFRAC_VERSION;
-  s["status"] = result.completed ? "completed" : "failed";
+  s["status"] = result.completed ? "completed" : result.signal ? "interrupted" : "failed";
   if (!result.completed) s["error"] = result.message;
   s["time"] = {{"end", options.time.end}, {"reached", model.time()}, {"steps", steps}};
   model.summarize(s);
@@ -225,6 +256,7 @@ void finish_summary(const io::CaseOptions& options, const PhysicsModel& model, R
   const int threads = omp_get_max_threads();
   nlohmann::json perf = {
       {"wall_s", wall}, {"threads", threads}, {"peak_rss_mb", peak_rss_mb()}, {"steps", steps}};
+  if (control.memory_estimate > 0) perf["memory_estimate_mb"] = control.memory_estimate / 1048576.0;
   if (cell_stages > 0) perf["ns_per_cell_stage"] = shares.fluid * threads * 1e9 / cell_stages;
   if (element_steps > 0) perf["ns_per_element_step"] = shares.solid * threads * 1e9 / element_steps;
   const double total = std::max(wall, 1e-300);
@@ -234,8 +266,12 @@ void finish_summary(const io::CaseOptions& options, const PhysicsModel& model, R
                    {"load_transfer", shares.load_transfer / total},
                    {"output", out.output_seconds / total}};
   s["performance"] = perf;
+  s["provenance"] = provenance(out.start, io::resolved_case_yaml(options));
   io::write_text_atomically(result.dir / "summary.json", s.dump(2) + "\n");
-  out.log->info("{} after {} steps, t = {} s, wall {}", result.completed ? "completed" : "FAILED",
+  out.log->info("{} after {} steps, t = {} s, wall {}",
+                result.completed ? "completed"
+                : result.signal  ? "INTERRUPTED"
+                                 : "FAILED",
                 steps, model.time(), core::Progress::format_duration(wall));
 }
 
@@ -243,7 +279,9 @@ void finish_summary(const io::CaseOptions& options, const PhysicsModel& model, R
 nlohmann::json shot_entry(int shot, const ShotOutcome& outcome, const nlohmann::json& s) {
   const auto& f = s["fracture"];
   return {{"shot", shot},
-          {"status", outcome.completed ? "completed" : "failed"},
+          {"status", outcome.completed ? "completed"
+                     : outcome.signal  ? "interrupted"
+                                       : "failed"},
           {"steps", outcome.steps},
           {"D_avg", s["damage"]["D_avg"]},
           {"D_max", s["damage"]["D_max"]},
@@ -305,6 +343,7 @@ RunResult run_shots(const io::CaseOptions& options, const RunControl& control) {
     }
     if (!shot.completed) {
       result.completed = false;
+      result.signal = shot.signal;
       result.message = fmt::format("shot {}: {}", k, shot.message);
       break;
     }
@@ -316,7 +355,7 @@ RunResult run_shots(const io::CaseOptions& options, const RunControl& control) {
   }
   const int done = static_cast<int>(shots.size());
   finish_summary(
-      options, *model, result, out, steps, wall_start, shares, cell_stages, element_steps,
+      options, control, *model, result, out, steps, wall_start, shares, cell_stages, element_steps,
       [&](nlohmann::json& s) {
         s["shots"] = shots;
         s["time"]["shots"] = done;
@@ -344,16 +383,29 @@ RunResult run_model(const io::CaseOptions& options, PhysicsModel& model,
   const ShotOutcome shot =
       run_shot(options, model, control, out, out.dir / "fields", out.dir / "probes", history, "");
   result.completed = shot.completed;
+  result.signal = shot.signal;
   result.message = shot.message;
-  finish_summary(options, model, result, out, shot.steps, wall_start, model.time_shares(),
+  finish_summary(options, control, model, result, out, shot.steps, wall_start, model.time_shares(),
                  model.fluid_cell_stages(), model.solid_element_steps(), nullptr);
   return result;
 }
 
 RunResult run_case(const io::CaseOptions& options, const RunControl& control) {
-  if (options.shots.count > 1) return run_shots(options, control);
-  auto model = make_model(options);
-  return run_model(options, *model, control);
+  // Issue 19: refuse before any large allocation a case the memory cannot hold.
+  const MemoryEstimate need = estimate_memory(options);
+  if (!control.force) refuse_if_too_large(need, available_memory());
+  RunControl with_estimate = control;
+  with_estimate.memory_estimate = need.total();
+  if (options.shots.count > 1) return run_shots(options, with_estimate);
+  std::unique_ptr<PhysicsModel> model;
+  try {
+    model = make_model(options);
+  } catch (const std::bad_alloc&) {
+    throw OutOfMemory(fmt::format("out of memory while building the model (fluid arrays, solid "
+                                  "mesh); {}",
+                                  memory_line(need)));
+  }
+  return run_model(options, *model, with_estimate);
 }
 
 } // namespace shockfrac::run
