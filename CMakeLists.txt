@@ -58,15 +58,28 @@ target_include_directories(shockfrac SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})
 target_link_libraries(shockfrac
   PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp ${GMSH_LIBRARY} shockfrac_warnings)
-target_compile_definitions(shockfrac PUBLIC
-  SHOCKFRAC_VERSION="${PROJECT_VERSION}"
-  SHOCKFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(shockfrac PUBLIC SHOCKFRAC_VERSION="${PROJECT_VERSION}")
 
 # The command-line program: build/bin/shockfrac.
 file(GLOB SHOCKFRAC_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cpp)
 add_executable(shockfrac_cli ${SHOCKFRAC_APP_SOURCES})
 set_target_properties(shockfrac_cli PROPERTIES OUTPUT_NAME shockfrac)
 target_link_libraries(shockfrac_cli PRIVATE shockfrac CLI11::CLI11 shockfrac_warnings)
+
+# The plotting scripts beside the program, where apps/plot_script.cpp looks for them (unless
+# SHOCKFRAC_SCRIPTS names another folder): <bindir>/../share/shockfrac/scripts, in the build tree
+# (copied on every build that changed one) and in an installation.
+file(GLOB SHOCKFRAC_PLOT_SCRIPTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/*.py)
+set(SHOCKFRAC_SCRIPTS_COPY ${CMAKE_BINARY_DIR}/share/shockfrac/scripts)
+add_custom_command(OUTPUT ${SHOCKFRAC_SCRIPTS_COPY}/.copied
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${SHOCKFRAC_SCRIPTS_COPY}
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${SHOCKFRAC_PLOT_SCRIPTS} ${SHOCKFRAC_SCRIPTS_COPY}
+  COMMAND ${CMAKE_COMMAND} -E touch ${SHOCKFRAC_SCRIPTS_COPY}/.copied
+  DEPENDS ${SHOCKFRAC_PLOT_SCRIPTS})
+add_custom_target(shockfrac_scripts ALL DEPENDS ${SHOCKFRAC_SCRIPTS_COPY}/.copied)
+add_dependencies(shockfrac_cli shockfrac_scripts)
+install(TARGETS shockfrac_cli RUNTIME DESTINATION bin)
+install(FILES ${SHOCKFRAC_PLOT_SCRIPTS} DESTINATION share/shockfrac/scripts)
 
 option(SHOCKFRAC_BUILD_TESTS "Build the tests" ON)
 if(SHOCKFRAC_BUILD_TESTS)

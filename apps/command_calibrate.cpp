@@ -1,4 +1,5 @@
 // `shockfrac calibrate CASE [--target 7.6mm] [--s 1.5,4,6] [--alpha 1e-6,1e-5,6] ...`.
+#include "cli_study_host.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
@@ -59,7 +60,7 @@ void add_calibrate_command(CLI::App& app) {
     o.iterations = args->iterations;
     o.jobs = args->jobs;
     o.dir = args->out;
-    const auto r = study::calibrate(o, "/proc/self/exe", stderr);
+    const auto r = study::calibrate(o, cli_study_host(), stderr);
     std::printf("calibration of %s against x = %.4g mm (%zu pairs tried)\n",
                 args->case_file.c_str(), o.target * 1e3, r.samples.size());
     std::printf("  best: s = %.4g, alpha = %.4g Pa^-1 s^(-1/s): x = %.4g mm, residual %+.3g mm\n",

@@ -1,4 +1,5 @@
 // `shockfrac study STUDY.yaml [--jobs N]`: run a parametric study (resumable).
+#include "cli_study_host.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "io/study_file.hpp"
@@ -19,7 +20,7 @@ void add_study_command(CLI::App& app) {
   cmd->callback([file, jobs] {
     study::StudyOptions options = io::load_study(*file);
     if (*jobs > 0) options.jobs = *jobs;
-    const auto report = study::run_study(options, "/proc/self/exe", stderr);
+    const auto report = study::run_study(options, cli_study_host(), stderr);
     std::printf("%s\n", report.csv.c_str());
     if (report.failed > 0)
       throw Error(fmt::format("{} of {} runs failed (listed in {})", report.failed,

@@ -3,6 +3,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
+#include "plot_script.hpp"
 #include "waveform/acoustic_energy.hpp"
 #include "waveform/features.hpp"
 #include "waveform/fit.hpp"
@@ -12,7 +13,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -189,20 +189,16 @@ void write_samples(const std::string& path, const std::vector<const Report*>& ro
   if (!out) throw InputError(fmt::format("--csv: error writing '{}'", path));
 }
 
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 // Calls scripts/plot_waveform.py (Debian's python3, which has numpy and matplotlib).
 void plot(const std::string& csv, const std::string& png, const std::string& title) {
-  const std::string script = std::string(SHOCKFRAC_SOURCE_DIR) + "/scripts/plot_waveform.py";
   if (const auto dir = fs::path(png).parent_path(); !dir.empty()) fs::create_directories(dir);
-  const std::string cmd = "/usr/bin/python3 " + shell_quote(script) + " " + shell_quote(csv) + " " +
-                          shell_quote(png) + " --title " + shell_quote(title);
-  if (std::system(cmd.c_str()) != 0)
-    throw Error(fmt::format("plotting '{}' failed ({})", png, cmd));
+  const std::vector<std::string> arguments{csv, png, "--title", title};
+  if (!run_plot_script("plot_waveform.py", arguments)) {
+    std::string command;
+    for (const auto& a : plot_script_argv("plot_waveform.py", arguments))
+      command += (command.empty() ? "" : " ") + a;
+    throw Error(fmt::format("plotting '{}' failed ({})", png, command));
+  }
 }
 
 // Writes the samples to --csv (or a temporary file) and plots them when asked.

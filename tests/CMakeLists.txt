@@ -12,7 +12,8 @@ function(shockfrac_add_test_folder tier folder)
   add_executable(${target} ${sources})
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${target} PRIVATE shockfrac GTest::gtest GTest::gtest_main GTest::gmock shockfrac_warnings)
-  target_compile_definitions(${target} PRIVATE SHOCKFRAC_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+  target_compile_definitions(${target} PRIVATE SHOCKFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               SHOCKFRAC_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
                                                SHOCKFRAC_BINARY="$<TARGET_FILE:shockfrac_cli>")
   add_dependencies(${target} shockfrac_cli)
   # One thread per test process: ctest runs several at once, and spinning OpenMP teams on an

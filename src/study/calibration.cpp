@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <fmt/format.h>
 #include <limits>
 #include <ostream>
@@ -21,8 +20,8 @@ struct Pair {
 
 // Runs every pair (one zipped study in dir/<stage>) and returns the predicted locations.
 std::vector<CalibrationSample> evaluate(const CalibrationOptions& o, const std::vector<Pair>& pairs,
-                                        const std::string& stage,
-                                        const std::filesystem::path& program, std::FILE* log) {
+                                        const std::string& stage, const StudyHost& host,
+                                        std::FILE* log) {
   StudyOptions study;
   study.name = "calibration " + stage;
   study.base = o.base;
@@ -39,7 +38,7 @@ std::vector<CalibrationSample> evaluate(const CalibrationOptions& o, const std::
     alpha.values.push_back(fmt::format("{:.17g}", p.alpha));
   }
   study.vary = {s, alpha};
-  const StudyReport report = run_study(study, program, log);
+  const StudyReport report = run_study(study, host, log);
   std::vector<CalibrationSample> samples;
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     CalibrationSample sample{pairs[i].s, pairs[i].alpha, std::nullopt, stage};
@@ -100,8 +99,7 @@ std::vector<CalibrationSample> compass_search(const CalibrationOptions& o,
   return tried;
 }
 
-CalibrationResult calibrate(const CalibrationOptions& o, const std::filesystem::path& program,
-                            std::FILE* log) {
+CalibrationResult calibrate(const CalibrationOptions& o, const StudyHost& host, std::FILE* log) {
   if (o.s_points < 1 || o.alpha_points < 2)
     throw InputError("calibrate: need at least 1 s value and 2 alpha values");
   if (!(o.s_min > 0 && o.s_max >= o.s_min))
@@ -117,7 +115,7 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::filesystem::
       scan.push_back(
           {s, o.alpha_min * std::pow(o.alpha_max / o.alpha_min, double(j) / (o.alpha_points - 1))});
   }
-  auto scanned = evaluate(o, scan, "scan", program, log);
+  auto scanned = evaluate(o, scan, "scan", host, log);
   result.samples = scanned;
 
   // Brackets: consecutive alpha values at one s with fractured runs on both sides of the target.
@@ -143,7 +141,7 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::filesystem::
   for (int it = 1; it <= o.iterations && !brackets.empty(); ++it) {
     std::vector<Pair> mids;
     for (const auto& b : brackets) mids.push_back({b.s, log_mid(b.lo, b.hi)});
-    auto refined = evaluate(o, mids, fmt::format("refine {}", it), program, log);
+    auto refined = evaluate(o, mids, fmt::format("refine {}", it), host, log);
     for (std::size_t k = 0; k < brackets.size(); ++k) {
       result.samples.push_back(refined[k]);
       auto& b = brackets[k];
@@ -175,7 +173,7 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::filesystem::
                            const std::string& stage) {
       std::vector<Pair> ps;
       for (const auto& [s, alpha] : pairs) ps.push_back({s, alpha});
-      return evaluate(o, ps, stage, program, log);
+      return evaluate(o, ps, stage, host, log);
     };
     const auto searched = compass_search(o, closest(), batch);
     result.samples.insert(result.samples.end(), searched.begin(), searched.end());
@@ -203,11 +201,15 @@ CalibrationResult calibrate(const CalibrationOptions& o, const std::filesystem::
           << '\n';
   });
   result.map_png = o.dir / "calibration_map.png";
-  const std::string command = fmt::format(
-      "/usr/bin/python3 '{}/scripts/plot_calibration.py' '{}' --target {} --best {} {} --out '{}'",
-      SHOCKFRAC_SOURCE_DIR, result.csv.string(), o.target, result.best.s, result.best.alpha,
-      result.map_png.string());
-  if (std::system(command.c_str()) != 0) {
+  const std::vector<std::string> arguments{result.csv.string(),
+                                           "--target",
+                                           fmt::format("{}", o.target),
+                                           "--best",
+                                           fmt::format("{}", result.best.s),
+                                           fmt::format("{}", result.best.alpha),
+                                           "--out",
+                                           result.map_png.string()};
+  if (!host.plot("plot_calibration.py", arguments)) {
     std::fprintf(log, "calibrate: the map could not be drawn\n");
     result.map_png.clear();
   }

@@ -6,6 +6,8 @@
 // resumable).
 #pragma once
 
+#include "study/study_host.hpp"
+
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -57,7 +59,8 @@ std::vector<CalibrationSample> compass_search(const CalibrationOptions& options,
                                               const CalibrationSample& start,
                                               const BatchEvaluator& evaluate);
 
-CalibrationResult calibrate(const CalibrationOptions& options, const std::filesystem::path& program,
+/// Runs every batch through run_study with `host` and draws the map with host.plot.
+CalibrationResult calibrate(const CalibrationOptions& options, const StudyHost& host,
                             std::FILE* log);
 
 } // namespace shockfrac::study

@@ -1,8 +1,9 @@
-// run_commands: posix_spawn with redirected output, waitpid for completions.
+// run_command, run_commands: posix_spawn (output redirected to the log, if any), waitpid.
 #include "study/process_pool.hpp"
 
 #include "core/error.hpp"
 
+#include <cerrno>
 #include <cstring>
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -31,20 +32,36 @@ pid_t spawn(const Command& c) {
   for (auto& e : env_storage) envp.push_back(e.data());
   envp.push_back(nullptr);
 
-  std::filesystem::create_directories(c.log.parent_path());
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, c.log.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  if (!c.log.empty()) {
+    std::filesystem::create_directories(c.log.parent_path());
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, c.log.c_str(),
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  }
   pid_t pid = -1;
   const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
   return rc == 0 ? pid : -1;
 }
 
+// The exit code of a waitpid status: the code, or -signal.
+int exit_code(int status) {
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
 } // namespace
+
+int run_command(const Command& command) {
+  const pid_t pid = spawn(command);
+  if (pid < 0) return -127;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) throw Error(fmt::format("waitpid failed: {}", std::strerror(errno)));
+  return exit_code(status);
+}
 
 void run_commands(const std::vector<Command>& commands, int jobs,
                   const std::function<void(std::size_t, int)>& done) {
@@ -70,7 +87,7 @@ void run_commands(const std::vector<Command>& commands, int jobs,
     if (it == running.end()) continue;
     const std::size_t index = it->second;
     running.erase(it);
-    done(index, WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status));
+    done(index, exit_code(status));
   }
 }
 

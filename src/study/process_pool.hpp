@@ -1,4 +1,5 @@
-// Runs external commands, up to `jobs` at a time, each with its output in a log file.
+// Runs external commands by argv (no shell): one and wait, or up to `jobs` at a time, each with
+// its output in a log file.
 #pragma once
 
 #include <filesystem>
@@ -10,9 +11,13 @@ namespace shockfrac::study {
 
 struct Command {
   std::vector<std::string> argv;        // argv[0] is the program path
-  std::filesystem::path log;            // stdout and stderr go here
+  std::filesystem::path log;            // stdout and stderr go here (empty: inherited)
   std::vector<std::string> environment; // extra NAME=value entries
 };
+
+/// Runs one command and waits for it: its exit code, -signal when killed, -127 when it could not
+/// start.
+int run_command(const Command& command);
 
 /// Runs every command, at most `jobs` at once; calls `done(index, exit_code)` as each finishes
 /// (exit_code < 0: killed by signal -exit_code, or could not start).

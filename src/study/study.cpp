@@ -7,7 +7,6 @@
 #include "study/process_pool.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
@@ -59,15 +58,14 @@ void write_csv(const StudyOptions& options, const StudyReport& report) {
   });
 }
 
-void write_plots(const StudyOptions& options, const StudyReport& report, std::FILE* log) {
+void write_plots(const StudyOptions& options, const StudyReport& report, const PlotRunner& plotter,
+                 std::FILE* log) {
   for (std::size_t i = 0; i < options.plots.size(); ++i) {
     const auto& plot = options.plots[i];
     const fs::path png = report.csv.parent_path() / fmt::format("plot_{}.png", i + 1);
-    std::string command =
-        fmt::format("/usr/bin/python3 '{}/scripts/plot_study.py' '{}' --x '{}' --out '{}'",
-                    SHOCKFRAC_SOURCE_DIR, report.csv.string(), plot.x, png.string());
-    for (const auto& y : plot.y) command += fmt::format(" --y '{}'", y);
-    if (std::system(command.c_str()) == 0)
+    std::vector<std::string> arguments{report.csv.string(), "--x", plot.x, "--out", png.string()};
+    for (const auto& y : plot.y) arguments.insert(arguments.end(), {"--y", y});
+    if (plotter("plot_study.py", arguments))
       std::fprintf(log, "study: plot %s\n", png.c_str());
     else
       std::fprintf(log, "study: the plot %s failed (see the message above)\n", png.c_str());
@@ -137,7 +135,7 @@ std::vector<StudyPoint> study_points(const StudyOptions& options) {
   return points;
 }
 
-StudyReport run_study(const StudyOptions& options, const fs::path& program, std::FILE* log) {
+StudyReport run_study(const StudyOptions& options, const StudyHost& host, std::FILE* log) {
   StudyReport report;
   report.csv = options.dir / "study.csv";
   fs::create_directories(options.dir / "runs");
@@ -169,12 +167,7 @@ StudyReport run_study(const StudyOptions& options, const fs::path& program, std:
       }
     }
     Command c;
-    c.argv = {program.string(), "run",    options.base.string(), "--out", point.folder.string(),
-              "--overwrite",    "--quiet"};
-    for (const auto& o : point.overrides) {
-      c.argv.push_back("--set");
-      c.argv.push_back(o);
-    }
+    c.argv = host.launch({options.base, point.overrides, point.folder});
     c.log = options.dir / "runs" / fmt::format("{:03d}.log", point.index);
     c.environment = {fmt::format("OMP_NUM_THREADS={}", threads_per_run)};
     commands.push_back(std::move(c));
@@ -196,7 +189,7 @@ StudyReport run_study(const StudyOptions& options, const fs::path& program, std:
     } else {
       r.status = RunStatus::failed;
       const std::string error = r.summary.is_object() ? r.summary.value("error", "") : "";
-      r.message = exit_code == -127 ? "could not start " + program.string()
+      r.message = exit_code == -127 ? "could not start " + commands[i].argv.front()
                   : error.empty()
                       ? fmt::format("exit code {}; see {}", exit_code, commands[i].log.string())
                       : fmt::format("{}; see {}", error, commands[i].log.string());
@@ -214,7 +207,7 @@ StudyReport run_study(const StudyOptions& options, const fs::path& program, std:
       ++report.failed;
   }
   write_csv(options, report);
-  write_plots(options, report, log);
+  write_plots(options, report, host.plot, log);
   std::fprintf(log, "study: %d completed, %d skipped (unchanged), %d failed; %s\n",
                report.completed, report.skipped, report.failed, report.csv.c_str());
   return report;

@@ -2,6 +2,7 @@
 // resumable, collected into study.csv with the summary scalars, and plotted.
 #pragma once
 
+#include "study/study_host.hpp"
 #include "study/study_options.hpp"
 
 #include <cstdio>
@@ -41,11 +42,10 @@ struct StudyReport {
 /// The summary scalars study.csv lists after the varied keys (JSON key paths).
 const std::vector<std::string>& summary_columns();
 
-/// Runs (or skips, when its summary exists and its resolved case is unchanged) every point with
-/// `program run`, writes study.csv and the plots; a failing run is reported, the others go on.
-/// Progress lines go to `log`.
-StudyReport run_study(const StudyOptions& options, const std::filesystem::path& program,
-                      std::FILE* log);
+/// Runs (or skips, when its summary exists and its resolved case is unchanged) every point as the
+/// process `host.launch` names, writes study.csv and the plots (`host.plot`); a failing run is
+/// reported, the others go on. Progress lines go to `log`.
+StudyReport run_study(const StudyOptions& options, const StudyHost& host, std::FILE* log);
 
 /// The value at a dotted key path of a summary ("stress.sigma_max.value"), null if absent.
 nlohmann::json summary_value(const nlohmann::json& summary, const std::string& path);

@@ -4,6 +4,7 @@
 #include "io/case.hpp"
 #include "run/driver.hpp"
 #include "study/calibration.hpp"
+#include "support/study_host.hpp"
 #include "support/temp_dir.hpp"
 
 #include <fstream>
@@ -49,7 +50,7 @@ output: {every: 0 us}
   o.dir = root / "out";
   o.jobs = 2;
   std::FILE* log = std::fopen((root / "log.txt").c_str(), "w");
-  const auto r = study::calibrate(o, SHOCKFRAC_BINARY, log);
+  const auto r = study::calibrate(o, test::study_host(), log);
   std::fclose(log);
 
   EXPECT_TRUE(r.bracketed);
@@ -65,7 +66,7 @@ output: {every: 0 us}
   EXPECT_TRUE(fs::exists(r.csv));
   // Resumable: a second calibration reuses every run.
   std::FILE* again = std::fopen((root / "log2.txt").c_str(), "w");
-  const auto r2 = study::calibrate(o, SHOCKFRAC_BINARY, again);
+  const auto r2 = study::calibrate(o, test::study_host(), again);
   std::fclose(again);
   EXPECT_EQ(r2.best.s, r.best.s);
   EXPECT_EQ(r2.best.alpha, r.best.alpha);

@@ -2,6 +2,7 @@
 // skips both, a changed case reruns, and an invalid point is reported without stopping the others.
 #include "io/study_file.hpp"
 #include "study/study.hpp"
+#include "support/study_host.hpp"
 #include "support/temp_dir.hpp"
 
 #include <fstream>
@@ -32,7 +33,7 @@ study::StudyReport run(const std::string& study_yaml) {
   study::StudyOptions options = io::load_study(root / "study.yaml");
   options.dir = root / "out";
   std::FILE* log = std::fopen((root / "study.log").c_str(), "w");
-  auto report = study::run_study(options, SHOCKFRAC_BINARY, log);
+  auto report = study::run_study(options, test::study_host(), log);
   std::fclose(log);
   return report;
 }

@@ -3,6 +3,7 @@
 // paper's model fails.
 #include "io/study_file.hpp"
 #include "study/study.hpp"
+#include "support/study_host.hpp"
 #include "support/temp_dir.hpp"
 
 #include <fstream>
@@ -42,7 +43,7 @@ output: {every: 0 us}
   study::StudyOptions options = io::load_study(root / "study.yaml");
   options.dir = root / "out";
   std::FILE* log = std::fopen((root / "study.log").c_str(), "w");
-  const auto report = study::run_study(options, SHOCKFRAC_BINARY, log);
+  const auto report = study::run_study(options, test::study_host(), log);
   std::fclose(log);
   EXPECT_EQ(report.completed, 1);
   EXPECT_EQ(report.failed, 1);

@@ -1,11 +1,13 @@
 // Smoke tests of `shockfrac waveform` (the built program, SHOCKFRAC_BINARY).
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <unistd.h>
 
 namespace {
 
@@ -81,4 +83,20 @@ TEST(WaveformCli, BadArgumentsExitNonZero) {
     SCOPED_TRACE(args);
     EXPECT_NE(run(args).status, 0);
   }
+}
+
+// The plot goes through scripts/plot_waveform.py beside the program (the build tree's copy), or in
+// the folder SHOCKFRAC_SCRIPTS names: a folder without it fails the command.
+TEST(WaveformCli, PlotScriptBesideTheProgramOrInShockfracScripts) {
+  const auto png = std::filesystem::temp_directory_path() /
+                   ("shockfrac_cli_plot_" + std::to_string(::getpid()) + ".png");
+  std::filesystem::remove(png);
+  ASSERT_EQ(run("--preset SW-A1 --samples 101 --plot " + png.string()).status, 0);
+  EXPECT_GT(std::filesystem::file_size(png), 0u);
+  std::filesystem::remove(png);
+  ::setenv("SHOCKFRAC_SCRIPTS", SHOCKFRAC_TEST_DATA, 1); // a folder without the script
+  const auto missing = run("--preset SW-A1 --samples 101 --plot " + png.string());
+  ::unsetenv("SHOCKFRAC_SCRIPTS");
+  EXPECT_NE(missing.status, 0);
+  EXPECT_FALSE(std::filesystem::exists(png));
 }
