@@ -5,6 +5,7 @@
 #include "fluid/cavitation.hpp"
 #include "fluid/flux.hpp"
 #include "fluid/reconstruction.hpp"
+#include "fluid/slab_workspace.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -45,10 +46,11 @@ inline void row_residual(const std::array<double*, 5>& out, const std::array<dou
   }
 }
 
-// Doubles a workspace array of `count` takes: rounded up to 64 bytes, plus 64 bytes, so that
-// arrays of a power-of-two size do not all map to the same L1 cache sets.
-constexpr std::size_t workspace_stride(std::size_t count) {
-  return (count + 7) / 8 * 8 + 8;
+// The limited slopes of the left and right cells of a row of faces.
+inline SlopeRows slope_rows(const FieldRows& left, const FieldRows& right) {
+  SlopeRows p;
+  for (int q = 0; q < 5; ++q) p.left[q] = left[q], p.right[q] = right[q];
+  return p;
 }
 
 template <class T>
@@ -507,17 +509,10 @@ void FvOperator::ensure_workspaces() {
   const std::size_t threads = std::size_t(std::max(1, omp_get_max_threads()));
   if (thread_clips_.size() < threads) thread_clips_.resize(threads);
   if (workspaces_.size() >= threads) return;
-  const std::size_t nx = std::size_t(grid_.cells_per_axis()[0]);
   workspaces_.resize(threads);
-  // Per field (see slab_range): a residual row, the x, y and two outer face arrays, the x, y and
-  // two outer slope arrays, for the largest slab.
-  const std::size_t rows = std::size_t(block_rows_);
-  const std::size_t pitch = grid_.dimensions() == 3 ? std::size_t(grid_.strides()[1]) : nx;
-  const std::size_t span = (rows - 1) * pitch + nx, y_span = rows * pitch + nx;
-  const std::size_t per_field = workspace_stride(nx) + workspace_stride(span + 1) +
-                                workspace_stride(y_span) + 4 * workspace_stride(span) +
-                                workspace_stride(span + 2) + workspace_stride(y_span + pitch);
-  for (auto& ws : workspaces_) ws.data.assign(5 * per_field, 0.0);
+  // For the largest slab (see slab_range).
+  const std::size_t doubles = SlabShape(grid_, 0, block_rows_).workspace_doubles();
+  for (auto& ws : workspaces_) ws.data.assign(doubles, 0.0);
 }
 
 void FvOperator::set_active(std::span<const std::uint8_t> active) {
@@ -595,82 +590,50 @@ void FvOperator::slopes_along(std::size_t c0, std::ptrdiff_t stride, int n,
 }
 
 template <class Sink>
-void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace& ws, Sink& sink) {
-  const auto n = grid_.cells_per_axis();
-  const auto g = grid_.ghosts();
-  const auto st = grid_.strides();
-  const int nx = n[0], dims = grid_.dimensions();
-  // The kernels run once per slab over the storage range of its rows: in 3D the rows of a slab
-  // lie one y-stride (`pitch`) apart, and the values computed for the x ghosts in between are
-  // not used. `span` cells cover the slab's rows.
-  const Index pitch = dims == 3 ? st[1] : nx;
-  const int span = int((rows - 1) * pitch + nx);
-  // Workspace: the residual of a row; the face fluxes of the slab along x, along y (the faces
-  // below rows 0 .. rows, 3D) and along the outer axis (lower and upper face planes); limited
-  // slopes along x (cells -1 .. span), along y (rows -1 .. rows) and along the outer axis (the
-  // slab's cells in the planes s and s + 1).
-  double* next = ws.data.data();
-  auto take = [&](std::size_t count) { // padded: consecutive arrays 64 bytes apart mod 4 KiB
-    std::array<double*, 5> a;
-    for (double*& p : a) p = std::exchange(next, next + workspace_stride(count));
-    return a;
-  };
-  const std::size_t y_span = std::size_t(rows * pitch + nx);
-  std::array<double*, 5> rs = take(nx), fx = take(span + 1), fy = take(y_span), flo = take(span),
-                         fhi = take(span);
+void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace& buffer,
+                            Sink& sink) {
+  const SlabShape slab(grid_, j0, rows);
+  SlabWorkspace ws(buffer.data, slab);
+  const auto g = slab.ghosts;
+  const auto st = slab.strides;
+  const int nx = slab.nx, dims = slab.dims, span = slab.span;
+  const Index pitch = slab.pitch;
   const bool muscl = scheme_.limiter != Limiter::none && scheme_.limiter != Limiter::mp5;
-  const std::array<double*, 5> xsl = take(span + 2), ysl = take(y_span + pitch);
-  std::array<double*, 5> osl_lo = take(span), osl_hi = take(span);
-  auto shifted = [](const std::array<double*, 5>& a, Index count) {
-    std::array<double*, 5> out;
-    for (int q = 0; q < 5; ++q) out[q] = a[q] + count;
-    return out;
-  };
-  auto pair = [&](const std::array<double*, 5>& l, const std::array<double*, 5>& r) {
-    SlopeRows p;
-    for (int q = 0; q < 5; ++q) p.left[q] = l[q], p.right[q] = r[q];
-    return p;
-  };
+  const bool axisym = grid_.geometry() == Geometry::axisymmetric;
   const double* xlo = grid_.lo_weights(0).data() + g[0];
   const double* xhi = grid_.hi_weights(0).data() + g[0];
-  const bool axisym = grid_.geometry() == Geometry::axisymmetric;
-  // Storage index of the first interior cell of row `r` of slab `s` (s may be one past the end).
-  auto row_start = [&](int s, int r) -> Index {
-    if (dims == 1) return Index(g[0]);
-    if (dims == 2) return g[0] + st[1] * (g[1] + s);
-    return g[0] + st[1] * (g[1] + j0 + r) + st[2] * (g[2] + s);
-  };
-  // Slopes along the outer axis of the cells of slab s.
-  auto outer_slopes = [&](int s, const std::array<double*, 5>& out) {
-    if (muscl) slopes_along(std::size_t(row_start(s, 0)), st[outer_], span, out);
-  };
-  // The faces between slabs s - 1 and s; lo and hi hold the outer slopes of their cells.
-  auto outer_faces = [&](int s, const std::array<double*, 5>& f, const std::array<double*, 5>& lo,
-                         const std::array<double*, 5>& hi) {
-    const SlopeRows sl = pair(lo, hi);
-    face_fluxes(std::size_t(row_start(s, 0)), st[outer_], span, outer_, f, muscl ? &sl : nullptr);
-  };
-  if (outer_ >= 0) {
-    outer_slopes(s_begin - 1, osl_lo);
-    outer_slopes(s_begin, osl_hi);
-    outer_faces(s_begin, flo, osl_lo, osl_hi);
-  }
   const double* ylo = dims == 3 ? grid_.lo_weights(1).data() + g[1] + j0 : nullptr;
   const double* yhi = dims == 3 ? grid_.hi_weights(1).data() + g[1] + j0 : nullptr;
+  // Slopes along the outer axis of the cells of slab s.
+  auto outer_slopes = [&](int s, const FieldRows& out) {
+    if (muscl) slopes_along(std::size_t(slab.row_start(s, 0)), st[outer_], span, out);
+  };
+  // The faces between slabs s - 1 and s, from the outer slopes of their cells.
+  auto outer_faces = [&](int s, const FieldRows& f, const FieldRows& below,
+                         const FieldRows& above) {
+    const SlopeRows sl = slope_rows(below, above);
+    face_fluxes(std::size_t(slab.row_start(s, 0)), st[outer_], span, outer_, f,
+                muscl ? &sl : nullptr);
+  };
+  if (outer_ >= 0) {
+    outer_slopes(s_begin - 1, ws.outer_slope_lo);
+    outer_slopes(s_begin, ws.outer_slope_hi);
+    outer_faces(s_begin, ws.outer_flux_lo, ws.outer_slope_lo, ws.outer_slope_hi);
+  }
   for (int s = s_begin; s < s_end; ++s) {
-    const Index c0 = row_start(s, 0);
-    if (muscl) slopes_along(std::size_t(c0 - 1), 1, span + 2, xsl);
-    const SlopeRows xs = pair(xsl, shifted(xsl, 1)); // face m: cells m - 1 and m
-    face_fluxes(std::size_t(c0), 1, span + 1, 0, fx, muscl ? &xs : nullptr);
+    const Index c0 = slab.row_start(s, 0);
+    if (muscl) slopes_along(std::size_t(c0 - 1), 1, span + 2, ws.x_slope);
+    const SlopeRows xs = slope_rows(ws.x_slope, shifted(ws.x_slope, 1)); // cells m - 1 and m
+    face_fluxes(std::size_t(c0), 1, span + 1, 0, ws.x_flux, muscl ? &xs : nullptr);
     if (dims == 3) {
-      if (muscl) slopes_along(std::size_t(c0 - pitch), st[1], int(y_span + pitch), ysl);
-      const SlopeRows ys = pair(ysl, shifted(ysl, pitch)); // face m: below cell c0 + m
-      face_fluxes(std::size_t(c0), st[1], int(y_span), 1, fy, muscl ? &ys : nullptr);
+      if (muscl) slopes_along(std::size_t(c0 - pitch), st[1], int(slab.y_span + pitch), ws.y_slope);
+      const SlopeRows ys = slope_rows(ws.y_slope, shifted(ws.y_slope, pitch)); // below c0 + m
+      face_fluxes(std::size_t(c0), st[1], int(slab.y_span), 1, ws.y_flux, muscl ? &ys : nullptr);
     }
     // Outer faces (y in 2D, z in 3D): the upper face plane becomes the next slab's lower one.
     if (outer_ >= 0) {
-      outer_slopes(s + 1, osl_lo); // the next slab's, over the previous one's
-      outer_faces(s + 1, fhi, osl_hi, osl_lo);
+      outer_slopes(s + 1, ws.outer_slope_lo); // the next slab's, over the previous one's
+      outer_faces(s + 1, ws.outer_flux_hi, ws.outer_slope_hi, ws.outer_slope_lo);
     }
     double wl = 0.0, wh = 0.0;
     if (outer_ >= 0) {
@@ -678,16 +641,17 @@ void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace&
       wh = grid_.hi_weights(outer_)[std::size_t(g[outer_] + s)];
     }
     // Row by row: the residual of a row from its faces, then the stage update of the row.
+    const FieldRows& rs = ws.residual;
     for (int r = 0; r < rows; ++r) {
-      const Index c = row_start(s, r), o = r * pitch;
-      const FaceRows outer_rows{shifted(flo, o), shifted(fhi, o), wl, wh};
+      const Index c = slab.row_start(s, r), o = r * pitch;
+      const FaceRows outer_rows{shifted(ws.outer_flux_lo, o), shifted(ws.outer_flux_hi, o), wl, wh};
       if (dims == 3) {
-        const FaceRows y_rows{shifted(fy, o), shifted(fy, o + pitch), ylo[r], yhi[r]};
-        row_residual<2>(rs, shifted(fx, o), xlo, xhi, {y_rows, outer_rows}, nx);
+        const FaceRows y_rows{shifted(ws.y_flux, o), shifted(ws.y_flux, o + pitch), ylo[r], yhi[r]};
+        row_residual<2>(rs, shifted(ws.x_flux, o), xlo, xhi, {y_rows, outer_rows}, nx);
       } else if (dims == 2) {
-        row_residual<1>(rs, shifted(fx, o), xlo, xhi, {outer_rows}, nx);
+        row_residual<1>(rs, shifted(ws.x_flux, o), xlo, xhi, {outer_rows}, nx);
       } else {
-        row_residual<0>(rs, shifted(fx, o), xlo, xhi, {}, nx);
+        row_residual<0>(rs, shifted(ws.x_flux, o), xlo, xhi, {}, nx);
       }
       // Axisymmetric source: +p dx dr in the radial momentum, i.e. p / r per volume.
       if (axisym) {
@@ -700,8 +664,8 @@ void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace&
       sink(c, nx, {rs[0], rs[1], rs[2], rs[3], rs[4]});
     }
     if (outer_ >= 0) {
-      std::swap(flo, fhi);
-      std::swap(osl_lo, osl_hi);
+      std::swap(ws.outer_flux_lo, ws.outer_flux_hi);
+      std::swap(ws.outer_slope_lo, ws.outer_slope_hi);
     }
   }
 }

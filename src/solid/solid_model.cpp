@@ -1,4 +1,4 @@
-// SolidModel construction (mesh, element operators, lumped mass, symmetry, stable step), loads,
+// SolidModel construction (mesh, material, then the steps of solid_model_setup.cpp), loads,
 // state access, probes and output views.
 #include "solid/solid_model.hpp"
 
@@ -72,124 +72,20 @@ SolidModel::SolidModel(Mesh mesh, const SolidOptions& options) : impl_(std::make
   m.material.degrade_stiffness = options.damage.degrade_stiffness;
   m.nc = solid::components(m.mesh.type);
 
-  const std::size_t ne = m.mesh.elements(), nn = m.mesh.nodes.size();
-  const int npe = nodes_per_element(m.mesh.type);
-  const double rho = m.material.rho, lam = m.material.lambda0(), mu = m.material.mu0();
-  m.element_mass.assign(ne * npe, 0.0);
-  m.element_volume.assign(ne, 0.0);
-  m.states.assign(ne, {});
-  std::vector<double> omega2(ne), size(ne);
-  auto xs = [&](std::size_t e, int a) { return m.mesh.nodes[m.mesh.node(e, a)]; };
-  switch (m.mesh.type) {
-  case ElementType::tet4:
-    m.tet_packed.resize(ne);
-    break;
-  case ElementType::tri3:
-    m.tri.resize(ne);
-    break;
-  case ElementType::bar2:
-    m.bar_inv_length.resize(ne);
-    break;
-  }
-#pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t ei = 0; ei < static_cast<std::ptrdiff_t>(ne); ++ei) {
-    const auto e = static_cast<std::size_t>(ei);
-    switch (m.mesh.type) {
-    case ElementType::tet4: {
-      const std::array<Vec3, 4> x{xs(e, 0), xs(e, 1), xs(e, 2), xs(e, 3)};
-      const auto geo = tet4_geometry(x);
-      const double V = geo.volume;
-      for (int k = 0; k < 9; ++k) m.tet_packed[e][k] = geo.g[3 + k];
-      m.tet_packed[e][9] = V;
-      m.element_volume[e] = V;
-      for (int a = 0; a < 4; ++a) m.element_mass[4 * e + a] = rho * V / 4.0;
-      omega2[e] = tet4_max_omega2(geo, lam, mu, rho);
-      double gmax = 0.0; // |grad N_a| = area_a / (3 V): smallest altitude = 1 / max |grad N|
-      for (int a = 0; a < 4; ++a)
-        gmax = std::max(gmax, std::hypot(geo.g[3 * a], geo.g[3 * a + 1], geo.g[3 * a + 2]));
-      size[e] = 1.0 / gmax;
-      break;
-    }
-    case ElementType::tri3: {
-      const std::array<Vec3, 3> x{xs(e, 0), xs(e, 1), xs(e, 2)};
-      m.tri[e] = axi_tri3_geometry(x);
-      m.element_volume[e] = m.tri[e].weight;
-      const auto ms = axi_tri3_lumped_mass(m.tri[e], x, rho);
-      for (int a = 0; a < 3; ++a) m.element_mass[3 * e + a] = ms[a];
-      omega2[e] = axi_tri3_max_omega2(m.tri[e], ms, lam, mu);
-      double gmax = 0.0;
-      for (int a = 0; a < 3; ++a) gmax = std::max(gmax, std::hypot(m.tri[e].b[a], m.tri[e].c[a]));
-      size[e] = 1.0 / gmax;
-      break;
-    }
-    case ElementType::bar2: {
-      const double h = xs(e, 1)[0] - xs(e, 0)[0];
-      m.bar_inv_length[e] = 1.0 / h;
-      m.element_volume[e] = h;
-      m.element_mass[2 * e] = m.element_mass[2 * e + 1] = 0.5 * rho * h;
-      omega2[e] = 4.0 * (lam + 2.0 * mu) / (rho * h * h);
-      size[e] = h;
-      break;
-    }
-    }
-  }
-  m.critical_dt = 2.0 / std::sqrt(*std::max_element(omega2.begin(), omega2.end()));
-  m.h_min = *std::min_element(size.begin(), size.end());
+  ElementBounds bounds = m.set_up_elements();
+  m.critical_dt = 2.0 / std::sqrt(*std::max_element(bounds.omega2.begin(), bounds.omega2.end()));
+  m.h_min = *std::min_element(bounds.size.begin(), bounds.size.end());
   m.erode_dangling = erode_dangling(options);
+  const std::size_t ne = m.mesh.elements(), ndof = m.mesh.nodes.size() * m.nc;
   if (const double t_r = release_time(options); t_r > 0.0) m.release_rate.assign(ne, 1.0 / t_r);
-  if (options.bulk_viscosity.enabled()) {
-    const double K = lam + 2.0 * mu / 3.0;
-    m.viscous_xi_per_speed.resize(ne);
-    for (std::size_t e = 0; e < ne; ++e)
-      m.viscous_xi_per_speed[e] = rho * size[e] * std::sqrt(omega2[e]) / (2.0 * K);
-    // A constant stable step (steps that vary pump the highest mode): the quadratic term is
-    // allowed up to h |d| / C_L = viscous_rate_allowance; element_pass refuses a faster rate.
-    const auto& bv = options.bulk_viscosity;
-    m.viscous_xi = (bv.linear + bv.quadratic * viscous_rate_allowance) * m.material.C_L() *
-                   *std::max_element(m.viscous_xi_per_speed.begin(), m.viscous_xi_per_speed.end());
-    m.element_size = std::move(size);
-    m.viscous_q.assign(ne, 0.0); // physics.md 6.2: E_q
-  }
+  if (options.bulk_viscosity.enabled()) m.set_up_bulk_viscosity(std::move(bounds));
   if (m.material.damage.enabled) m.stiffness_k.assign(ne, 1.0); // physics.md 6.2: E_d
-
-  m.mass.assign(nn, 0.0);
-  m.intact.assign(nn, 0);
-  for (std::size_t e = 0; e < ne; ++e)
-    for (int a = 0; a < npe; ++a) {
-      m.mass[m.mesh.node(e, a)] += m.element_mass[e * npe + a];
-      ++m.intact[m.mesh.node(e, a)];
-    }
-  const std::size_t ndof = nn * m.nc;
-  m.inv_mass.assign(ndof, 0.0);
-  for (std::size_t i = 0; i < nn; ++i)
-    for (int c = 0; c < m.nc; ++c) m.inv_mass[i * m.nc + c] = m.mass[i] > 0 ? 1.0 / m.mass[i] : 0.0;
-  // Symmetry: u_y = 0 on y = 0, u_z = 0 on z = 0, u_r = 0 on the axis.
-  for (const auto& f : m.mesh.faces) {
-    const int c = f.tag == FaceTag::symmetry_z ? 2 : 1;
-    if (f.tag == FaceTag::symmetry_y || f.tag == FaceTag::symmetry_z || f.tag == FaceTag::axis)
-      for (int a = 0; a < nodes_per_face(m.mesh.type); ++a) m.inv_mass[f.nodes[a] * m.nc + c] = 0.0;
-  }
-  if (m.mesh.type == ElementType::tri3) {
-    double rmax = 0.0;
-    for (const auto& x : m.mesh.nodes) rmax = std::max(rmax, x[1]);
-    for (std::size_t i = 0; i < nn; ++i)
-      if (m.mesh.nodes[i][1] <= 1e-9 * rmax) m.inv_mass[2 * i + 1] = 0.0;
-  }
+  m.set_up_nodal_masses();
   m.u.assign(ndof, 0.0);
   m.v.assign(ndof, 0.0);
   m.fext.assign(ndof, 0.0);
-  if (m.material.damage.enabled && options.damage.regularization.type == Regularization::nonlocal) {
-    std::vector<Vec3> centroids(ne);
-    for (std::size_t e = 0; e < ne; ++e) centroids[e] = m.centroid(e);
-    m.nonlocal = std::make_unique<NonlocalAverage>(m.mesh, centroids, m.element_volume,
-                                                   options.damage.regularization.length);
-    m.sigma1_sum.assign(ne, 0.0);
-    m.sigma_bar.assign(ne, -std::numeric_limits<double>::infinity());
-    const double interval = options.damage.regularization.update_interval > 0.0
-                                ? options.damage.regularization.update_interval
-                                : options.damage.regularization.length / m.material.C_L();
-    m.window_length = std::max(1, static_cast<int>(interval / (options.dt_safety * m.critical_dt)));
-  }
+  if (m.material.damage.enabled && options.damage.regularization.type == Regularization::nonlocal)
+    m.set_up_nonlocal();
   m.set_threads(omp_get_max_threads());
   m.rebuild_surface();
   m.element_pass(0.0);

@@ -12,6 +12,12 @@ namespace shockfrac::solid {
 /// term may reach under the constant stable step; 0.01 is far beyond elastic strain rates.
 constexpr double viscous_rate_allowance = 0.01;
 
+/// Per element, from set_up_elements: the squared highest angular frequency (1/s^2) and the
+/// size (m).
+struct ElementBounds {
+  std::vector<double> omega2, size;
+};
+
 struct SolidModel::Impl {
   SolidOptions options;
   Mesh mesh;
@@ -83,6 +89,13 @@ struct SolidModel::Impl {
   std::vector<double> stiffness_k; // stiffness factor of each element's last pass (damage on)
   std::vector<double> viscous_q;   // Pa, bulk-viscosity pressure of each element's last pass
   std::unique_ptr<PointLocator> locator;
+
+  // Construction, in this order (solid_model_setup.cpp): element operators, element masses and
+  // volumes, states; bulk viscosity (if on); nodal masses and constraints; the nonlocal average.
+  ElementBounds set_up_elements();
+  void set_up_bulk_viscosity(ElementBounds bounds);
+  void set_up_nodal_masses();
+  void set_up_nonlocal(); // after critical_dt
 
   void set_threads(int n);
   double internal_force(std::size_t dof) const;
