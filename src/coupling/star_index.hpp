@@ -1,6 +1,7 @@
 // A spatial index of the interface stars for load transfer (physics.md 3.3): uniform bins about
 // a fluid cell wide, and coarse cells of StarIndex::max_ring bins that tell at once whether any
-// star lies within the largest search ring of a point.
+// star lies within the largest search ring of a point. Each holds its stars in index order
+// (CSR, as solid/point_locator), found by its packed index triple in an open-addressing table.
 #pragma once
 
 #include "coupling/load_transfer.hpp"
@@ -9,10 +10,35 @@
 #include <array>
 #include <cstdint>
 #include <span>
-#include <unordered_map>
 #include <vector>
 
 namespace shockfrac::coupling {
+
+/// Stars grouped by a 64-bit cell key (any value but ~0): cell -> its stars in index order.
+class StarCells {
+public:
+  using Key = std::uint64_t;
+  /// keys[s]: the cell of star s.
+  explicit StarCells(const std::vector<Key>& keys);
+  /// The stars of the cell `key` (empty when it has none).
+  std::span<const std::uint32_t> find(Key key) const {
+    for (std::size_t slot = hash(key);; slot = (slot + 1) & mask_) {
+      if (slot_key_[slot] == key)
+        return {items_.data() + start_[slot_cell_[slot]],
+                start_[slot_cell_[slot] + 1] - start_[slot_cell_[slot]]};
+      if (slot_key_[slot] == empty) return {};
+    }
+  }
+
+private:
+  static constexpr Key empty = ~Key(0);
+  std::size_t hash(Key key) const { return std::size_t((key * 0x9E3779B97F4A7C15ull) >> shift_); }
+  int shift_ = 63;
+  std::size_t mask_ = 1;
+  std::vector<Key> slot_key_;                // open addressing, linear probing; `empty` where free
+  std::vector<std::uint32_t> slot_cell_;     // the cell of a slot
+  std::vector<std::uint32_t> start_, items_; // CSR: cell -> stars
+};
 
 class StarIndex {
 public:
@@ -24,7 +50,7 @@ public:
 
   /// Whether a coarse cell around x holds a star; without one, no star is within max_ring bins.
   bool any_near(const Vec3& x) const {
-    return visit_coarse_cells(x, [](const std::vector<std::uint32_t>&) { return true; });
+    return visit_coarse_cells(x, [](std::span<const std::uint32_t>) { return true; });
   }
   /// Calls visit(star index) for the stars of the bins within `ring` bins of x's bin (along z
   /// too, unless every star and x lie at z = 0), bin by bin, z slowest.
@@ -35,21 +61,20 @@ public:
     for (int dz = -zring; dz <= zring; ++dz)
       for (int dy = -ring; dy <= ring; ++dy)
         for (int dx = -ring; dx <= ring; ++dx)
-          if (const auto it = bins_.find(pack(b[0] + dx, b[1] + dy, b[2] + dz)); it != bins_.end())
-            for (const std::uint32_t s : it->second) visit(s);
+          for (const std::uint32_t s : bins_.find(pack(b[0] + dx, b[1] + dy, b[2] + dz))) visit(s);
   }
   /// Calls visit(star index) for the stars of the coarse cells around x (every star within
   /// max_ring bins, and more).
   template <class Visit>
   void for_each_in_coarse_cells(const Vec3& x, Visit&& visit) const {
-    visit_coarse_cells(x, [&](const std::vector<std::uint32_t>& cell) {
+    visit_coarse_cells(x, [&](std::span<const std::uint32_t> cell) {
       for (const std::uint32_t s : cell) visit(s);
       return false;
     });
   }
 
 private:
-  using Key = std::uint64_t;
+  using Key = StarCells::Key;
   using Triple = std::array<std::int64_t, 3>;
   Triple bin_of(const Vec3& x) const;
   Triple coarse_cell_of(const Vec3& x) const;
@@ -72,15 +97,17 @@ private:
     for (int dz = -zr; dz <= zr; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx)
-          if (const auto it = coarse_.find(pack(c[0] + dx, c[1] + dy, c[2] + dz));
-              it != coarse_.end())
-            if (visit(it->second)) return true;
+          if (const auto cell = coarse_.find(pack(c[0] + dx, c[1] + dy, c[2] + dz)); !cell.empty())
+            if (visit(cell)) return true;
     return false;
   }
 
+  // The bin (or coarse-cell) key of every star.
+  std::vector<Key> keys(std::span<const InterfaceStar> stars, bool coarse) const;
+
   double bin_;
   bool planar_ = true; // (x, r) or (x, y) problems: every star at z = 0
-  std::unordered_map<Key, std::vector<std::uint32_t>> bins_, coarse_;
+  StarCells bins_, coarse_;
 };
 
 } // namespace shockfrac::coupling

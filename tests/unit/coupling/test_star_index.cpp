@@ -44,9 +44,11 @@ TEST(StarIndex, RingsVisitTheStarsOfTheirBinsOnce) {
       }
       std::vector<std::uint32_t> coarse;
       index.for_each_in_coarse_cells(x, [&](std::uint32_t s) { coarse.push_back(s); });
-      for (std::uint32_t s = 0; s < stars.size(); ++s)
-        if (in_ring(stars[s].point, x, StarIndex::max_ring, bin, planar))
+      for (std::uint32_t s = 0; s < stars.size(); ++s) {
+        if (in_ring(stars[s].point, x, StarIndex::max_ring, bin, planar)) {
           EXPECT_NE(std::find(coarse.begin(), coarse.end(), s), coarse.end());
+        }
+      }
       EXPECT_EQ(index.any_near(x), !coarse.empty());
     }
   }
