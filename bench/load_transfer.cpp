@@ -13,9 +13,9 @@ namespace {
 
 using namespace shockfrac;
 
-coupling::Vec3 random_direction(std::mt19937& rng) {
+Vec3 random_direction(std::mt19937& rng) {
   std::normal_distribution<double> n(0.0, 1.0);
-  const coupling::Vec3 d{n(rng), n(rng), n(rng)};
+  const Vec3 d{n(rng), n(rng), n(rng)};
   const double l = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
   return {d[0] / l, d[1] / l, d[2] / l};
 }
@@ -34,7 +34,7 @@ void BM_GaussLoadsFragmented3D(benchmark::State& state) {
   for (int k = 0; k < 40000; ++k) {
     const auto n = random_direction(rng);
     solid::SurfaceFace f;
-    f.normal = k % 2 ? coupling::Vec3{-n[0], -n[1], -n[2]} : n; // crack faces face inwards
+    f.normal = k % 2 ? Vec3{-n[0], -n[1], -n[2]} : n; // crack faces face inwards
     f.n_gauss = 3;
     f.first_gauss = next;
     next += 3;

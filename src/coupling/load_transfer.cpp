@@ -1,6 +1,8 @@
 // Load transfer: star pressures at the crossings, binned, inverse-distance weights.
 #include "coupling/load_transfer.hpp"
 
+#include "coupling/fluid_solid_riemann.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,7 +12,8 @@ namespace shockfrac::coupling {
 
 std::vector<InterfaceStar> interface_stars(const Intersector& x, const fluid::FluidSolver& fluid,
                                            const Surface& motion) {
-  const GasLaw gas{fluid.eos().gamma, fluid.eos().p_inf, fluid.star_pressure_floor()};
+  const StiffenedGas& eos = fluid.eos();
+  const double p_min = fluid.star_pressure_floor();
   std::vector<InterfaceStar> out;
   out.reserve(x.interface_faces().size());
   for (const InterfaceCrossing& f : x.interface_faces()) {
@@ -21,9 +24,9 @@ std::vector<InterfaceStar> interface_stars(const Intersector& x, const fluid::Fl
     CrossedFace cf;
     cf.n_wall = n;
     cf.u_wall = v[0] * n[0] + v[1] * n[1] + v[2] * n[2];
-    WallState s;
-    wall_star({q.rho, {q.u, q.v, q.w}, q.p}, cf, gas, &s);
-    const double c = std::sqrt(gas.gamma * (s.p + gas.p_inf) / s.rho);
+    fluid::WallStar s;
+    wall_star(q, cf, eos, p_min, &s);
+    const double c = eos.sound_speed(s.rho, s.p);
     out.push_back({f.hit.point, n, s.p, s.rho * c});
   }
   return out;

@@ -55,10 +55,8 @@ SolidSurface make_surface(const solid::SolidModel& solid, std::span<const double
 }
 
 void FiverFluxes::add_fluxes(const fluid::FluidState& state, double, fluid::Residual& residual) {
-  const GasLaw gas{state.eos.gamma, state.eos.p_inf, state.p_star_min};
   for (const InterfaceCrossing& f : x_.interface_faces()) {
     const fluid::Primitive q = state.at(f.fluid_cell);
-    const FluidPoint w{q.rho, {q.u, q.v, q.w}, q.p};
     CrossedFace cf;
     cf.n_wall = f.hit.normal;
     cf.u_wall = f.hit.velocity[0] * f.hit.normal[0] + f.hit.velocity[1] * f.hit.normal[1] +
@@ -66,14 +64,13 @@ void FiverFluxes::add_fluxes(const fluid::FluidState& state, double, fluid::Resi
     cf.theta = f.theta;
     cf.e_face = {};
     cf.e_face[f.axis] = double(f.side);
-    WallState star;
-    const FaceFlux F = interface_flux(w, cf, order_, gas, &star);
+    fluid::WallStar star;
+    const fluid::Conserved F = interface_flux(q, cf, order_, state.eos, state.p_star_min, &star);
     if (star.floored) ++star_clips_;
     // F is along e_face = side e_axis; the residual wants the flux along +axis.
     const double s = double(f.side);
-    residual.add_face_flux(
-        state.grid, f.fluid_cell, f.axis, f.side,
-        {s * F.mass, s * F.momentum[0], s * F.momentum[1], s * F.momentum[2], s * F.energy});
+    residual.add_face_flux(state.grid, f.fluid_cell, f.axis, f.side,
+                           {s * F.rho, s * F.mx, s * F.my, s * F.mz, s * F.E});
   }
   faces_done_ += x_.interface_faces().size();
 }

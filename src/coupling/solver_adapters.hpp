@@ -3,6 +3,7 @@
 // InterfaceFluxes implementation that adds the FIVER fluxes of every interface face.
 #pragma once
 
+#include "coupling/fluid_solid_riemann.hpp"
 #include "coupling/intersector.hpp"
 #include "fluid/grid.hpp"
 #include "fluid/interface_fluxes.hpp"

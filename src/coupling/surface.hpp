@@ -4,8 +4,9 @@
 #pragma once
 
 #include "core/geometry.hpp"
-#include "coupling/fluid_solid_riemann.hpp"
+#include "core/vec3.hpp"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 

@@ -2,6 +2,8 @@
 #pragma once
 
 #include "core/geometry.hpp"
+#include "core/stiffened_gas.hpp"
+#include "waveform/water.hpp"
 #include "waveform/waveform_spec.hpp"
 
 #include <array>
@@ -9,11 +11,6 @@
 #include <vector>
 
 namespace shockfrac::fluid {
-
-struct EosOptions {
-  double gamma = 6.12;  // stiffened-gas ratio (water)
-  double p_inf = 343e6; // Pa
-};
 
 struct AmbientOptions {
   double rho = 1000.0; // kg/m3
@@ -58,19 +55,13 @@ struct BoundaryOptions {
   std::array<std::optional<SideCondition>, 6> sides{};
 };
 
-struct PrimitiveOptions {
-  double rho = 1000.0; // kg/m3
-  double u = 0.0;      // m/s, along x
-  double p = 1e5;      // Pa
-};
-
 enum class InitialType { ambient, incident_shock, riemann };
 
 struct InitialOptions {
   InitialType type = InitialType::incident_shock;
-  double x0 = 0.0; // m, split position of a riemann initial state
-  PrimitiveOptions left{};
-  PrimitiveOptions right{};
+  double x0 = 0.0;                 // m, split position of a riemann initial state
+  State1D left{1000.0, 0.0, 1e5};  // kg/m3, m/s along x, Pa
+  State1D right{1000.0, 0.0, 1e5}; // kg/m3, m/s along x, Pa
 };
 
 /// The incident wave (physics.md 2.2): waveform, front position at t = 0, radial profile.
@@ -94,7 +85,7 @@ struct CavitationOptions {
 
 struct FluidOptions {
   Geometry geometry = Geometry::axisymmetric;
-  EosOptions eos{};
+  StiffenedGas eos{};
   AmbientOptions ambient{};
   GridOptions grid{};
   SchemeOptions scheme{};
@@ -103,5 +94,10 @@ struct FluidOptions {
   CavitationOptions cavitation{};
   double cfl = 0.5;
 };
+
+/// The ambient water of these options: their stiffened gas at rest at the ambient state.
+inline waveform::Water ambient_water(const FluidOptions& o) {
+  return {o.eos, o.ambient.rho, o.ambient.p};
+}
 
 } // namespace shockfrac::fluid

@@ -47,9 +47,8 @@ double estimated_bytes_per_cell(const Grid& grid) {
 }
 
 FluidSolver::FluidSolver(const FluidOptions& options, const std::optional<ShockOptions>& shock)
-    : options_(validated(options)),
-      grid_(options.geometry, options.grid), eos_{options.eos.gamma, options.eos.p_inf},
-      ambient_{options.ambient.rho, 0.0, 0.0, 0.0, options.ambient.p},
+    : options_(validated(options)), grid_(options.geometry, options.grid),
+      eos_(options.eos), ambient_{options.ambient.rho, 0.0, 0.0, 0.0, options.ambient.p},
       op_(grid_, eos_, options.scheme, resolve_sides(options.geometry, options.boundary), ambient_,
           options.cavitation),
       u0_(make_fields(grid_.storage_cells())),

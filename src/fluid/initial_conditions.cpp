@@ -33,14 +33,8 @@ std::optional<waveform::IncidentShock> incident_wave(const FluidOptions& o,
   if (o.initial.type != InitialType::incident_shock) return std::nullopt;
   if (!shock)
     throw InputError("fluid.initial: type incident_shock needs a `shock:` block (waveform, front)");
-  return waveform::IncidentShock{waveform::make_waveform(shock->waveform),
-                                 shock->front,
-                                 shock->radial_profile,
-                                 shock->incident_velocity,
-                                 o.eos.gamma,
-                                 o.eos.p_inf,
-                                 o.ambient.rho,
-                                 o.ambient.p};
+  return waveform::IncidentShock{waveform::make_waveform(shock->waveform), shock->front,
+                                 shock->radial_profile, shock->incident_velocity, ambient_water(o)};
 }
 
 Primitive incident_field(const waveform::IncidentShock& wave, Geometry g,
@@ -48,7 +42,7 @@ Primitive incident_field(const waveform::IncidentShock& wave, Geometry g,
   const double r = g == Geometry::three_d ? std::hypot(x[1], x[2])
                    : g == Geometry::one_d ? 0.0
                                           : std::abs(x[1]);
-  const waveform::PrimitiveState s = waveform::incident_state(wave, x[0], r, t);
+  const State1D s = waveform::incident_state(wave, x[0], r, t);
   return Primitive{s.rho, s.u, 0.0, 0.0, s.p};
 }
 

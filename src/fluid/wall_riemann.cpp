@@ -55,6 +55,7 @@ WallStar wall_riemann(const State1D& state, double u_w, const StiffenedGas& eos,
   // physics.md 6.3: the star pressure is held at >= p_min, on the isentrope through the state.
   if (!(w.p >= p_min)) {
     w.p = p_min;
+    w.floored = true;
     w.rho = state.rho * std::pow((p_min + eos.p_inf) / pbar, 1.0 / g);
   }
   return w;

@@ -13,6 +13,9 @@ struct WallStar {
   double rho = 0.0;        // kg/m3
   double wave_speed = 0.0; // m/s: reflected shock speed, or the rarefaction's head speed
   bool shock = false;      // compression (u > u_w): shock; else rarefaction
+  // The cavitation cut-off (physics.md 6.3) acted: p* held at p_min, or (the coupling's
+  // interface flux) a second-order face state below p_min replaced by the star state.
+  bool floored = false;
 };
 
 /// `state.u` is the fluid velocity along the normal pointing from the fluid into the wall,

@@ -172,7 +172,7 @@ fluid::GridOptions read_grid(MapReader m, Geometry g) {
   return grid;
 }
 
-fluid::PrimitiveOptions read_primitive(MapReader m, fluid::PrimitiveOptions s) {
+State1D read_primitive(MapReader m, State1D s) {
   s.rho = m.quantity("rho", dim::density, s.rho);
   s.u = m.quantity("u", dim::velocity, s.u);
   s.p = m.quantity("p", dim::pressure, s.p);
@@ -252,7 +252,7 @@ fluid::FluidOptions read_fluid(MapReader m, Geometry g, bool has_shock) {
                       {"riemann", fluid::InitialType::riemann}},
                      has_shock ? fluid::InitialType::incident_shock : fluid::InitialType::ambient);
   f.initial.x0 = initial.quantity("x0", dim::length, f.initial.x0);
-  fluid::PrimitiveOptions ambient_state{f.ambient.rho, 0.0, f.ambient.p};
+  State1D ambient_state{f.ambient.rho, 0.0, f.ambient.p};
   f.initial.left = read_primitive(initial.map("left"), ambient_state);
   f.initial.right = read_primitive(initial.map("right"), ambient_state);
   if (f.initial.type == fluid::InitialType::riemann &&

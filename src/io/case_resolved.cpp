@@ -47,7 +47,7 @@ YAML::Node waveform_node(const waveform::WaveformSpec& w) {
   return n;
 }
 
-YAML::Node primitive_node(const fluid::PrimitiveOptions& s) {
+YAML::Node primitive_node(const State1D& s) {
   YAML::Node n;
   n["rho"] = with_unit(s.rho, dim::density);
   n["u"] = with_unit(s.u, dim::velocity);

@@ -46,8 +46,7 @@ std::string case_report(const io::CaseOptions& c) {
                                              "clipped in the free field"
                                            : "the free incident wave stays above it");
       if (c.solid) {
-        const waveform::Water water{c.fluid.eos.gamma, c.fluid.eos.p_inf, c.fluid.ambient.rho,
-                                    c.fluid.ambient.p};
+        const waveform::Water water = fluid::ambient_water(c.fluid);
         const auto e =
             waveform::acoustic_energy(w, c.solid->body.diameter, c.shock->radial_profile, water);
         r += fmt::format("incident energy on the body's cross-section (Eq. 20): E_p {:.4g} mJ, "

@@ -15,9 +15,7 @@ std::vector<std::string> case_warnings(const io::CaseOptions& c) {
   std::vector<std::string> w;
   if (!c.has_fluid) return w;
   const auto& g = c.fluid.grid;
-  const auto& eos = c.fluid.eos;
-  const double c0 =
-      waveform::Water{eos.gamma, eos.p_inf, c.fluid.ambient.rho, c.fluid.ambient.p}.c0();
+  const double c0 = fluid::ambient_water(c.fluid).c0();
   const double radius = c.solid ? 0.5 * c.solid->body.diameter : 0.0;
   const double length = c.solid ? c.solid->body.length : 0.0;
   const bool radial = g.min.size() > 1; // the body spans [0, radius] across the axis

@@ -106,9 +106,7 @@ void CoupledModel::summarize(nlohmann::json& s) const {
                    {"solid_substeps", integrator_.last_substeps()},
                    {"solid_steps", integrator_.solid_steps()}};
   if (options_.shock) {
-    const auto& e = options_.fluid.eos;
-    const waveform::Water water{e.gamma, e.p_inf, options_.fluid.ambient.rho,
-                                options_.fluid.ambient.p};
+    const waveform::Water water = fluid::ambient_water(options_.fluid);
     const auto& m = options_.solid->material;
     const double C_L = std::sqrt(m.E * (1 - m.nu) / ((1 + m.nu) * (1 - 2 * m.nu)) / m.rho);
     const auto b = diagnostics::energy_budget(

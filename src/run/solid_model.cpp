@@ -11,7 +11,7 @@
 namespace shockfrac::run {
 namespace {
 
-nlohmann::json position(const solid::Vec3& x) {
+nlohmann::json position(const Vec3& x) {
   return {x[0], x[1], x[2]};
 }
 

@@ -3,12 +3,13 @@
 // u_r / r, B at the centroid) and the uniaxial-strain bar2. No mesh, no loops.
 #pragma once
 
+#include "core/vec3.hpp"
+
 #include <array>
 #include <cmath>
 
 namespace shockfrac::solid {
 
-using Vec3 = std::array<double, 3>;
 /// Symmetric stress or strain in Voigt order (xx, yy, zz, xy, yz, xz); strains with tensor (not
 /// engineering) shear. Axisymmetric: (xx, rr, tt, xr, 0, 0); 1D: (xx, yy = zz lateral, 0...).
 using Sym6 = std::array<double, 6>;

@@ -118,7 +118,7 @@ template <ElementType T>
 void element_loop(SolidModel::Impl& m, double dt) {
   using K = Kernel<T>;
   const double lam0 = m.material.lambda0(), mu0 = m.material.mu0();
-  const bool damage = m.material.damage.enabled && dt > 0.0;
+  const bool damage = m.material.damage_enabled && dt > 0.0;
   const double threshold =
       damage ? m.material.damage.sigma_star : std::numeric_limits<double>::infinity();
   const auto& bv = m.options.bulk_viscosity;

@@ -14,8 +14,6 @@ namespace shockfrac::solid {
 
 namespace {
 
-using Vec3 = std::array<double, 3>;
-
 Vec3 sub(const Vec3& a, const Vec3& b) {
   return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
 }

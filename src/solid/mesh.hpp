@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/geometry.hpp"
+#include "core/vec3.hpp"
 
 #include <array>
 #include <cstdint>

@@ -63,12 +63,9 @@ SolidModel::SolidModel(Mesh mesh, const SolidOptions& options) : impl_(std::make
   m.mesh = std::move(mesh);
   if (m.mesh.adjacency.empty()) build_adjacency(m.mesh);
   check_elements(m.mesh, "solid mesh");
-  m.material.E0 = options.material.E;
-  m.material.nu = options.material.nu;
-  m.material.rho = options.material.rho;
-  m.material.damage = {options.damage.model == DamageModel::tuler_butcher,
-                       options.damage.sigma_star, options.damage.s, options.damage.alpha,
-                       options.damage.D_c};
+  static_cast<ElasticMaterial&>(m.material) = options.material;
+  m.material.damage = options.damage;
+  m.material.damage_enabled = options.damage.model == DamageModel::tuler_butcher;
   m.material.degrade_stiffness = options.damage.degrade_stiffness;
   m.nc = solid::components(m.mesh.type);
 
@@ -150,7 +147,7 @@ SolidModel::SolidModel(Mesh mesh, const SolidOptions& options) : impl_(std::make
     m.element_size = std::move(size);
     m.viscous_q.assign(ne, 0.0); // physics.md 6.2: E_q
   }
-  if (m.material.damage.enabled) m.stiffness_k.assign(ne, 1.0); // physics.md 6.2: E_d
+  if (m.material.damage_enabled) m.stiffness_k.assign(ne, 1.0); // physics.md 6.2: E_d
 
   m.mass.assign(nn, 0.0);
   m.intact.assign(nn, 0);
@@ -178,7 +175,7 @@ SolidModel::SolidModel(Mesh mesh, const SolidOptions& options) : impl_(std::make
   m.u.assign(ndof, 0.0);
   m.v.assign(ndof, 0.0);
   m.fext.assign(ndof, 0.0);
-  if (m.material.damage.enabled && options.damage.regularization.type == Regularization::nonlocal) {
+  if (m.material.damage_enabled && options.damage.regularization.type == Regularization::nonlocal) {
     std::vector<Vec3> centroids(ne);
     for (std::size_t e = 0; e < ne; ++e) centroids[e] = m.centroid(e);
     m.nonlocal = std::make_unique<NonlocalAverage>(m.mesh, centroids, m.element_volume,

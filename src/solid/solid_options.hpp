@@ -1,6 +1,7 @@
 // Options of the solid model (case file `solid:` block); defaults from physics.md (BegoStone S3).
 #pragma once
 
+#include "solid/material.hpp"
 #include "waveform/waveform_spec.hpp"
 
 #include <cmath>
@@ -18,12 +19,6 @@ struct BodyOptions {
   std::string file;          // Gmsh .msh (format 4.1) when shape = gmsh
 };
 
-struct MaterialOptions {
-  double E = 27.4e9;   // Pa, undamaged Young's modulus E0
-  double nu = 0.27;    // Poisson's ratio
-  double rho = 1995.0; // kg/m3
-};
-
 enum class DamageModel { none, tuler_butcher };
 
 enum class Regularization { local, nonlocal };
@@ -38,13 +33,10 @@ struct RegularizationOptions {
   double update_interval = 0.0;
 };
 
-/// Tuler-Butcher (physics.md 1.4): dD/dt = (alpha max(sigma_1 - sigma_star, 0))^s, erosion at D_c.
-struct DamageOptions {
+/// The damage model: the Tuler-Butcher law (physics.md 1.4; its parameters sigma_star, s, alpha,
+/// D_c) with how it acts on the body.
+struct DamageOptions : TulerButcher {
   DamageModel model = DamageModel::tuler_butcher;
-  double sigma_star = 16.3e6;    // Pa
-  double s = 3.5;                // exponent
-  double alpha = 4.05e-6;        // Pa^-1 s^(-1/s)
-  double D_c = 0.5;              // critical damage
   bool degrade_stiffness = true; // E = E0 (1 - D); false: passive damage (verification only)
   RegularizationOptions regularization{};
   /// s: a failed element (D >= D_c) releases its stress, its stiffness falling linearly to zero
@@ -88,7 +80,7 @@ struct SolidOptions {
   BodyOptions body{};
   double h = 0.03e-3; // m, target element size
   AxisymmetricElement element = AxisymmetricElement::tri3;
-  MaterialOptions material{};
+  ElasticMaterial material{};
   DamageOptions damage{};
   LoadOptions load{};
   BulkViscosityOptions bulk_viscosity{};

@@ -12,13 +12,6 @@
 
 namespace shockfrac::waveform {
 
-double Water::c0() const {
-  return std::sqrt(gamma * (p0 + p_inf) / rho0);
-}
-double Water::impedance() const {
-  return rho0 * c0();
-}
-
 double weighted_area(double diameter, RadialProfile profile) {
   if (!(diameter > 0.0) || !std::isfinite(diameter))
     throw InputError(fmt::format("diameter: expected a positive length, got {}", diameter));

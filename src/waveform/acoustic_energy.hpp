@@ -3,19 +3,10 @@
 // and the same integral restricted to the tensile phase (p < 0).
 #pragma once
 
+#include "waveform/water.hpp"
 #include "waveform/waveform.hpp"
 
 namespace shockfrac::waveform {
-
-/// Water (stiffened gas) of physics.md 1.1: c0 = sqrt(gamma (p0 + p_inf) / rho0).
-struct Water {
-  double gamma = 6.12;
-  double p_inf = 343e6;     // Pa
-  double rho0 = 1000.0;     // kg/m^3
-  double p0 = 1e5;          // Pa
-  double c0() const;        // m/s
-  double impedance() const; // rho0 c0, kg/(m^2 s)
-};
 
 /// integral of g(r)^2 over a disc of diameter d (m): pi d^2 / 4 without a profile. m^2.
 double weighted_area(double diameter, RadialProfile profile);

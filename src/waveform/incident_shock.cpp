@@ -10,36 +10,38 @@
 namespace shockfrac::waveform {
 
 double ambient_sound_speed(const IncidentShock& shock) {
-  return std::sqrt(shock.gamma * (shock.p0 + shock.p_inf) / shock.rho0);
+  return shock.water.c0();
 }
 
 double pulse_tail(const IncidentShock& shock) {
   return shock.front - ambient_sound_speed(shock) * shock.waveform.duration();
 }
 
-PrimitiveState incident_state(const IncidentShock& shock, double x, double r) {
+State1D incident_state(const IncidentShock& shock, double x, double r) {
+  const Water& water = shock.water;
   const double c0 = ambient_sound_speed(shock);
-  if (x > shock.front || x < pulse_tail(shock)) return {shock.rho0, 0.0, shock.p0};
-  const double p = shock.p0 + radial_amplitude(shock.radial, r) *
+  if (x > shock.front || x < pulse_tail(shock)) return {water.rho0, 0.0, water.p0};
+  const double p = water.p0 + radial_amplitude(shock.radial, r) *
                                   shock.waveform.pressure((shock.front - x) / c0);
-  const double pbar = p + shock.p_inf;
+  const double pbar = p + water.eos.p_inf;
   if (!(pbar > 0.0))
     throw NumericalError(fmt::format(
         "incident shock: p + p_inf = {} Pa <= 0 at x = {} m, r = {} m (tension beyond the EOS)",
         pbar, x, r));
-  const double rho = shock.rho0 * std::pow(pbar / (shock.p0 + shock.p_inf), 1.0 / shock.gamma);
+  const double rho =
+      water.rho0 * std::pow(pbar / (water.p0 + water.eos.p_inf), 1.0 / water.eos.gamma);
   if (shock.velocity == IncidentVelocity::linear)
-    return {rho, (p - shock.p0) / (shock.rho0 * c0), p};
-  const double c = std::sqrt(shock.gamma * pbar / rho);
-  return {rho, 2.0 * (c - c0) / (shock.gamma - 1.0), p};
+    return {rho, (p - water.p0) / (water.rho0 * c0), p};
+  const double c = std::sqrt(water.eos.gamma * pbar / rho);
+  return {rho, 2.0 * (c - c0) / (water.eos.gamma - 1.0), p};
 }
 
-PrimitiveState incident_state(const IncidentShock& shock, double x, double r, double t) {
+State1D incident_state(const IncidentShock& shock, double x, double r, double t) {
   const double c0 = ambient_sound_speed(shock);
   // Characteristic speed u + c of the initial state at x0.
   auto speed = [&](double x0) {
-    const PrimitiveState s = incident_state(shock, x0, r);
-    return s.u + std::sqrt(shock.gamma * (s.p + shock.p_inf) / s.rho);
+    const State1D s = incident_state(shock, x0, r);
+    return s.u + shock.water.eos.sound_speed(s.rho, s.p);
   };
   double x0 = x - c0 * t; // exact ahead of the front and behind the tail (ambient there)
   if (t <= 0.0) return incident_state(shock, x, r);

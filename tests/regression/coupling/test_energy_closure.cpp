@@ -80,7 +80,7 @@ TEST(CoupledEnergy, ErodingRunClosesTheSolidBudgetWithinOnePercent) {
   // E_T is the measured work; the acoustic estimate E_p 4 Z1 Z2 / (Z1 + Z2)^2 stays as before.
   EXPECT_EQ(e["E_T"].get<double>(), e["W_in"].get<double>());
   EXPECT_NEAR(e["E_T"].get<double>(), W.back(), 1e-8 * W_max);
-  const solid::MaterialOptions m; // the case keeps the default BegoStone
+  const solid::ElasticMaterial m; // the case keeps the default BegoStone
   const double C_L = std::sqrt(m.E * (1 - m.nu) / ((1 + m.nu) * (1 - 2 * m.nu)) / m.rho);
   const double Z1 = 1000 * 1449.06, Z2 = m.rho * C_L;
   const double E_p = e["E_p"].get<double>();

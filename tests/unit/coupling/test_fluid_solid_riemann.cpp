@@ -5,18 +5,20 @@
 
 #include <cmath>
 #include <gtest/gtest.h>
+#include <limits>
 
 namespace shockfrac::coupling {
 namespace {
 
-const GasLaw water{};
+const StiffenedGas water{};
+constexpr double no_floor = -std::numeric_limits<double>::infinity();
 
 // Independent two-sided exact solver (Toro's pressure functions with p -> p + p_inf), symmetric
 // data only needs the star pressure and the left star density.
 struct TwoSided {
   double p = 0, u = 0, rho_l = 0;
 };
-double f_k(double p, double rho, double pk, const GasLaw& g, double& df) {
+double f_k(double p, double rho, double pk, const StiffenedGas& g, double& df) {
   const double pb = pk + g.p_inf, ps = p + g.p_inf;
   const double c = std::sqrt(g.gamma * pb / rho);
   if (p > pk) {
@@ -30,7 +32,7 @@ double f_k(double p, double rho, double pk, const GasLaw& g, double& df) {
   return 2.0 * c / (g.gamma - 1.0) * (std::pow(ps / pb, e) - 1.0);
 }
 TwoSided two_sided(double rl, double ul, double pl, double rr, double ur, double pr,
-                   const GasLaw& g) {
+                   const StiffenedGas& g) {
   double p = 0.5 * (pl + pr);
   for (int it = 0; it < 200; ++it) {
     double dl, dr;
@@ -65,13 +67,14 @@ TEST(WallRiemann, VerificationTable) {
                       {10, -1.42130006e7, 993.061467},  {100, -1.27427062e8, 926.876386},
                       {500, -3.40982315e8, 432.044239}};
   for (const Row& r : rows) {
-    const WallState s = solve_wall_riemann(1000.0, 0.0, 1e5, r.uw, water);
+    const fluid::WallStar s = fluid::wall_riemann({1000.0, 0.0, 1e5}, r.uw, water, no_floor);
     EXPECT_NEAR(s.p, r.p, 1e-7 * std::abs(r.p)) << r.uw;
     EXPECT_NEAR(s.rho, r.rho, 1e-7 * r.rho) << r.uw;
     EXPECT_EQ(s.shock, r.uw < 0) << r.uw;
   }
-  EXPECT_NEAR(solve_wall_riemann(1000.0, 0.0, 1e5, -10, water).wave_speed, -1466.968, 1e-3);
-  EXPECT_THROW(solve_wall_riemann(1000.0, 0.0, 1e5, 570.0, water), NumericalError);
+  EXPECT_NEAR(fluid::wall_riemann({1000.0, 0.0, 1e5}, -10, water, no_floor).wave_speed, -1466.968,
+              1e-3);
+  EXPECT_THROW(fluid::wall_riemann({1000.0, 0.0, 1e5}, 570.0, water, no_floor), NumericalError);
 }
 
 TEST(WallRiemann, EqualsMirrorTwoSidedProblem) {
@@ -81,7 +84,7 @@ TEST(WallRiemann, EqualsMirrorTwoSidedProblem) {
                              {1100, 5, 1e9, -40},   {1000, 0, -5e6, 2.5}};
   for (const auto& c : cases) {
     const double rho = c[0], u = c[1], p = c[2], uw = c[3];
-    const WallState s = solve_wall_riemann(rho, u, p, uw, water);
+    const fluid::WallStar s = fluid::wall_riemann({rho, u, p}, uw, water, no_floor);
     const TwoSided t = two_sided(rho, u, p, rho, 2 * uw - u, p, water);
     EXPECT_NEAR(s.p, t.p, 1e-10 * (std::abs(t.p) + water.p_inf)) << u << " " << uw;
     EXPECT_NEAR(s.rho, t.rho_l, 1e-10 * rho) << u << " " << uw;
@@ -90,34 +93,34 @@ TEST(WallRiemann, EqualsMirrorTwoSidedProblem) {
 }
 
 TEST(InterfaceFlux, RestGivesExactPressureFlux) {
-  const FluidPoint w{998.7, {0, 0, 0}, 3.3e5};
+  const fluid::Primitive w{998.7, 0, 0, 0, 3.3e5};
   for (auto order : {InterfaceOrder::first, InterfaceOrder::second}) {
     CrossedFace f;
     f.n_wall = {-0.6, 0.8, 0.0};
     f.e_face = {0, 1, 0};
     f.theta = 0.13;
-    const FaceFlux F = interface_flux(w, f, order, water);
-    EXPECT_EQ(F.mass, 0.0);
-    EXPECT_EQ(F.momentum[0], 0.0);
-    EXPECT_EQ(F.momentum[1], w.p);
-    EXPECT_EQ(F.momentum[2], 0.0);
-    EXPECT_EQ(F.energy, 0.0);
+    const fluid::Conserved F = interface_flux(w, f, order, water, no_floor);
+    EXPECT_EQ(F.rho, 0.0);
+    EXPECT_EQ(F.mx, 0.0);
+    EXPECT_EQ(F.my, w.p);
+    EXPECT_EQ(F.mz, 0.0);
+    EXPECT_EQ(F.E, 0.0);
   }
 }
 
 TEST(InterfaceFlux, StarKeepsTangentialVelocityAndWallNormalVelocity) {
-  const FluidPoint w{1000, {3.0, 4.0, -1.0}, 1e6};
+  const fluid::Primitive w{1000, 3.0, 4.0, -1.0, 1e6};
   CrossedFace f;
   f.n_wall = {-1, 0, 0}; // wall on the +x side of the fluid
   f.u_wall = -2.0;       // moving in +x, i.e. away from the fluid... along n_wall: -2
   f.e_face = {1, 0, 0};
-  const FluidPoint s = wall_star(w, f, water);
-  EXPECT_NEAR(s.v[0], 2.0, 1e-14);
-  EXPECT_EQ(s.v[1], 4.0);
-  EXPECT_EQ(s.v[2], -1.0);
+  const fluid::Primitive s = wall_star(w, f, water, no_floor);
+  EXPECT_NEAR(s.u, 2.0, 1e-14);
+  EXPECT_EQ(s.v, 4.0);
+  EXPECT_EQ(s.w, -1.0);
   EXPECT_GT(s.p, w.p); // fluid at 3 m/s catches a wall receding at 2 m/s: compression
-  const FaceFlux F = interface_flux(w, f, InterfaceOrder::first, water);
-  EXPECT_NEAR(F.mass, s.rho * 2.0, 1e-9);
+  const fluid::Conserved F = interface_flux(w, f, InterfaceOrder::first, water, no_floor);
+  EXPECT_NEAR(F.rho, s.rho * 2.0, 1e-9);
 }
 
 } // namespace

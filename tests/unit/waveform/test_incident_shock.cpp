@@ -29,12 +29,12 @@ TEST(IncidentShock, SimpleWaveVelocityAt20MPa) {
   EXPECT_NEAR(st.p, 20e6 + 1e5, 1e-6);
   EXPECT_NEAR(st.u, 13.574, 1e-3); // verification.md 3
   // density on the isentrope through the ambient state: p + p_inf ~ rho^gamma
-  const double ratio = (st.p + s.p_inf) / (s.p0 + s.p_inf);
-  EXPECT_NEAR(std::log(st.rho / s.rho0) * s.gamma, std::log(ratio), 1e-12);
+  const double ratio = (st.p + s.water.eos.p_inf) / (s.water.p0 + s.water.eos.p_inf);
+  EXPECT_NEAR(std::log(st.rho / s.water.rho0) * s.water.eos.gamma, std::log(ratio), 1e-12);
   // left-running Riemann invariant u - 2c/(gamma-1) equals the ambient one
-  const double c = std::sqrt(s.gamma * (st.p + s.p_inf) / st.rho);
+  const double c = std::sqrt(s.water.eos.gamma * (st.p + s.water.eos.p_inf) / st.rho);
   const double c0 = sw::ambient_sound_speed(s);
-  EXPECT_NEAR(st.u - 2 * c / (s.gamma - 1), -2 * c0 / (s.gamma - 1), 1e-9);
+  EXPECT_NEAR(st.u - 2 * c / (s.water.eos.gamma - 1), -2 * c0 / (s.water.eos.gamma - 1), 1e-9);
 }
 
 TEST(IncidentShock, LinearEq7VelocityAt20MPa) {
@@ -101,7 +101,7 @@ TEST(IncidentShock, FreeFieldCarriedAlongCharacteristics) {
   double p_max = 0.0;
   for (double x = s.front - 3.2e-3; x < s.front + c0 * t + 0.2e-3; x += 0.01e-3) {
     const auto st = sw::incident_state(s, x, 0.0, t);
-    const double speed = st.u + std::sqrt(s.gamma * (st.p + s.p_inf) / st.rho);
+    const double speed = st.u + std::sqrt(s.water.eos.gamma * (st.p + s.water.eos.p_inf) / st.rho);
     const auto origin = sw::incident_state(s, x - speed * t, 0.0);
     EXPECT_NEAR(st.p, origin.p, 1e-6 * 20e6) << "x = " << x;
     EXPECT_NEAR(st.u, origin.u, 1e-6) << "x = " << x;
