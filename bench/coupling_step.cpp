@@ -2,6 +2,7 @@
 // (h = 0.05 mm), solid h = 0.05 mm; counters give the share of intersector + load transfer.
 #include "coupling/staggered.hpp"
 #include "fluid/fluid_solver.hpp"
+#include "fluid/initial_conditions.hpp"
 #include "solid/solid_model.hpp"
 
 #include <benchmark/benchmark.h>
@@ -19,7 +20,8 @@ void BM_CoupledStepAxisymmetric(benchmark::State& state) {
   fo.initial.type = fluid::InitialType::incident_shock;
   fluid::ShockOptions shock;
   shock.front = -0.5e-3;
-  fluid::FluidSolver fluid(fo, shock);
+  fluid::FluidSolver fluid(
+      fo, fluid::incident_wave(fo, shock, waveform::make_waveform(shock.waveform)));
   solid::SolidOptions so;
   so.h = 0.05e-3;
   solid::SolidModel solid(so, Geometry::axisymmetric);

@@ -46,7 +46,8 @@ double estimated_bytes_per_cell(const Grid& grid) {
   return per_storage * double(grid.storage_cells()) / double(grid.interior_cells());
 }
 
-FluidSolver::FluidSolver(const FluidOptions& options, const std::optional<ShockOptions>& shock)
+FluidSolver::FluidSolver(const FluidOptions& options,
+                         std::optional<waveform::IncidentShock> incident)
     : options_(validated(options)), grid_(options.geometry, options.grid),
       eos_(options.eos), ambient_{options.ambient.rho, 0.0, 0.0, 0.0, options.ambient.p},
       op_(grid_, eos_, options.scheme, resolve_sides(options.geometry, options.boundary), ambient_,
@@ -54,9 +55,11 @@ FluidSolver::FluidSolver(const FluidOptions& options, const std::optional<ShockO
       u0_(make_fields(grid_.storage_cells())),
       stage_(make_fields(options.scheme.integrator == Integrator::rk4 ? 0 : grid_.storage_cells())),
       acc_(make_fields(options.scheme.integrator == Integrator::rk4 ? grid_.storage_cells() : 0)),
-      active_(grid_.storage_cells(), 1), incident_(incident_wave(options, shock)) {
+      active_(grid_.storage_cells(), 1),
+      incident_(options.initial.type == InitialType::incident_shock ? std::move(incident)
+                                                                    : std::nullopt) {
   set_state([&](const std::array<double, 3>&) { return ambient_; });
-  set_state(make_initial_state(options, shock));
+  set_state(make_initial_state(options, incident_));
   op_.find_first_clip(options.cavitation.model == CavitationModel::cutoff);
   if (options.initial.type == InitialType::riemann) {
     // physics.md 3.1: the far field's outside state is the free field of the initial condition,

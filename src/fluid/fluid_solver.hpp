@@ -42,8 +42,9 @@ double estimated_bytes_per_cell(const Grid& grid);
 
 class FluidSolver {
 public:
-  /// Validates the options (InputError naming the key) and sets the initial condition.
-  FluidSolver(const FluidOptions& options, const std::optional<ShockOptions>& shock);
+  /// Validates the options (InputError naming the key) and sets the initial condition;
+  /// `incident`: the incident wave of an incident_shock initial state (incident_wave()).
+  FluidSolver(const FluidOptions& options, std::optional<waveform::IncidentShock> incident);
 
   /// CFL step (s): cfl / max over active cells of sum_d (|u_d| + c) / dx_d.
   double stable_dt() const;

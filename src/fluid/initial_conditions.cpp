@@ -8,7 +8,8 @@
 
 namespace shockfrac::fluid {
 
-InitialState make_initial_state(const FluidOptions& o, const std::optional<ShockOptions>& shock) {
+InitialState make_initial_state(const FluidOptions& o,
+                                const std::optional<waveform::IncidentShock>& incident) {
   const Primitive ambient{o.ambient.rho, 0.0, 0.0, 0.0, o.ambient.p};
   switch (o.initial.type) {
   case InitialType::ambient:
@@ -20,7 +21,10 @@ InitialState make_initial_state(const FluidOptions& o, const std::optional<Shock
     return [l, r, x0](const std::array<double, 3>& x) { return x[0] < x0 ? l : r; };
   }
   case InitialType::incident_shock: {
-    const waveform::IncidentShock inc = *incident_wave(o, shock);
+    if (!incident)
+      throw InputError(
+          "fluid.initial: type incident_shock needs a `shock:` block (waveform, front)");
+    const waveform::IncidentShock inc = *incident;
     const Geometry g = o.geometry;
     return [inc, g](const std::array<double, 3>& x) { return incident_field(inc, g, x, 0.0); };
   }
@@ -28,13 +32,12 @@ InitialState make_initial_state(const FluidOptions& o, const std::optional<Shock
   return [ambient](const std::array<double, 3>&) { return ambient; };
 }
 
-std::optional<waveform::IncidentShock> incident_wave(const FluidOptions& o,
-                                                     const std::optional<ShockOptions>& shock) {
-  if (o.initial.type != InitialType::incident_shock) return std::nullopt;
-  if (!shock)
-    throw InputError("fluid.initial: type incident_shock needs a `shock:` block (waveform, front)");
-  return waveform::IncidentShock{waveform::make_waveform(shock->waveform), shock->front,
-                                 shock->radial_profile, shock->incident_velocity, ambient_water(o)};
+std::optional<waveform::IncidentShock>
+incident_wave(const FluidOptions& o, const std::optional<ShockOptions>& shock,
+              const std::optional<waveform::Waveform>& waveform) {
+  if (o.initial.type != InitialType::incident_shock || !shock || !waveform) return std::nullopt;
+  return waveform::IncidentShock{*waveform, shock->front, shock->radial_profile,
+                                 shock->incident_velocity, ambient_water(o)};
 }
 
 Primitive incident_field(const waveform::IncidentShock& wave, Geometry g,

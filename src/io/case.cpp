@@ -341,19 +341,6 @@ solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::p
     viscosity.fail("quadratic",
                    "expected a coefficient >= 0 (0: off; explicit shock codes use 1.5)");
   viscosity.refuse_unknown_keys();
-  MapReader load = m.map("load");
-  s.load.type = load.choice(
-      "type",
-      {{"none", solid::LoadType::none}, {"surface_pressure", solid::LoadType::surface_pressure}},
-      m.has("load") ? solid::LoadType::surface_pressure : solid::LoadType::none);
-  s.load.faces = load.choice<std::string>("faces",
-                                          {{"proximal", "proximal"},
-                                           {"distal", "distal"},
-                                           {"lateral", "lateral"},
-                                           {"wetted", "wetted"}},
-                                          s.load.faces);
-  s.load.waveform = read_waveform(load.map("waveform"), base_dir);
-  load.refuse_unknown_keys();
   s.dt_safety = m.number("dt_safety", s.dt_safety);
   if (s.dt_safety <= 0.0 || s.dt_safety > 1.0) m.fail("dt_safety", "expected 0 < dt_safety <= 1");
   s.fracture_elements = m.integer("fracture_elements", s.fracture_elements);
@@ -363,6 +350,23 @@ solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::p
   (void)g;
   m.refuse_unknown_keys();
   return s;
+}
+
+// solid.load (solid-only runs): surface_pressure as soon as the block is given.
+LoadOptions read_load(MapReader load, bool given, const std::filesystem::path& base_dir) {
+  LoadOptions l;
+  l.type = load.choice("type",
+                       {{"none", LoadType::none}, {"surface_pressure", LoadType::surface_pressure}},
+                       given ? LoadType::surface_pressure : LoadType::none);
+  l.faces = load.choice<std::string>("faces",
+                                     {{"proximal", "proximal"},
+                                      {"distal", "distal"},
+                                      {"lateral", "lateral"},
+                                      {"wetted", "wetted"}},
+                                     l.faces);
+  l.waveform = read_waveform(load.map("waveform"), base_dir);
+  load.refuse_unknown_keys();
+  return l;
 }
 
 const std::vector<std::string> fluid_probe_fields{"rho", "u", "v", "w", "p"};
@@ -455,8 +459,10 @@ CaseOptions read_case(MapReader top, const std::filesystem::path& base_dir) {
   if (has_solid) {
     if (c.geometry == Geometry::one_d || c.geometry == Geometry::two_d)
       top.fail("solid", "a solid body needs geometry axisymmetric or 3d");
-    c.solid = read_solid(top.map("solid"), c.geometry, base_dir);
-    if (!c.has_fluid && c.solid->load.type == solid::LoadType::none)
+    MapReader solid = top.map("solid");
+    c.load = read_load(solid.map("load"), solid.has("load"), base_dir);
+    c.solid = read_solid(solid, c.geometry, base_dir);
+    if (!c.has_fluid && c.load.type == LoadType::none)
       top.fail("solid", "a solid-only case needs solid.load (a prescribed surface pressure)");
   }
   MapReader coupling = top.map("coupling");

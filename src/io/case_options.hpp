@@ -4,6 +4,7 @@
 #include "core/geometry.hpp"
 #include "fluid/fluid_options.hpp"
 #include "solid/solid_options.hpp"
+#include "waveform/waveform_spec.hpp"
 
 #include <optional>
 #include <string>
@@ -36,6 +37,15 @@ struct OutputOptions {
   std::vector<ProbeOptions> probes;
 };
 
+enum class LoadType { none, surface_pressure };
+
+/// Solid-only runs (case key solid.load): a prescribed pressure history on named boundary faces.
+struct LoadOptions {
+  LoadType type = LoadType::none;
+  std::string faces = "proximal"; // proximal | distal | lateral | wetted
+  waveform::WaveformSpec waveform{};
+};
+
 /// The coupling between fluid and solid (physics.md 3.2, 3.5).
 enum class InterfaceFlux { first_order, second_order };
 
@@ -52,6 +62,7 @@ struct CaseOptions {
   fluid::FluidOptions fluid{};
   bool has_fluid = true;                    // false: a solid-only run (no fluid block)
   std::optional<solid::SolidOptions> solid; // none: a fluid-only run
+  LoadOptions load{};                       // solid.load: the load of a solid-only run
   std::optional<fluid::ShockOptions> shock; // none: no incident wave
   CouplingOptions coupling{};
   OutputOptions output{};

@@ -115,7 +115,7 @@ YAML::Node fluid_node(const fluid::FluidOptions& f) {
   return n;
 }
 
-YAML::Node solid_node(const solid::SolidOptions& s) {
+YAML::Node solid_node(const solid::SolidOptions& s, const LoadOptions& load) {
   YAML::Node n;
   n["body"]["shape"] = s.body.shape == solid::BodyShape::cylinder ? "cylinder" : "gmsh";
   n["body"]["length"] = with_unit(s.body.length, dim::length);
@@ -140,10 +140,10 @@ YAML::Node solid_node(const solid::SolidOptions& s) {
   n["damage"]["regularization"]["update_interval"] = with_unit(reg.update_interval, dim::time);
   n["bulk_viscosity"]["linear"] = exact(s.bulk_viscosity.linear);
   n["bulk_viscosity"]["quadratic"] = exact(s.bulk_viscosity.quadratic);
-  if (s.load.type == solid::LoadType::surface_pressure) {
+  if (load.type == LoadType::surface_pressure) {
     n["load"]["type"] = "surface_pressure";
-    n["load"]["faces"] = s.load.faces;
-    n["load"]["waveform"] = waveform_node(s.load.waveform);
+    n["load"]["faces"] = load.faces;
+    n["load"]["waveform"] = waveform_node(load.waveform);
   } else {
     n["load"]["type"] = "none";
   }
@@ -186,7 +186,7 @@ std::string resolved_case_yaml(const CaseOptions& c) {
   root["time"]["cfl"] = exact(c.time.cfl);
   if (c.time.dt > 0.0) root["time"]["dt"] = with_unit(c.time.dt, dim::time);
   if (c.has_fluid) root["fluid"] = fluid_node(c.fluid);
-  if (c.solid) root["solid"] = solid_node(*c.solid);
+  if (c.solid) root["solid"] = solid_node(*c.solid, c.load);
   if (c.shock) {
     root["shock"]["waveform"] = waveform_node(c.shock->waveform);
     root["shock"]["front"] = with_unit(c.shock->front, dim::length);

@@ -3,7 +3,9 @@
 
 #include "diagnostics/energy_budget.hpp"
 #include "diagnostics/fluid_balance.hpp"
+#include "fluid/initial_conditions.hpp"
 #include "run/fluid_model.hpp"
+#include "run/incident_waveform.hpp"
 #include "run/solid_model.hpp"
 #include "waveform/features.hpp"
 
@@ -23,16 +25,15 @@ coupling::StaggeredOptions staggered_options(const io::CouplingOptions& c) {
 } // namespace
 
 CoupledModel::CoupledModel(const io::CaseOptions& options)
-    : options_(options), fluid_(options.fluid, options.shock),
+    : options_(options), incident_(incident_waveform(options)),
+      features_(incident_ ? std::optional(waveform::features(*incident_)) : std::nullopt),
+      fluid_(options.fluid, fluid::incident_wave(options.fluid, options.shock, incident_)),
       solid_(*options.solid, options.geometry),
       integrator_(fluid_, solid_, staggered_options(options.coupling)),
       fluid_initial_(diagnostics::fluid_energy(fluid_)),
       outflow_rate_(diagnostics::far_field_outflow(fluid_)) {
   const auto& f = options.fluid;
-  hit_load_ =
-      options.shock
-          ? 0.01 * waveform::features(waveform::make_waveform(options.shock->waveform)).p_peak
-          : 0.01 * (f.ambient.p - f.cavitation.p_min);
+  hit_load_ = features_ ? 0.01 * features_->p_peak : 0.01 * (f.ambient.p - f.cavitation.p_min);
 }
 
 // physics.md 6.3: the first clip is logged, saying whether it came in the free field before the
@@ -101,19 +102,17 @@ void CoupledModel::summarize(nlohmann::json& s) const {
   s["time"]["dt_fluid"] = fluid_.stable_dt();
   if (options_.fluid.cavitation.model == fluid::CavitationModel::cutoff)
     s["fluid"]["cavitation"]["wall_star_clips"] = integrator_.fluxes().star_clips();
-  summarize_solid(solid_, s);
+  const diagnostics::SolidSummary solid = summarize_solid(solid_, s);
   s["coupling"] = {{"interface_faces", integrator_.intersector().interface_faces().size()},
                    {"solid_substeps", integrator_.last_substeps()},
                    {"solid_steps", integrator_.solid_steps()}};
-  if (options_.shock) {
+  if (incident_) {
     const waveform::Water water = fluid::ambient_water(options_.fluid);
-    const auto& m = options_.solid->material;
-    const double C_L = std::sqrt(m.E * (1 - m.nu) / ((1 + m.nu) * (1 - 2 * m.nu)) / m.rho);
+    const solid::ElasticMaterial& m = options_.solid->material;
     const auto b = diagnostics::energy_budget(
-        waveform::make_waveform(options_.shock->waveform), options_.solid->body.diameter,
-        options_.shock->radial_profile, water, m.rho * C_L, s["fracture"]["area"].get<double>(),
-        options_.solid->surface_energy);
-    const auto incident = waveform::features(waveform::make_waveform(options_.shock->waveform));
+        *incident_, options_.solid->body.diameter, options_.shock->radial_profile, water,
+        m.rho * m.C_L(), solid.fracture.area, options_.solid->surface_energy);
+    const waveform::WaveformFeatures& incident = *features_;
     s["shock"] = {{"p_max", incident.p_peak}, {"p_min", incident.p_min}, {"t_r", incident.t_r}};
     // E_T, E_fr, efficiency: measured (summarize_solid); the acoustic E_T stays as the estimate.
     s["energy"]["E_p"] = b.E_p;

@@ -8,7 +8,10 @@
 #include "io/case_options.hpp"
 #include "run/physics_model.hpp"
 #include "solid/solid_model.hpp"
+#include "waveform/features.hpp"
+#include "waveform/waveform.hpp"
 
+#include <optional>
 #include <utility>
 
 namespace shockfrac::run {
@@ -35,6 +38,8 @@ private:
   void watch_cavitation(bool hit_before);
 
   io::CaseOptions options_;
+  std::optional<waveform::Waveform> incident_;         // the shock block's pulse, if any
+  std::optional<waveform::WaveformFeatures> features_; // its peak, trough and rise
   fluid::FluidSolver fluid_;
   solid::SolidModel solid_;
   coupling::StaggeredIntegrator integrator_;

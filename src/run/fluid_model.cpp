@@ -1,7 +1,9 @@
 // FluidModel and the fluid output helpers.
 #include "run/fluid_model.hpp"
 
+#include "fluid/initial_conditions.hpp"
 #include "io/vtk.hpp"
+#include "run/incident_waveform.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -84,7 +86,9 @@ std::string first_clip_text(const fluid::FluidSolver& solver, std::string_view c
                      x[1] * 1e3, x[2] * 1e3, context);
 }
 
-FluidModel::FluidModel(const io::CaseOptions& options) : solver_(options.fluid, options.shock) {}
+FluidModel::FluidModel(const io::CaseOptions& options)
+    : solver_(options.fluid,
+              fluid::incident_wave(options.fluid, options.shock, incident_waveform(options))) {}
 
 void FluidModel::advance(double dt) {
   const auto start = std::chrono::steady_clock::now();

@@ -96,7 +96,7 @@ std::vector<double> solid_history_values(const solid::SolidModel& model) {
           e.E_q};
 }
 
-void summarize_solid(const solid::SolidModel& model, nlohmann::json& s) {
+diagnostics::SolidSummary summarize_solid(const solid::SolidModel& model, nlohmann::json& s) {
   const diagnostics::SolidSummary d = diagnostics::summarize(model);
   s["solid"] = {{"nodes", model.nodes()},
                 {"elements", model.elements()},
@@ -138,12 +138,12 @@ void summarize_solid(const solid::SolidModel& model, nlohmann::json& s) {
   energy["E_T"] = e.W_in;
   energy["E_fr"] = f.area * model.options().surface_energy;
   energy["efficiency"] = e.W_in > 0 ? f.area * model.options().surface_energy / e.W_in : 0.0;
+  return d;
 }
 
 SolidModel::SolidModel(const io::CaseOptions& options)
     : model_(*options.solid, options.geometry),
-      load_(waveform::make_waveform(options.solid->load.waveform)),
-      faces_(options.solid->load.faces) {}
+      load_(waveform::make_waveform(options.load.waveform)), faces_(options.load.faces) {}
 
 void SolidModel::advance(double dt) {
   const auto start = std::chrono::steady_clock::now();

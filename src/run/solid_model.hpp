@@ -2,6 +2,7 @@
 // driver's PhysicsModel interface, and the solid output helpers coupled runs reuse.
 #pragma once
 
+#include "diagnostics/solid_diagnostics.hpp"
 #include "io/case_options.hpp"
 #include "run/physics_model.hpp"
 #include "solid/solid_model.hpp"
@@ -21,8 +22,9 @@ WrittenField write_solid_fields(const solid::SolidModel& model, const std::files
 std::vector<std::string> solid_history_columns();
 std::vector<double> solid_history_values(const solid::SolidModel& model);
 
-/// The summary's solid, damage, stress and fracture blocks (design.md 5).
-void summarize_solid(const solid::SolidModel& model, nlohmann::json& summary);
+/// The summary's solid, damage, stress and fracture blocks (design.md 5); returns the summary
+/// they were written from.
+diagnostics::SolidSummary summarize_solid(const solid::SolidModel& model, nlohmann::json& summary);
 
 class SolidModel : public PhysicsModel {
 public:

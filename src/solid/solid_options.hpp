@@ -2,7 +2,6 @@
 #pragma once
 
 #include "solid/material.hpp"
-#include "waveform/waveform_spec.hpp"
 
 #include <cmath>
 #include <optional>
@@ -48,15 +47,6 @@ struct DamageOptions : TulerButcher {
   std::optional<bool> erode_dangling;
 };
 
-enum class LoadType { none, surface_pressure };
-
-/// Solid-only runs: a prescribed pressure history on named boundary faces.
-struct LoadOptions {
-  LoadType type = LoadType::none;
-  std::string faces = "proximal"; // proximal | distal | lateral | wetted
-  waveform::WaveformSpec waveform{};
-};
-
 enum class AxisymmetricElement { tri3, quad4 };
 
 /// Optional bulk (artificial) viscosity: in a compressing element (volumetric strain rate d < 0)
@@ -82,7 +72,6 @@ struct SolidOptions {
   AxisymmetricElement element = AxisymmetricElement::tri3;
   ElasticMaterial material{};
   DamageOptions damage{};
-  LoadOptions load{};
   BulkViscosityOptions bulk_viscosity{};
   double dt_safety = 0.9;        // fraction of the element-wise stable step
   int fracture_elements = 5;     // first eroded elements averaged for the fracture location

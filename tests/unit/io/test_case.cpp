@@ -89,7 +89,7 @@ TEST(CaseFile, DefaultsComeFromPhysicsMd) {
   EXPECT_DOUBLE_EQ(s.solid->material.E, 27.4e9);
   EXPECT_DOUBLE_EQ(s.solid->damage.sigma_star, 16.3e6);
   EXPECT_DOUBLE_EQ(s.solid->damage.D_c, 0.5);
-  EXPECT_EQ(s.solid->load.type, solid::LoadType::surface_pressure);
+  EXPECT_EQ(s.load.type, io::LoadType::surface_pressure);
 }
 
 TEST(CaseFile, UnknownKeyIsRefusedWithSuggestionAndLine) {

@@ -5,6 +5,7 @@
 #include "fluid/fluid_solver.hpp"
 #include "io/case.hpp"
 #include "solid/solid_model.hpp"
+#include "support/incident.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -63,7 +64,7 @@ struct History {
 History run(bool three_d, double h_fluid, double h_solid, double radius) {
   const auto start = std::chrono::steady_clock::now();
   const io::CaseOptions o = io::parse_case(case_yaml(three_d, h_fluid, h_solid), "axi-vs-3d.yaml");
-  fluid::FluidSolver fluid(o.fluid, o.shock);
+  fluid::FluidSolver fluid(o.fluid, test::incident(o.fluid, *o.shock));
   solid::SolidModel solid(*o.solid, o.geometry);
   coupling::StaggeredIntegrator integrator(fluid, solid, {});
   std::vector<std::size_t> near;

@@ -6,6 +6,7 @@
 #include "fluid/fluid_solver.hpp"
 #include "solid/mesh_generation.hpp"
 #include "solid/solid_model.hpp"
+#include "support/incident.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -166,14 +167,14 @@ TEST(Coupled, PlaneTransmissionIntoSlab1D) {
   shock.front = -3e-3;
   double free_face = 0.0, free_mirror = 0.0;
   {
-    fluid::FluidSolver free(fo, shock);
+    fluid::FluidSolver free(fo, test::incident(fo, shock));
     while (free.time() < 3.5e-6) {
       free.advance(free.stable_dt());
       free_face = std::max(free_face, free.sample({0.0, 0, 0}).p - 1e5);
       free_mirror = std::max(free_mirror, free.sample({-x_probe, 0, 0}).p - 1e5);
     }
   }
-  fluid::FluidSolver fluid(fo, shock);
+  fluid::FluidSolver fluid(fo, test::incident(fo, shock));
   const solid::SolidOptions so = stone();
   solid::SolidModel solid(solid::bar_mesh(L, int(L / h)), so);
   // The speed of the incident's leading half-peak point (simple wave: c + u).
@@ -318,7 +319,7 @@ SlabResult slab_run(double dt, bool predict) {
   fo.initial.type = fluid::InitialType::incident_shock;
   auto shock = smooth_pulse(-0.5e-3);
   shock.waveform.t1 = 0.1; // a slow rise: smooth in time
-  fluid::FluidSolver fluid(fo, shock);
+  fluid::FluidSolver fluid(fo, test::incident(fo, shock));
   solid::SolidModel solid(solid::bar_mesh(4e-3, 40), stone());
   StaggeredOptions o{InterfaceOrder::first, 0.25};
   o.predict_wall_velocity = predict;

@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "fluid_test_util.hpp"
+#include "support/incident.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -74,7 +75,7 @@ double free_wave_clips(Geometry g, double p_min) {
   ShockOptions shock; // the em-lithotripter approximation by default
   shock.front = -3e-3;
   if (g != Geometry::one_d) shock.radial_profile = waveform::RadialProfile::lithotripter_focal;
-  FluidSolver s(o, shock);
+  FluidSolver s(o, test::incident(o, shock));
   run_to(s, g == Geometry::one_d ? 8e-6 : 3e-6);
   return double(s.cavitation().clipped_cell_stages);
 }

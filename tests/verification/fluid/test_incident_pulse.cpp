@@ -4,6 +4,7 @@
 // axisymmetry, the planar pulse along the lateral far field.
 #include "fluid/initial_conditions.hpp"
 #include "fluid_test_util.hpp"
+#include "support/incident.hpp"
 #include "waveform/incident_shock.hpp"
 
 #include <gtest/gtest.h>
@@ -32,7 +33,7 @@ PulseResult run_pulse(waveform::IncidentVelocity velocity, double h = 0.05e-3,
   shock.waveform.preset = "SW-A4";
   shock.front = 0.0;
   shock.incident_velocity = velocity;
-  FluidSolver s(o, shock);
+  FluidSolver s(o, test::incident(o, shock));
   const double duration = 10e-6, t_end = travel / c0;
   PulseResult r;
   double t_prev = 0, p_prev = 0;
@@ -138,8 +139,8 @@ TEST(IncidentPulse, PlanarAlongTheLateralFarField) {
   shock.waveform.duration = 2e-6;
   shock.waveform.p_max = 20e6;
   shock.front = -0.3e-3;
-  FluidSolver s(o, shock);
-  const waveform::IncidentShock wave = *incident_wave(o, shock);
+  FluidSolver s(o, test::incident(o, shock));
+  const waveform::IncidentShock wave = *test::incident(o, shock);
   double inner = 0, edge = 0, behind = 0, gauge = 0;
   for (int k = 1; k <= 30; ++k) {
     run_to(s, k * 0.1e-6);
