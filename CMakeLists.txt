@@ -50,17 +50,43 @@ if(NOT SHOCKFRAC_ARCH_RESOLVED STREQUAL "none")
   target_compile_options(shockfrac_warnings INTERFACE -march=${SHOCKFRAC_ARCH_RESOLVED})
 endif()
 
-# The library: every source under src/ (namespaces follow folders).
-file(GLOB_RECURSE SHOCKFRAC_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
-add_library(shockfrac STATIC ${SHOCKFRAC_SOURCES})
-target_include_directories(shockfrac PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_include_directories(shockfrac SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})
-target_link_libraries(shockfrac
-  PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp ${GMSH_LIBRARY} shockfrac_warnings)
-target_compile_definitions(shockfrac PUBLIC
+# The library: one static library per module under src/ (namespaces follow folders), linked
+# along design.md section 2's arrows, so that the linker refuses a call against them (fluid
+# cannot link solid, and so on). Every module compiles with the same flags and definitions.
+add_library(shockfrac_common INTERFACE)
+target_include_directories(shockfrac_common INTERFACE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(shockfrac_common INTERFACE
+  OpenMP::OpenMP_CXX Eigen3::Eigen fmt::fmt spdlog::spdlog nlohmann_json::nlohmann_json)
+target_compile_definitions(shockfrac_common INTERFACE
   SHOCKFRAC_VERSION="${PROJECT_VERSION}"
   SHOCKFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# shockfrac_module(NAME [module it links]...): src/NAME/*.cpp as shockfrac_NAME.
+function(shockfrac_module name)
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  add_library(shockfrac_${name} STATIC ${sources})
+  target_link_libraries(shockfrac_${name} PUBLIC shockfrac_common PRIVATE shockfrac_warnings)
+  foreach(dependency ${ARGN})
+    target_link_libraries(shockfrac_${name} PUBLIC shockfrac_${dependency})
+  endforeach()
+endfunction()
+
+shockfrac_module(core)
+shockfrac_module(waveform core)
+shockfrac_module(fluid waveform core)
+shockfrac_module(solid core)
+shockfrac_module(coupling fluid solid)
+shockfrac_module(diagnostics fluid solid)
+shockfrac_module(io core waveform fluid solid coupling)
+shockfrac_module(run coupling fluid solid waveform diagnostics io)
+shockfrac_module(study run io)
+target_include_directories(shockfrac_solid SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})
+target_link_libraries(shockfrac_solid PRIVATE ${GMSH_LIBRARY})
+target_link_libraries(shockfrac_io PRIVATE yaml-cpp)
+
+# The umbrella the command-line program, the tests and the benches link.
+add_library(shockfrac INTERFACE)
+target_link_libraries(shockfrac INTERFACE shockfrac_study shockfrac_run)
 
 # The command-line program: build/bin/shockfrac.
 file(GLOB SHOCKFRAC_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/*.cpp)

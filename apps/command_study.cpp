@@ -17,7 +17,7 @@ void add_study_command(CLI::App& app) {
   cmd->add_option("--jobs", *jobs,
                   "Concurrent runs (default: the study's jobs, else the core count)");
   cmd->callback([file, jobs] {
-    study::StudyOptions options = io::load_study(*file);
+    io::StudyOptions options = io::load_study(*file);
     if (*jobs > 0) options.jobs = *jobs;
     const auto report = study::run_study(options, "/proc/self/exe", stderr);
     std::printf("%s\n", report.csv.c_str());

@@ -6,7 +6,7 @@
 // the topology changes or the surface moved more than a fraction of a cell since the last one.
 #pragma once
 
-#include "coupling/surface.hpp"
+#include "coupling/moving_surface.hpp"
 
 #include <cstddef>
 #include <cstdint>

@@ -32,7 +32,7 @@ std::string flow_text(const YAML::Node& node) {
 
 } // namespace
 
-study::StudyOptions load_study(const std::filesystem::path& file) {
+io::StudyOptions load_study(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw InputError(fmt::format("cannot open study file '{}'", file.string()));
   std::stringstream text;
@@ -48,7 +48,7 @@ study::StudyOptions load_study(const std::filesystem::path& file) {
   detail::MapReader top(root, "", std::make_shared<const std::string>(file.string()));
   const auto folder = file.parent_path();
 
-  study::StudyOptions s;
+  io::StudyOptions s;
   s.name = top.text("name", file.stem().string());
   const std::string base = top.text("base", "");
   if (base.empty()) top.fail("base", "a study needs a base case file");
@@ -66,7 +66,7 @@ study::StudyOptions load_study(const std::filesystem::path& file) {
     const YAML::Node vary = const_root["vary"];
     if (!vary.IsMap()) top.fail("vary", "expected a map of key.path: [values]");
     for (const auto& item : vary) {
-      study::Variation v{item.first.Scalar(), {}};
+      io::Variation v{item.first.Scalar(), {}};
       if (!item.second.IsSequence() || item.second.size() == 0)
         top.fail("vary", fmt::format("'{}' needs a non-empty list of values", v.key));
       for (const auto& value : item.second) v.values.push_back(flow_text(value));
@@ -80,7 +80,7 @@ study::StudyOptions load_study(const std::filesystem::path& file) {
       if (v.values.size() != s.vary.front().values.size())
         top.fail("zip", "zipped lists must have the same length");
   auto read_plot = [&](detail::MapReader p) {
-    study::PlotOptions plot;
+    io::PlotOptions plot;
     plot.x = p.text("x", "");
     plot.y = p.texts("y", {});
     if (plot.x.empty() || plot.y.empty()) p.fail("", "a plot needs x and y");

@@ -1,7 +1,7 @@
-// Study files (YAML): base, set, vary, zip, plot, dir, jobs -> study::StudyOptions.
+// Study files (YAML): base, set, vary, zip, plot, dir, jobs -> io::StudyOptions.
 #pragma once
 
-#include "study/study_options.hpp"
+#include "io/study_options.hpp"
 
 #include <filesystem>
 
@@ -9,6 +9,6 @@ namespace shockfrac::io {
 
 /// Reads a study file; `base` and `dir` are resolved against the file's folder. InputError with
 /// file, line and key for mistakes, as for case files.
-study::StudyOptions load_study(const std::filesystem::path& file);
+io::StudyOptions load_study(const std::filesystem::path& file);
 
 } // namespace shockfrac::io

@@ -6,7 +6,7 @@
 #include "fluid/initial_conditions.hpp"
 #include "run/fluid_model.hpp"
 #include "run/incident_waveform.hpp"
-#include "run/solid_model.hpp"
+#include "run/solid_run.hpp"
 #include "waveform/features.hpp"
 
 #include <algorithm>

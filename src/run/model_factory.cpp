@@ -3,7 +3,7 @@
 #include "run/coupled_model.hpp"
 #include "run/driver.hpp"
 #include "run/fluid_model.hpp"
-#include "run/solid_model.hpp"
+#include "run/solid_run.hpp"
 
 #include <fmt/format.h>
 
@@ -11,7 +11,7 @@ namespace shockfrac::run {
 
 std::unique_ptr<PhysicsModel> make_model(const io::CaseOptions& options) {
   if (options.has_fluid && !options.solid) return std::make_unique<FluidModel>(options);
-  if (!options.has_fluid && options.solid) return std::make_unique<SolidModel>(options);
+  if (!options.has_fluid && options.solid) return std::make_unique<SolidRun>(options);
   if (options.has_fluid && options.solid) return std::make_unique<CoupledModel>(options);
   throw InputError(
       fmt::format("case '{}': nothing to simulate (no fluid and no solid)", options.name));

@@ -2,7 +2,7 @@
 // resumable, collected into study.csv with the summary scalars, and plotted.
 #pragma once
 
-#include "study/study_options.hpp"
+#include "io/study_options.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +11,10 @@
 #include <vector>
 
 namespace shockfrac::study {
+
+using io::PlotOptions;
+using io::StudyOptions;
+using io::Variation;
 
 /// One run: its varied values (key, YAML text), the --set overrides and its folder.
 struct StudyPoint {

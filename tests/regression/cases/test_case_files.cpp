@@ -28,7 +28,7 @@ TEST(ShippedCases, EveryStudyLoadsAndEveryPointResolves) {
        fs::directory_iterator(fs::path(SHOCKFRAC_SOURCE_DIR) / "cases" / "studies")) {
     if (entry.path().extension() != ".yaml") continue;
     SCOPED_TRACE(entry.path().string());
-    const study::StudyOptions s = io::load_study(entry.path());
+    const io::StudyOptions s = io::load_study(entry.path());
     for (const auto& point : study::study_points(s))
       EXPECT_NO_THROW(io::load_case(s.base, point.overrides));
     ++count;

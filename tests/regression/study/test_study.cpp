@@ -29,7 +29,7 @@ std::vector<std::string> lines_of(const fs::path& p) {
 
 study::StudyReport run(const std::string& study_yaml) {
   write(root / "study.yaml", study_yaml);
-  study::StudyOptions options = io::load_study(root / "study.yaml");
+  io::StudyOptions options = io::load_study(root / "study.yaml");
   options.dir = root / "out";
   std::FILE* log = std::fopen((root / "study.log").c_str(), "w");
   auto report = study::run_study(options, SHOCKFRAC_BINARY, log);
@@ -93,7 +93,7 @@ TEST(Study, ListValuesStayOnOneLine) {
 }
 
 TEST(Study, PointsAreTheProductOrTheZip) {
-  study::StudyOptions o;
+  io::StudyOptions o;
   o.dir = "d";
   o.vary = {{"a", {"1", "2"}}, {"b", {"x", "y", "z"}}};
   auto product = study::study_points(o);

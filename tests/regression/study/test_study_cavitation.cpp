@@ -39,7 +39,7 @@ output: {every: 0 us}
 )";
   std::ofstream(root / "study.yaml")
       << "base: film.yaml\nvary:\n  fluid.cavitation.model: [cutoff, none]\n";
-  study::StudyOptions options = io::load_study(root / "study.yaml");
+  io::StudyOptions options = io::load_study(root / "study.yaml");
   options.dir = root / "out";
   std::FILE* log = std::fopen((root / "study.log").c_str(), "w");
   const auto report = study::run_study(options, SHOCKFRAC_BINARY, log);

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "coupling/intersector.hpp"
-#include "coupling/surface.hpp"
+#include "coupling/moving_surface.hpp"
 
 #include <cmath>
 #include <numbers>

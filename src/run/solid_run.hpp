@@ -26,9 +26,9 @@ std::vector<double> solid_history_values(const solid::SolidModel& model);
 /// they were written from.
 diagnostics::SolidSummary summarize_solid(const solid::SolidModel& model, nlohmann::json& summary);
 
-class SolidModel : public PhysicsModel {
+class SolidRun : public PhysicsModel {
 public:
-  explicit SolidModel(const io::CaseOptions& options);
+  explicit SolidRun(const io::CaseOptions& options);
 
   double time() const override { return model_.time(); }
   double stable_dt() const override { return model_.stable_dt(); }

@@ -1,5 +1,5 @@
-// run::SolidModel and the solid output helpers.
-#include "run/solid_model.hpp"
+// run::SolidRun and the solid output helpers.
+#include "run/solid_run.hpp"
 
 #include "diagnostics/solid_diagnostics.hpp"
 #include "io/vtk.hpp"
@@ -141,11 +141,11 @@ diagnostics::SolidSummary summarize_solid(const solid::SolidModel& model, nlohma
   return d;
 }
 
-SolidModel::SolidModel(const io::CaseOptions& options)
+SolidRun::SolidRun(const io::CaseOptions& options)
     : model_(*options.solid, options.geometry),
       load_(waveform::make_waveform(options.load.waveform)), faces_(options.load.faces) {}
 
-void SolidModel::advance(double dt) {
+void SolidRun::advance(double dt) {
   const auto start = std::chrono::steady_clock::now();
   model_.set_uniform_pressure(faces_, load_.pressure(model_.time()));
   model_.step(dt);
@@ -153,7 +153,7 @@ void SolidModel::advance(double dt) {
   element_steps_ += static_cast<double>(model_.elements() - model_.eroded_count());
 }
 
-void SolidModel::summarize(nlohmann::json& summary) const {
+void SolidRun::summarize(nlohmann::json& summary) const {
   summarize_solid(model_, summary);
 }
 

@@ -1,11 +1,12 @@
 // A parametric study (issue 6): a base case, overrides for every run, and case keys to vary.
+// What a study file says (io/study_file reads it; study/ runs it).
 #pragma once
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
-namespace shockfrac::study {
+namespace shockfrac::io {
 
 /// One varied case key (a --set key path) and its values as YAML text ("0.03 mm", "{preset:
 /// SW-A1}").
@@ -30,4 +31,4 @@ struct StudyOptions {
   int jobs = 0;              // concurrent runs; 0 = number of cores
 };
 
-} // namespace shockfrac::study
+} // namespace shockfrac::io

@@ -1,5 +1,5 @@
 // Surface geometry helpers of the coupling's wetted surface.
-#include "coupling/surface.hpp"
+#include "coupling/moving_surface.hpp"
 
 #include <cmath>
 
