@@ -19,6 +19,19 @@ public:
   using Error::Error;
 };
 
+/// An option value a module's validate() refuses: `key` is its case-file path
+/// ("solid.material.nu"), `message` what was expected; io adds the file and line.
+class OptionError : public InputError {
+public:
+  OptionError(const std::string& key, const std::string& message)
+      : InputError(key + ": " + message), key_(key), message_(message) {}
+  const std::string& key() const { return key_; }
+  const std::string& message() const { return message_; }
+
+private:
+  std::string key_, message_;
+};
+
 /// A state that is non-finite or outside the admissible range (rho <= 0, p + p_inf <= 0, ...).
 class NumericalError : public Error {
 public:

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/vec3.hpp"
+#include "coupling/coupling_options.hpp"
 #include "fluid/stiffened_gas.hpp"
 #include "fluid/wall_riemann.hpp"
 
@@ -13,9 +14,6 @@ namespace shockfrac::coupling {
 /// Euler flux of a state (velocity in the global frame) along the unit direction `e`, per area
 /// and time: mass, momentum (global frame), energy.
 fluid::Conserved euler_flux(const fluid::Primitive& q, const Vec3& e, const StiffenedGas& eos);
-
-/// How the state at the crossing is formed (CouplingOptions::order).
-enum class InterfaceOrder { first, second };
 
 /// Lower bound of theta in the second-order (enhanced) form W_mid = W_i + (W* - W_i) / (2 theta):
 /// at most a factor 2 of extrapolation beyond the wall.

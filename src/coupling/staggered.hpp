@@ -17,6 +17,7 @@
 // Second order in dt: every exchange is evaluated at the midpoint of the interval it drives.
 #pragma once
 
+#include "coupling/coupling_options.hpp"
 #include "coupling/intersector.hpp"
 #include "coupling/solver_adapters.hpp"
 #include "fluid/fluid_solver.hpp"
@@ -27,16 +28,6 @@
 #include <vector>
 
 namespace shockfrac::coupling {
-
-struct StaggeredOptions {
-  InterfaceOrder order = InterfaceOrder::second;
-  double research_fraction = 0.25;
-  int min_gap_cells = 4;        // fluid gaps narrower than this many cells stay inactive
-  bool extrapolate_load = true; // extrapolate q across sub-steps (second order when sub-cycled)
-  // Wall velocity of the loads at their own time level (extrapolated from the last two half-step
-  // velocities) instead of half a step behind: second order in time.
-  bool predict_wall_velocity = true;
-};
 
 /// Wall-clock seconds per part of the coupled step.
 struct CouplingTimes {

@@ -95,6 +95,10 @@ struct FluidOptions {
   double cfl = 0.5;
 };
 
+/// Throws OptionError (naming the case key, the value and what was expected) for a value out of
+/// range: time.cfl, fluid.eos, fluid.ambient, fluid.cavitation.p_min.
+void validate(const FluidOptions& options);
+
 /// The ambient water of these options: their stiffened gas at rest at the ambient state.
 inline waveform::Water ambient_water(const FluidOptions& o) {
   return {o.eos, o.ambient.rho, o.ambient.p};

@@ -12,22 +12,7 @@ namespace shockfrac::fluid {
 namespace {
 
 const FluidOptions& validated(const FluidOptions& o) {
-  if (!(o.cfl > 0.0 && o.cfl <= 1.0))
-    throw InputError(fmt::format("time.cfl: {} is unstable for {}; expected 0 < cfl <= 1", o.cfl,
-                                 o.scheme.integrator == Integrator::rk4 ? "RK4" : "SSP-RK3"));
-  if (!(o.eos.gamma > 1.0) || !std::isfinite(o.eos.gamma))
-    throw InputError(fmt::format("fluid.eos.gamma: expected > 1, got {}", o.eos.gamma));
-  if (!(o.eos.p_inf >= 0.0) || !std::isfinite(o.eos.p_inf))
-    throw InputError(fmt::format("fluid.eos.p_inf: expected >= 0 Pa, got {}", o.eos.p_inf));
-  if (!(o.ambient.rho > 0.0) || !(o.ambient.p + o.eos.p_inf > 0.0))
-    throw InputError(fmt::format("fluid.ambient: inadmissible state rho {} kg/m3, p {} Pa",
-                                 o.ambient.rho, o.ambient.p));
-  const double p_min = o.cavitation.p_min;
-  if (o.cavitation.model == CavitationModel::cutoff &&
-      !(p_min > -o.eos.p_inf && p_min < o.ambient.p))
-    throw InputError(fmt::format("fluid.cavitation.p_min: {} Pa; expected -p_inf < p_min < the "
-                                 "ambient pressure ({} Pa < p_min < {} Pa)",
-                                 p_min, -o.eos.p_inf, o.ambient.p));
+  validate(o);
   return o;
 }
 

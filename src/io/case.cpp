@@ -3,6 +3,7 @@
 
 #include "core/error.hpp"
 #include "io/case_reader.hpp"
+#include "io/enum_names.hpp"
 #include "waveform/presets.hpp"
 
 #include <algorithm>
@@ -14,6 +15,7 @@ namespace shockfrac::io {
 namespace {
 
 using detail::MapReader;
+using namespace detail; // the enum name tables
 namespace dim = core::dim;
 
 // ---- --set overrides -------------------------------------------------------------------------
@@ -47,6 +49,16 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
   chain.back()[keys.back()] = value;
 }
 
+// A module's validate(), its OptionError located in the file (design.md rule 5).
+template <class Check>
+void checked(const MapReader& top, Check check) {
+  try {
+    check();
+  } catch (const OptionError& e) {
+    top.fail_at_path(e.key(), e.message());
+  }
+}
+
 // ---- module blocks ---------------------------------------------------------------------------
 
 waveform::WaveformSpec read_waveform(MapReader m, const std::filesystem::path& base_dir) {
@@ -76,9 +88,7 @@ waveform::WaveformSpec read_waveform(MapReader m, const std::filesystem::path& b
       w.trace_pressure_unit);
   if (m.text("model", "eq22") != "eq22") m.fail("model", "expected 'eq22' (the only model)");
   w.interpolation = m.choice(
-      "interpolation",
-      {{"spline", waveform::Interpolation::spline}, {"linear", waveform::Interpolation::linear}},
-      w.interpolation);
+      "interpolation", NameTable<waveform::Interpolation>(interpolation_names), w.interpolation);
   w.alpha = m.number("alpha", w.alpha);
   w.beta = m.number("beta", w.beta);
   w.t1 = m.number("t1", w.t1);
@@ -99,14 +109,11 @@ fluid::ShockOptions read_shock(MapReader m, const std::filesystem::path& base_di
   fluid::ShockOptions s;
   s.waveform = read_waveform(m.map("waveform"), base_dir);
   s.front = m.quantity("front", dim::length, s.front);
-  s.radial_profile = m.choice("radial_profile",
-                              {{"none", waveform::RadialProfile::none},
-                               {"lithotripter_focal", waveform::RadialProfile::lithotripter_focal}},
-                              s.radial_profile);
-  s.incident_velocity = m.choice("incident_velocity",
-                                 {{"simple_wave", waveform::IncidentVelocity::simple_wave},
-                                  {"linear", waveform::IncidentVelocity::linear}},
-                                 s.incident_velocity);
+  s.radial_profile = m.choice(
+      "radial_profile", NameTable<waveform::RadialProfile>(radial_profile_names), s.radial_profile);
+  s.incident_velocity =
+      m.choice("incident_velocity", NameTable<waveform::IncidentVelocity>(incident_velocity_names),
+               s.incident_velocity);
   m.refuse_unknown_keys();
   return s;
 }
@@ -187,58 +194,35 @@ fluid::FluidOptions read_fluid(MapReader m, Geometry g, bool has_shock) {
   MapReader eos = m.map("eos");
   f.eos.gamma = eos.number("gamma", f.eos.gamma);
   f.eos.p_inf = eos.quantity("p_inf", dim::pressure, f.eos.p_inf);
-  if (f.eos.gamma <= 1.0) eos.fail("gamma", fmt::format("expected gamma > 1, got {}", f.eos.gamma));
-  if (f.eos.p_inf < 0.0) eos.fail("p_inf", "expected p_inf >= 0");
   eos.refuse_unknown_keys();
   MapReader ambient = m.map("ambient");
   f.ambient.rho = ambient.quantity("rho", dim::density, f.ambient.rho);
   f.ambient.p = ambient.quantity("p", dim::pressure, f.ambient.p);
-  if (f.ambient.rho <= 0.0) ambient.fail("rho", "expected a positive density");
-  if (f.ambient.p + f.eos.p_inf <= 0.0) ambient.fail("p", "expected p + p_inf > 0");
   ambient.refuse_unknown_keys();
   // Cavitation cut-off (physics.md 6.3).
   MapReader cavitation = m.map("cavitation");
   f.cavitation.model = cavitation.choice(
-      "model", {{"cutoff", fluid::CavitationModel::cutoff}, {"none", fluid::CavitationModel::none}},
-      f.cavitation.model);
+      "model", NameTable<fluid::CavitationModel>(cavitation_model_names), f.cavitation.model);
   f.cavitation.p_min = cavitation.quantity("p_min", dim::pressure, f.cavitation.p_min);
-  if (f.cavitation.model == fluid::CavitationModel::cutoff &&
-      !(f.cavitation.p_min > -f.eos.p_inf && f.cavitation.p_min < f.ambient.p))
-    cavitation.fail("p_min", fmt::format("got {} Pa, expected -p_inf < p_min < ambient p "
-                                         "({} Pa < p_min < {} Pa)",
-                                         f.cavitation.p_min, -f.eos.p_inf, f.ambient.p));
   cavitation.refuse_unknown_keys();
   f.grid = read_grid(m.map("grid"), g);
   MapReader scheme = m.map("scheme");
-  f.scheme.flux = scheme.choice("flux",
-                                {{"hllc", fluid::FluxScheme::hllc},
-                                 {"exact", fluid::FluxScheme::exact},
-                                 {"roe", fluid::FluxScheme::roe}},
-                                f.scheme.flux);
-  f.scheme.limiter = scheme.choice("limiter",
-                                   {{"none", fluid::Limiter::none},
-                                    {"minmod", fluid::Limiter::minmod},
-                                    {"van_leer", fluid::Limiter::van_leer},
-                                    {"mc", fluid::Limiter::mc},
-                                    {"superbee", fluid::Limiter::superbee},
-                                    {"mp5", fluid::Limiter::mp5}},
-                                   f.scheme.limiter);
-  f.scheme.integrator = scheme.choice(
-      "integrator", {{"rk4", fluid::Integrator::rk4}, {"ssprk3", fluid::Integrator::ssprk3}},
-      f.scheme.integrator);
+  f.scheme.flux =
+      scheme.choice("flux", NameTable<fluid::FluxScheme>(flux_scheme_names), f.scheme.flux);
+  f.scheme.limiter =
+      scheme.choice("limiter", NameTable<fluid::Limiter>(limiter_names), f.scheme.limiter);
+  f.scheme.integrator = scheme.choice("integrator", NameTable<fluid::Integrator>(integrator_names),
+                                      f.scheme.integrator);
   scheme.refuse_unknown_keys();
   MapReader boundary = m.map("boundary");
-  f.boundary.far_field = boundary.choice(
-      "far_field",
-      {{"non_reflecting", fluid::FarField::non_reflecting}, {"outflow", fluid::FarField::outflow}},
-      f.boundary.far_field);
+  f.boundary.far_field = boundary.choice("far_field", NameTable<fluid::FarField>(far_field_names),
+                                         f.boundary.far_field);
   if (boundary.has("lateral")) {
     // The sides parallel to the axis (y+, and z+ in 3D): zero-gradient outflow instead of the
     // far field (whose incoming invariant is the incident wave's free field).
-    const auto lateral = boundary.choice("lateral",
-                                         {{"non_reflecting", fluid::SideCondition::non_reflecting},
-                                          {"outflow", fluid::SideCondition::outflow}},
-                                         fluid::SideCondition::non_reflecting);
+    const auto lateral =
+        boundary.choice("lateral", NameTable<fluid::SideCondition>(lateral_side_names),
+                        fluid::SideCondition::non_reflecting);
     if (g == Geometry::one_d) boundary.fail("lateral", "a 1d case has no lateral sides");
     f.boundary.sides[3] = lateral;
     if (g == Geometry::three_d) f.boundary.sides[5] = lateral;
@@ -246,10 +230,7 @@ fluid::FluidOptions read_fluid(MapReader m, Geometry g, bool has_shock) {
   boundary.refuse_unknown_keys();
   MapReader initial = m.map("initial");
   f.initial.type =
-      initial.choice("type",
-                     {{"ambient", fluid::InitialType::ambient},
-                      {"incident_shock", fluid::InitialType::incident_shock},
-                      {"riemann", fluid::InitialType::riemann}},
+      initial.choice("type", NameTable<fluid::InitialType>(initial_type_names),
                      has_shock ? fluid::InitialType::incident_shock : fluid::InitialType::ambient);
   f.initial.x0 = initial.quantity("x0", dim::length, f.initial.x0);
   State1D ambient_state{f.ambient.rho, 0.0, f.ambient.p};
@@ -268,9 +249,7 @@ fluid::FluidOptions read_fluid(MapReader m, Geometry g, bool has_shock) {
 solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::path& base_dir) {
   solid::SolidOptions s;
   MapReader body = m.map("body");
-  s.body.shape = body.choice(
-      "shape", {{"cylinder", solid::BodyShape::cylinder}, {"gmsh", solid::BodyShape::gmsh}},
-      s.body.shape);
+  s.body.shape = body.choice("shape", NameTable<solid::BodyShape>(body_shape_names), s.body.shape);
   s.body.length = body.quantity("length", dim::length, s.body.length);
   s.body.diameter = body.quantity("diameter", dim::length, s.body.diameter);
   s.body.file = body.text("file", "");
@@ -283,33 +262,19 @@ solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::p
   }
   body.refuse_unknown_keys();
   s.h = m.quantity("h", dim::length, s.h);
-  if (s.h <= 0.0) m.fail("h", fmt::format("expected a positive element size, got {} m", s.h));
-  s.element = m.choice(
-      "element",
-      {{"tri3", solid::AxisymmetricElement::tri3}, {"quad4", solid::AxisymmetricElement::quad4}},
-      s.element);
+  s.element = m.choice("element", NameTable<solid::AxisymmetricElement>(element_names), s.element);
   MapReader material = m.map("material");
   s.material.E = material.quantity("E", dim::pressure, s.material.E);
   s.material.nu = material.number("nu", s.material.nu);
   s.material.rho = material.quantity("rho", dim::density, s.material.rho);
-  if (s.material.E <= 0.0) material.fail("E", "expected a positive Young's modulus");
-  if (s.material.nu <= -1.0 || s.material.nu >= 0.5)
-    material.fail("nu", fmt::format("expected -1 < nu < 0.5, got {}", s.material.nu));
-  if (s.material.rho <= 0.0) material.fail("rho", "expected a positive density");
   material.refuse_unknown_keys();
   MapReader damage = m.map("damage");
-  s.damage.model = damage.choice(
-      "model",
-      {{"tuler_butcher", solid::DamageModel::tuler_butcher}, {"none", solid::DamageModel::none}},
-      s.damage.model);
+  s.damage.model =
+      damage.choice("model", NameTable<solid::DamageModel>(damage_model_names), s.damage.model);
   s.damage.sigma_star = damage.quantity("sigma_star", dim::pressure, s.damage.sigma_star);
   s.damage.s = damage.number("s", s.damage.s);
   s.damage.alpha = damage.number("alpha", s.damage.alpha);
   s.damage.D_c = damage.number("D_c", s.damage.D_c);
-  if (s.damage.s <= 0.0) damage.fail("s", "expected a positive exponent");
-  if (s.damage.alpha <= 0.0)
-    damage.fail("alpha", "expected a positive rate coefficient (Pa^-1 s^(-1/s))");
-  if (s.damage.D_c <= 0.0 || s.damage.D_c > 1.0) damage.fail("D_c", "expected 0 < D_c <= 1");
   s.damage.release_time = damage.quantity("release_time", dim::time, s.damage.release_time);
   if (damage.has("release_time") && !(s.damage.release_time >= 0.0))
     damage.fail("release_time", fmt::format("expected a time >= 0 (0: removed at once), got {} s",
@@ -318,10 +283,8 @@ solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::p
     s.damage.erode_dangling = damage.boolean("erode_dangling", true);
   MapReader regularization = damage.map("regularization");
   auto& reg = s.damage.regularization;
-  reg.type = regularization.choice(
-      "type",
-      {{"local", solid::Regularization::local}, {"nonlocal", solid::Regularization::nonlocal}},
-      reg.type);
+  reg.type = regularization.choice("type", NameTable<solid::Regularization>(regularization_names),
+                                   reg.type);
   reg.length = regularization.quantity("length", dim::length, reg.length);
   if (!(reg.length > 0.0))
     regularization.fail("length", fmt::format("expected a positive length, got {} m", reg.length));
@@ -335,16 +298,9 @@ solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::p
   MapReader viscosity = m.map("bulk_viscosity");
   s.bulk_viscosity.linear = viscosity.number("linear", s.bulk_viscosity.linear);
   s.bulk_viscosity.quadratic = viscosity.number("quadratic", s.bulk_viscosity.quadratic);
-  if (!(s.bulk_viscosity.linear >= 0.0))
-    viscosity.fail("linear", "expected a coefficient >= 0 (0: off; explicit shock codes use 0.06)");
-  if (!(s.bulk_viscosity.quadratic >= 0.0))
-    viscosity.fail("quadratic",
-                   "expected a coefficient >= 0 (0: off; explicit shock codes use 1.5)");
   viscosity.refuse_unknown_keys();
   s.dt_safety = m.number("dt_safety", s.dt_safety);
-  if (s.dt_safety <= 0.0 || s.dt_safety > 1.0) m.fail("dt_safety", "expected 0 < dt_safety <= 1");
   s.fracture_elements = m.integer("fracture_elements", s.fracture_elements);
-  if (s.fracture_elements < 1) m.fail("fracture_elements", "expected at least 1");
   s.surface_energy = m.quantity("surface_energy", dim::surface_energy, s.surface_energy);
   if (s.surface_energy < 0.0) m.fail("surface_energy", "expected a non-negative energy per area");
   (void)g;
@@ -355,8 +311,7 @@ solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::p
 // solid.load (solid-only runs): surface_pressure as soon as the block is given.
 LoadOptions read_load(MapReader load, bool given, const std::filesystem::path& base_dir) {
   LoadOptions l;
-  l.type = load.choice("type",
-                       {{"none", LoadType::none}, {"surface_pressure", LoadType::surface_pressure}},
+  l.type = load.choice("type", NameTable<LoadType>(load_type_names),
                        given ? LoadType::surface_pressure : LoadType::none);
   l.faces = load.choice<std::string>("faces",
                                      {{"proximal", "proximal"},
@@ -431,21 +386,12 @@ OutputOptions read_output(MapReader m, const std::string& name, int n_dims) {
 CaseOptions read_case(MapReader top, const std::filesystem::path& base_dir) {
   CaseOptions c;
   c.name = top.text("name", c.name);
-  c.geometry = top.choice("geometry",
-                          {{"1d", Geometry::one_d},
-                           {"2d", Geometry::two_d},
-                           {"axisymmetric", Geometry::axisymmetric},
-                           {"3d", Geometry::three_d}},
-                          c.geometry);
+  c.geometry = top.choice("geometry", NameTable<Geometry>(geometry_names), c.geometry);
   MapReader time = top.map("time");
   c.time.end = time.quantity("end", dim::time, c.time.end);
-  c.time.cfl = time.quantity("cfl", dim::none, c.time.cfl);
+  const double cfl = time.quantity("cfl", dim::none, fluid::FluidOptions{}.cfl); // FluidOptions
   c.time.dt = time.quantity("dt", dim::time, c.time.dt);
   if (c.time.end <= 0.0) time.fail("end", "expected a positive end time");
-  if (c.time.cfl <= 0.0 || c.time.cfl > 1.0)
-    time.fail("cfl",
-              fmt::format("expected 0 < cfl <= 1 (RK4 and SSP-RK3 are unstable above 1), got {}",
-                          c.time.cfl));
   if (c.time.dt < 0.0)
     time.fail("dt", "expected a positive step (or leave it out for the CFL step)");
   time.refuse_unknown_keys();
@@ -455,28 +401,25 @@ CaseOptions read_case(MapReader top, const std::filesystem::path& base_dir) {
   c.has_fluid = has_fluid_block || has_shock || !has_solid;
   if (has_shock) c.shock = read_shock(top.map("shock"), base_dir);
   c.fluid = read_fluid(top.map("fluid"), c.geometry, has_shock);
-  c.fluid.cfl = c.time.cfl;
+  c.fluid.cfl = cfl;
+  checked(top, [&] { fluid::validate(c.fluid); });
   if (has_solid) {
     if (c.geometry == Geometry::one_d || c.geometry == Geometry::two_d)
       top.fail("solid", "a solid body needs geometry axisymmetric or 3d");
     MapReader solid = top.map("solid");
     c.load = read_load(solid.map("load"), solid.has("load"), base_dir);
     c.solid = read_solid(solid, c.geometry, base_dir);
+    checked(top, [&] { solid::validate(*c.solid); });
     if (!c.has_fluid && c.load.type == LoadType::none)
       top.fail("solid", "a solid-only case needs solid.load (a prescribed surface pressure)");
   }
   MapReader coupling = top.map("coupling");
-  c.coupling.flux = coupling.choice(
-      "flux",
-      {{"first_order", InterfaceFlux::first_order}, {"second_order", InterfaceFlux::second_order}},
-      c.coupling.flux);
+  c.coupling.order = coupling.choice(
+      "flux", NameTable<coupling::InterfaceOrder>(interface_order_names), c.coupling.order);
   c.coupling.research_fraction = coupling.number("research_fraction", c.coupling.research_fraction);
   c.coupling.min_gap_cells = coupling.integer("min_gap_cells", c.coupling.min_gap_cells);
-  if (c.coupling.min_gap_cells < 1 || c.coupling.min_gap_cells > 8)
-    coupling.fail("min_gap_cells",
-                  fmt::format("got {}, expected 1 (only closed pockets stay inactive) to 8 cells",
-                              c.coupling.min_gap_cells));
   coupling.refuse_unknown_keys();
+  checked(top, [&] { coupling::validate(c.coupling); });
   c.output = read_output(top.map("output"), c.name, dimensions(c.geometry));
   top.refuse_unknown_keys();
   return c;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/geometry.hpp"
+#include "coupling/coupling_options.hpp"
 #include "fluid/fluid_options.hpp"
 #include "solid/solid_options.hpp"
 #include "waveform/waveform_spec.hpp"
@@ -12,9 +13,9 @@
 
 namespace shockfrac::io {
 
+/// time.cfl, the fluid CFL number, lives in FluidOptions::cfl.
 struct TimeOptions {
   double end = 10e-6; // s
-  double cfl = 0.5;   // fluid CFL number
   double dt = 0.0;    // s; > 0 forces a fixed step (checked against stability)
 };
 
@@ -46,15 +47,6 @@ struct LoadOptions {
   waveform::WaveformSpec waveform{};
 };
 
-/// The coupling between fluid and solid (physics.md 3.2, 3.5).
-enum class InterfaceFlux { first_order, second_order };
-
-struct CouplingOptions {
-  InterfaceFlux flux = InterfaceFlux::second_order;
-  double research_fraction = 0.25; // full re-intersection when the body moved this fraction of h
-  int min_gap_cells = 4;           // fluid gaps (opened cracks) narrower than this stay inactive
-};
-
 struct CaseOptions {
   std::string name = "case";
   Geometry geometry = Geometry::axisymmetric;
@@ -64,7 +56,7 @@ struct CaseOptions {
   std::optional<solid::SolidOptions> solid; // none: a fluid-only run
   LoadOptions load{};                       // solid.load: the load of a solid-only run
   std::optional<fluid::ShockOptions> shock; // none: no incident wave
-  CouplingOptions coupling{};
+  coupling::StaggeredOptions coupling{};
   OutputOptions output{};
 };
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <fmt/format.h>
+#include <sstream>
 
 namespace shockfrac::io::detail {
 
@@ -31,6 +32,20 @@ void MapReader::fail(const std::string& key, const std::string& message) const {
   const YAML::Node value = key.empty() ? YAML::Node(YAML::NodeType::Undefined) : child(key);
   throw InputError(
       fmt::format("{}: {}: {}", where(value.IsDefined() ? value : node_), key_path(key), message));
+}
+
+void MapReader::fail_at_path(const std::string& dotted, const std::string& message) const {
+  // Walk down by copying handles (assigning a yaml-cpp node would assign its content).
+  std::vector<YAML::Node> chain{node_};
+  std::stringstream parts(dotted);
+  for (std::string key; std::getline(parts, key, '.');) {
+    const YAML::Node& parent = chain.back();
+    if (!parent.IsMap()) break;
+    const YAML::Node next = parent[key];
+    if (!next.IsDefined()) break;
+    chain.push_back(next);
+  }
+  throw InputError(fmt::format("{}: {}: {}", where(chain.back()), key_path(dotted), message));
 }
 
 // yaml-cpp's non-const operator[] inserts missing keys: every lookup goes through this.

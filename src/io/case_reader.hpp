@@ -6,6 +6,7 @@
 
 #include <initializer_list>
 #include <memory>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,13 +32,19 @@ public:
                                  const std::vector<double>& fallback);
   std::vector<std::string> texts(const std::string& key, const std::vector<std::string>& fallback);
 
+  /// One of the named options (an enum's name table, io/enum_names.hpp), or the fallback.
   template <class E>
-  E choice(const std::string& key, std::initializer_list<std::pair<const char*, E>> options,
-           E fallback) {
+  E choice(const std::string& key, std::span<const std::pair<const char*, E>> options, E fallback) {
     std::vector<std::string> names;
     for (const auto& o : options) names.emplace_back(o.first);
     const int index = choice_index(key, names);
-    return index < 0 ? fallback : std::data(options)[index].second;
+    return index < 0 ? fallback : options[index].second;
+  }
+  template <class E>
+  E choice(const std::string& key, std::initializer_list<std::pair<const char*, E>> options,
+           E fallback) {
+    return choice(key, std::span<const std::pair<const char*, E>>(options.begin(), options.size()),
+                  fallback);
   }
 
   /// Throws for the first key of the map that no call asked for ("did you mean ...").
@@ -45,6 +52,9 @@ public:
 
   /// Throws an InputError located at `key` (or at the map itself when key is empty).
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  /// The same for a dotted key path below this map ("fluid.eos.gamma"), located at the deepest
+  /// node of the path the file has.
+  [[noreturn]] void fail_at_path(const std::string& dotted, const std::string& message) const;
 
 private:
   YAML::Node child(const std::string& key) const;

@@ -1,6 +1,7 @@
 // The resolved case: every parameter a run used, as YAML in SI units, loadable again.
 #include "core/units.hpp"
 #include "io/case.hpp"
+#include "io/enum_names.hpp"
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
@@ -9,6 +10,12 @@ namespace shockfrac::io {
 namespace {
 
 namespace dim = core::dim;
+
+// The case-file name of an enum value, from io/enum_names.hpp.
+template <class E, std::size_t N>
+const char* name(const std::pair<const char*, E> (&table)[N], E value) {
+  return detail::name_of(detail::NameTable<E>(table), value);
+}
 
 // Shortest text that reads back to the same double.
 std::string exact(double v) {
@@ -31,7 +38,7 @@ YAML::Node waveform_node(const waveform::WaveformSpec& w) {
     n["preset"] = w.preset;
   } else if (!w.trace.empty()) {
     n["trace"] = w.trace;
-    n["interpolation"] = w.interpolation == waveform::Interpolation::spline ? "spline" : "linear";
+    n["interpolation"] = name(detail::interpolation_names, w.interpolation);
     if (!w.trace_time_unit.empty()) n["time_unit"] = w.trace_time_unit;
     if (!w.trace_pressure_unit.empty()) n["pressure_unit"] = w.trace_pressure_unit;
   } else {
@@ -56,39 +63,13 @@ YAML::Node primitive_node(const State1D& s) {
   return n;
 }
 
-const char* name_of(fluid::FluxScheme f) {
-  return f == fluid::FluxScheme::hllc ? "hllc" : f == fluid::FluxScheme::exact ? "exact" : "roe";
-}
-const char* name_of(fluid::Limiter l) {
-  switch (l) {
-  case fluid::Limiter::none:
-    return "none";
-  case fluid::Limiter::minmod:
-    return "minmod";
-  case fluid::Limiter::van_leer:
-    return "van_leer";
-  case fluid::Limiter::mc:
-    return "mc";
-  case fluid::Limiter::superbee:
-    return "superbee";
-  case fluid::Limiter::mp5:
-    return "mp5";
-  }
-  return "?";
-}
-const char* name_of(fluid::InitialType t) {
-  return t == fluid::InitialType::ambient   ? "ambient"
-         : t == fluid::InitialType::riemann ? "riemann"
-                                            : "incident_shock";
-}
-
 YAML::Node fluid_node(const fluid::FluidOptions& f) {
   YAML::Node n;
   n["eos"]["gamma"] = exact(f.eos.gamma);
   n["eos"]["p_inf"] = with_unit(f.eos.p_inf, dim::pressure);
   n["ambient"]["rho"] = with_unit(f.ambient.rho, dim::density);
   n["ambient"]["p"] = with_unit(f.ambient.p, dim::pressure);
-  n["cavitation"]["model"] = f.cavitation.model == fluid::CavitationModel::none ? "none" : "cutoff";
+  n["cavitation"]["model"] = name(detail::cavitation_model_names, f.cavitation.model);
   n["cavitation"]["p_min"] = with_unit(f.cavitation.p_min, dim::pressure);
   n["grid"]["min"] = list(f.grid.min, dim::length);
   n["grid"]["max"] = list(f.grid.max, dim::length);
@@ -98,15 +79,13 @@ YAML::Node fluid_node(const fluid::FluidOptions& f) {
     n["grid"]["refine"]["max"] = list(f.grid.refine_max, dim::length);
   }
   n["grid"]["stretch"] = exact(f.grid.stretch);
-  n["scheme"]["flux"] = name_of(f.scheme.flux);
-  n["scheme"]["limiter"] = name_of(f.scheme.limiter);
-  n["scheme"]["integrator"] = f.scheme.integrator == fluid::Integrator::rk4 ? "rk4" : "ssprk3";
-  n["boundary"]["far_field"] =
-      f.boundary.far_field == fluid::FarField::non_reflecting ? "non_reflecting" : "outflow";
+  n["scheme"]["flux"] = name(detail::flux_scheme_names, f.scheme.flux);
+  n["scheme"]["limiter"] = name(detail::limiter_names, f.scheme.limiter);
+  n["scheme"]["integrator"] = name(detail::integrator_names, f.scheme.integrator);
+  n["boundary"]["far_field"] = name(detail::far_field_names, f.boundary.far_field);
   if (f.boundary.sides[3])
-    n["boundary"]["lateral"] =
-        *f.boundary.sides[3] == fluid::SideCondition::outflow ? "outflow" : "non_reflecting";
-  n["initial"]["type"] = name_of(f.initial.type);
+    n["boundary"]["lateral"] = name(detail::lateral_side_names, *f.boundary.sides[3]);
+  n["initial"]["type"] = name(detail::initial_type_names, f.initial.type);
   if (f.initial.type == fluid::InitialType::riemann) {
     n["initial"]["x0"] = with_unit(f.initial.x0, dim::length);
     n["initial"]["left"] = primitive_node(f.initial.left);
@@ -117,16 +96,16 @@ YAML::Node fluid_node(const fluid::FluidOptions& f) {
 
 YAML::Node solid_node(const solid::SolidOptions& s, const LoadOptions& load) {
   YAML::Node n;
-  n["body"]["shape"] = s.body.shape == solid::BodyShape::cylinder ? "cylinder" : "gmsh";
+  n["body"]["shape"] = name(detail::body_shape_names, s.body.shape);
   n["body"]["length"] = with_unit(s.body.length, dim::length);
   n["body"]["diameter"] = with_unit(s.body.diameter, dim::length);
   if (s.body.shape == solid::BodyShape::gmsh) n["body"]["file"] = s.body.file;
   n["h"] = with_unit(s.h, dim::length);
-  n["element"] = s.element == solid::AxisymmetricElement::tri3 ? "tri3" : "quad4";
+  n["element"] = name(detail::element_names, s.element);
   n["material"]["E"] = with_unit(s.material.E, dim::pressure);
   n["material"]["nu"] = exact(s.material.nu);
   n["material"]["rho"] = with_unit(s.material.rho, dim::density);
-  n["damage"]["model"] = s.damage.model == solid::DamageModel::none ? "none" : "tuler_butcher";
+  n["damage"]["model"] = name(detail::damage_model_names, s.damage.model);
   n["damage"]["sigma_star"] = with_unit(s.damage.sigma_star, dim::pressure);
   n["damage"]["s"] = exact(s.damage.s);
   n["damage"]["alpha"] = exact(s.damage.alpha);
@@ -134,18 +113,15 @@ YAML::Node solid_node(const solid::SolidOptions& s, const LoadOptions& load) {
   n["damage"]["erode_dangling"] = solid::erode_dangling(s);                   // auto resolved
   n["damage"]["release_time"] = with_unit(solid::release_time(s), dim::time); // auto resolved
   const auto& reg = s.damage.regularization;
-  n["damage"]["regularization"]["type"] =
-      reg.type == solid::Regularization::local ? "local" : "nonlocal";
+  n["damage"]["regularization"]["type"] = name(detail::regularization_names, reg.type);
   n["damage"]["regularization"]["length"] = with_unit(reg.length, dim::length);
   n["damage"]["regularization"]["update_interval"] = with_unit(reg.update_interval, dim::time);
   n["bulk_viscosity"]["linear"] = exact(s.bulk_viscosity.linear);
   n["bulk_viscosity"]["quadratic"] = exact(s.bulk_viscosity.quadratic);
+  n["load"]["type"] = name(detail::load_type_names, load.type);
   if (load.type == LoadType::surface_pressure) {
-    n["load"]["type"] = "surface_pressure";
     n["load"]["faces"] = load.faces;
     n["load"]["waveform"] = waveform_node(load.waveform);
-  } else {
-    n["load"]["type"] = "none";
   }
   n["dt_safety"] = exact(s.dt_safety);
   n["fracture_elements"] = s.fracture_elements;
@@ -181,24 +157,21 @@ YAML::Node output_node(const OutputOptions& o) {
 std::string resolved_case_yaml(const CaseOptions& c) {
   YAML::Node root;
   root["name"] = c.name;
-  root["geometry"] = std::string(to_string(c.geometry));
+  root["geometry"] = name(detail::geometry_names, c.geometry);
   root["time"]["end"] = with_unit(c.time.end, dim::time);
-  root["time"]["cfl"] = exact(c.time.cfl);
+  root["time"]["cfl"] = exact(c.fluid.cfl);
   if (c.time.dt > 0.0) root["time"]["dt"] = with_unit(c.time.dt, dim::time);
   if (c.has_fluid) root["fluid"] = fluid_node(c.fluid);
   if (c.solid) root["solid"] = solid_node(*c.solid, c.load);
   if (c.shock) {
     root["shock"]["waveform"] = waveform_node(c.shock->waveform);
     root["shock"]["front"] = with_unit(c.shock->front, dim::length);
-    root["shock"]["radial_profile"] =
-        c.shock->radial_profile == waveform::RadialProfile::none ? "none" : "lithotripter_focal";
+    root["shock"]["radial_profile"] = name(detail::radial_profile_names, c.shock->radial_profile);
     root["shock"]["incident_velocity"] =
-        c.shock->incident_velocity == waveform::IncidentVelocity::simple_wave ? "simple_wave"
-                                                                              : "linear";
+        name(detail::incident_velocity_names, c.shock->incident_velocity);
   }
   if (c.solid && c.has_fluid) {
-    root["coupling"]["flux"] =
-        c.coupling.flux == InterfaceFlux::first_order ? "first_order" : "second_order";
+    root["coupling"]["flux"] = name(detail::interface_order_names, c.coupling.order);
     root["coupling"]["research_fraction"] = exact(c.coupling.research_fraction);
     root["coupling"]["min_gap_cells"] = c.coupling.min_gap_cells;
   }

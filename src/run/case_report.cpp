@@ -27,10 +27,10 @@ std::string case_report(const io::CaseOptions& c) {
     r += fmt::format("fluid memory: {:.1f} MB ({:.0f} bytes per cell)\n",
                      fluid::estimated_bytes_per_cell(grid) * grid.interior_cells() / 1048576.0,
                      fluid::estimated_bytes_per_cell(grid));
-    const double dt = c.time.cfl * grid.min_width() / (c0 * grid.dimensions());
+    const double dt = c.fluid.cfl * grid.min_width() / (c0 * grid.dimensions());
     r += fmt::format(
         "fluid time step at rest (CFL {}): {:.4g} us, about {:.0f} steps to {:.4g} us\n",
-        c.time.cfl, dt * 1e6, std::ceil(c.time.end / dt), c.time.end * 1e6);
+        c.fluid.cfl, dt * 1e6, std::ceil(c.time.end / dt), c.time.end * 1e6);
     if (c.shock) {
       const waveform::Waveform w = waveform::make_waveform(c.shock->waveform);
       const waveform::WaveformFeatures f = waveform::features(w);

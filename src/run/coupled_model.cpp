@@ -14,22 +14,11 @@
 #include <fmt/format.h>
 
 namespace shockfrac::run {
-namespace {
-
-coupling::StaggeredOptions staggered_options(const io::CouplingOptions& c) {
-  return {c.flux == io::InterfaceFlux::first_order ? coupling::InterfaceOrder::first
-                                                   : coupling::InterfaceOrder::second,
-          c.research_fraction, c.min_gap_cells};
-}
-
-} // namespace
-
 CoupledModel::CoupledModel(const io::CaseOptions& options)
     : options_(options), incident_(incident_waveform(options)),
       features_(incident_ ? std::optional(waveform::features(*incident_)) : std::nullopt),
       fluid_(options.fluid, fluid::incident_wave(options.fluid, options.shock, incident_)),
-      solid_(*options.solid, options.geometry),
-      integrator_(fluid_, solid_, staggered_options(options.coupling)),
+      solid_(*options.solid, options.geometry), integrator_(fluid_, solid_, options.coupling),
       fluid_initial_(diagnostics::fluid_energy(fluid_)),
       outflow_rate_(diagnostics::far_field_outflow(fluid_)) {
   const auto& f = options.fluid;

@@ -18,32 +18,6 @@ namespace shockfrac::solid {
 
 namespace {
 
-void validate(const SolidOptions& o) {
-  auto need = [](bool ok, std::string_view key, double value, std::string_view expected) {
-    if (!ok)
-      throw InputError(fmt::format("solid.{}: {} is invalid; expected {}", key, value, expected));
-  };
-  need(o.material.E > 0, "material.E", o.material.E, "a positive modulus");
-  need(o.material.nu > -1.0 && o.material.nu < 0.5, "material.nu", o.material.nu, "-1 < nu < 0.5");
-  need(o.material.rho > 0, "material.rho", o.material.rho, "a positive density");
-  need(o.damage.sigma_star >= 0, "damage.sigma_star", o.damage.sigma_star, "a threshold >= 0");
-  need(o.damage.s > 0, "damage.s", o.damage.s, "a positive exponent");
-  need(o.damage.alpha > 0, "damage.alpha", o.damage.alpha, "a positive rate coefficient");
-  need(o.damage.D_c > 0 && o.damage.D_c <= 1, "damage.D_c", o.damage.D_c, "0 < D_c <= 1");
-  need(std::isfinite(o.damage.release_time), "damage.release_time", o.damage.release_time,
-       "a time >= 0 s (or negative: auto)");
-  if (o.damage.regularization.type == Regularization::nonlocal)
-    need(o.damage.regularization.length > 0 && std::isfinite(o.damage.regularization.length),
-         "damage.regularization.length", o.damage.regularization.length, "a positive length (m)");
-  need(o.dt_safety > 0 && o.dt_safety <= 1, "dt_safety", o.dt_safety, "0 < dt_safety <= 1");
-  need(o.fracture_elements >= 1, "fracture_elements", o.fracture_elements, "at least 1");
-  need(o.h > 0, "h", o.h, "a positive element size");
-  need(o.bulk_viscosity.linear >= 0, "bulk_viscosity.linear", o.bulk_viscosity.linear,
-       "a coefficient >= 0");
-  need(o.bulk_viscosity.quadratic >= 0, "bulk_viscosity.quadratic", o.bulk_viscosity.quadratic,
-       "a coefficient >= 0");
-}
-
 Mesh build_mesh(const SolidOptions& o, Geometry g) {
   if (g == Geometry::axisymmetric && o.element == AxisymmetricElement::quad4)
     throw InputError("solid.element: quad4 is not implemented; use tri3");

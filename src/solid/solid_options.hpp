@@ -78,6 +78,10 @@ struct SolidOptions {
   double surface_energy = 21.88; // J/m2, gamma_s of the Griffith estimate (gypsum, physics.md 5)
 };
 
+/// Throws OptionError (naming the case key solid.*, the value and what was expected) for a value
+/// out of range.
+void validate(const SolidOptions& options);
+
 /// erode_dangling in force: the given one, or auto (on with nonlocal damage).
 inline bool erode_dangling(const SolidOptions& o) {
   return o.damage.erode_dangling.value_or(o.damage.regularization.type == Regularization::nonlocal);
