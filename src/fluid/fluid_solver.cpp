@@ -12,22 +12,7 @@ namespace shockfrac::fluid {
 namespace {
 
 const FluidOptions& validated(const FluidOptions& o) {
-  if (!(o.cfl > 0.0 && o.cfl <= 1.0))
-    throw InputError(fmt::format("time.cfl: {} is unstable for {}; expected 0 < cfl <= 1", o.cfl,
-                                 o.scheme.integrator == Integrator::rk4 ? "RK4" : "SSP-RK3"));
-  if (!(o.eos.gamma > 1.0) || !std::isfinite(o.eos.gamma))
-    throw InputError(fmt::format("fluid.eos.gamma: expected > 1, got {}", o.eos.gamma));
-  if (!(o.eos.p_inf >= 0.0) || !std::isfinite(o.eos.p_inf))
-    throw InputError(fmt::format("fluid.eos.p_inf: expected >= 0 Pa, got {}", o.eos.p_inf));
-  if (!(o.ambient.rho > 0.0) || !(o.ambient.p + o.eos.p_inf > 0.0))
-    throw InputError(fmt::format("fluid.ambient: inadmissible state rho {} kg/m3, p {} Pa",
-                                 o.ambient.rho, o.ambient.p));
-  const double p_min = o.cavitation.p_min;
-  if (o.cavitation.model == CavitationModel::cutoff &&
-      !(p_min > -o.eos.p_inf && p_min < o.ambient.p))
-    throw InputError(fmt::format("fluid.cavitation.p_min: {} Pa; expected -p_inf < p_min < the "
-                                 "ambient pressure ({} Pa < p_min < {} Pa)",
-                                 p_min, -o.eos.p_inf, o.ambient.p));
+  validate(o);
   return o;
 }
 
@@ -46,18 +31,20 @@ double estimated_bytes_per_cell(const Grid& grid) {
   return per_storage * double(grid.storage_cells()) / double(grid.interior_cells());
 }
 
-FluidSolver::FluidSolver(const FluidOptions& options, const std::optional<ShockOptions>& shock)
-    : options_(validated(options)),
-      grid_(options.geometry, options.grid), eos_{options.eos.gamma, options.eos.p_inf},
-      ambient_{options.ambient.rho, 0.0, 0.0, 0.0, options.ambient.p},
+FluidSolver::FluidSolver(const FluidOptions& options,
+                         std::optional<waveform::IncidentShock> incident)
+    : options_(validated(options)), grid_(options.geometry, options.grid),
+      eos_(options.eos), ambient_{options.ambient.rho, 0.0, 0.0, 0.0, options.ambient.p},
       op_(grid_, eos_, options.scheme, resolve_sides(options.geometry, options.boundary), ambient_,
           options.cavitation),
       u0_(make_fields(grid_.storage_cells())),
       stage_(make_fields(options.scheme.integrator == Integrator::rk4 ? 0 : grid_.storage_cells())),
       acc_(make_fields(options.scheme.integrator == Integrator::rk4 ? grid_.storage_cells() : 0)),
-      active_(grid_.storage_cells(), 1), incident_(incident_wave(options, shock)) {
+      active_(grid_.storage_cells(), 1),
+      incident_(options.initial.type == InitialType::incident_shock ? std::move(incident)
+                                                                    : std::nullopt) {
   set_state([&](const std::array<double, 3>&) { return ambient_; });
-  set_state(make_initial_state(options, shock));
+  set_state(make_initial_state(options, incident_));
   op_.find_first_clip(options.cavitation.model == CavitationModel::cutoff);
   if (options.initial.type == InitialType::riemann) {
     // physics.md 3.1: the far field's outside state is the free field of the initial condition,

@@ -2,8 +2,10 @@
 #pragma once
 
 #include "core/geometry.hpp"
+#include "coupling/coupling_options.hpp"
 #include "fluid/fluid_options.hpp"
 #include "solid/solid_options.hpp"
+#include "waveform/waveform_spec.hpp"
 
 #include <optional>
 #include <string>
@@ -11,9 +13,9 @@
 
 namespace shockfrac::io {
 
+/// time.cfl, the fluid CFL number, lives in FluidOptions::cfl.
 struct TimeOptions {
   double end = 10e-6; // s
-  double cfl = 0.5;   // fluid CFL number
   double dt = 0.0;    // s; > 0 forces a fixed step (checked against stability)
 };
 
@@ -36,13 +38,13 @@ struct OutputOptions {
   std::vector<ProbeOptions> probes;
 };
 
-/// The coupling between fluid and solid (physics.md 3.2, 3.5).
-enum class InterfaceFlux { first_order, second_order };
+enum class LoadType { none, surface_pressure };
 
-struct CouplingOptions {
-  InterfaceFlux flux = InterfaceFlux::second_order;
-  double research_fraction = 0.25; // full re-intersection when the body moved this fraction of h
-  int min_gap_cells = 4;           // fluid gaps (opened cracks) narrower than this stay inactive
+/// Solid-only runs (case key solid.load): a prescribed pressure history on named boundary faces.
+struct LoadOptions {
+  LoadType type = LoadType::none;
+  std::string faces = "proximal"; // proximal | distal | lateral | wetted
+  waveform::WaveformSpec waveform{};
 };
 
 /// Many shots (physics.md 6.4): identical shots, the damage carried from one to the next.
@@ -58,8 +60,9 @@ struct CaseOptions {
   fluid::FluidOptions fluid{};
   bool has_fluid = true;                    // false: a solid-only run (no fluid block)
   std::optional<solid::SolidOptions> solid; // none: a fluid-only run
+  LoadOptions load{};                       // solid.load: the load of a solid-only run
   std::optional<fluid::ShockOptions> shock; // none: no incident wave
-  CouplingOptions coupling{};
+  coupling::StaggeredOptions coupling{};
   ShotOptions shots{};
   OutputOptions output{};
 };

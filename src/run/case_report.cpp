@@ -29,10 +29,10 @@ std::string case_report(const io::CaseOptions& c) {
     r += fmt::format("fluid memory: {:.1f} MB ({:.0f} bytes per cell)\n",
                      fluid::estimated_bytes_per_cell(grid) * grid.interior_cells() / 1048576.0,
                      fluid::estimated_bytes_per_cell(grid));
-    const double dt = c.time.cfl * grid.min_width() / (c0 * grid.dimensions());
+    const double dt = c.fluid.cfl * grid.min_width() / (c0 * grid.dimensions());
     r += fmt::format(
         "fluid time step at rest (CFL {}): {:.4g} us, about {:.0f} steps to {:.4g} us\n",
-        c.time.cfl, dt * 1e6, std::ceil(c.time.end / dt), c.time.end * 1e6);
+        c.fluid.cfl, dt * 1e6, std::ceil(c.time.end / dt), c.time.end * 1e6);
     if (c.shock) {
       const waveform::Waveform w = waveform::make_waveform(c.shock->waveform);
       const waveform::WaveformFeatures f = waveform::features(w);
@@ -48,8 +48,7 @@ std::string case_report(const io::CaseOptions& c) {
                                              "clipped in the free field"
                                            : "the free incident wave stays above it");
       if (c.solid) {
-        const waveform::Water water{c.fluid.eos.gamma, c.fluid.eos.p_inf, c.fluid.ambient.rho,
-                                    c.fluid.ambient.p};
+        const waveform::Water water = fluid::ambient_water(c.fluid);
         const auto e =
             waveform::acoustic_energy(w, c.solid->body.diameter, c.shock->radial_profile, water);
         r += fmt::format("incident energy on the body's cross-section (Eq. 20): E_p {:.4g} mJ, "

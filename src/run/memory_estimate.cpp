@@ -131,9 +131,8 @@ MemoryEstimate estimate_memory(const io::CaseOptions& c) {
     // write_fluid_fields: p, rho, velocity, active as doubles, then 6 floats per cell in the VTK
     // blob (grown by doubling) and the float copy of one field.
     m.output += fluid_cells * (6 * 8 + 1.5 * 6 * 4 + 3 * 4);
-    const double c0 = std::sqrt(c.fluid.eos.gamma * (c.fluid.ambient.p + c.fluid.eos.p_inf) /
-                                c.fluid.ambient.rho);
-    steps = c.time.end / (c.time.cfl * grid.min_width() / (c0 * grid.dimensions()));
+    const double c0 = fluid::ambient_water(c.fluid).c0();
+    steps = c.time.end / (c.fluid.cfl * grid.min_width() / (c0 * grid.dimensions()));
   }
   if (c.solid) {
     const SolidCount count = counted(*c.solid, c.geometry);

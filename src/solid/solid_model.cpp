@@ -18,39 +18,6 @@ namespace shockfrac::solid {
 
 namespace {
 
-void validate(const SolidOptions& o) {
-  auto need = [](bool ok, std::string_view key, double value, std::string_view expected) {
-    if (!ok)
-      throw InputError(fmt::format("solid.{}: {} is invalid; expected {}", key, value, expected));
-  };
-  need(o.material.E > 0, "material.E", o.material.E, "a positive modulus");
-  need(o.material.nu > -1.0 && o.material.nu < 0.5, "material.nu", o.material.nu, "-1 < nu < 0.5");
-  need(o.material.rho > 0, "material.rho", o.material.rho, "a positive density");
-  need(o.damage.sigma_star >= 0, "damage.sigma_star", o.damage.sigma_star, "a threshold >= 0");
-  const auto& sc = o.damage.scatter;
-  if (sc.scattered()) {
-    need(sc.modulus > 0 && std::isfinite(sc.modulus), "damage.sigma_star.modulus", sc.modulus,
-         "a positive Weibull modulus");
-    need(sc.correlation_length >= 0 && std::isfinite(sc.correlation_length),
-         "damage.sigma_star.correlation_length", sc.correlation_length, "a length >= 0 (m)");
-  }
-  need(o.damage.s > 0, "damage.s", o.damage.s, "a positive exponent");
-  need(o.damage.alpha > 0, "damage.alpha", o.damage.alpha, "a positive rate coefficient");
-  need(o.damage.D_c > 0 && o.damage.D_c <= 1, "damage.D_c", o.damage.D_c, "0 < D_c <= 1");
-  need(std::isfinite(o.damage.release_time), "damage.release_time", o.damage.release_time,
-       "a time >= 0 s (or negative: auto)");
-  if (o.damage.regularization.type == Regularization::nonlocal)
-    need(o.damage.regularization.length > 0 && std::isfinite(o.damage.regularization.length),
-         "damage.regularization.length", o.damage.regularization.length, "a positive length (m)");
-  need(o.dt_safety > 0 && o.dt_safety <= 1, "dt_safety", o.dt_safety, "0 < dt_safety <= 1");
-  need(o.fracture_elements >= 1, "fracture_elements", o.fracture_elements, "at least 1");
-  need(o.h > 0, "h", o.h, "a positive element size");
-  need(o.bulk_viscosity.linear >= 0, "bulk_viscosity.linear", o.bulk_viscosity.linear,
-       "a coefficient >= 0");
-  need(o.bulk_viscosity.quadratic >= 0, "bulk_viscosity.quadratic", o.bulk_viscosity.quadratic,
-       "a coefficient >= 0");
-}
-
 Mesh build_mesh(const SolidOptions& o, Geometry g) {
   if (g == Geometry::axisymmetric && o.element == AxisymmetricElement::quad4)
     throw InputError("solid.element: quad4 is not implemented; use tri3");
@@ -70,12 +37,9 @@ SolidModel::SolidModel(Mesh mesh, const SolidOptions& options) : impl_(std::make
   m.mesh = std::move(mesh);
   if (m.mesh.adjacency.empty()) build_adjacency(m.mesh);
   check_elements(m.mesh, "solid mesh");
-  m.material.E0 = options.material.E;
-  m.material.nu = options.material.nu;
-  m.material.rho = options.material.rho;
-  m.material.damage = {options.damage.model == DamageModel::tuler_butcher,
-                       options.damage.sigma_star, options.damage.s, options.damage.alpha,
-                       options.damage.D_c};
+  static_cast<ElasticMaterial&>(m.material) = options.material;
+  m.material.damage = options.damage;
+  m.material.damage_enabled = options.damage.model == DamageModel::tuler_butcher;
   m.material.degrade_stiffness = options.damage.degrade_stiffness;
   m.nc = solid::components(m.mesh.type);
 
@@ -93,12 +57,12 @@ SolidModel::SolidModel(Mesh mesh, const SolidOptions& options) : impl_(std::make
   }
   if (const double t_r = release_time(options); t_r > 0.0) m.release_rate.assign(ne, 1.0 / t_r);
   if (options.bulk_viscosity.enabled()) m.set_up_bulk_viscosity(std::move(bounds));
-  if (m.material.damage.enabled) m.stiffness_k.assign(ne, 1.0); // physics.md 6.2: E_d
+  if (m.material.damage_enabled) m.stiffness_k.assign(ne, 1.0); // physics.md 6.2: E_d
   m.set_up_nodal_masses();
   m.u.assign(ndof, 0.0);
   m.v.assign(ndof, 0.0);
   m.fext.assign(ndof, 0.0);
-  if (m.material.damage.enabled && options.damage.regularization.type == Regularization::nonlocal)
+  if (m.material.damage_enabled && options.damage.regularization.type == Regularization::nonlocal)
     m.set_up_nonlocal();
   m.set_threads(omp_get_max_threads());
   m.rebuild_surface();

@@ -1,8 +1,8 @@
 // Options of the solid model (case file `solid:` block); defaults from physics.md (BegoStone S3).
 #pragma once
 
+#include "solid/material.hpp"
 #include "solid/strength_field.hpp"
-#include "waveform/waveform_spec.hpp"
 
 #include <cmath>
 #include <optional>
@@ -19,12 +19,6 @@ struct BodyOptions {
   std::string file;          // Gmsh .msh (format 4.1) when shape = gmsh
 };
 
-struct MaterialOptions {
-  double E = 27.4e9;   // Pa, undamaged Young's modulus E0
-  double nu = 0.27;    // Poisson's ratio
-  double rho = 1995.0; // kg/m3
-};
-
 enum class DamageModel { none, tuler_butcher };
 
 enum class Regularization { local, nonlocal };
@@ -39,14 +33,11 @@ struct RegularizationOptions {
   double update_interval = 0.0;
 };
 
-/// Tuler-Butcher (physics.md 1.4): dD/dt = (alpha max(sigma_1 - sigma_star, 0))^s, erosion at D_c.
-struct DamageOptions {
+/// The damage model: the Tuler-Butcher law (physics.md 1.4; its parameters sigma_star, s, alpha,
+/// D_c) with how it acts on the body.
+struct DamageOptions : TulerButcher {
   DamageModel model = DamageModel::tuler_butcher;
-  double sigma_star = 16.3e6;    // Pa (the median when it scatters)
-  StrengthScatter scatter{};     // physics.md 6.5: statistical specimens
-  double s = 3.5;                // exponent
-  double alpha = 4.05e-6;        // Pa^-1 s^(-1/s)
-  double D_c = 0.5;              // critical damage
+  StrengthScatter scatter{}; // physics.md 6.5: statistical specimens (sigma_star their median)
   bool degrade_stiffness = true; // E = E0 (1 - D); false: passive damage (verification only)
   RegularizationOptions regularization{};
   /// s: a failed element (D >= D_c) releases its stress, its stiffness falling linearly to zero
@@ -56,15 +47,6 @@ struct DamageOptions {
   /// Elements that erosion leaves dangling (at most one intact face neighbour and a corner no
   /// other intact element holds) fail too. Absent: auto, on with nonlocal damage.
   std::optional<bool> erode_dangling;
-};
-
-enum class LoadType { none, surface_pressure };
-
-/// Solid-only runs: a prescribed pressure history on named boundary faces.
-struct LoadOptions {
-  LoadType type = LoadType::none;
-  std::string faces = "proximal"; // proximal | distal | lateral | wetted
-  waveform::WaveformSpec waveform{};
 };
 
 enum class AxisymmetricElement { tri3, quad4 };
@@ -90,14 +72,17 @@ struct SolidOptions {
   BodyOptions body{};
   double h = 0.03e-3; // m, target element size
   AxisymmetricElement element = AxisymmetricElement::tri3;
-  MaterialOptions material{};
+  ElasticMaterial material{};
   DamageOptions damage{};
-  LoadOptions load{};
   BulkViscosityOptions bulk_viscosity{};
   double dt_safety = 0.9;        // fraction of the element-wise stable step
   int fracture_elements = 5;     // first eroded elements averaged for the fracture location
   double surface_energy = 21.88; // J/m2, gamma_s of the Griffith estimate (gypsum, physics.md 5)
 };
+
+/// Throws OptionError (naming the case key solid.*, the value and what was expected) for a value
+/// out of range.
+void validate(const SolidOptions& options);
 
 /// erode_dangling in force: the given one, or auto (on with nonlocal damage).
 inline bool erode_dangling(const SolidOptions& o) {

@@ -2,8 +2,8 @@
 // resumable, collected into study.csv with the summary scalars, and plotted.
 #pragma once
 
+#include "io/study_options.hpp"
 #include "study/study_host.hpp"
-#include "study/study_options.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +12,10 @@
 #include <vector>
 
 namespace shockfrac::study {
+
+using io::PlotOptions;
+using io::StudyOptions;
+using io::Variation;
 
 /// One run: its varied values (key, YAML text), the --set overrides and its folder.
 struct StudyPoint {

@@ -8,6 +8,7 @@
 #include "coupling/staggered.hpp"
 #include "io/case.hpp"
 #include "support/eroding_run.hpp"
+#include "support/incident.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -30,7 +31,7 @@ ErosionStats eroding_run(const std::string& case_file, const std::vector<std::st
   ErosionStats st;
   const io::CaseOptions o =
       io::load_case(std::filesystem::path(SHOCKFRAC_SOURCE_DIR) / case_file, overrides);
-  fluid::FluidSolver fluid(o.fluid, o.shock);
+  fluid::FluidSolver fluid(o.fluid, test::incident(o.fluid, *o.shock));
   solid::SolidModel solid(*o.solid, o.geometry);
   coupling::StaggeredIntegrator run(
       fluid, solid, {coupling::InterfaceOrder::second, o.coupling.research_fraction, min_gap});

@@ -1,5 +1,5 @@
-// run::SolidModel and the solid output helpers.
-#include "run/solid_model.hpp"
+// run::SolidRun and the solid output helpers.
+#include "run/solid_run.hpp"
 
 #include "diagnostics/solid_diagnostics.hpp"
 #include "io/vtk.hpp"
@@ -12,7 +12,7 @@
 namespace shockfrac::run {
 namespace {
 
-nlohmann::json position(const solid::Vec3& x) {
+nlohmann::json position(const Vec3& x) {
   return {x[0], x[1], x[2]};
 }
 
@@ -98,7 +98,7 @@ std::vector<double> solid_history_values(const solid::SolidModel& model) {
           e.E_q};
 }
 
-void summarize_solid(const solid::SolidModel& model, nlohmann::json& s) {
+diagnostics::SolidSummary summarize_solid(const solid::SolidModel& model, nlohmann::json& s) {
   const diagnostics::SolidSummary d = diagnostics::summarize(model);
   s["solid"] = {{"nodes", model.nodes()},
                 {"elements", model.elements()},
@@ -153,6 +153,7 @@ void summarize_solid(const solid::SolidModel& model, nlohmann::json& s) {
   energy["E_T"] = e.W_in;
   energy["E_fr"] = f.area * model.options().surface_energy;
   energy["efficiency"] = e.W_in > 0 ? f.area * model.options().surface_energy / e.W_in : 0.0;
+  return d;
 }
 
 solid::SolidModel make_solid(const io::CaseOptions& options, const solid::DamageHistory* carried) {
@@ -161,12 +162,11 @@ solid::SolidModel make_solid(const io::CaseOptions& options, const solid::Damage
   return model;
 }
 
-SolidModel::SolidModel(const io::CaseOptions& options, const solid::DamageHistory* carried)
+SolidRun::SolidRun(const io::CaseOptions& options, const solid::DamageHistory* carried)
     : model_(make_solid(options, carried)),
-      load_(waveform::make_waveform(options.solid->load.waveform)),
-      faces_(options.solid->load.faces) {}
+      load_(waveform::make_waveform(options.load.waveform)), faces_(options.load.faces) {}
 
-void SolidModel::advance(double dt) {
+void SolidRun::advance(double dt) {
   const auto start = std::chrono::steady_clock::now();
   model_.set_uniform_pressure(faces_, load_.pressure(model_.time()));
   model_.step(dt);
@@ -174,7 +174,7 @@ void SolidModel::advance(double dt) {
   element_steps_ += static_cast<double>(model_.elements() - model_.eroded_count());
 }
 
-void SolidModel::summarize(nlohmann::json& summary) const {
+void SolidRun::summarize(nlohmann::json& summary) const {
   summarize_solid(model_, summary);
 }
 

@@ -2,6 +2,7 @@
 // driver's PhysicsModel interface, and the solid output helpers coupled runs reuse.
 #pragma once
 
+#include "diagnostics/solid_diagnostics.hpp"
 #include "io/case_options.hpp"
 #include "run/physics_model.hpp"
 #include "solid/solid_model.hpp"
@@ -24,13 +25,14 @@ std::vector<double> solid_history_values(const solid::SolidModel& model);
 /// The solid of a case, with the damage of the previous shot when one is carried.
 solid::SolidModel make_solid(const io::CaseOptions& options, const solid::DamageHistory* carried);
 
-/// The summary's solid, damage, stress and fracture blocks (design.md 5).
-void summarize_solid(const solid::SolidModel& model, nlohmann::json& summary);
+/// The summary's solid, damage, stress and fracture blocks (design.md 5); returns the summary
+/// they were written from.
+diagnostics::SolidSummary summarize_solid(const solid::SolidModel& model, nlohmann::json& summary);
 
-class SolidModel : public PhysicsModel {
+class SolidRun : public PhysicsModel {
 public:
   /// `carried`: the damage of the previous shot (physics.md 6.4), or null.
-  explicit SolidModel(const io::CaseOptions& options,
+  explicit SolidRun(const io::CaseOptions& options,
                       const solid::DamageHistory* carried = nullptr);
 
   double time() const override { return model_.time(); }
