@@ -18,6 +18,7 @@ void add_check_command(CLI::App& app) {
   cmd->add_option("--set", *set, "Override a case key: key.path=value (repeatable)");
   cmd->callback([case_file, set] {
     const io::CaseOptions options = io::load_case(*case_file, *set);
+    run::refuse_impossible_case(options);
     std::printf("%s\n%s", io::resolved_case_yaml(options).c_str(),
                 run::case_report(options).c_str());
     const auto warnings = run::case_warnings(options);

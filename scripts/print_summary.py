@@ -27,8 +27,22 @@ def main(path):
             print(f"  fracture: first at t = {fmt(fr['first_time'], 1e6, 'us')}, predicted location "
                   f"x = {fmt(fr['location_x'], 1e3, 'mm')} (experiment 7.6 +- 0.34 mm), "
                   f"{fr['eroded']} eroded elements, {fr['cracks']} crack(s), area {fmt(fr['area'], 1e6, 'mm2')}")
+            zone = fr.get("critical_zone")
+            if zone:
+                print(f"  critical zone at the first erosion: {zone['elements']} elements with D >= "
+                      f"{fmt(zone.get('damage_fraction'))} D_c, x from {fmt(zone['min'][0], 1e3)} to "
+                      f"{fmt(zone['max'][0], 1e3, 'mm')}")
+            crack = fr.get("largest_crack")
+            if crack:
+                print(f"  largest crack: {crack['elements']} elements, {fmt(crack['volume'], 1e9, 'mm3')}, "
+                      f"x = {fmt(crack['x_mean'], 1e3)} ({fmt(crack['x_min'], 1e3)} to "
+                      f"{fmt(crack['x_max'], 1e3)}) mm")
         else:
             print("  fracture: none")
+        if fr.get("first_shot") is not None or "shots" in s:
+            print(f"  shots: {len(s.get('shots', []))} run, first fracture in shot "
+                  f"{fr.get('first_shot') if fr.get('first_shot') is not None else '(none)'}; D_avg after each: "
+                  + ", ".join(fmt(d) for d in s["damage"].get("D_avg_after_shot", [])))
     if "energy" in s:
         e = s["energy"]
         print(f"  energy: E_p = {fmt(e.get('E_p'), 1e3, 'mJ')}, E_T = W_in = {fmt(e.get('E_T'), 1e3, 'mJ')} "

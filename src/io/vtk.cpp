@@ -27,7 +27,20 @@ public:
 
   std::string field(const VtkField& f) {
     std::vector<float> narrowed(f.values.begin(), f.values.end());
-    return array<float>(f.name, "Float32", f.components, narrowed);
+    std::string header = array<float>(f.name, "Float32", f.components, narrowed);
+    std::string names;
+    for (std::size_t c = 0; c < f.component_names.size(); ++c)
+      names += fmt::format(R"( ComponentName{}="{}")", c, f.component_names[c]);
+    return header.insert(header.size() - 2, names); // before "/>"
+  }
+
+  /// <FieldData> with the dataset's time (ParaView's TimeValue), or nothing.
+  std::string time_value(double time) {
+    if (time == no_time) return "";
+    const double t[1] = {time};
+    std::string header = array<double>("TimeValue", "Float64", 1, std::span<const double>(t));
+    header.insert(header.find(" NumberOfComponents"), R"( NumberOfTuples="1")");
+    return "    <FieldData>\n      " + header + "\n    </FieldData>\n";
   }
 
   void write(std::ostream& out) const {
@@ -78,7 +91,7 @@ void write_vtk_file(const std::filesystem::path& path, const std::string& xml,
 
 void write_vtr(const std::filesystem::path& path, std::span<const double> x_nodes,
                std::span<const double> y_nodes, std::span<const double> z_nodes,
-               std::span<const VtkField> cell_fields) {
+               std::span<const VtkField> cell_fields, double time) {
   const std::size_t nx = x_nodes.size() - 1, ny = y_nodes.size() - 1, nz = z_nodes.size() - 1;
   const std::size_t cells =
       std::max<std::size_t>(nx, 1) * std::max<std::size_t>(ny, 1) * std::max<std::size_t>(nz, 1);
@@ -86,7 +99,8 @@ void write_vtr(const std::filesystem::path& path, std::span<const double> x_node
   std::string extent = fmt::format("0 {} 0 {} 0 {}", nx, ny, nz);
   std::string xml = fmt::format(vtk_header, "RectilinearGrid");
   xml +=
-      fmt::format("  <RectilinearGrid WholeExtent=\"{0}\">\n    <Piece Extent=\"{0}\">\n", extent);
+      fmt::format("  <RectilinearGrid WholeExtent=\"{}\">\n", extent) + data.time_value(time);
+  xml += fmt::format("    <Piece Extent=\"{}\">\n", extent);
   xml += field_block("CellData", cell_fields, cells, data);
   xml += "      <Coordinates>\n";
   xml += "        " + data.array<double>("x", "Float64", 1, x_nodes) + "\n";
@@ -97,15 +111,15 @@ void write_vtr(const std::filesystem::path& path, std::span<const double> x_node
 }
 
 void write_vtu(const std::filesystem::path& path, const VtuMesh& mesh,
-               std::span<const VtkField> point_fields, std::span<const VtkField> cell_fields) {
+               std::span<const VtkField> point_fields, std::span<const VtkField> cell_fields,
+               double time) {
   const std::size_t points = mesh.points.size() / 3, cells = mesh.types.size();
   if (mesh.offsets.size() != cells)
     throw Error(fmt::format("VTU mesh: {} offsets for {} cells", mesh.offsets.size(), cells));
   AppendedData data;
   std::string xml = fmt::format(vtk_header, "UnstructuredGrid");
-  xml +=
-      fmt::format("  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n",
-                  points, cells);
+  xml += "  <UnstructuredGrid>\n" + data.time_value(time);
+  xml += fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", points, cells);
   xml += field_block("PointData", point_fields, points, data);
   xml += field_block("CellData", cell_fields, cells, data);
   xml += "      <Points>\n        " + data.array<double>("Points", "Float64", 3, mesh.points) +

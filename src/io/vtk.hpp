@@ -1,5 +1,6 @@
 // VTK XML writers for ParaView: rectilinear grids (.vtr, fluid), unstructured grids (.vtu, solid)
-// and time collections (.pvd). Binary appended data, little endian, UInt64 headers.
+// and time collections (.pvd). Binary appended data, little endian, UInt64 headers; the dataset's
+// simulated time as TimeValue field data.
 #pragma once
 
 #include <cstdint>
@@ -11,17 +12,22 @@
 namespace shockfrac::io {
 
 /// A named field: `components` values per point or cell, interleaved. Stored as Float32.
+/// `component_names` (optional) label the components in ParaView (ComponentName attributes).
 struct VtkField {
   std::string name;
   int components = 1;
   std::span<const double> values;
+  std::vector<std::string> component_names{};
 };
+
+/// No time: the file carries no TimeValue field data.
+inline constexpr double no_time = -1e300;
 
 /// Rectilinear grid with node coordinates per axis (sizes nx+1, ny+1, nz+1; an unused axis gets
 /// one node at 0) and cell fields in x-fastest order.
 void write_vtr(const std::filesystem::path& path, std::span<const double> x_nodes,
                std::span<const double> y_nodes, std::span<const double> z_nodes,
-               std::span<const VtkField> cell_fields);
+               std::span<const VtkField> cell_fields, double time = no_time);
 
 /// Unstructured grid: points as xyz triples; cells as connectivity + end offsets + VTK cell types
 /// (5 triangle, 9 quad, 10 tetra).
@@ -33,7 +39,8 @@ struct VtuMesh {
 };
 
 void write_vtu(const std::filesystem::path& path, const VtuMesh& mesh,
-               std::span<const VtkField> point_fields, std::span<const VtkField> cell_fields);
+               std::span<const VtkField> point_fields, std::span<const VtkField> cell_fields,
+               double time = no_time);
 
 /// A .pvd collection rewritten (atomically) every time a dataset is added.
 class PvdCollection {

@@ -5,6 +5,8 @@
 #include "waveform/features.hpp"
 #include "waveform/waveform.hpp"
 
+#include "core/error.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -62,7 +64,62 @@ std::vector<std::string> case_warnings(const io::CaseOptions& c) {
                                 gap * 1e3, back * 1e6, c.time.end * 1e6));
     }
   }
+  if (c.shock) {
+    // Lithotripter and shock-tube pulses at the stone: peaks of about 5 to 150 MPa.
+    const double peak = waveform::features(waveform::make_waveform(c.shock->waveform)).p_peak;
+    if (peak > 300e6 || peak < 1e6)
+      w.push_back(fmt::format("the incident peak {:.4g} MPa (shock.waveform) is far outside the "
+                              "range of lithotripter pulses (about 5-150 MPa): check its unit "
+                              "or scale",
+                              peak * 1e-6));
+  }
+  if (c.solid && (length > 0.1 || length < 0.2e-3 || radius > 0.05 || radius < 0.1e-3))
+    w.push_back(fmt::format("the body (length {:.4g} mm, diameter {:.4g} mm; solid.body) is far "
+                            "outside the size of kidney stones and specimens (about 1-30 mm): "
+                            "check its unit",
+                            length * 1e3, 2 * radius * 1e3));
   return w;
+}
+
+std::vector<std::string> case_errors(const io::CaseOptions& c) {
+  std::vector<std::string> e;
+  if (!c.has_fluid) return e;
+  const auto& g = c.fluid.grid;
+  const bool radial = g.min.size() > 1;
+  const double length = c.solid ? c.solid->body.length : 0.0;
+  const double radius = c.solid ? 0.5 * c.solid->body.diameter : 0.0;
+  if (c.solid && c.solid->body.shape == solid::BodyShape::cylinder) {
+    const bool inside = g.min[0] < 0.0 && g.max[0] > length && (!radial || g.max[1] > radius) &&
+                        (g.min.size() < 3 || g.max[2] > radius);
+    if (!inside)
+      e.push_back(fmt::format(
+          "the body (x in [0, {:.4g}] mm{}) does not fit in the fluid grid (fluid.grid.min/max: x "
+          "from {:.4g} to {:.4g} mm{}): enlarge the grid or shrink solid.body",
+          length * 1e3, radial ? fmt::format(", r <= {:.4g} mm", radius * 1e3) : std::string(),
+          g.min[0] * 1e3, g.max[0] * 1e3,
+          radial ? fmt::format(", r up to {:.4g} mm", g.max[1] * 1e3) : std::string()));
+  }
+  if (c.shock && c.fluid.initial.type == fluid::InitialType::incident_shock) {
+    const double front = c.shock->front;
+    if (front <= g.min[0] || front >= g.max[0])
+      e.push_back(fmt::format("shock.front = {:.4g} mm is outside the fluid grid (x from {:.4g} "
+                              "to {:.4g} mm)",
+                              front * 1e3, g.min[0] * 1e3, g.max[0] * 1e3));
+    else if (c.solid && front > 0.0)
+      e.push_back(fmt::format("shock.front = {:.4g} mm lies inside or past the body (x in [0, "
+                              "{:.4g}] mm): the incident wave starts in the water before the "
+                              "proximal face; use a front < 0",
+                              front * 1e3, length * 1e3));
+  }
+  return e;
+}
+
+void refuse_impossible_case(const io::CaseOptions& c) {
+  const auto errors = case_errors(c);
+  if (errors.empty()) return;
+  std::string text = fmt::format("case '{}' cannot run:", c.name);
+  for (const auto& s : errors) text += "\n  " + s;
+  throw InputError(text);
 }
 
 } // namespace shockfrac::run

@@ -195,6 +195,7 @@ ShotOutcome run_shot(const io::CaseOptions& options, PhysicsModel& model, const 
 }
 
 RunOutputs open_outputs(const io::CaseOptions& options, const RunControl& control) {
+  refuse_impossible_case(options); // before anything is written
   RunOutputs out;
   out.dir = control.out_dir.empty() ? fs::path(options.output.dir) : control.out_dir;
   prepare_output_dir(out.dir, control.overwrite);

@@ -57,15 +57,23 @@ double solid_probe(const solid::SolidModel& model, std::string_view field,
 WrittenField write_solid_fields(const solid::SolidModel& model, const std::filesystem::path& dir,
                                 int index) {
   const solid::SolidFields f = model.fields();
-  const std::vector<io::VtkField> points{{"displacement", 3, f.displacement},
-                                         {"velocity", 3, f.velocity}};
-  std::vector<io::VtkField> cells{{"stress", 6, f.stress},
+  // Axisymmetric meshes live in the (x, r) plane: the stress is (xx, rr, tt, xr).
+  const bool axi = model.geometry() == Geometry::axisymmetric;
+  const std::vector<std::string> xyz = axi ? std::vector<std::string>{"x", "r", "unused"}
+                                           : std::vector<std::string>{"x", "y", "z"};
+  const std::vector<std::string> stress =
+      axi ? std::vector<std::string>{"xx", "rr", "tt", "xr", "unused", "unused"}
+          : std::vector<std::string>{"xx", "yy", "zz", "xy", "yz", "xz"};
+  const std::vector<io::VtkField> points{{"displacement", 3, f.displacement, xyz},
+                                         {"velocity", 3, f.velocity, xyz}};
+  std::vector<io::VtkField> cells{{"stress", 6, f.stress, stress},
                                   {"sigma1", 1, f.sigma1},
                                   {"D", 1, f.damage},
                                   {"eroded", 1, f.eroded}};
   if (!f.strength.empty()) cells.push_back({"sigma_star", 1, f.strength}); // physics.md 6.5
   const std::string name = fmt::format("solid_{:04d}.vtu", index);
-  io::write_vtu(dir / name, {f.points, f.connectivity, f.offsets, f.types}, points, cells);
+  io::write_vtu(dir / name, {f.points, f.connectivity, f.offsets, f.types}, points, cells,
+                model.time());
   return {"solid", name};
 }
 

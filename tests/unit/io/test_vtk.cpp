@@ -89,3 +89,28 @@ TEST(Vtk, CollectionListsDatasetsInOrder) {
   ASSERT_NE(second, std::string::npos);
   EXPECT_LT(first, second);
 }
+
+TEST(Vtk, ComponentNamesAndTimeValueAreWritten) {
+  const fs::path path = shockfrac::test::scratch_dir("vtk") / "named.vtu";
+  std::vector<double> points{0, 0, 0, 1, 0, 0, 0, 1, 0};
+  std::vector<std::int64_t> connectivity{0, 1, 2}, offsets{3};
+  std::vector<std::uint8_t> types{5};
+  std::vector<double> stress{1, 2, 3, 4, 5, 6};
+  std::vector<io::VtkField> cells{
+      {"stress", 6, stress, {"xx", "yy", "zz", "xy", "yz", "xz"}}};
+  io::write_vtu(path, {points, connectivity, offsets, types}, {}, cells, 2.5e-6);
+  const std::string file = read_all(path);
+  EXPECT_NE(file.find(R"(ComponentName0="xx")"), std::string::npos) << file.substr(0, 800);
+  EXPECT_NE(file.find(R"(ComponentName5="xz")"), std::string::npos);
+  EXPECT_NE(file.find(R"(Name="TimeValue" NumberOfTuples="1")"), std::string::npos);
+  EXPECT_EQ(appended_array<double>(file, "TimeValue"), std::vector<double>{2.5e-6});
+  EXPECT_FLOAT_EQ(appended_array<float>(file, "stress").at(5), 6.0f);
+  // Without a time, no field data.
+  const fs::path grid = shockfrac::test::scratch_dir("vtk") / "timed.vtr";
+  std::vector<double> x{0, 1}, y{0}, z{0}, p{1e5};
+  std::vector<io::VtkField> fields{{"p", 1, p}};
+  io::write_vtr(grid, x, y, z, fields, 1e-6);
+  EXPECT_EQ(appended_array<double>(read_all(grid), "TimeValue"), std::vector<double>{1e-6});
+  io::write_vtr(grid, x, y, z, fields);
+  EXPECT_EQ(read_all(grid).find("FieldData"), std::string::npos);
+}
