@@ -6,6 +6,7 @@
 
 #include <fstream>
 #include <gtest/gtest.h>
+#include <omp.h>
 #include <sstream>
 
 using namespace shockfrac;
@@ -31,4 +32,25 @@ TEST(Determinism, AnErodingCoupledRunRepeatsBitForBit) {
     EXPECT_EQ(ra.summary[block], rb.summary[block]) << block;
   EXPECT_EQ(ra.summary["fluid"]["cavitation"], rb.summary["fluid"]["cavitation"]);
   EXPECT_EQ(text_of(a / "history.csv"), text_of(b / "history.csv"));
+}
+
+TEST(Determinism, TwoThreadsRepeatBitForBitAndFractureWhereOneThreadDoes) {
+  // Issue 19 item 4: at 2 threads a run repeats itself bit for bit, and gives the same first
+  // fracture as at 1 thread (the element sums run in a fixed order whatever the thread count;
+  // the solid's small meshes run on one thread anyway, so the histories agree as well).
+  const int threads = omp_get_max_threads();
+  const fs::path one = test::scratch_dir("determinism_1t");
+  omp_set_num_threads(1);
+  const run::RunResult r1 = test::eroding_coupled_run(one);
+  omp_set_num_threads(2);
+  const fs::path a = test::scratch_dir("determinism_2a"), b = test::scratch_dir("determinism_2b");
+  const run::RunResult ra = test::eroding_coupled_run(a), rb = test::eroding_coupled_run(b);
+  omp_set_num_threads(threads);
+  ASSERT_TRUE(r1.completed && ra.completed && rb.completed);
+  for (const char* block : {"damage", "stress", "fracture", "energy", "time", "coupling"})
+    EXPECT_EQ(ra.summary[block], rb.summary[block]) << block;
+  EXPECT_EQ(text_of(a / "history.csv"), text_of(b / "history.csv"));
+  EXPECT_EQ(ra.summary["fracture"]["first_time"], r1.summary["fracture"]["first_time"]);
+  EXPECT_EQ(ra.summary["fracture"]["first_position"], r1.summary["fracture"]["first_position"]);
+  EXPECT_EQ(ra.summary["fracture"]["location_x"], r1.summary["fracture"]["location_x"]);
 }
