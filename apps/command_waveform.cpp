@@ -6,6 +6,7 @@
 #include "waveform/acoustic_energy.hpp"
 #include "waveform/features.hpp"
 #include "waveform/fit.hpp"
+#include "waveform/onset.hpp"
 #include "waveform/presets.hpp"
 #include "waveform/radial_profile.hpp"
 #include "waveform/waveform.hpp"
@@ -35,7 +36,7 @@ struct Args {
   std::string preset, trace, interpolation = "spline";
   double alpha = 1.45, beta = 4.6, t1 = 0.00217, scale = 1.0;
   std::string duration = "10us", p_max = "52MPa", diameter = "9.43mm", radial = "none";
-  std::string time_unit, pressure_unit;
+  std::string time_unit, pressure_unit, onset;
   bool truncate = false, json = false, table = false;
   std::string csv, plot;
   int samples = 10001;
@@ -44,7 +45,7 @@ struct Args {
 struct FitArgs {
   std::string trace, duration, p_max, diameter = "9.43mm", radial = "none";
   std::string tensile_peak, rise_time, energy, zero_crossing;
-  std::string time_unit, pressure_unit;
+  std::string time_unit, pressure_unit, onset;
   double t1 = 0.00217;
   bool json = false;
   std::string plot;
@@ -52,6 +53,30 @@ struct FitArgs {
 
 double quantity(const std::string& text, core::Dimension d, const char* key) {
   return core::parse_quantity(text, d, key);
+}
+
+// --onset: auto or a time of the trace (waveform/onset.hpp); empty: the first sample.
+void set_onset(sw::WaveformSpec& spec, const std::string& onset) {
+  if (onset.empty()) return;
+  if (onset == "auto") {
+    spec.onset_auto = true;
+    return;
+  }
+  try {
+    spec.onset_time = quantity(onset, core::dim::time, "--onset");
+  } catch (const InputError&) {
+    throw InputError(
+        fmt::format("--onset: expected auto or a time of the trace (e.g. 1.2us), got '{}'", onset));
+  }
+}
+
+// The fitted waveform as a case's waveform block (docs/case-reference.md), to paste.
+std::string yaml_block(const sw::FitResult& fit, const std::string& source) {
+  return fmt::format("# Eq. 22 fitted to {}: paste under shock: (or solid.load:) in a case\n"
+                     "waveform:\n  model: eq22\n  alpha: {:.6g}\n  beta: {:.6g}\n  t1: {:.6g}\n"
+                     "  duration: {:.6g} us\n  p_max: {:.6g} MPa\n",
+                     source, fit.params.alpha, fit.params.beta, fit.params.t1, fit.duration * 1e6,
+                     fit.p_max * 1e-6);
 }
 
 sw::RadialProfile radial_profile(const std::string& name) {
@@ -257,6 +282,8 @@ void run_waveform(const Args& a) {
   spec.p_max = quantity(a.p_max, core::dim::pressure, "--p-max");
   spec.truncate_tensile = a.truncate;
   spec.trace_time_unit = a.time_unit, spec.trace_pressure_unit = a.pressure_unit;
+  if (!a.onset.empty() && a.trace.empty()) throw InputError("--onset: needs --trace");
+  set_onset(spec, a.onset);
   const std::string name = !a.preset.empty()  ? a.preset
                            : !a.trace.empty() ? fs::path(a.trace).filename().string()
                                               : std::string("eq22");
@@ -270,17 +297,48 @@ void run_waveform(const Args& a) {
   samples_and_plot({&r}, a.csv, a.plot, a.samples, name);
 }
 
+// What the user should not miss about a fit: a poor misfit (with its likely causes), no
+// convergence.
+std::vector<std::string> fit_warnings(const sw::FitResult& fit,
+                                      const std::optional<sw::TraceSamples>& samples,
+                                      const std::optional<sw::TraceOnset>& onset) {
+  std::vector<std::string> w;
+  if (!fit.converged)
+    w.push_back("the fit did not converge: the parameters below are the last iterate");
+  if (!samples || !(fit.rms > sw::fit_misfit_warning_level)) return w;
+  std::string why = fmt::format("the rms misfit {:.3g} of p_max exceeds {:g}: Eq. 22 does not "
+                                "describe this trace well; check its units and --plot",
+                                fit.rms, sw::fit_misfit_warning_level);
+  if (!onset) {
+    const sw::TraceOnset found = sw::find_onset(*samples);
+    if (found.trimmed > 0)
+      why += fmt::format("; the rise starts {:.4g} us after the first sample: --onset auto trims "
+                         "that baseline",
+                         found.baseline * 1e6);
+  }
+  w.push_back(why);
+  return w;
+}
+
 void run_fit(const FitArgs& a) {
   const double d = quantity(a.diameter, core::dim::length, "--diameter");
   const auto profile = radial_profile(a.radial);
   sw::FitResult fit;
   std::string source;
   std::optional<sw::TraceSamples> samples;
+  std::optional<sw::TraceOnset> onset;
+  if (!a.onset.empty() && a.trace.empty()) throw InputError("waveform fit --onset: needs a trace");
   if (!a.trace.empty()) {
     if (!a.tensile_peak.empty() || !a.rise_time.empty() || !a.energy.empty() ||
         !a.zero_crossing.empty())
       throw InputError("waveform fit: give either a trace or target features, not both");
-    samples = sw::read_trace_csv(a.trace, {a.time_unit, a.pressure_unit});
+    sw::WaveformSpec spec;
+    spec.trace = a.trace, spec.trace_time_unit = a.time_unit,
+    spec.trace_pressure_unit = a.pressure_unit;
+    set_onset(spec, a.onset);
+    const sw::LoadedTrace loaded = sw::load_trace(spec);
+    samples = loaded.samples;
+    if (loaded.onset) onset = loaded.onset;
     sw::TraceFitOptions opt;
     if (!a.duration.empty()) opt.duration = quantity(a.duration, core::dim::time, "--duration");
     if (!a.p_max.empty()) opt.p_max = quantity(a.p_max, core::dim::pressure, "--p-max");
@@ -302,18 +360,30 @@ void run_fit(const FitArgs& a) {
   }
   const Report r =
       describe("fit", sw::Waveform::model(fit.params, fit.duration, fit.p_max), d, profile);
+  const std::vector<std::string> warnings = fit_warnings(fit, samples, onset);
+  const std::string yaml = yaml_block(fit, source);
   if (a.json) {
     json j = to_json(r);
-    j["fit"] = {{"source", source},
-                {"rms", fit.rms},
-                {"evaluations", fit.evaluations},
-                {"converged", fit.converged}};
+    j["fit"] = {
+        {"source", source},           {"rms", fit.rms},       {"evaluations", fit.evaluations},
+        {"converged", fit.converged}, {"warnings", warnings}, {"yaml", yaml}};
+    if (onset)
+      j["fit"]["onset"] = {{"time", onset->time},
+                           {"automatic", onset->automatic},
+                           {"trimmed_samples", onset->trimmed},
+                           {"trimmed_baseline", onset->baseline},
+                           {"baseline_mean", onset->baseline_mean},
+                           {"baseline_noise", onset->baseline_noise}};
     std::printf("%s\n", j.dump(2).c_str());
+    for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   } else {
+    if (onset) std::printf("trace %s: %s\n", source.c_str(), sw::describe(*onset).c_str());
     std::printf("fit of Eq. 22 to %s: %s after %d evaluations, rms misfit %.3g%s\n", source.c_str(),
                 fit.converged ? "converged" : "NOT converged", fit.evaluations, fit.rms,
                 samples ? " (of p_max)" : "");
+    for (const auto& w : warnings) std::printf("warning: %s\n", w.c_str());
     print_report(r);
+    std::printf("\n%s", yaml.c_str());
   }
   std::fflush(stdout);
   if (!a.plot.empty()) {
@@ -363,6 +433,8 @@ void add_waveform_command(CLI::App& app) {
   cmd->add_option("--radial-profile", args->radial,
                   "none | lithotripter_focal (weights E_p by g^2)")
       ->capture_default_str();
+  cmd->add_option("--onset", args->onset,
+                  "Trace onset: auto (the rise above the baseline's noise) or a time (e.g. 1.2us)");
   cmd->add_option("--time-unit", args->time_unit,
                   "Trace time unit when the header has none (s, ms, us, ns)");
   cmd->add_option("--pressure-unit", args->pressure_unit,
@@ -395,6 +467,8 @@ void add_waveform_command(CLI::App& app) {
   fit->add_option("--diameter", fargs->diameter, "Disc diameter for E_p")->capture_default_str();
   fit->add_option("--radial-profile", fargs->radial, "none | lithotripter_focal")
       ->capture_default_str();
+  fit->add_option("--onset", fargs->onset,
+                  "Trace onset: auto (the rise above the baseline's noise) or a time (e.g. 1.2us)");
   fit->add_option("--time-unit", fargs->time_unit, "Trace time unit when the header has none");
   fit->add_option("--pressure-unit", fargs->pressure_unit,
                   "Trace pressure unit when the header has none");

@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 #include "io/case_reader.hpp"
 #include "waveform/presets.hpp"
+#include "waveform/waveform.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,6 +19,21 @@ using detail::MapReader;
 namespace dim = core::dim;
 
 // ---- --set overrides -------------------------------------------------------------------------
+
+// A --set path (a trace, a mesh) is typed relative to the current folder, not the case file's.
+void from_current_folder(YAML::Node& value) {
+  if (value.IsScalar()) {
+    if (const std::filesystem::path p(value.Scalar()); p.is_relative())
+      value = std::filesystem::absolute(p).lexically_normal().string();
+    return;
+  }
+  if (!value.IsMap()) return;
+  for (auto item : value) {
+    const std::string key = item.first.Scalar();
+    YAML::Node child = item.second; // a handle: assigning a scalar to it edits the map
+    if (key == "trace" || key == "file" || child.IsMap()) from_current_folder(child);
+  }
+}
 
 void apply_override(YAML::Node& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
@@ -45,10 +61,40 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
       parent[keys[i]] = YAML::Node(YAML::NodeType::Map);
     chain.push_back(parent[keys[i]]);
   }
+  if (keys.back() == "trace" || keys.back() == "file" || value.IsMap()) from_current_folder(value);
   chain.back()[keys.back()] = value;
 }
 
 // ---- module blocks ---------------------------------------------------------------------------
+
+// A trace's onset (waveform/onset.hpp: `auto` or a time), then the trace read once to refuse a
+// bad file (no units, bad rows, an onset outside it) at its key.
+void read_trace_onset(MapReader& m, waveform::WaveformSpec& w) {
+  if (m.has("onset")) {
+    if (w.trace.empty()) m.fail("onset", "only a trace has an onset: give waveform.trace");
+    const std::string text = m.text("onset", "");
+    try {
+      if (text == "auto")
+        w.onset_auto = true;
+      else
+        w.onset_time = m.quantity("onset", dim::time, 0.0);
+    } catch (const InputError&) {
+      m.fail("onset",
+             fmt::format("expected auto or a time of the trace (e.g. 1.2 us), got '{}'", text));
+    }
+  }
+  if (w.trace.empty()) return;
+  try {
+    waveform::read_trace_csv(w.trace, {w.trace_time_unit, w.trace_pressure_unit});
+  } catch (const InputError& e) {
+    m.fail("trace", e.what());
+  }
+  try {
+    waveform::load_trace(w);
+  } catch (const InputError& e) {
+    m.fail("onset", e.what());
+  }
+}
 
 waveform::WaveformSpec read_waveform(MapReader m, const std::filesystem::path& base_dir) {
   waveform::WaveformSpec w;
@@ -75,6 +121,7 @@ waveform::WaveformSpec read_waveform(MapReader m, const std::filesystem::path& b
   w.trace_pressure_unit = m.choice<std::string>(
       "pressure_unit", {{"Pa", "Pa"}, {"kPa", "kPa"}, {"MPa", "MPa"}, {"bar", "bar"}},
       w.trace_pressure_unit);
+  read_trace_onset(m, w);
   if (m.text("model", "eq22") != "eq22") m.fail("model", "expected 'eq22' (the only model)");
   w.interpolation = m.choice(
       "interpolation",
@@ -558,8 +605,9 @@ CaseOptions parse_case(std::string_view yaml, std::string_view source,
     throw InputError(fmt::format("{}: expected a map of keys at the top level", source));
   for (const auto& assignment : overrides) apply_override(root, assignment);
   auto name = std::make_shared<const std::string>(source);
+  auto set = std::make_shared<const std::vector<std::string>>(overrides.begin(), overrides.end());
   try {
-    return read_case(MapReader(root, "", name), base_dir);
+    return read_case(MapReader(root, "", name, set), base_dir);
   } catch (const YAML::Exception& e) {
     throw InputError(fmt::format("{}:{}: {}", source, e.mark.line + 1, e.msg));
   }

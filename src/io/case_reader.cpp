@@ -9,8 +9,10 @@
 
 namespace shockfrac::io::detail {
 
-MapReader::MapReader(YAML::Node node, std::string path, std::shared_ptr<const std::string> source)
-    : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)) {
+MapReader::MapReader(YAML::Node node, std::string path, std::shared_ptr<const std::string> source,
+                     std::shared_ptr<const std::vector<std::string>> overrides)
+    : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)),
+      overrides_(std::move(overrides)) {
   if (node_ && !node_.IsNull() && !node_.IsMap()) fail("", "expected a block of keys (a map)");
 }
 
@@ -19,18 +21,25 @@ std::string MapReader::key_path(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
 }
 
-std::string MapReader::where(const YAML::Node& node) const {
+std::string MapReader::where(const YAML::Node& node, const std::string& key) const {
+  // A key set (or inside a block set) by --set is named by its assignment, the last one winning.
+  const std::string path = key.empty() ? path_ : key_path(key);
+  if (overrides_)
+    for (auto it = overrides_->rbegin(); it != overrides_->rend(); ++it) {
+      const std::string set = it->substr(0, it->find('='));
+      if (path == set || path.starts_with(set + ".") || path.starts_with(set + "["))
+        return fmt::format("(--set {})", *it);
+    }
   const YAML::Mark mark = node.IsDefined() ? node.Mark() : node_.Mark();
   if (mark.line >= 0) return fmt::format("{}:{}", *source_, mark.line + 1);
-  // A node without a position came from --set; an absent block has no position either.
-  return node_.IsNull() && !node.IsDefined() ? *source_ : fmt::format("{} (--set)", *source_);
+  return *source_; // an absent block has no position
 }
 
 void MapReader::fail(const std::string& key, const std::string& message) const {
   // (yaml-cpp's Node::operator= assigns content, so pick the node without re-assigning one.)
   const YAML::Node value = key.empty() ? YAML::Node(YAML::NodeType::Undefined) : child(key);
-  throw InputError(
-      fmt::format("{}: {}: {}", where(value.IsDefined() ? value : node_), key_path(key), message));
+  throw InputError(fmt::format("{}: {}: {}", where(value.IsDefined() ? value : node_, key),
+                               key_path(key), message));
 }
 
 // yaml-cpp's non-const operator[] inserts missing keys: every lookup goes through this.
@@ -46,10 +55,12 @@ bool MapReader::has(const std::string& key) {
   return value.IsDefined() && !value.IsNull();
 }
 
-bool MapReader::is_map(const std::string& key) { return has(key) && child(key).IsMap(); }
+bool MapReader::is_map(const std::string& key) {
+  return has(key) && child(key).IsMap();
+}
 
 MapReader MapReader::map(const std::string& key) {
-  return MapReader(has(key) ? child(key) : YAML::Node(), key_path(key), source_);
+  return MapReader(has(key) ? child(key) : YAML::Node(), key_path(key), source_, overrides_);
 }
 
 std::vector<MapReader> MapReader::list_of_maps(const std::string& key) {
@@ -58,7 +69,7 @@ std::vector<MapReader> MapReader::list_of_maps(const std::string& key) {
   YAML::Node list = child(key);
   if (!list.IsSequence()) fail(key, "expected a list");
   for (std::size_t i = 0; i < list.size(); ++i)
-    items.emplace_back(list[i], fmt::format("{}[{}]", key_path(key), i), source_);
+    items.emplace_back(list[i], fmt::format("{}[{}]", key_path(key), i), source_, overrides_);
   return items;
 }
 
@@ -75,7 +86,7 @@ double MapReader::quantity(const std::string& key, core::Dimension d, double fal
   try {
     return core::parse_quantity(value.Scalar(), d, key_path(key));
   } catch (const InputError& e) {
-    throw InputError(fmt::format("{}: {}", where(value), e.what()));
+    throw InputError(fmt::format("{}: {}", where(value, key), e.what()));
   }
 }
 
@@ -119,7 +130,7 @@ std::vector<double> MapReader::quantities(const std::string& key, core::Dimensio
       values.push_back(
           core::parse_quantity(list[i].Scalar(), d, fmt::format("{}[{}]", key_path(key), i)));
     } catch (const InputError& e) {
-      throw InputError(fmt::format("{}: {}", where(list[i]), e.what()));
+      throw InputError(fmt::format("{}: {}", where(list[i], key), e.what()));
     }
   }
   return values;
@@ -162,7 +173,7 @@ void MapReader::refuse_unknown_keys() const {
       message += fmt::format(" (did you mean '{}'?)", guess);
     else
       message += fmt::format("; known keys here: {}", fmt::join(known_, ", "));
-    throw InputError(fmt::format("{}: {}: {}", where(item.first), key_path(key), message));
+    throw InputError(fmt::format("{}: {}: {}", where(item.first, key), key_path(key), message));
   }
 }
 

@@ -15,7 +15,10 @@ namespace shockfrac::io::detail {
 
 class MapReader {
 public:
-  MapReader(YAML::Node node, std::string path, std::shared_ptr<const std::string> source);
+  /// `overrides` are the --set assignments ("key.path=value"): errors in the keys they set name
+  /// them instead of a line of `source`.
+  MapReader(YAML::Node node, std::string path, std::shared_ptr<const std::string> source,
+            std::shared_ptr<const std::vector<std::string>> overrides = {});
 
   const std::string& path() const { return path_; }
   bool has(const std::string& key);
@@ -51,12 +54,13 @@ private:
   YAML::Node child(const std::string& key) const;
   YAML::Node scalar(const std::string& key);
   int choice_index(const std::string& key, const std::vector<std::string>& names);
-  std::string where(const YAML::Node& node) const;
+  std::string where(const YAML::Node& node, const std::string& key) const;
   std::string key_path(const std::string& key) const;
 
   YAML::Node node_;
   std::string path_;
   std::shared_ptr<const std::string> source_;
+  std::shared_ptr<const std::vector<std::string>> overrides_;
   std::vector<std::string> known_;
 };
 

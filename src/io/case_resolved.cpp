@@ -34,6 +34,8 @@ YAML::Node waveform_node(const waveform::WaveformSpec& w) {
     n["interpolation"] = w.interpolation == waveform::Interpolation::spline ? "spline" : "linear";
     if (!w.trace_time_unit.empty()) n["time_unit"] = w.trace_time_unit;
     if (!w.trace_pressure_unit.empty()) n["pressure_unit"] = w.trace_pressure_unit;
+    if (w.onset_auto) n["onset"] = "auto";
+    if (w.onset_time) n["onset"] = with_unit(*w.onset_time, dim::time);
   } else {
     n["model"] = "eq22";
     n["alpha"] = exact(w.alpha);

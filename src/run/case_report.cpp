@@ -3,6 +3,7 @@
 
 #include "fluid/fluid_solver.hpp"
 #include "fluid/grid.hpp"
+#include "run/trace_report.hpp"
 #include "solid/solid_model.hpp"
 #include "waveform/acoustic_energy.hpp"
 #include "waveform/features.hpp"
@@ -15,6 +16,7 @@ namespace shockfrac::run {
 
 std::string case_report(const io::CaseOptions& c) {
   std::string r = "# derived\n";
+  for (const auto& line : trace_report(c)) r += line + "\n";
   if (c.has_fluid) {
     const auto& eos = c.fluid.eos;
     const double c0 = std::sqrt(eos.gamma * (c.fluid.ambient.p + eos.p_inf) / c.fluid.ambient.rho);

@@ -1,6 +1,7 @@
 // case_warnings: geometric and resolution sanity checks of a coupled or fluid case.
 #include "run/case_warnings.hpp"
 
+#include "run/trace_report.hpp"
 #include "waveform/acoustic_energy.hpp"
 #include "waveform/features.hpp"
 #include "waveform/waveform.hpp"
@@ -12,7 +13,7 @@
 namespace shockfrac::run {
 
 std::vector<std::string> case_warnings(const io::CaseOptions& c) {
-  std::vector<std::string> w;
+  std::vector<std::string> w = trace_warnings(c);
   if (!c.has_fluid) return w;
   const auto& g = c.fluid.grid;
   const auto& eos = c.fluid.eos;

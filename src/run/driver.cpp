@@ -4,10 +4,12 @@
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case.hpp"
+#include "io/run_inputs.hpp"
 #include "io/vtk.hpp"
 #include "run/case_warnings.hpp"
 #include "run/output_schedule.hpp"
 #include "run/probe_recorder.hpp"
+#include "run/trace_report.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -199,9 +201,12 @@ RunOutputs open_outputs(const io::CaseOptions& options, const RunControl& contro
   out.dir = control.out_dir.empty() ? fs::path(options.output.dir) : control.out_dir;
   prepare_output_dir(out.dir, control.overwrite);
   out.log = make_logger(out.dir, control.echo_log);
-  io::write_text_atomically(out.dir / "case.resolved.yaml", io::resolved_case_yaml(options));
+  io::copy_run_inputs(options, out.dir); // traces and meshes, so the resolved case runs again
+  io::write_text_atomically(out.dir / "case.resolved.yaml",
+                            io::resolved_case_yaml(io::with_run_inputs(options)));
   out.log->info("shockfrac {}: case '{}' ({}), output in {}", SHOCKFRAC_VERSION, options.name,
                 to_string(options.geometry), out.dir.string());
+  for (const auto& line : trace_report(options)) out.log->info("{}", line);
   for (const auto& w : case_warnings(options)) out.log->warn("warning: {}", w);
   return out;
 }

@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case.hpp"
+#include "io/run_inputs.hpp"
 #include "study/ensemble.hpp"
 #include "study/process_pool.hpp"
 
@@ -159,7 +160,8 @@ StudyReport run_study(const StudyOptions& options, const fs::path& program, std:
     RunOutcome outcome{point, RunStatus::failed, "", nullptr};
     std::string resolved;
     try {
-      resolved = io::resolved_case_yaml(io::load_case(options.base, point.overrides));
+      resolved =
+          io::resolved_case_yaml(io::with_run_inputs(io::load_case(options.base, point.overrides)));
     } catch (const InputError& e) {
       outcome.message = e.what();
       std::fprintf(log, "study: run %03d refused: %s\n", point.index, e.what());

@@ -15,6 +15,10 @@ struct TraceFitOptions {
   std::optional<double> p_max;    // Pa; given: held fixed; default: fitted with the shape
 };
 
+/// Trace fits whose rms misfit (of p_max) exceeds this are reported with a warning: 1 % noise
+/// gives about 0.01, a wrong onset, unit or a wave unlike Eq. 22 gives 0.1 and more.
+inline constexpr double fit_misfit_warning_level = 0.05;
+
 struct FitResult {
   Eq22Params params;
   double duration = 0.0; // s

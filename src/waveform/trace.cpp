@@ -63,18 +63,35 @@ std::pair<std::string_view, std::string_view> split_row(std::string_view line, b
   return {line.substr(0, comma), line.substr(comma + 1)};
 }
 
+constexpr std::string_view accepted_unit_forms =
+    "name the units in a header line ('time_us,pressure_MPa', 't [s], p [Pa]' or 't (ns), p "
+    "(bar)'), or give them with the waveform keys time_unit and pressure_unit (command line: "
+    "--time-unit, --pressure-unit); time units: s, ms, us, ns; pressure units: Pa, kPa, MPa, bar";
+
+// The unit of one column: the header's, else the caller's; both given must agree, and one must be.
+std::string column_or_given(const std::string& header, const std::string& given,
+                            std::string_view what) {
+  if (!header.empty() && !given.empty() && header != given)
+    throw InputError(fmt::format("the header gives the {0} unit '{1}' but the case (or the command "
+                                 "line) says '{2}': remove one of them",
+                                 what, header, given));
+  if (!header.empty()) return header;
+  if (!given.empty()) return given;
+  throw InputError(fmt::format("no {} unit: {}", what, accepted_unit_forms));
+}
+
 } // namespace
 
 double time_unit_factor(const std::string& unit) {
   static constexpr std::array<std::pair<std::string_view, double>, 5> table{
       {{"s", 1.0}, {"ms", 1e-3}, {"us", 1e-6}, {"\xC2\xB5s", 1e-6}, {"ns", 1e-9}}};
-  return unit.empty() ? 1.0 : lookup(unit, table, "time");
+  return lookup(unit, table, "time");
 }
 
 double pressure_unit_factor(const std::string& unit) {
   static constexpr std::array<std::pair<std::string_view, double>, 4> table{
       {{"Pa", 1.0}, {"kPa", 1e3}, {"MPa", 1e6}, {"bar", 1e5}}};
-  return unit.empty() ? 1.0 : lookup(unit, table, "pressure");
+  return lookup(unit, table, "pressure");
 }
 
 TraceSamples read_trace_csv(const std::string& path, const TraceUnits& units) {
@@ -83,15 +100,11 @@ TraceSamples read_trace_csv(const std::string& path, const TraceUnits& units) {
   const auto fail = [&](int line, const std::string& why) {
     throw InputError(fmt::format("trace '{}', line {}: {}", path, line, why));
   };
-  double tf = 1.0, pf = 1.0;
-  try {
-    tf = time_unit_factor(units.time), pf = pressure_unit_factor(units.pressure);
-  } catch (const InputError& e) {
-    throw InputError(fmt::format("trace '{}': {}", path, e.what()));
-  }
+  std::string header_time, header_pressure;
   TraceSamples s;
   std::string raw;
   bool first_row = true;
+  double tf = 0.0, pf = 0.0;
   for (int line = 1; std::getline(in, raw); ++line) {
     const std::string_view row = trim(raw);
     if (row.empty() || row.front() == '#') continue;
@@ -103,9 +116,10 @@ TraceSamples read_trace_csv(const std::string& path, const TraceUnits& units) {
     const auto t = to_number(a), p = to_number(b);
     if (first_row && !t && !p) { // header
       first_row = false;
+      header_time = column_unit(a), header_pressure = column_unit(b);
       try {
-        if (auto u = column_unit(a); !u.empty()) tf = time_unit_factor(u);
-        if (auto u = column_unit(b); !u.empty()) pf = pressure_unit_factor(u);
+        if (!header_time.empty()) time_unit_factor(header_time);
+        if (!header_pressure.empty()) pressure_unit_factor(header_pressure);
       } catch (const InputError& e) {
         fail(line, e.what());
       }
@@ -113,6 +127,14 @@ TraceSamples read_trace_csv(const std::string& path, const TraceUnits& units) {
     }
     first_row = false;
     if (!t || !p) fail(line, fmt::format("cannot read '{}' as two numbers (time, pressure)", row));
+    if (s.t.empty()) { // the units are known once the header (or its absence) is
+      try {
+        tf = time_unit_factor(column_or_given(header_time, units.time, "time"));
+        pf = pressure_unit_factor(column_or_given(header_pressure, units.pressure, "pressure"));
+      } catch (const InputError& e) {
+        throw InputError(fmt::format("trace '{}': {}", path, e.what()));
+      }
+    }
     const double ts = *t * tf;
     if (!s.t.empty() && !(ts > s.t.back()))
       fail(line, fmt::format("time {} s does not increase (previous {} s)", ts, s.t.back()));

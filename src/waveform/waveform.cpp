@@ -106,16 +106,28 @@ double Waveform::pressure(double t) const {
   return p;
 }
 
+LoadedTrace load_trace(const WaveformSpec& spec) {
+  LoadedTrace loaded{read_trace_csv(spec.trace, {spec.trace_time_unit, spec.trace_pressure_unit}),
+                     std::nullopt};
+  try {
+    if (spec.onset_auto)
+      loaded.onset = find_onset(loaded.samples);
+    else if (spec.onset_time)
+      loaded.onset = onset_at(loaded.samples, *spec.onset_time);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("trace '{}': {}", spec.trace, e.what()));
+  }
+  if (loaded.onset) loaded.samples = trim_to_onset(loaded.samples, *loaded.onset);
+  return loaded;
+}
+
 Waveform make_waveform(const WaveformSpec& spec) {
   if (!spec.preset.empty() && !spec.trace.empty())
     throw InputError(
         fmt::format("waveform: give either a preset ('{}') or a trace ('{}'), not both",
                     spec.preset, spec.trace));
   Waveform w = [&] {
-    if (!spec.trace.empty())
-      return Waveform::trace(
-          read_trace_csv(spec.trace, {spec.trace_time_unit, spec.trace_pressure_unit}),
-          spec.interpolation);
+    if (!spec.trace.empty()) return Waveform::trace(load_trace(spec).samples, spec.interpolation);
     WaveformSpec base = spec;
     base.scale = 1.0; // the spec's own scale is applied below, once
     if (!spec.preset.empty()) {

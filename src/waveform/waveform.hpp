@@ -4,6 +4,7 @@
 
 #include "waveform/eq22_model.hpp"
 #include "waveform/interpolant.hpp"
+#include "waveform/onset.hpp"
 #include "waveform/trace.hpp"
 #include "waveform/waveform_spec.hpp"
 
@@ -59,6 +60,13 @@ private:
   std::optional<double> zero_crossing_;
   std::vector<double> breakpoints_;
 };
+
+/// A spec's trace as read, from its onset on (`onset` says where, when the spec gives one).
+struct LoadedTrace {
+  TraceSamples samples;
+  std::optional<TraceOnset> onset;
+};
+LoadedTrace load_trace(const WaveformSpec& spec);
 
 /// Builds the waveform a spec describes: exactly one of preset, trace or Eq. 22's parameters, then
 /// scale and truncation. Throws InputError naming the offending key.

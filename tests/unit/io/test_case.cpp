@@ -156,9 +156,10 @@ TEST(CaseFile, SetOverridesAnyKey) {
   EXPECT_EQ(c.shock->waveform.preset, "SW-A4");
   EXPECT_EQ(c.name, "coarse");
   EXPECT_DOUBLE_EQ(c.solid->damage.s, 2.5);
-  EXPECT_NE(error_of(example, {"fluid.grid.hh=1 mm"})
-                .find("case.yaml (--set): fluid.grid.hh: unknown key 'hh' (did you mean 'h'?)"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(example, {"fluid.grid.hh=1 mm"})
+          .find("(--set fluid.grid.hh=1 mm): fluid.grid.hh: unknown key 'hh' (did you mean 'h'?)"),
+      std::string::npos);
   EXPECT_NE(error_of(example, {"nonsense"}).find("expected key.path=value"), std::string::npos);
 }
 

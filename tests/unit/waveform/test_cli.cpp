@@ -82,3 +82,32 @@ TEST(WaveformCli, BadArgumentsExitNonZero) {
     EXPECT_NE(run(args).status, 0);
   }
 }
+
+// Issue 21: `waveform fit` of a trace with a pre-trigger baseline warns (misfit above the
+// documented level, with the onset hint); with --onset auto it reports the trimmed baseline; both
+// print the fitted waveform as a YAML block for a case.
+TEST(WaveformCli, FitWarnsOnAPoorMisfitAndPrintsAYamlBlock) {
+  const std::string trace =
+      std::string(SHOCKFRAC_TEST_DATA) + "/../../cases/traces/hydrophone_example.csv";
+  const auto poor = run("fit " + trace);
+  ASSERT_EQ(poor.status, 0);
+  EXPECT_NE(poor.out.find("warning: the rms misfit"), std::string::npos) << poor.out;
+  EXPECT_NE(poor.out.find("--onset auto"), std::string::npos) << poor.out;
+  const auto good = run("fit " + trace + " --onset auto");
+  ASSERT_EQ(good.status, 0);
+  EXPECT_EQ(good.out.find("warning"), std::string::npos) << good.out;
+  EXPECT_NE(good.out.find("trimmed baseline: 1 us (200 samples"), std::string::npos) << good.out;
+  for (const char* line :
+       {"waveform:\n", "  model: eq22\n", "  alpha: 1.4", "  duration: 10 us\n", "  p_max: 36."})
+    EXPECT_NE(good.out.find(line), std::string::npos) << line << "\n" << good.out;
+  const auto j = nlohmann::json::parse(run("fit " + trace + " --onset auto --json").out);
+  EXPECT_TRUE(j["fit"]["warnings"].empty());
+  EXPECT_EQ(j["fit"]["onset"]["trimmed_samples"], 200);
+  EXPECT_NE(j["fit"]["yaml"].get<std::string>().find("model: eq22"), std::string::npos);
+  // a trace without units is refused with the accepted forms
+  EXPECT_NE(run(std::string("--trace ") + SHOCKFRAC_TEST_DATA + "/trace_no_units.csv").status, 0);
+  EXPECT_EQ(run(std::string("--trace ") + SHOCKFRAC_TEST_DATA +
+                "/trace_no_units.csv --time-unit us --pressure-unit MPa")
+                .status,
+            0);
+}

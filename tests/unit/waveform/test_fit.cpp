@@ -2,6 +2,7 @@
 #include "core/error.hpp"
 #include "waveform/features.hpp"
 #include "waveform/fit.hpp"
+#include "waveform/waveform.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -97,4 +98,22 @@ TEST(FitFeatures, TooFewTargetsIsAnInputError) {
   EXPECT_THROW(sw::fit_features(targets), shockfrac::InputError);
   targets.t_r = 90e-9; // 2 targets, 3 free parameters
   EXPECT_THROW(sw::fit_features(targets), shockfrac::InputError);
+}
+
+// Issue 21: a trace with a 1 us pre-trigger baseline, taken from its first sample, fitted with rms
+// misfit 0.47 and p_max 10.4 MPa for a 36.9 MPa wave, without a warning. The misfit is above the
+// warning level; from the automatic onset the fit recovers the wave.
+TEST(FitTrace, ABaselineIsAPoorFitUntilTheOnsetTrimsIt) {
+  sw::WaveformSpec spec;
+  spec.trace = std::string(SHOCKFRAC_TEST_DATA) + "/../../cases/traces/hydrophone_example.csv";
+  const auto untrimmed = sw::fit_trace(sw::load_trace(spec).samples);
+  EXPECT_GT(untrimmed.rms, sw::fit_misfit_warning_level);
+  spec.onset_auto = true;
+  const auto r = sw::fit_trace(sw::load_trace(spec).samples);
+  EXPECT_TRUE(r.converged);
+  EXPECT_LT(r.rms, 0.01);
+  EXPECT_NEAR(r.p_max, 36.9e6, 0.01 * 36.9e6);
+  EXPECT_NEAR(r.params.alpha, 1.45, 0.03 * 1.45);
+  EXPECT_NEAR(r.params.beta, 4.6, 0.03 * 4.6);
+  EXPECT_NEAR(r.duration, 10e-6, 1e-12);
 }

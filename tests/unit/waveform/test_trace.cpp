@@ -50,7 +50,8 @@ TEST(TraceCsv, BracketedUnitsAndCallerUnits) {
   EXPECT_DOUBLE_EQ(s.p[1], 5e5);
   const auto bare = (dir / "shockfrac_trace_bare.csv").string();
   std::ofstream(bare) << "# no header\n0,0\n\n2, 3\n4,0\n";
-  const auto si = sw::read_trace_csv(bare);
+  EXPECT_THAT(error_of(bare), HasSubstr("no time unit"));
+  const auto si = sw::read_trace_csv(bare, {"s", "Pa"});
   EXPECT_DOUBLE_EQ(si.t[1], 2.0);
   const auto scaled = sw::read_trace_csv(bare, {"ms", "kPa"});
   EXPECT_DOUBLE_EQ(scaled.t[1], 2e-3);
@@ -125,4 +126,38 @@ TEST(TraceWaveform, TimeOriginIsTheFirstSample) {
                shockfrac::InputError);
   EXPECT_THROW(sw::Waveform::trace({{0.0, 0.0}, {1.0, 2.0}}, sw::Interpolation::spline),
                shockfrac::InputError);
+}
+
+// Issue 21: a trace in us and MPa with a header "time,pressure" was read as s and Pa (peak 0.000
+// MPa, duration 8.99e+06 us) and `check` said OK. Units are now required, the forms listed.
+TEST(TraceCsv, UnitsAreRequiredAndTheAcceptedFormsListed) {
+  const std::string message = error_of(data("trace_no_units.csv"));
+  EXPECT_THAT(message, HasSubstr("trace_no_units.csv"));
+  EXPECT_THAT(message, HasSubstr("no time unit"));
+  for (const char* form : {"time_us,pressure_MPa", "t [s], p [Pa]", "t (ns), p (bar)", "time_unit",
+                           "pressure_unit", "s, ms, us, ns", "Pa, kPa, MPa, bar"})
+    EXPECT_THAT(message, HasSubstr(form));
+  const auto given = sw::read_trace_csv(data("trace_no_units.csv"), {"us", "MPa"});
+  EXPECT_DOUBLE_EQ(given.t[1], 1e-6);
+  EXPECT_DOUBLE_EQ(given.p[1], 20e6);
+  // only one column named: the other needs its unit from the case
+  const auto half = (std::filesystem::temp_directory_path() / "shockfrac_trace_half.csv").string();
+  std::ofstream(half) << "time_us,pressure\n0,0\n1,20\n2,0\n";
+  try {
+    sw::read_trace_csv(half);
+    ADD_FAILURE() << "a pressure column without a unit was accepted";
+  } catch (const shockfrac::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("no pressure unit"));
+  }
+  EXPECT_DOUBLE_EQ(sw::read_trace_csv(half, {"", "MPa"}).p[1], 20e6);
+  // a header and a key that disagree are refused, not silently ranked
+  try {
+    sw::read_trace_csv(half, {"ns", "MPa"});
+    ADD_FAILURE() << "conflicting time units were accepted";
+  } catch (const shockfrac::InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("'us'"));
+    EXPECT_THAT(e.what(), HasSubstr("'ns'"));
+  }
+  EXPECT_DOUBLE_EQ(sw::read_trace_csv(half, {"us", "MPa"}).t[1], 1e-6);
+  std::filesystem::remove(half);
 }

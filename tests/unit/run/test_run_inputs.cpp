@@ -1,0 +1,75 @@
+// Issue 21 item 3: a run copies its trace into the run folder and its case.resolved.yaml refers to
+// the copy, so the resolved case runs again (moved, with the original trace gone, or in place);
+// the log reports the trace's onset and trimmed baseline.
+#include "io/case.hpp"
+#include "run/driver.hpp"
+#include "support/temp_dir.hpp"
+
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+
+using namespace shockfrac;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+run::RunResult run_into(const io::CaseOptions& options, const fs::path& out, bool overwrite) {
+  run::RunControl control;
+  control.out_dir = out;
+  control.overwrite = overwrite;
+  control.progress = core::Progress::Mode::quiet;
+  control.echo_log = false;
+  return run::run_case(options, control);
+}
+
+} // namespace
+
+// Why: "case.resolved.yaml of a trace-driven run cannot be run again (no trace file
+// '.../trace_run/trace_trim.csv')".
+TEST(RunInputs, TheResolvedCaseOfATraceRunRunsAgain) {
+  const fs::path dir = test::scratch_dir("run_inputs");
+  fs::remove_all(dir);
+  fs::create_directories(dir / "cases");
+  fs::create_directories(dir / "traces");
+  fs::copy_file(fs::path(SHOCKFRAC_TEST_DATA) / "trace_triangle_us_MPa.csv",
+                dir / "traces" / "trace_trim.csv");
+  std::ofstream(dir / "cases" / "trace_run.yaml") << R"(name: trace_run
+geometry: 1d
+time: {end: 0.05 us}
+fluid:
+  grid: {min: [-1 mm], max: [1 mm], h: 0.05 mm}
+shock:
+  waveform: {trace: ../traces/trace_trim.csv, interpolation: linear, onset: auto}
+  front: -0.5 mm
+output: {every: 0 us}
+)";
+  const auto first =
+      run_into(io::load_case(dir / "cases" / "trace_run.yaml"), dir / "trace_run", false);
+  ASSERT_TRUE(first.completed) << first.message;
+  EXPECT_TRUE(fs::exists(dir / "trace_run" / "inputs" / "trace_trim.csv"));
+  const std::string resolved = read(dir / "trace_run" / "case.resolved.yaml");
+  EXPECT_NE(resolved.find("trace: inputs/trace_trim.csv"), std::string::npos) << resolved;
+  EXPECT_NE(read(dir / "trace_run" / "log.txt").find("onset at t = 0 us of the trace (auto"),
+            std::string::npos);
+
+  // The run folder moved and the original trace gone: the resolved case still runs.
+  fs::rename(dir / "trace_run", dir / "moved");
+  fs::remove_all(dir / "traces");
+  const auto again = io::load_case(dir / "moved" / "case.resolved.yaml");
+  const auto second = run_into(again, dir / "rerun", false);
+  ASSERT_TRUE(second.completed) << second.message;
+  EXPECT_EQ(read(dir / "rerun" / "case.resolved.yaml"), resolved);
+  EXPECT_EQ(second.summary["time"]["steps"], first.summary["time"]["steps"]);
+  // and in place, replacing the run whose inputs it reads
+  const auto third = run_into(again, dir / "moved", true);
+  ASSERT_TRUE(third.completed) << third.message;
+  EXPECT_TRUE(fs::exists(dir / "moved" / "inputs" / "trace_trim.csv"));
+}
