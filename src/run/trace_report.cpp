@@ -52,7 +52,7 @@ std::vector<std::string> trace_warnings(const io::CaseOptions& c) {
     const waveform::TraceOnset found = waveform::find_onset(s);
     if (found.baseline > suspected_baseline_fraction * (s.t.back() - s.t.front()))
       warnings.push_back(fmt::format(
-          "{}.trace '{}' rises only {:.4g} us after its first sample: t = 0 is its first sample, "
+          "{}.trace '{}' rises {:.4g} us after its first sample: t = 0 is its first sample, "
           "so this baseline delays the wave and enters fits; set {}.onset: auto to trim it (or "
           "onset: {:.6g} us to keep it and silence this warning)",
           key, spec->trace, found.baseline * 1e6, key, s.t.front() * 1e6));
