@@ -2,6 +2,8 @@
 // the copy, so the resolved case runs again (moved, with the original trace gone, or in place);
 // the log reports the trace's onset and trimmed baseline.
 #include "io/case.hpp"
+#include "run/case_report.hpp"
+#include "run/case_warnings.hpp"
 #include "run/driver.hpp"
 #include "support/temp_dir.hpp"
 
@@ -72,4 +74,26 @@ output: {every: 0 us}
   const auto third = run_into(again, dir / "moved", true);
   ASSERT_TRUE(third.completed) << third.message;
   EXPECT_TRUE(fs::exists(dir / "moved" / "inputs" / "trace_trim.csv"));
+}
+
+// `check` (case_report, case_warnings): a trace with a 1 us baseline and no onset is warned about;
+// with onset: auto the report gives the onset and the trimmed baseline.
+TEST(RunInputs, CheckReportsTheOnsetAndWarnsOfAnUntrimmedBaseline) {
+  const std::string yaml = R"(geometry: 1d
+time: {end: 0.05 us}
+fluid:
+  grid: {min: [-20 mm], max: [1 mm], h: 0.05 mm}
+shock: {waveform: {trace: traces/hydrophone_example.csv}, front: -0.5 mm}
+)";
+  const fs::path cases = fs::path(SHOCKFRAC_TEST_DATA) / ".." / ".." / "cases";
+  const auto plain = io::parse_case(yaml, "c.yaml", {}, cases);
+  const auto warnings = run::case_warnings(plain);
+  ASSERT_FALSE(warnings.empty());
+  EXPECT_NE(warnings[0].find("rises 1 us after its first sample"), std::string::npos);
+  EXPECT_NE(warnings[0].find("shock.waveform.onset: auto"), std::string::npos);
+  const auto trimmed =
+      io::parse_case(yaml, "c.yaml", std::vector<std::string>{"shock.waveform.onset=auto"}, cases);
+  for (const auto& w : run::case_warnings(trimmed)) EXPECT_EQ(w.find("onset"), std::string::npos);
+  EXPECT_NE(run::case_report(trimmed).find("trimmed baseline: 1 us (200 samples"),
+            std::string::npos);
 }
