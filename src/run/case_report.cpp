@@ -4,6 +4,7 @@
 #include "fluid/fluid_solver.hpp"
 #include "fluid/grid.hpp"
 #include "run/memory_preflight.hpp"
+#include "run/trace_report.hpp"
 #include "solid/solid_model.hpp"
 #include "waveform/acoustic_energy.hpp"
 #include "waveform/features.hpp"
@@ -17,6 +18,7 @@ namespace shockfrac::run {
 std::string case_report(const io::CaseOptions& c) {
   const MemoryEstimate need = estimate_memory(c); // before the solid mesh below is built
   std::string r = "# derived\n";
+  for (const auto& line : trace_report(c)) r += line + "\n";
   if (c.has_fluid) {
     const auto& eos = c.fluid.eos;
     const double c0 = std::sqrt(eos.gamma * (c.fluid.ambient.p + eos.p_inf) / c.fluid.ambient.rho);

@@ -5,12 +5,14 @@
 #include "core/interrupt.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case.hpp"
+#include "io/run_inputs.hpp"
 #include "io/vtk.hpp"
 #include "run/case_warnings.hpp"
 #include "run/memory_preflight.hpp"
 #include "run/output_schedule.hpp"
 #include "run/probe_recorder.hpp"
 #include "run/provenance.hpp"
+#include "run/trace_report.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -227,13 +229,16 @@ RunOutputs open_outputs(const io::CaseOptions& options, const RunControl& contro
   out.dir = control.out_dir.empty() ? fs::path(options.output.dir) : control.out_dir;
   prepare_output_dir(out.dir, control.overwrite);
   out.log = make_logger(out.dir, control.echo_log);
-  io::write_text_atomically(out.dir / "case.resolved.yaml", io::resolved_case_yaml(options));
+  io::copy_run_inputs(options, out.dir); // traces and meshes, so the resolved case runs again
+  io::write_text_atomically(out.dir / "case.resolved.yaml",
+                            io::resolved_case_yaml(io::with_run_inputs(options)));
   out.log->info("shockfrac {}: case '{}' ({}), output in {}", SHOCKFRAC_VERSION, options.name,
                 to_string(options.geometry), out.dir.string());
   out.log->info("{}", provenance_line(out.start));
   if (control.memory_estimate > 0)
     out.log->info("memory: the preflight estimated a peak of {:.0f} MB",
                   control.memory_estimate / 1048576.0);
+  for (const auto& line : trace_report(options)) out.log->info("{}", line);
   for (const auto& w : case_warnings(options)) out.log->warn("warning: {}", w);
   return out;
 }
