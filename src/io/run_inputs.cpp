@@ -21,9 +21,9 @@ std::vector<std::string*> input_paths(CaseOptions& c) {
   if (c.solid) {
     if (c.solid->body.shape == solid::BodyShape::gmsh && !c.solid->body.file.empty())
       paths.push_back(&c.solid->body.file);
-    if (c.solid->load.type == solid::LoadType::surface_pressure &&
-        !c.solid->load.waveform.trace.empty())
-      paths.push_back(&c.solid->load.waveform.trace);
+    if (c.load.type == LoadType::surface_pressure &&
+        !c.load.waveform.trace.empty())
+      paths.push_back(&c.load.waveform.trace);
   }
   return paths;
 }
