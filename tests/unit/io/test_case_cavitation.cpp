@@ -2,6 +2,7 @@
 // and the round trip through case.resolved.yaml.
 #include "core/error.hpp"
 #include "io/case.hpp"
+#include "support/case_error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,18 +10,8 @@ using namespace shockfrac;
 
 namespace {
 
-std::string error_of(const std::string& yaml) {
-  try {
-    io::parse_case(yaml, "case.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using test::contains;
+std::string error_of(const std::string& yaml) { return test::case_error(yaml); }
 
 } // namespace
 
