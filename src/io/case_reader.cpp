@@ -54,7 +54,8 @@ void MapReader::fail_at_path(const std::string& dotted, const std::string& messa
     if (!next.IsDefined()) break;
     chain.push_back(next);
   }
-  throw InputError(fmt::format("{}: {}: {}", where(chain.back(), dotted), key_path(dotted), message));
+  throw InputError(
+      fmt::format("{}: {}: {}", where(chain.back(), dotted), key_path(dotted), message));
 }
 
 // yaml-cpp's non-const operator[] inserts missing keys: every lookup goes through this.

@@ -21,8 +21,7 @@ std::vector<std::string*> input_paths(CaseOptions& c) {
   if (c.solid) {
     if (c.solid->body.shape == solid::BodyShape::gmsh && !c.solid->body.file.empty())
       paths.push_back(&c.solid->body.file);
-    if (c.load.type == LoadType::surface_pressure &&
-        !c.load.waveform.trace.empty())
+    if (c.load.type == LoadType::surface_pressure && !c.load.waveform.trace.empty())
       paths.push_back(&c.load.waveform.trace);
   }
   return paths;

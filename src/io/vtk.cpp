@@ -98,8 +98,7 @@ void write_vtr(const std::filesystem::path& path, std::span<const double> x_node
   AppendedData data;
   std::string extent = fmt::format("0 {} 0 {} 0 {}", nx, ny, nz);
   std::string xml = fmt::format(vtk_header, "RectilinearGrid");
-  xml +=
-      fmt::format("  <RectilinearGrid WholeExtent=\"{}\">\n", extent) + data.time_value(time);
+  xml += fmt::format("  <RectilinearGrid WholeExtent=\"{}\">\n", extent) + data.time_value(time);
   xml += fmt::format("    <Piece Extent=\"{}\">\n", extent);
   xml += field_block("CellData", cell_fields, cells, data);
   xml += "      <Coordinates>\n";

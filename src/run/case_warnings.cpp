@@ -1,12 +1,11 @@
 // case_warnings: geometric and resolution sanity checks of a coupled or fluid case.
 #include "run/case_warnings.hpp"
 
+#include "core/error.hpp"
 #include "run/trace_report.hpp"
 #include "waveform/acoustic_energy.hpp"
 #include "waveform/features.hpp"
 #include "waveform/waveform.hpp"
-
-#include "core/error.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -28,11 +28,10 @@ WrittenField write_fluid_fields(const fluid::FluidSolver& solver, const std::fil
   fluid::CellFields f;
   solver.cell_fields(f);
   std::vector<double> active(f.active.begin(), f.active.end());
-  const std::vector<io::VtkField> fields{
-      {"p", 1, f.p},
-      {"rho", 1, f.rho},
-      {"velocity", 3, f.velocity, {"x", "y", "z"}},
-      {"active", 1, active}};
+  const std::vector<io::VtkField> fields{{"p", 1, f.p},
+                                         {"rho", 1, f.rho},
+                                         {"velocity", 3, f.velocity, {"x", "y", "z"}},
+                                         {"active", 1, active}};
   const std::string name = fmt::format("fluid_{:04d}.vtr", index);
   io::write_vtr(dir / name, solver.node_coordinates(0), solver.node_coordinates(1),
                 solver.node_coordinates(2), fields, solver.time());

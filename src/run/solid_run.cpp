@@ -59,8 +59,8 @@ WrittenField write_solid_fields(const solid::SolidModel& model, const std::files
   const solid::SolidFields f = model.fields();
   // Axisymmetric meshes live in the (x, r) plane: the stress is (xx, rr, tt, xr).
   const bool axi = model.geometry() == Geometry::axisymmetric;
-  const std::vector<std::string> xyz = axi ? std::vector<std::string>{"x", "r", "unused"}
-                                           : std::vector<std::string>{"x", "y", "z"};
+  const std::vector<std::string> xyz =
+      axi ? std::vector<std::string>{"x", "r", "unused"} : std::vector<std::string>{"x", "y", "z"};
   const std::vector<std::string> stress =
       axi ? std::vector<std::string>{"xx", "rr", "tt", "xr", "unused", "unused"}
           : std::vector<std::string>{"xx", "yy", "zz", "xy", "yz", "xz"};
@@ -171,8 +171,8 @@ solid::SolidModel make_solid(const io::CaseOptions& options, const solid::Damage
 }
 
 SolidRun::SolidRun(const io::CaseOptions& options, const solid::DamageHistory* carried)
-    : model_(make_solid(options, carried)),
-      load_(waveform::make_waveform(options.load.waveform)), faces_(options.load.faces) {}
+    : model_(make_solid(options, carried)), load_(waveform::make_waveform(options.load.waveform)),
+      faces_(options.load.faces) {}
 
 void SolidRun::advance(double dt) {
   const auto start = std::chrono::steady_clock::now();

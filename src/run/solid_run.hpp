@@ -32,8 +32,7 @@ diagnostics::SolidSummary summarize_solid(const solid::SolidModel& model, nlohma
 class SolidRun : public PhysicsModel {
 public:
   /// `carried`: the damage of the previous shot (physics.md 6.4), or null.
-  explicit SolidRun(const io::CaseOptions& options,
-                      const solid::DamageHistory* carried = nullptr);
+  explicit SolidRun(const io::CaseOptions& options, const solid::DamageHistory* carried = nullptr);
 
   double time() const override { return model_.time(); }
   double stable_dt() const override { return model_.stable_dt(); }

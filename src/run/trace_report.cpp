@@ -19,8 +19,7 @@ traces(const io::CaseOptions& c) {
   std::vector<std::pair<std::string, const waveform::WaveformSpec*>> list;
   if (c.shock && !c.shock->waveform.trace.empty())
     list.emplace_back("shock.waveform", &c.shock->waveform);
-  if (c.solid && c.load.type == io::LoadType::surface_pressure &&
-      !c.load.waveform.trace.empty())
+  if (c.solid && c.load.type == io::LoadType::surface_pressure && !c.load.waveform.trace.empty())
     list.emplace_back("solid.load.waveform", &c.load.waveform);
   return list;
 }

@@ -13,10 +13,10 @@ struct SolidFields {
   std::vector<std::uint8_t> types;        // VTK cell types: 3 line, 5 triangle, 10 tetra
   std::vector<double> displacement;       // 3 per node, m
   std::vector<double> velocity;           // 3 per node (half step), m/s
-  std::vector<double> stress; // 6 per cell: xx yy zz xy yz xz (axi: xx rr tt xr 0 0), Pa
-  std::vector<double> sigma1; // per cell, Pa
-  std::vector<double> damage; // per cell, D
-  std::vector<double> eroded; // per cell, 0 or 1
+  std::vector<double> stress;   // 6 per cell: xx yy zz xy yz xz (axi: xx rr tt xr 0 0), Pa
+  std::vector<double> sigma1;   // per cell, Pa
+  std::vector<double> damage;   // per cell, D
+  std::vector<double> eroded;   // per cell, 0 or 1
   std::vector<double> strength; // per cell, sigma_star (Pa) of a statistical specimen; else empty
 };
 

@@ -37,7 +37,7 @@ struct RegularizationOptions {
 /// D_c) with how it acts on the body.
 struct DamageOptions : TulerButcher {
   DamageModel model = DamageModel::tuler_butcher;
-  StrengthScatter scatter{}; // physics.md 6.5: statistical specimens (sigma_star their median)
+  StrengthScatter scatter{};     // physics.md 6.5: statistical specimens (sigma_star their median)
   bool degrade_stiffness = true; // E = E0 (1 - D); false: passive damage (verification only)
   RegularizationOptions regularization{};
   /// s: a failed element (D >= D_c) releases its stress, its stiffness falling linearly to zero

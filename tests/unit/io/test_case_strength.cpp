@@ -11,7 +11,9 @@ using namespace shockfrac;
 namespace {
 
 using test::contains;
-std::string error_of(const std::string& yaml) { return test::case_error(yaml); }
+std::string error_of(const std::string& yaml) {
+  return test::case_error(yaml);
+}
 
 const std::string coupled = "geometry: axisymmetric\nshock: {}\n";
 const std::string weibull = coupled +

@@ -96,8 +96,7 @@ TEST(Vtk, ComponentNamesAndTimeValueAreWritten) {
   std::vector<std::int64_t> connectivity{0, 1, 2}, offsets{3};
   std::vector<std::uint8_t> types{5};
   std::vector<double> stress{1, 2, 3, 4, 5, 6};
-  std::vector<io::VtkField> cells{
-      {"stress", 6, stress, {"xx", "yy", "zz", "xy", "yz", "xz"}}};
+  std::vector<io::VtkField> cells{{"stress", 6, stress, {"xx", "yy", "zz", "xy", "yz", "xz"}}};
   io::write_vtu(path, {points, connectivity, offsets, types}, {}, cells, 2.5e-6);
   const std::string file = read_all(path);
   EXPECT_NE(file.find(R"(ComponentName0="xx")"), std::string::npos) << file.substr(0, 800);

@@ -1,6 +1,6 @@
 // case_warnings: the shipped validation case is sound; each likely mistake is named with its key.
-#include "io/case.hpp"
 #include "core/error.hpp"
+#include "io/case.hpp"
 #include "run/case_warnings.hpp"
 
 #include <gtest/gtest.h>
@@ -75,8 +75,9 @@ TEST(CaseErrors, ABodyOutsideTheGridAndAFrontInsideTheBodyAreRefused) {
 }
 
 TEST(CaseWarnings, MagnitudesFarFromLithotripsyAreNamed) {
-  EXPECT_TRUE(has(warnings_of("cases/validation.yaml", {"shock.waveform={preset: SW-A1, scale: 100}"}),
-                  "far outside the range of lithotripter pulses"));
+  EXPECT_TRUE(
+      has(warnings_of("cases/validation.yaml", {"shock.waveform={preset: SW-A1, scale: 100}"}),
+          "far outside the range of lithotripter pulses"));
   EXPECT_TRUE(has(warnings_of("cases/validation-coarse.yaml",
                               {"solid.body.length=0.1 mm", "solid.body.diameter=0.1 mm"}),
                   "far outside the size of kidney stones"));
