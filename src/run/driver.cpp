@@ -243,6 +243,21 @@ RunOutputs open_outputs(const io::CaseOptions& options, const RunControl& contro
   return out;
 }
 
+/// The closing line's fracture result (issue 21): "; fractured: ..." or "; no fracture ...".
+std::string fracture_result(const nlohmann::json& s) {
+  if (!s.contains("fracture")) return "";
+  const auto& f = s["fracture"];
+  if (!f.value("occurred", false))
+    return fmt::format("; no fracture (D_max {:.3g})", s["damage"].value("D_max", 0.0));
+  const std::string shot = f.contains("first_shot") && !f["first_shot"].is_null()
+                               ? fmt::format(" in shot {}", f["first_shot"].get<int>())
+                               : std::string();
+  return fmt::format("; fractured{}: first erosion at {:.4g} us, location x = {:.4g} mm, {} "
+                     "elements eroded",
+                     shot, f["first_time"].get<double>() * 1e6, f["location_x"].get<double>() * 1e3,
+                     f["eroded"].get<long>());
+}
+
 /// The summary's common blocks, the model's, and the performance block; written last.
 void finish_summary(const io::CaseOptions& options, const RunControl& control,
                     const PhysicsModel& model, RunResult& result, const RunOutputs& out, long steps,
@@ -274,11 +289,11 @@ void finish_summary(const io::CaseOptions& options, const RunControl& control,
   s["performance"] = perf;
   s["provenance"] = provenance(out.start, io::resolved_case_yaml(options));
   io::write_text_atomically(result.dir / "summary.json", s.dump(2) + "\n");
-  out.log->info("{} after {} steps, t = {} s, wall {}",
+  out.log->info("{} after {} steps, t = {} s, wall {}{}",
                 result.completed ? "completed"
                 : result.signal  ? "INTERRUPTED"
                                  : "FAILED",
-                steps, model.time(), core::Progress::format_duration(wall));
+                steps, model.time(), core::Progress::format_duration(wall), fracture_result(s));
 }
 
 /// One shot's entry of summary.shots (physics.md 6.4), from that shot's model summary.

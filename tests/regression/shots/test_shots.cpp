@@ -90,6 +90,11 @@ TEST(Shots, StopAtFractureEndsTheSequenceAfterTheFirstErosion) {
   EXPECT_EQ(r.summary["shots"].size(), 1u);
   EXPECT_EQ(r.summary["fracture"]["first_shot"], 1);
   EXPECT_EQ(r.summary["time"]["shots"], 1);
+  // The closing line of the log states the fracture result (issue 21).
+  const auto log = lines(tmp / "run/log.txt");
+  ASSERT_FALSE(log.empty());
+  EXPECT_NE(log.back().find("; fractured in shot 1: first erosion at"), std::string::npos)
+      << log.back();
 }
 
 TEST(Shots, ACoupledStoneKeepsItsWettedCracksIntoTheNextShot) {
