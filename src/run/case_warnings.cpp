@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <optional>
 
 namespace shockfrac::run {
 
@@ -30,10 +31,14 @@ std::vector<std::string> case_warnings(const io::CaseOptions& c) {
           "(fluid.grid.refine.min/max): its surface lies in stretched cells",
           length * 1e3, radial ? fmt::format(", r <= {:.4g} mm", radius * 1e3) : std::string()));
   }
-  if (c.shock && c.fluid.initial.type == fluid::InitialType::incident_shock) {
-    const waveform::Waveform wave = waveform::make_waveform(c.shock->waveform);
-    const waveform::WaveformFeatures f = waveform::features(wave);
-    const double tail = c.shock->front - c0 * wave.duration(); // x of the pulse's end at t = 0
+  // The incident wave, built (and a trace read) once for every check below.
+  const std::optional<waveform::Waveform> wave =
+      c.shock ? std::optional(waveform::make_waveform(c.shock->waveform)) : std::nullopt;
+  const std::optional<waveform::WaveformFeatures> incident =
+      wave ? std::optional(waveform::features(*wave)) : std::nullopt;
+  if (wave && c.fluid.initial.type == fluid::InitialType::incident_shock) {
+    const waveform::WaveformFeatures& f = *incident;
+    const double tail = c.shock->front - c0 * wave->duration(); // x of the pulse's end at t = 0
     const double box_lo = g.refine ? g.refine_min[0] : g.min[0];
     if (tail < box_lo)
       w.push_back(fmt::format("the initial pulse reaches back to x = {:.4g} mm, beyond the {} at "
@@ -62,9 +67,9 @@ std::vector<std::string> case_warnings(const io::CaseOptions& c) {
                                 gap * 1e3, back * 1e6, c.time.end * 1e6));
     }
   }
-  if (c.shock) {
+  if (incident) {
     // Lithotripter and shock-tube pulses at the stone: peaks of about 5 to 150 MPa.
-    const double peak = waveform::features(waveform::make_waveform(c.shock->waveform)).p_peak;
+    const double peak = incident->p_peak;
     if (peak > 300e6 || peak < 1e6)
       w.push_back(fmt::format("the incident peak {:.4g} MPa (shock.waveform) is far outside the "
                               "range of lithotripter pulses (about 5-150 MPa): check its unit "

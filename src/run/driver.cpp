@@ -349,9 +349,7 @@ RunResult run_shots(const io::CaseOptions& options, const RunControl& control) {
         run_shot(options, *model, control, out, out.dir / "fields" / tag, out.dir / "probes" / tag,
                  history, fmt::format("shot {}/{}", k, count));
     steps += shot.steps;
-    const TimeShares t = model->time_shares();
-    shares.fluid += t.fluid, shares.solid += t.solid, shares.intersector += t.intersector,
-        shares.load_transfer += t.load_transfer;
+    shares += model->time_shares();
     cell_stages += model->fluid_cell_stages(), element_steps += model->solid_element_steps();
     nlohmann::json s;
     model->summarize(s);

@@ -29,6 +29,11 @@ struct Notice {
 /// Wall-clock seconds spent per part of a step, for the summary's performance block.
 struct TimeShares {
   double fluid = 0, solid = 0, intersector = 0, load_transfer = 0;
+  TimeShares& operator+=(const TimeShares& o) {
+    fluid += o.fluid, solid += o.solid, intersector += o.intersector,
+        load_transfer += o.load_transfer;
+    return *this;
+  }
 };
 
 class PhysicsModel {
