@@ -63,13 +63,20 @@ Surface channel_walls(const Frame& f, double L) {
 
 struct Channel {
   double degrees = 25.0;
-  double half_width = 1.5 * w; // L
-  double strip = 1.5 * w;      // the error is read over |eta| < strip
+  double half_width = 1.5 * w;       // L
+  double strip = 1.5 * w;            // the error is read over |eta| < strip
+  std::array<double, 2> shift{0, 0}; // of the grid, in cells (walls inside cells at 0 degrees)
+};
+
+// What a run gives: the mean error over all read cells and over those more than w/2 from every
+// wall, and the displacement along n of the reflected pulse's centroid (m).
+struct ChannelError {
+  double all = 0.0, away = 0.0, pulse_shift = 0.0;
 };
 
 // Mean |p' - exact| over a, over the active cells of the strip with -5 w < xi < 0, on a grid of
 // cell size h covering -depth < xi < w/2, |eta| < L + w/2.
-double channel_error(const Channel& ch, double h, InterfaceOrder order) {
+ChannelError channel_error(const Channel& ch, double h, InterfaceOrder order) {
   const Frame f = frame(ch.degrees);
   std::array<double, 2> lo{1.0, 1.0}, hi{-1.0, -1.0};
   for (double xi : {-depth, 0.5 * w})
@@ -80,6 +87,7 @@ double channel_error(const Channel& ch, double h, InterfaceOrder order) {
   fluid::FluidOptions fo;
   fo.geometry = Geometry::two_d;
   fo.grid.h = h;
+  for (int d = 0; d < 2; ++d) lo[d] -= ch.shift[d] * h;
   fo.grid.min = {lo[0], lo[1]};
   fo.grid.max = {lo[0] + std::ceil((hi[0] - lo[0]) / h) * h,
                  lo[1] + std::ceil((hi[1] - lo[1]) / h) * h};
@@ -97,8 +105,10 @@ double channel_error(const Channel& ch, double h, InterfaceOrder order) {
   FiverFluxes fluxes(walls, order);
   while (fluid.time() < t_end * (1 - 1e-14))
     fluid.advance(std::min(fluid.stable_dt(), t_end - fluid.time()), &fluxes);
-  double err = 0.0;
-  int read = 0;
+  double err = 0.0, err_away = 0.0;
+  int read = 0, read_away = 0;
+  // First moments along xi of the reflected pulse, computed (minus the incident part) and exact.
+  double m0 = 0.0, m1 = 0.0, x0 = 0.0, x1 = 0.0;
   const fluid::IndexBox b = fluid.grid().interior();
   for (int j = b.lo[1]; j < b.hi[1]; ++j)
     for (int i = b.lo[0]; i < b.hi[0]; ++i) {
@@ -106,37 +116,92 @@ double channel_error(const Channel& ch, double h, InterfaceOrder order) {
       const auto x = fluid.grid().centre(c);
       const double xi = f.xi(x);
       if (!fluid.active()[c] || xi < -measured_depth || std::abs(f.eta(x)) > ch.strip) continue;
-      err +=
-          std::abs(fluid.cell_state(c).p - p0 - pulse(xi - c0 * t_end) - pulse(-xi - c0 * t_end));
-      ++read;
+      const double reflected = fluid.cell_state(c).p - p0 - pulse(xi - c0 * t_end);
+      const double exact = pulse(-xi - c0 * t_end), e = std::abs(reflected - exact);
+      err += e, ++read;
+      if (std::min(-xi, ch.half_width - std::abs(f.eta(x))) > 0.5 * w) err_away += e, ++read_away;
+      m0 += reflected, m1 += xi * reflected, x0 += exact, x1 += xi * exact;
     }
-  return err / (a * read);
+  return {err / (a * read), err_away / (a * read_away), m1 / m0 - x1 / x0};
 }
 
-// The two orders of h = w/4, w/8, w/16 (4 to 16 cells per pulse half-width).
-std::array<double, 2> orders(const Channel& ch, InterfaceOrder order) {
-  std::array<double, 3> e{};
-  for (int k = 0; k < 3; ++k) e[k] = channel_error(ch, w / (4 << k), order);
-  const std::array<double, 2> o{std::log2(e[0] / e[1]), std::log2(e[1] / e[2])};
+// The orders of h = w/4, w/8, w/16 (4 to 16 cells per pulse half-width): of the whole strip's
+// error, of its part more than w/2 from the walls, and the reflected pulse's shift in cells.
+struct Orders {
+  std::array<double, 2> all{}, away{};
+  std::array<double, 3> shift_cells{};
+};
+Orders orders(const Channel& ch, InterfaceOrder order) {
+  std::array<ChannelError, 3> e{};
+  Orders o;
+  for (int k = 0; k < 3; ++k) {
+    const double h = w / (4 << k);
+    e[k] = channel_error(ch, h, order);
+    o.shift_cells[k] = e[k].pulse_shift / h;
+  }
+  for (int k = 0; k < 2; ++k) {
+    o.all[k] = std::log2(e[k].all / e[k + 1].all);
+    o.away[k] = std::log2(e[k].away / e[k + 1].away);
+  }
   std::printf("wall at %.0f deg, channel half-width %.1f w, %s-order flux: error %.3e %.3e %.3e, "
-              "orders %.2f %.2f\n",
+              "orders %.2f %.2f; away from the walls %.3e %.3e %.3e, orders %.2f %.2f; reflected "
+              "pulse shifted %.2f %.2f %.2f cells\n",
               ch.degrees, ch.half_width / w, order == InterfaceOrder::first ? "first" : "second",
-              e[0], e[1], e[2], o[0], o[1]);
+              e[0].all, e[1].all, e[2].all, o.all[0], o.all[1], e[0].away, e[1].away, e[2].away,
+              o.away[0], o.away[1], o.shift_cells[0], o.shift_cells[1], o.shift_cells[2]);
   return o;
 }
 
+// Walls on the grid's axes (0 degrees) but inside cells on both axes: the end wall 0.35 of a cell
+// past a face (theta 0.85), the side walls at theta 0.3 and 0.7. The 2D machinery (crossings on
+// both axes, the corners, the wave running along the side walls) is then as good as in 1D:
+// measured second-order flux 1.76, 1.98 with the reflected pulse in place (shift -0.045, -0.006,
+// -0.001 cells); first-order flux 1.16, 1.05 with the pulse displaced by a constant -0.69 cells
+// (the wall on the face: an O(h) position error, i.e. first order). Bounds: the coarse pair
+// carries the interior's own error at 4 cells per half-width (1D: 1.92 at 6 cells), hence 1.7
+// there and 1.8 on the fine pair; a wall placed on the face (theta taken as 1/2) gives 1.2, 1.1
+// and fails both.
+TEST(EmbeddedWallAngle, GridAlignedWallsInsideCellsSecondOrder) {
+  const Channel aligned{0.0, 1.5 * w, 1.5 * w, {0.35, 0.2}};
+  const Orders second = orders(aligned, InterfaceOrder::second);
+  EXPECT_GE(second.all[0], 1.7);
+  EXPECT_GE(second.all[1], 1.8);
+  EXPECT_LT(std::abs(second.shift_cells[2]), 0.01);
+  const Orders first = orders(aligned, InterfaceOrder::first);
+  for (double o : first.all) {
+    EXPECT_GT(o, 0.85);
+    EXPECT_LT(o, 1.3);
+  }
+  EXPECT_GT(std::abs(first.shift_cells[2]), 0.5); // a constant fraction of a cell
+  EXPECT_LT(std::abs(first.shift_cells[2] - first.shift_cells[1]), 0.02);
+}
+
 // At 25 degrees both variants are first order (measured: first-order flux 0.93, 1.09; second-order
-// flux 0.92, 0.94): unlike the 1D and tube tests, the angled walls lose the second-order
-// variant's order (docs/model.md, measured orders). Bound: with e(h) = C1 h + C2 h^2 the pair's
-// order is 1 + log2((1 + r) / (1 + r / 2)), r = C2 h / C1 at the coarser h; [0.7, 1.3] holds while
-// |r| <= 0.4 at h = w/4, i.e. while the O(h) wall error is at least 2.5 times the O(h^2) one. A
-// recovered second order (or a scheme that stops converging) leaves the band and fails the test.
+// flux 0.92, 0.94), and not through an O(1) error confined to the cut cells: the error more than
+// w/2 from every wall converges at the same rate (second-order flux 0.99, 1.04), and the reflected
+// pulse sits a constant fraction of a cell into the wall (second-order flux 0.59, 0.64, 0.55
+// cells; first-order 0.47, 0.50, 0.42): the oblique walls act as if displaced by about h / 4
+// along their normal, an O(h) error carried by the whole reflected wave (docs/model.md, measured
+// orders). Bound: with e(h) = C1 h + C2 h^2 the pair's order is 1 + log2((1 + r) / (1 + r / 2)),
+// r = C2 h / C1 at the coarser h; [0.7, 1.3] holds while |r| <= 0.4 at h = w/4, i.e. while the
+// O(h) wall error is at least 2.5 times the O(h^2) one. A recovered second order (or a scheme
+// that stops converging) leaves the band and fails the test, and so does a pulse in place (shift
+// below 0.3 cells: the grid-aligned case above reads 0.001).
 TEST(EmbeddedWallAngle, BothFluxesFirstOrderAtTwentyFiveDegrees) {
-  for (auto order : {InterfaceOrder::first, InterfaceOrder::second})
-    for (double o : orders(Channel{}, order)) {
-      EXPECT_GT(o, 0.7) << (order == InterfaceOrder::first ? "first" : "second");
-      EXPECT_LT(o, 1.3) << (order == InterfaceOrder::first ? "first" : "second");
+  for (auto order : {InterfaceOrder::first, InterfaceOrder::second}) {
+    const char* name = order == InterfaceOrder::first ? "first" : "second";
+    const Orders o = orders(Channel{}, order);
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_GT(o.all[k], 0.7) << name;
+      EXPECT_LT(o.all[k], 1.3) << name;
+      EXPECT_GT(o.away[k], 0.7) << name;
+      EXPECT_LT(o.away[k], 1.3) << name;
     }
+    for (double s : o.shift_cells) {
+      EXPECT_GT(s, 0.3) << name;
+      EXPECT_LT(s, 0.9) << name;
+    }
+  }
 }
 
 // The end wall alone (about 40 s, not in make test; --gtest_also_run_disabled_tests): a channel

@@ -1,0 +1,136 @@
+// Spatial order of the embedded-boundary flux against an elastic wall (physics.md 3.2, 3.3): a
+// linear acoustic pulse in water meets a BegoStone bar whose face x = 0 sits inside a fluid cell at
+// several sub-cell offsets. The exact answer is the incident pulse plus its reflection with the
+// acoustic coefficient R = (Z2 - Z1) / (Z2 + Z1) (verification.md 3) in the water, and the
+// transmitted stress sigma_xx = -T f(x c0 / C_L - c0 t), T = 2 Z2 / (Z1 + Z2), in the bar (Z2 =
+// rho C_L: the 1D bar is in uniaxial strain). Unlike the rigid wall (test_embedded_wall_order.cpp)
+// the wall moves under the load the fluid gives it (the star pressure at the crossing), so the
+// load's accuracy enters both answers. The bar (12 mm, elements of the fluid's cell size) is long
+// enough that its far end's echo comes back after the end.
+#include "coupling/staggered.hpp"
+#include "fluid/fluid_solver.hpp"
+#include "solid/mesh_generation.hpp"
+#include "solid/solid_model.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <gtest/gtest.h>
+#include <optional>
+
+namespace shockfrac::coupling {
+namespace {
+
+constexpr double rho0 = 1000.0, p0 = 1e5, gam = 6.12, p_inf = 343e6;
+const double c0 = std::sqrt(gam * (p0 + p_inf) / rho0);
+constexpr double a = 1e3, xc = -2e-3, w = 0.3e-3; // Pa, m: a linear Gaussian pulse
+constexpr double fluid_length = 5e-3;             // m of fluid in front of the bar's face x = 0
+const double t_end = 2.0 * -xc / c0;              // the reflected pulse back at xc
+constexpr double bar_length = 12e-3; // m: its far end's echo (5.8 us at C_L) comes after t_end
+
+double gauss(double x) {
+  return a * std::exp(-(x - xc) * (x - xc) / (w * w));
+}
+
+struct Errors {
+  double reflected = 0.0;   // L1 of p' in the water over a and the fluid length
+  double transmitted = 0.0; // L1 of sigma_xx in the bar over T a and the bar's length
+  // How far ahead of the exact one the transmitted pulse runs, as a lead of the load in time, in
+  // units of h / c0 (the pulse's centroid in the bar, over C_L).
+  double load_lead = 0.0;
+};
+
+// The errors after the reflection with `cells` fluid cells over fluid_length (elements of the same
+// size in the bar), the bar's face `offset` of a cell past the last fluid face before it.
+Errors elastic_wall_errors(int cells, double offset, InterfaceOrder order) {
+  const double h = fluid_length / cells;
+  fluid::FluidOptions fo;
+  fo.geometry = Geometry::one_d;
+  fo.grid.min = {-(cells + offset) * h};
+  fo.grid.max = {fo.grid.min[0] + (cells + 10) * h};
+  fo.grid.h = h;
+  fo.initial.type = fluid::InitialType::ambient;
+  fo.scheme.limiter = fluid::Limiter::mp5;
+  fluid::FluidSolver fluid(fo, std::nullopt);
+  fluid.set_state([](const std::array<double, 3>& x) {
+    const double dp = gauss(x[0]);
+    return fluid::Primitive{rho0 + dp / (c0 * c0), dp / (rho0 * c0), 0, 0, p0 + dp};
+  });
+  solid::SolidOptions so;
+  so.damage.model = solid::DamageModel::none;
+  const int elements = int(std::lround(bar_length / h));
+  solid::SolidModel bar(solid::bar_mesh(bar_length, elements), so);
+  StaggeredIntegrator run(fluid, bar, {order, 0.25});
+  while (run.time() < t_end * (1 - 1e-14)) run.step(std::min(run.stable_dt(), t_end - run.time()));
+  const double Z1 = rho0 * c0, Z2 = bar.material().rho * bar.material().C_L();
+  const double R = (Z2 - Z1) / (Z2 + Z1), T = 2 * Z2 / (Z2 + Z1);
+  Errors e;
+  const fluid::IndexBox b = fluid.grid().interior();
+  for (int i = b.lo[0]; i < b.hi[0]; ++i) {
+    const std::size_t c = fluid.grid().index(i, 0, 0);
+    const double x = fluid.grid().centre(c)[0];
+    if (!fluid.active()[c]) continue;
+    const double exact = gauss(x - c0 * t_end) + R * gauss(-x - c0 * t_end);
+    e.reflected += std::abs(fluid.cell_state(c).p - p0 - exact) * h;
+  }
+  e.reflected /= a * fluid_length;
+  // The transmitted pulse: the wall pressure T f(-c0 t) runs into the bar at C_L as the stress
+  // sigma_xx(x, t) = -T f(x c0 / C_L - c0 t), read at the element centroids.
+  const double CL = bar.material().C_L();
+  double m0 = 0.0, m1 = 0.0, x0 = 0.0, x1 = 0.0; // first moments of the pulse, computed and exact
+  for (std::size_t k = 0; k < bar.elements(); ++k) {
+    const double x = bar.centroid(k)[0], exact = -T * gauss(x * c0 / CL - c0 * t_end);
+    e.transmitted += std::abs(bar.stress(k)[0] - exact) * bar.element_volume(k);
+    m0 += bar.stress(k)[0], m1 += x * bar.stress(k)[0], x0 += exact, x1 += x * exact;
+  }
+  e.load_lead = (m1 / m0 - x1 / x0) / CL * c0 / h;
+  e.transmitted /= T * a * bar_length;
+  return e;
+}
+
+std::array<double, 3> orders(const std::array<double, 4>& e) {
+  return {std::log2(e[0] / e[1]), std::log2(e[1] / e[2]), std::log2(e[2] / e[3])};
+}
+
+// Offsets 0.2 and 0.8 (theta 0.7 and 0.3), h = 50, 25, 12.5, 6.25 um (6 to 48 cells per pulse
+// half-width). Measured, reflected wave: second-order flux 1.96-2.15, first-order 1.02-1.28
+// (offset 0.4, theta 0.9: 1.95-1.98 and 1.01-1.06). The bounds are those of the rigid wall
+// (test_embedded_wall_order.cpp): the interior's own error is the same.
+// The transmitted stress is first order with either flux (measured 1.01-1.16): the load (the
+// star pressure of the fluid cell's state, physics.md 3.3) runs (theta - 1/2) h / c0 ahead of
+// the exact one at every resolution (measured within 0.001 of 0.2 and -0.2), the timing of a wall
+// on the crossed face, not where the bar's face is; docs/model.md. The fluid's reflected wave,
+// which the wall's motion also shapes, stays second order. A flux that takes theta as 1/2 fails
+// the reflected order; a load that extrapolates the cell state to the crossing (lead -0.87) fails
+// the lead.
+TEST(EmbeddedElasticWall, ReflectedWaveSecondOrderTransmittedStressFirstOrder) {
+  for (double offset : {0.2, 0.8}) {
+    const double theta = offset < 0.5 ? offset + 0.5 : offset - 0.5;
+    for (auto order : {InterfaceOrder::first, InterfaceOrder::second}) {
+      std::array<double, 4> r{}, t{};
+      for (int k = 0; k < 4; ++k) {
+        const Errors e = elastic_wall_errors(100 << k, offset, order);
+        r[k] = e.reflected, t[k] = e.transmitted;
+        EXPECT_NEAR(e.load_lead, theta - 0.5, 0.03) << offset << " " << k;
+      }
+      const auto o = orders(r), ot = orders(t);
+      std::printf("elastic wall at offset %.1f (theta %.1f), %s-order flux: reflected L1 %.3e "
+                  "%.3e %.3e %.3e, orders %.2f %.2f %.2f; transmitted L1 %.3e %.3e %.3e %.3e, "
+                  "orders %.2f %.2f %.2f\n",
+                  offset, theta, order == InterfaceOrder::first ? "first" : "second", r[0], r[1],
+                  r[2], r[3], o[0], o[1], o[2], t[0], t[1], t[2], t[3], ot[0], ot[1], ot[2]);
+      if (order == InterfaceOrder::second) {
+        for (double x : o) EXPECT_GE(x, 1.8) << offset;
+      } else {
+        for (double x : o) EXPECT_GT(x, 0.85) << offset;
+        for (double x : o) EXPECT_LT(x, 1.5) << offset;
+        EXPECT_LT(o[2], 1.15) << offset;
+      }
+      for (double x : ot) EXPECT_GT(x, 0.85) << offset;
+      for (double x : ot) EXPECT_LT(x, 1.25) << offset;
+    }
+  }
+}
+
+} // namespace
+} // namespace shockfrac::coupling
