@@ -66,6 +66,9 @@ struct Channel {
   double half_width = 1.5 * w;       // L
   double strip = 1.5 * w;            // the error is read over |eta| < strip
   std::array<double, 2> shift{0, 0}; // of the grid, in cells (walls inside cells at 0 degrees)
+  // The grid's corner on a multiple of the coarsest cell (w/4) before the shift: the end wall then
+  // cuts every level's cells alike (at 45 degrees every crossing at one theta).
+  bool snap = false;
 };
 
 // What a run gives: the mean error over all read cells and over those more than w/2 from every
@@ -87,7 +90,10 @@ ChannelError channel_error(const Channel& ch, double h, InterfaceOrder order) {
   fluid::FluidOptions fo;
   fo.geometry = Geometry::two_d;
   fo.grid.h = h;
-  for (int d = 0; d < 2; ++d) lo[d] -= ch.shift[d] * h;
+  for (int d = 0; d < 2; ++d) {
+    if (ch.snap) lo[d] = std::floor(lo[d] / (0.25 * w)) * 0.25 * w;
+    lo[d] -= ch.shift[d] * h;
+  }
   fo.grid.min = {lo[0], lo[1]};
   fo.grid.max = {lo[0] + std::ceil((hi[0] - lo[0]) / h) * h,
                  lo[1] + std::ceil((hi[1] - lo[1]) / h) * h};
@@ -131,13 +137,14 @@ struct Orders {
   std::array<double, 2> all{}, away{};
   std::array<double, 3> shift_cells{};
 };
-Orders orders(const Channel& ch, InterfaceOrder order) {
+// levels = 2: h = w/4, w/8 only (the second order and the last shift are then 0).
+Orders orders(const Channel& ch, InterfaceOrder order, int levels = 3) {
   std::array<ChannelError, 3> e{};
   Orders o;
   for (int k = 0; k < 3; ++k) {
     const double h = w / (4 << k);
-    e[k] = channel_error(ch, h, order);
-    o.shift_cells[k] = e[k].pulse_shift / h;
+    e[k] = k < levels ? channel_error(ch, h, order) : e[k - 1];
+    o.shift_cells[k] = k < levels ? e[k].pulse_shift / h : 0.0;
   }
   for (int k = 0; k < 2; ++k) {
     o.all[k] = std::log2(e[k].all / e[k + 1].all);
@@ -174,6 +181,27 @@ TEST(EmbeddedWallAngle, GridAlignedWallsInsideCellsSecondOrder) {
   }
   EXPECT_GT(std::abs(first.shift_cells[2]), 0.5); // a constant fraction of a cell
   EXPECT_LT(std::abs(first.shift_cells[2] - first.shift_cells[1]), 0.02);
+}
+
+// The end wall alone at 45 degrees (a channel L = 6 w wide, read over |eta| < w/2: the side walls'
+// error does not reach the strip by t_end), every crossing at one theta on every level (snap),
+// h = w/4 and w/8. With theta >= theta_min on every crossing the second-order flux is second order
+// on an oblique wall too (measured 1.89; reflected pulse -0.06 cells), the first-order flux first
+// (1.16; -0.34, -0.35 cells: the wall on the faces). With every crossing below theta_min the
+// second-order flux is first order (1.08; the pulse 0.21, 0.20 cells nearer the wall), the bound's
+// price seen in 1D (test_embedded_wall_order.cpp). Bounds as in 1D; a constant shift of the pulse
+// in cells is the O(h) position error's signature.
+TEST(EmbeddedWallAngle, EndWallAtFortyFiveDegrees) {
+  const Orders above = orders({45.0, 6 * w, 0.5 * w, {0.45, 0.3}, true}, InterfaceOrder::second, 2);
+  EXPECT_GE(above.all[0], 1.8);
+  const Orders face = orders({45.0, 6 * w, 0.5 * w, {0.45, 0.3}, true}, InterfaceOrder::first, 2);
+  EXPECT_GT(face.all[0], 0.85);
+  EXPECT_LT(face.all[0], 1.3);
+  const Orders below = orders({45.0, 6 * w, 0.5 * w, {0.0, 0.15}, true}, InterfaceOrder::second, 2);
+  EXPECT_GT(below.all[0], 0.85);
+  EXPECT_LT(below.all[0], 1.3);
+  EXPECT_NEAR(below.shift_cells[1], below.shift_cells[0], 0.02);
+  EXPECT_GT(below.shift_cells[1], 0.1);
 }
 
 // At 25 degrees both variants are first order (measured: first-order flux 0.93, 1.09; second-order
