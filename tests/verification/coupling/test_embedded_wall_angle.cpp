@@ -204,6 +204,22 @@ TEST(EmbeddedWallAngle, EndWallAtFortyFiveDegrees) {
   EXPECT_GT(below.shift_cells[1], 0.1);
 }
 
+// The same end wall closing a narrow channel (L = 1.5 w, read over the whole width), every
+// crossing of the end and side walls at theta >= theta_min: the second-order flux is first order
+// (measured 0.83, 0.98; reflected pulse 0.92, 1.01, 1.02 cells nearer the wall). What the wide
+// channel does not have are the side walls along which the wave runs: at an oblique wall W*
+// keeps the cell's tangential velocity and pressure, so a crossed face sees W_i where the wave
+// has moved on by (n . e) h / 2 along it, an O(h) error of its mass flux (zero on grid-aligned
+// walls, where n . e = 0 for the faces the side walls cross; see the 0-degree test).
+TEST(EmbeddedWallAngle, ObliqueSideWallsMakeTheSecondOrderFluxFirstOrder) {
+  const Orders o = orders({45.0, 1.5 * w, 1.5 * w, {0.45, 0.3}, true}, InterfaceOrder::second);
+  for (double x : o.all) {
+    EXPECT_GT(x, 0.7);
+    EXPECT_LT(x, 1.3);
+  }
+  for (double s : o.shift_cells) EXPECT_GT(s, 0.3);
+}
+
 // At 25 degrees both variants are first order (measured: first-order flux 0.93, 1.09; second-order
 // flux 0.92, 0.94), and not through an O(1) error confined to the cut cells: the error more than
 // w/2 from every wall converges at the same rate (second-order flux 0.99, 1.04), and the reflected
