@@ -253,10 +253,11 @@ TEST(EmbeddedWallAngle, BothFluxesFirstOrderAtTwentyFiveDegrees) {
 
 // The end wall alone (about 40 s, not in make test; --gtest_also_run_disabled_tests): a channel
 // so wide (L = 10 w) that no side wall's error reaches the strip |eta| < w/2 by t_end (c0 t_end =
-// 5 w). Measured at 25 degrees: first-order flux 1.36, 0.90; second-order flux 1.62, 0.81 (the
-// same within 0.03 with L = 8 w: the side walls are out of reach). At 45 degrees (every crossing
-// at one offset): 1.93, 0.99 and 2.51, 0.79; with L = 8 w (another offset) 1.78, 2.27 and 2.26,
-// 3.02.
+// 5 w). Measured at 25 degrees: first-order flux 1.36, 0.90; second-order flux 1.62, 0.81. At 45
+// degrees: 1.93, 0.99 and 2.51, 0.79; with L = 8 w 1.78, 2.27 and 2.26, 3.02. The grid is not
+// snapped, so each level cuts the wall at another offset (at 45 degrees with L = 10 w every
+// crossing of the coarsest level lies below theta_min, none of the finer ones): the pairs mix
+// offsets. EndWallAtFortyFiveDegrees measures one offset at a time.
 TEST(EmbeddedWallAngle, DISABLED_EndWallAlone) {
   for (double degrees : {25.0, 45.0})
     for (auto order : {InterfaceOrder::first, InterfaceOrder::second})
