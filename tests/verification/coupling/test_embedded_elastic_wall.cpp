@@ -99,10 +99,12 @@ std::array<double, 3> orders(const std::array<double, 4>& e) {
 // The transmitted stress is first order with either flux (measured 1.01-1.16): the load (the
 // star pressure of the fluid cell's state, physics.md 3.3) runs (theta - 1/2) h / c0 ahead of
 // the exact one at every resolution (measured within 0.001 of 0.2 and -0.2), the timing of a wall
-// on the crossed face, not where the bar's face is; docs/model.md. The fluid's reflected wave,
-// which the wall's motion also shapes, stays second order. A flux that takes theta as 1/2 fails
-// the reflected order; a load that extrapolates the cell state to the crossing (lead -0.87) fails
-// the lead.
+// on the crossed face: that face's flux is upwind for the wave running into the wall, so the cell
+// holds that wave as it is at the face (docs/model.md, load transfer). The fluid's reflected wave
+// stays second order. Broken on purpose: a flux that takes theta as 1/2 fails the reflected
+// order; a load from the cell state extrapolated to the crossing (lead -0.87) fails the lead; a
+// load extrapolated from the face to the crossing (lead 0, transmitted stress second order)
+// fails the lead and the reflected order (1.09-1.46).
 TEST(EmbeddedElasticWall, ReflectedWaveSecondOrderTransmittedStressFirstOrder) {
   for (double offset : {0.2, 0.8}) {
     const double theta = offset < 0.5 ? offset + 0.5 : offset - 0.5;
