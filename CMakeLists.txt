@@ -68,6 +68,14 @@ function(shockfrac_module name)
   foreach(dependency ${ARGN})
     target_link_libraries(shockfrac_${name} PUBLIC shockfrac_${dependency})
   endforeach()
+  # The arrow check, built with everything: the module's archive linked whole against only the
+  # modules it names, so that a call into any other module is an undefined reference that fails
+  # the build. (scripts/check_module_arrows.py, a test, checks the includes and these lists.)
+  add_executable(shockfrac_arrows_${name} ${PROJECT_SOURCE_DIR}/cmake/arrow_check.cpp)
+  target_link_libraries(shockfrac_arrows_${name} PRIVATE
+    "$<LINK_LIBRARY:WHOLE_ARCHIVE,shockfrac_${name}>")
+  set_target_properties(shockfrac_arrows_${name} PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/arrows)
 endfunction()
 
 shockfrac_module(core)

@@ -29,3 +29,14 @@ foreach(tier unit verification regression)
     endif()
   endforeach()
 endforeach()
+
+# design.md section 2's module arrows: the includes and the module links follow them, and the
+# check itself tells a broken tree from a clean one (the linker's half: CMakeLists.txt).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME module_arrows
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_module_arrows.py
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME module_arrows_self_test
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_module_arrows.py
+                 --self-test)
+set_tests_properties(module_arrows module_arrows_self_test PROPERTIES LABELS unit)
