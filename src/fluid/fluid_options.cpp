@@ -5,10 +5,61 @@
 
 #include <cmath>
 #include <fmt/format.h>
+#include <string>
 
 namespace shockfrac::fluid {
+namespace {
+
+// A box's corners `lo` < `hi` (keys KEY.min, KEY.max), one coordinate per dimension.
+void check_box(const std::vector<double>& lo, const std::vector<double>& hi, int n,
+               const std::string& key) {
+  for (const auto& [corner, name] : {std::pair{&lo, "min"}, std::pair{&hi, "max"}})
+    if (static_cast<int>(corner->size()) != n)
+      throw OptionError(
+          key + "." + name,
+          fmt::format("expected {} coordinate(s) for this geometry, got {}", n, corner->size()));
+  for (int i = 0; i < n; ++i)
+    if (!(hi[i] > lo[i]) || !std::isfinite(lo[i]) || !std::isfinite(hi[i]))
+      throw OptionError(
+          key + ".max",
+          fmt::format("expected max > min in coordinate {}, got {} <= {}", i, hi[i], lo[i]));
+}
+
+void validate_initial(const InitialOptions& o) {
+  for (const auto& [state, side] : {std::pair{&o.left, "left"}, std::pair{&o.right, "right"}})
+    if (state->rho <= 0.0)
+      throw OptionError(fmt::format("fluid.initial.{}.rho", side), "expected a positive density");
+}
+
+} // namespace
+
+void validate_grid(const GridOptions& g, Geometry geometry) {
+  const int n = dimensions(geometry);
+  check_box(g.min, g.max, n, "fluid.grid");
+  if (!(g.h > 0.0) || !std::isfinite(g.h))
+    throw OptionError("fluid.grid.h", fmt::format("expected a positive spacing, got {} m", g.h));
+  if (g.stretch < 1.0)
+    throw OptionError("fluid.grid.stretch",
+                      fmt::format("expected a ratio >= 1, got {}", g.stretch));
+  if (!(g.stretch <= 2.0))
+    throw OptionError("fluid.grid.stretch",
+                      fmt::format("expected a ratio in [1, 2], got {}", g.stretch));
+  if (g.refine) {
+    check_box(g.refine_min, g.refine_max, n, "fluid.grid.refine");
+    for (int i = 0; i < n; ++i)
+      if (g.refine_min[i] < g.min[i] || g.refine_max[i] > g.max[i])
+        throw OptionError("fluid.grid.refine",
+                          "the refine box must lie inside the grid's min..max");
+  }
+  if ((geometry == Geometry::axisymmetric || geometry == Geometry::three_d) && g.min[1] != 0.0)
+    throw OptionError("fluid.grid.min",
+                      "the lower radial (y) bound must be 0: it is the axis or a symmetry plane");
+  if (geometry == Geometry::three_d && g.min[2] != 0.0)
+    throw OptionError("fluid.grid.min", "the lower z bound must be 0: it is a symmetry plane");
+}
 
 void validate(const FluidOptions& o) {
+  validate_grid(o.grid, o.geometry);
   if (!(o.cfl > 0.0 && o.cfl <= 1.0))
     throw OptionError("time.cfl",
                       fmt::format("expected 0 < cfl <= 1 (RK4 and SSP-RK3 are unstable above 1), "
@@ -25,6 +76,9 @@ void validate(const FluidOptions& o) {
   if (!(o.ambient.p + o.eos.p_inf > 0.0))
     throw OptionError("fluid.ambient.p",
                       fmt::format("expected p + p_inf > 0, got p = {} Pa", o.ambient.p));
+  validate_initial(o.initial);
+  if (o.geometry == Geometry::one_d && (o.boundary.sides[3] || o.boundary.sides[5]))
+    throw OptionError("fluid.boundary.lateral", "a 1d case has no lateral sides");
   const double p_min = o.cavitation.p_min;
   if (o.cavitation.model == CavitationModel::cutoff &&
       !(p_min > -o.eos.p_inf && p_min < o.ambient.p))

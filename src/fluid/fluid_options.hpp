@@ -96,8 +96,12 @@ struct FluidOptions {
 };
 
 /// Throws OptionError (naming the case key, the value and what was expected) for a value out of
-/// range: time.cfl, fluid.eos, fluid.ambient, fluid.cavitation.p_min.
+/// range: time.cfl, fluid.eos, fluid.ambient, fluid.initial, fluid.boundary, fluid.cavitation,
+/// and the grid (validate_grid).
 void validate(const FluidOptions& options);
+/// The one check of the grid's bounds, spacing, stretch and refine box for `geometry` (keys
+/// fluid.grid.*), run by validate() and by fluid::Grid's constructor.
+void validate_grid(const GridOptions& grid, Geometry geometry);
 
 /// The ambient water of these options: their stiffened gas at rest at the ambient state.
 inline waveform::Water ambient_water(const FluidOptions& o) {

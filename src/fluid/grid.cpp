@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
@@ -37,24 +38,14 @@ void check(bool ok, const std::string& message) {
 
 std::vector<double> axis_nodes(double min, double max, double h, bool refine, double refine_lo,
                                double refine_hi, double stretch, int axis) {
-  const char* name = "xyz";
-  check(std::isfinite(h) && h > 0.0,
-        fmt::format("fluid.grid.h: expected a length > 0, got {} m", h));
-  check(std::isfinite(min) && std::isfinite(max) && max > min,
-        fmt::format("fluid.grid.max: along {} the maximum {} m must exceed the minimum {} m",
-                    name[axis], max, min));
-  check(std::isfinite(stretch) && stretch >= 1.0 && stretch <= 2.0,
-        fmt::format("fluid.grid.stretch: expected a ratio in [1, 2], got {}", stretch));
+  // Bounds that passed fluid::validate_grid (fluid_options.hpp), the one check of them.
+  assert(std::isfinite(h) && h > 0.0 && max > min && stretch >= 1.0 && stretch <= 2.0);
+  (void)axis;
   double a = min, b = max;
   if (refine) {
-    check(std::isfinite(refine_lo) && std::isfinite(refine_hi) && refine_hi > refine_lo,
-          fmt::format("fluid.grid.refine_max: along {} the refine box [{}, {}] m is empty",
-                      name[axis], refine_lo, refine_hi));
     a = std::max(min, refine_lo);
     b = std::min(max, refine_hi);
-    check(b > a, fmt::format("fluid.grid.refine_min: along {} the refine box [{}, {}] m lies "
-                             "outside the domain [{}, {}] m",
-                             name[axis], refine_lo, refine_hi, min, max));
+    assert(b > a);
   }
   const double uniform_length = b - a;
   const long n_uniform = std::max(1L, long(std::ceil(uniform_length / h * (1.0 - 1e-12))));
@@ -78,16 +69,7 @@ std::vector<double> axis_nodes(double min, double max, double h, bool refine, do
 
 Grid::Grid(Geometry geometry, const GridOptions& o)
     : geometry_(geometry), dims_(shockfrac::dimensions(geometry)) {
-  const auto d = std::size_t(dims_);
-  check(o.min.size() == d && o.max.size() == d,
-        fmt::format("fluid.grid.min/max: a {} grid needs {} coordinates each, got {} and {}",
-                    to_string(geometry), d, o.min.size(), o.max.size()));
-  if (o.refine)
-    check(o.refine_min.size() == d && o.refine_max.size() == d,
-          fmt::format("fluid.grid.refine_min/refine_max: expected {} coordinates each", d));
-  if (geometry == Geometry::axisymmetric)
-    check(o.min[1] >= 0.0,
-          fmt::format("fluid.grid.min: the radial minimum must be >= 0, got {} m", o.min[1]));
+  validate_grid(o, geometry); // the one check of the bounds, also for grids built without io
   for (int a = 0; a < 3; ++a) {
     if (a < dims_) {
       nodes_[a] = axis_nodes(o.min[a], o.max[a], o.h, o.refine, o.refine ? o.refine_min[a] : 0.0,

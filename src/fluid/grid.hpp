@@ -23,7 +23,8 @@ struct IndexBox {
 /// Node positions of one axis: uniform h inside [refine_lo, refine_hi], cells growing by
 /// `stretch` outward. The stretched part is scaled by one common factor (<= 1) so that the last
 /// node lands exactly on the bound; the uniform part uses h' = length / ceil(length / h) <= h.
-/// Throws InputError naming `key` (e.g. "fluid.grid") for h <= 0, max <= min, stretch < 1.
+/// Expects bounds that passed fluid::validate_grid (`axis` 0, 1, 2 is x, y, z); throws
+/// InputError only for an axis of 1e8 cells or more.
 std::vector<double> axis_nodes(double min, double max, double h, bool refine, double refine_lo,
                                double refine_hi, double stretch, int axis);
 

@@ -144,11 +144,7 @@ waveform::WaveformSpec read_waveform(MapReader m, const std::filesystem::path& b
   w.p_max = m.quantity("p_max", dim::pressure, w.p_max);
   w.scale = m.number("scale", w.scale);
   w.truncate_tensile = m.boolean("truncate_tensile", w.truncate_tensile);
-  if (w.beta < 1.0) m.fail("beta", fmt::format("expected beta >= 1, got {}", w.beta));
-  if (w.t1 <= 0.0) m.fail("t1", fmt::format("expected t1 > 0, got {}", w.t1));
-  if (w.duration <= 0.0) m.fail("duration", "expected a positive duration");
-  if (w.p_max <= 0.0) m.fail("p_max", "expected a positive peak pressure");
-  if (w.scale <= 0.0) m.fail("scale", fmt::format("expected a positive factor, got {}", w.scale));
+  checked(m, [&] { waveform::validate(w); });
   m.refuse_unknown_keys();
   return w;
 }
@@ -180,49 +176,23 @@ fluid::GridOptions default_grid(Geometry g) {
   return grid;
 }
 
-void check_box(MapReader& m, const std::vector<double>& lo, const std::vector<double>& hi, int n,
-               const char* lo_key, const char* hi_key) {
-  if (static_cast<int>(lo.size()) != n)
-    m.fail(lo_key,
-           fmt::format("expected {} coordinate(s) for this geometry, got {}", n, lo.size()));
-  if (static_cast<int>(hi.size()) != n)
-    m.fail(hi_key,
-           fmt::format("expected {} coordinate(s) for this geometry, got {}", n, hi.size()));
-  for (int i = 0; i < n; ++i)
-    if (hi[i] <= lo[i])
-      m.fail(hi_key, fmt::format("expected {} > {} in coordinate {}, got {} <= {}", hi_key, lo_key,
-                                 i, hi[i], lo[i]));
-}
-
+// The grid as given; fluid::validate_grid checks it.
 fluid::GridOptions read_grid(MapReader m, Geometry g) {
-  const int n = dimensions(g);
   fluid::GridOptions grid = default_grid(g);
   const bool custom = m.has("min") || m.has("max");
   grid.min = m.quantities("min", dim::length, grid.min);
   grid.max = m.quantities("max", dim::length, grid.max);
   grid.h = m.quantity("h", dim::length, grid.h);
   grid.stretch = m.number("stretch", grid.stretch);
-  check_box(m, grid.min, grid.max, n, "min", "max");
-  if (grid.h <= 0.0) m.fail("h", fmt::format("expected a positive spacing, got {} m", grid.h));
-  if (grid.stretch < 1.0)
-    m.fail("stretch", fmt::format("expected a ratio >= 1, got {}", grid.stretch));
   MapReader refine = m.map("refine");
   if (m.has("refine")) {
     grid.refine = true;
     grid.refine_min = refine.quantities("min", dim::length, grid.min);
     grid.refine_max = refine.quantities("max", dim::length, grid.max);
-    check_box(refine, grid.refine_min, grid.refine_max, n, "min", "max");
-    for (int i = 0; i < n; ++i)
-      if (grid.refine_min[i] < grid.min[i] || grid.refine_max[i] > grid.max[i])
-        refine.fail("", "the refine box must lie inside the grid's min..max");
     refine.refuse_unknown_keys();
   } else if (custom) {
     grid.refine = false;
   }
-  if ((g == Geometry::axisymmetric || g == Geometry::three_d) && grid.min[1] != 0.0)
-    m.fail("min", "the lower radial (y) bound must be 0: it is the axis or a symmetry plane");
-  if (g == Geometry::three_d && grid.min[2] != 0.0)
-    m.fail("min", "the lower z bound must be 0: it is a symmetry plane");
   m.refuse_unknown_keys();
   return grid;
 }
@@ -231,7 +201,6 @@ State1D read_primitive(MapReader m, State1D s) {
   s.rho = m.quantity("rho", dim::density, s.rho);
   s.u = m.quantity("u", dim::velocity, s.u);
   s.p = m.quantity("p", dim::pressure, s.p);
-  if (s.rho <= 0.0) m.fail("rho", "expected a positive density");
   m.refuse_unknown_keys();
   return s;
 }
@@ -271,7 +240,6 @@ fluid::FluidOptions read_fluid(MapReader m, Geometry g, bool has_shock) {
     const auto lateral =
         boundary.choice("lateral", NameTable<fluid::SideCondition>(lateral_side_names),
                         fluid::SideCondition::non_reflecting);
-    if (g == Geometry::one_d) boundary.fail("lateral", "a 1d case has no lateral sides");
     f.boundary.sides[3] = lateral;
     if (g == Geometry::three_d) f.boundary.sides[5] = lateral;
   }
@@ -301,13 +269,9 @@ solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::p
   s.body.length = body.quantity("length", dim::length, s.body.length);
   s.body.diameter = body.quantity("diameter", dim::length, s.body.diameter);
   s.body.file = body.text("file", "");
-  if (s.body.length <= 0.0) body.fail("length", "expected a positive length");
-  if (s.body.diameter <= 0.0) body.fail("diameter", "expected a positive diameter");
-  if (s.body.shape == solid::BodyShape::gmsh) {
-    if (s.body.file.empty()) body.fail("file", "shape: gmsh needs a .msh file");
-    if (std::filesystem::path(s.body.file).is_relative() && !base_dir.empty())
-      s.body.file = (base_dir / s.body.file).lexically_normal().string();
-  }
+  if (s.body.shape == solid::BodyShape::gmsh && !s.body.file.empty() &&
+      std::filesystem::path(s.body.file).is_relative() && !base_dir.empty())
+    s.body.file = (base_dir / s.body.file).lexically_normal().string();
   body.refuse_unknown_keys();
   s.h = m.quantity("h", dim::length, s.h);
   s.element = m.choice("element", NameTable<solid::AxisymmetricElement>(element_names), s.element);
@@ -329,16 +293,6 @@ solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::p
     sc.modulus = strength.number("modulus", sc.modulus);
     sc.correlation_length = strength.quantity("correlation_length", dim::length, 0.0);
     const double seed = strength.number("seed", 1.0);
-    if (!(s.damage.sigma_star > 0.0))
-      strength.fail("median",
-                    fmt::format("expected a positive threshold, got {} Pa", s.damage.sigma_star));
-    if (!(sc.modulus > 0.0) || !std::isfinite(sc.modulus))
-      strength.fail("modulus",
-                    fmt::format("expected a positive Weibull modulus, got {}", sc.modulus));
-    if (!(sc.correlation_length >= 0.0) || !std::isfinite(sc.correlation_length))
-      strength.fail("correlation_length",
-                    fmt::format("expected a length >= 0 (0: independent per element), got {} m",
-                                sc.correlation_length));
     if (!(seed >= 0.0) || seed != std::floor(seed) || seed > 9007199254740992.0)
       strength.fail("seed", fmt::format("expected a whole number from 0 to 2^53, got {}", seed));
     sc.seed = static_cast<std::uint64_t>(seed);
@@ -349,10 +303,8 @@ solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::p
   s.damage.s = damage.number("s", s.damage.s);
   s.damage.alpha = damage.number("alpha", s.damage.alpha);
   s.damage.D_c = damage.number("D_c", s.damage.D_c);
-  s.damage.release_time = damage.quantity("release_time", dim::time, s.damage.release_time);
-  if (damage.has("release_time") && !(s.damage.release_time >= 0.0))
-    damage.fail("release_time", fmt::format("expected a time >= 0 (0: removed at once), got {} s",
-                                            s.damage.release_time));
+  if (damage.has("release_time"))
+    s.damage.release_time = damage.quantity("release_time", dim::time, 0.0);
   if (damage.has("erode_dangling"))
     s.damage.erode_dangling = damage.boolean("erode_dangling", true);
   MapReader regularization = damage.map("regularization");
@@ -360,13 +312,7 @@ solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::p
   reg.type = regularization.choice("type", NameTable<solid::Regularization>(regularization_names),
                                    reg.type);
   reg.length = regularization.quantity("length", dim::length, reg.length);
-  if (!(reg.length > 0.0))
-    regularization.fail("length", fmt::format("expected a positive length, got {} m", reg.length));
   reg.update_interval = regularization.quantity("update_interval", dim::time, reg.update_interval);
-  if (!(reg.update_interval >= 0.0))
-    regularization.fail(
-        "update_interval",
-        fmt::format("expected a time >= 0 (0: l / C_L), got {} s", reg.update_interval));
   regularization.refuse_unknown_keys();
   damage.refuse_unknown_keys();
   MapReader viscosity = m.map("bulk_viscosity");
@@ -376,7 +322,6 @@ solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::p
   s.dt_safety = m.number("dt_safety", s.dt_safety);
   s.fracture_elements = m.integer("fracture_elements", s.fracture_elements);
   s.surface_energy = m.quantity("surface_energy", dim::surface_energy, s.surface_energy);
-  if (s.surface_energy < 0.0) m.fail("surface_energy", "expected a non-negative energy per area");
   (void)g;
   m.refuse_unknown_keys();
   return s;

@@ -41,9 +41,9 @@ struct DamageOptions : TulerButcher {
   bool degrade_stiffness = true; // E = E0 (1 - D); false: passive damage (verification only)
   RegularizationOptions regularization{};
   /// s: a failed element (D >= D_c) releases its stress, its stiffness falling linearly to zero
-  /// over this time, and is then removed; 0: removed at once (the paper's erosion); negative:
-  /// auto (release_time() below).
-  double release_time = -1.0;
+  /// over this time, and is then removed; 0: removed at once (the paper's erosion). Absent: auto
+  /// (release_time() below).
+  std::optional<double> release_time;
   /// Elements that erosion leaves dangling (at most one intact face neighbour and a corner no
   /// other intact element holds) fail too. Absent: auto, on with nonlocal damage.
   std::optional<bool> erode_dangling;
@@ -91,7 +91,7 @@ inline bool erode_dangling(const SolidOptions& o) {
 
 inline double release_time(const SolidOptions& o) {
   const auto& d = o.damage;
-  if (d.release_time >= 0.0) return d.release_time;
+  if (d.release_time) return *d.release_time;
   if (d.regularization.type == Regularization::local) return 0.0;
   const double nu = o.material.nu,
                C_T = std::sqrt(o.material.E / (2.0 * (1.0 + nu)) / o.material.rho);

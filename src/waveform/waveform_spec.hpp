@@ -29,6 +29,10 @@ struct WaveformSpec {
       onset_time; // trace: t = 0 at this time of the trace (s); neither: 1st sample
 };
 
+/// Throws OptionError for a value out of range, its key relative to the `waveform:` block
+/// ("beta"): the block sits at shock.waveform and at solid.load.waveform, and io adds the path.
+void validate(const WaveformSpec& spec);
+
 /// Radial amplitude profile g(r) of the incident wave (physics.md 2.2).
 enum class RadialProfile { none, lithotripter_focal };
 

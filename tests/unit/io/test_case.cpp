@@ -227,7 +227,7 @@ TEST(CaseFile, DamageRegularizationAndReleaseAreReadValidatedAndRoundTrip) {
                                "solid.damage.release_time=40 ns"});
   EXPECT_EQ(set.solid->damage.regularization.type, solid::Regularization::nonlocal);
   EXPECT_DOUBLE_EQ(set.solid->damage.regularization.length, 0.2e-3);
-  EXPECT_DOUBLE_EQ(set.solid->damage.release_time, 40e-9);
+  EXPECT_DOUBLE_EQ(set.solid->damage.release_time.value_or(-1), 40e-9);
   const std::string text = io::resolved_case_yaml(set);
   const io::CaseOptions back = io::parse_case(text, "resolved");
   EXPECT_EQ(back.solid->damage.regularization.type, solid::Regularization::nonlocal);
@@ -239,7 +239,7 @@ TEST(CaseFile, DamageRegularizationAndReleaseAreReadValidatedAndRoundTrip) {
       solid_only, "case.yaml", std::vector<std::string>{"solid.damage.regularization.type=local"});
   EXPECT_EQ(solid::release_time(*local.solid), 0.0);
   auto nonlocal = *set.solid;
-  nonlocal.damage.release_time = -1.0;
+  nonlocal.damage.release_time.reset();
   EXPECT_NEAR(solid::release_time(nonlocal), 0.2e-3 / (0.5 * 2142.0), 0.001 * 0.2e-3 / 1071.0);
   EXPECT_NE(error_of(solid_only, {"solid.damage.regularization.type=gradient"})
                 .find("solid.damage.regularization.type"),
