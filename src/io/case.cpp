@@ -384,6 +384,24 @@ ProbeOptions read_probe(MapReader m, int n_dims) {
   return p;
 }
 
+// output.fields: `all` (the default) or a list of vtk_field_names; all is stored as none.
+std::vector<std::string> read_vtk_fields(MapReader& m) {
+  std::vector<std::string> fields;
+  const std::vector<std::string> given = m.texts("fields", {"all"});
+  if (given.empty()) m.fail("fields", "name at least one array, or all (the default)");
+  for (const auto& f : given) {
+    if (f == "all" && given.size() == 1) return {};
+    if (std::find(vtk_field_names.begin(), vtk_field_names.end(), f) == vtk_field_names.end()) {
+      const std::string guess = closest_key(f, vtk_field_names);
+      m.fail("fields", fmt::format("unknown array '{}'{}; known: {} (or all)", f,
+                                   guess.empty() ? "" : fmt::format(" (did you mean '{}'?)", guess),
+                                   fmt::join(vtk_field_names, ", ")));
+    }
+    if (std::find(fields.begin(), fields.end(), f) == fields.end()) fields.push_back(f);
+  }
+  return fields;
+}
+
 OutputOptions read_output(MapReader m, const std::string& name, int n_dims) {
   OutputOptions o;
   o.dir = m.text("dir", "out/" + name);
@@ -393,6 +411,8 @@ OutputOptions read_output(MapReader m, const std::string& name, int n_dims) {
   if (o.every < 0.0)
     m.fail("every", "expected a non-negative interval (0 = no periodic snapshots)");
   std::sort(o.at.begin(), o.at.end());
+  o.fields = read_vtk_fields(m);
+  o.history_memory = m.boolean("history_memory", o.history_memory);
   for (auto& probe : m.list_of_maps("probes")) o.probes.push_back(read_probe(probe, n_dims));
   for (std::size_t i = 0; i < o.probes.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)

@@ -30,12 +30,20 @@ struct ProbeOptions {
   std::vector<double> at; // s
 };
 
+/// The arrays a VTK snapshot can hold (output.fields): the fluid's .vtr cell arrays, then the
+/// solid's .vtu point and cell arrays (velocity names both).
+inline const std::vector<std::string> vtk_field_names{
+    "p",      "rho",    "velocity", "active", "displacement",
+    "stress", "sigma1", "D",        "eroded", "sigma_star"};
+
 struct OutputOptions {
   std::string dir;            // default: out/<name>
   double every = 0.5e-6;      // s between field snapshots; 0 = none
   std::vector<double> at;     // s, extra snapshot times
   double history_every = 0.0; // s between history rows; 0 = every step
   std::vector<ProbeOptions> probes;
+  std::vector<std::string> fields; // VTK arrays to write (vtk_field_names); empty: all
+  bool history_memory = false;     // history.csv gets peak_rss_MB (differs run to run: off)
 };
 
 enum class LoadType { none, surface_pressure };

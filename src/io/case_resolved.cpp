@@ -146,6 +146,15 @@ YAML::Node output_node(const OutputOptions& o) {
   n["every"] = with_unit(o.every, dim::time);
   if (!o.at.empty()) n["at"] = list(o.at, dim::time);
   n["history_every"] = with_unit(o.history_every, dim::time);
+  n["history_memory"] = o.history_memory;
+  if (o.fields.empty()) {
+    n["fields"] = "all";
+  } else {
+    YAML::Node fields(YAML::NodeType::Sequence);
+    for (const auto& f : o.fields) fields.push_back(f);
+    fields.SetStyle(YAML::EmitterStyle::Flow);
+    n["fields"] = fields;
+  }
   for (const auto& p : o.probes) {
     YAML::Node probe;
     probe["name"] = p.name;

@@ -83,7 +83,8 @@ double CoupledModel::probe(std::string_view field, const std::array<double, 3>& 
 
 std::vector<WrittenField> CoupledModel::write_fields(const std::filesystem::path& dir,
                                                      int index) const {
-  return {write_fluid_fields(fluid_, dir, index), write_solid_fields(solid_, dir, index)};
+  return {write_fluid_fields(fluid_, dir, index, options_.output.fields),
+          write_solid_fields(solid_, dir, index, options_.output.fields)};
 }
 
 void CoupledModel::summarize(nlohmann::json& s) const {

@@ -83,13 +83,15 @@ std::shared_ptr<spdlog::logger> make_logger(const fs::path& dir, bool echo) {
 }
 
 /// history.csv: t, dt and the model's columns; a shot sequence adds the shot first (the time axis
-/// restarts within each shot, physics.md 6.4).
+/// restarts within each shot, physics.md 6.4); output.history_memory adds the peak RSS so far.
 class History {
 public:
-  History(std::vector<std::string> model_columns, bool shots) : shots_(shots) {
+  History(std::vector<std::string> model_columns, bool shots, bool memory = false)
+      : shots_(shots), memory_(memory) {
     if (shots_) columns_.push_back("shot");
     columns_.insert(columns_.end(), {"t", "dt"});
     columns_.insert(columns_.end(), model_columns.begin(), model_columns.end());
+    if (memory_) columns_.push_back("peak_rss_MB");
   }
   void set_shot(int shot) { shot_ = shot; }
   void add(double t, double dt, const std::vector<double>& values) {
@@ -97,6 +99,7 @@ public:
     rows_.push_back(t);
     rows_.push_back(dt);
     rows_.insert(rows_.end(), values.begin(), values.end());
+    if (memory_) rows_.push_back(peak_rss_mb());
   }
   void write(const fs::path& path) const {
     io::write_atomically(path, [&](std::ostream& out) {
@@ -111,7 +114,7 @@ public:
   }
 
 private:
-  bool shots_;
+  bool shots_, memory_;
   int shot_ = 1;
   std::vector<std::string> columns_;
   std::vector<double> rows_;
@@ -327,7 +330,7 @@ RunResult run_shots(const io::CaseOptions& options, const RunControl& control) {
   const int count = options.shots.count;
   std::unique_ptr<PhysicsModel> model = make_model(options);
   std::optional<solid::DamageHistory> carried;
-  History history(model->history_columns(), true);
+  History history(model->history_columns(), true, options.output.history_memory);
   nlohmann::json shots = nlohmann::json::array(), first_fracture;
   std::vector<double> d_avg, eroded;
   long steps = 0;
@@ -398,7 +401,7 @@ RunResult run_model(const io::CaseOptions& options, PhysicsModel& model,
   RunResult result;
   RunOutputs out = open_outputs(options, control);
   result.dir = out.dir;
-  History history(model.history_columns(), false);
+  History history(model.history_columns(), false, options.output.history_memory);
   const ShotOutcome shot =
       run_shot(options, model, control, out, out.dir / "fields", out.dir / "probes", history, "");
   result.completed = shot.completed;

@@ -3,6 +3,7 @@
 
 #include "fluid/initial_conditions.hpp"
 #include "io/vtk.hpp"
+#include "run/field_selection.hpp"
 #include "run/incident_waveform.hpp"
 
 #include <chrono>
@@ -24,14 +25,16 @@ double fluid_probe(const fluid::FluidSolver& solver, std::string_view field,
 }
 
 WrittenField write_fluid_fields(const fluid::FluidSolver& solver, const std::filesystem::path& dir,
-                                int index) {
+                                int index, const std::vector<std::string>& only) {
   fluid::CellFields f;
   solver.cell_fields(f);
   std::vector<double> active(f.active.begin(), f.active.end());
-  const std::vector<io::VtkField> fields{{"p", 1, f.p},
-                                         {"rho", 1, f.rho},
-                                         {"velocity", 3, f.velocity, {"x", "y", "z"}},
-                                         {"active", 1, active}};
+  const std::vector<io::VtkField> fields =
+      selected_fields({{"p", 1, f.p},
+                       {"rho", 1, f.rho},
+                       {"velocity", 3, f.velocity, {"x", "y", "z"}},
+                       {"active", 1, active}},
+                      only);
   const std::string name = fmt::format("fluid_{:04d}.vtr", index);
   io::write_vtr(dir / name, solver.node_coordinates(0), solver.node_coordinates(1),
                 solver.node_coordinates(2), fields, solver.time());
@@ -90,7 +93,8 @@ std::string first_clip_text(const fluid::FluidSolver& solver, std::string_view c
 
 FluidModel::FluidModel(const io::CaseOptions& options)
     : solver_(options.fluid,
-              fluid::incident_wave(options.fluid, options.shock, incident_waveform(options))) {}
+              fluid::incident_wave(options.fluid, options.shock, incident_waveform(options))),
+      vtk_fields_(options.output.fields) {}
 
 void FluidModel::advance(double dt) {
   const auto start = std::chrono::steady_clock::now();

@@ -14,9 +14,10 @@ namespace shockfrac::run {
 double fluid_probe(const fluid::FluidSolver& solver, std::string_view field,
                    const std::array<double, 3>& x);
 
-/// Writes fields/fluid_NNNN.vtr (rho, p, velocity, active) for snapshot `index`.
+/// Writes fields/fluid_NNNN.vtr (rho, p, velocity, active; only those in `only` unless it is
+/// empty: output.fields) for snapshot `index`.
 WrittenField write_fluid_fields(const fluid::FluidSolver& solver, const std::filesystem::path& dir,
-                                int index);
+                                int index, const std::vector<std::string>& only = {});
 
 /// History columns and values of the fluid: total mass and energy (full domain), max |p - p0|, max
 /// |V|.
@@ -44,7 +45,7 @@ public:
   }
   std::vector<WrittenField> write_fields(const std::filesystem::path& dir,
                                          int index) const override {
-    return {write_fluid_fields(solver_, dir, index)};
+    return {write_fluid_fields(solver_, dir, index, vtk_fields_)};
   }
   void summarize(nlohmann::json& summary) const override;
   double fluid_cell_stages() const override { return cell_stages_; }
@@ -53,6 +54,7 @@ public:
 
 private:
   fluid::FluidSolver solver_;
+  std::vector<std::string> vtk_fields_; // output.fields
   double cell_stages_ = 0, fluid_seconds_ = 0, last_dt_ = 0, min_dt_ = 0;
   bool clip_noticed_ = false;
   std::vector<Notice> notices_;

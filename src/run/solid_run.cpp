@@ -3,6 +3,7 @@
 
 #include "diagnostics/solid_diagnostics.hpp"
 #include "io/vtk.hpp"
+#include "run/field_selection.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -55,7 +56,7 @@ double solid_probe(const solid::SolidModel& model, std::string_view field,
 }
 
 WrittenField write_solid_fields(const solid::SolidModel& model, const std::filesystem::path& dir,
-                                int index) {
+                                int index, const std::vector<std::string>& only) {
   const solid::SolidFields f = model.fields();
   // Axisymmetric meshes live in the (x, r) plane: the stress is (xx, rr, tt, xr).
   const bool axi = model.geometry() == Geometry::axisymmetric;
@@ -72,8 +73,8 @@ WrittenField write_solid_fields(const solid::SolidModel& model, const std::files
                                   {"eroded", 1, f.eroded}};
   if (!f.strength.empty()) cells.push_back({"sigma_star", 1, f.strength}); // physics.md 6.5
   const std::string name = fmt::format("solid_{:04d}.vtu", index);
-  io::write_vtu(dir / name, {f.points, f.connectivity, f.offsets, f.types}, points, cells,
-                model.time());
+  io::write_vtu(dir / name, {f.points, f.connectivity, f.offsets, f.types},
+                selected_fields(points, only), selected_fields(cells, only), model.time());
   return {"solid", name};
 }
 
@@ -172,7 +173,7 @@ solid::SolidModel make_solid(const io::CaseOptions& options, const solid::Damage
 
 SolidRun::SolidRun(const io::CaseOptions& options, const solid::DamageHistory* carried)
     : model_(make_solid(options, carried)), load_(waveform::make_waveform(options.load.waveform)),
-      faces_(options.load.faces) {}
+      faces_(options.load.faces), vtk_fields_(options.output.fields) {}
 
 void SolidRun::advance(double dt) {
   const auto start = std::chrono::steady_clock::now();

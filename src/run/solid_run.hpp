@@ -14,9 +14,10 @@ namespace shockfrac::run {
 double solid_probe(const solid::SolidModel& model, std::string_view field,
                    const std::array<double, 3>& x);
 
-/// Writes fields/solid_NNNN.vtu (displacement, velocity, stress, sigma1, D, eroded).
+/// Writes fields/solid_NNNN.vtu (displacement, velocity, stress, sigma1, D, eroded, sigma_star;
+/// only those in `only` unless it is empty: output.fields).
 WrittenField write_solid_fields(const solid::SolidModel& model, const std::filesystem::path& dir,
-                                int index);
+                                int index, const std::vector<std::string>& only = {});
 
 /// History: kinetic and strain energy, D_avg, max sigma_1 now, eroded count.
 std::vector<std::string> solid_history_columns();
@@ -44,7 +45,7 @@ public:
   }
   std::vector<WrittenField> write_fields(const std::filesystem::path& dir,
                                          int index) const override {
-    return {write_solid_fields(model_, dir, index)};
+    return {write_solid_fields(model_, dir, index, vtk_fields_)};
   }
   void summarize(nlohmann::json& summary) const override;
   double solid_element_steps() const override { return element_steps_; }
@@ -57,6 +58,7 @@ private:
   solid::SolidModel model_;
   waveform::Waveform load_;
   std::string faces_;
+  std::vector<std::string> vtk_fields_; // output.fields
   double element_steps_ = 0, solid_seconds_ = 0;
 };
 
