@@ -44,6 +44,10 @@ run_once validation-shots cases/validation.yaml --set "shots={count: 5}" --set o
 # Mesh convergence of fracture (solid h = 0.06 / 0.03 / 0.015 mm, local and nonlocal damage):
 # about 15 min on 2 cores.
 [ "${SKIP_CONVERGENCE:-0}" = 1 ] || bash scripts/convergence.sh "$bin" "$out/convergence"
+# Soak (issue 19): 20x a fluid case's steps and SW-A4 x 1.5 to 20 us with bounded memory; about
+# 1 h on 2 cores. Its verdict is the script's exit status, given after the report.
+soak_status=0
+[ "${SKIP_SOAK:-0}" = 1 ] || bash scripts/soak.sh "$bin" "$out/soak" || soak_status=$?
 
 for study in cases/studies/*.yaml; do
   name=$(basename "$study" .yaml)
@@ -64,3 +68,5 @@ run_once validation-calibrated cases/validation.yaml --set solid.damage.s="$s_be
 
 
 /usr/bin/python3 scripts/make_report.py "$out" docs
+[ "$soak_status" = 0 ] || echo "== soak FAILED: memory grew or a soak run stopped (see $out/soak)"
+exit "$soak_status"

@@ -40,3 +40,8 @@ add_test(NAME module_arrows_self_test
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_module_arrows.py
                  --self-test)
 set_tests_properties(module_arrows module_arrows_self_test PROPERTIES LABELS unit)
+# The soak's memory check (scripts/soak.sh in make validate) tells a leak from a flat run.
+add_test(NAME memory_growth_self_test
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_memory_growth.py
+                 --self-test)
+set_tests_properties(memory_growth_self_test PROPERTIES LABELS unit)
