@@ -45,7 +45,8 @@ run_once validation-shots cases/validation.yaml --set "shots={count: 5}" --set o
 # about 15 min on 2 cores.
 [ "${SKIP_CONVERGENCE:-0}" = 1 ] || bash scripts/convergence.sh "$bin" "$out/convergence"
 # Soak (issue 19): 20x a fluid case's steps and SW-A4 x 1.5 to 20 us with bounded memory; about
-# 1 h on 2 cores. Its verdict is the script's exit status, given after the report.
+# 10 min on 2 cores (estimated from the validation run, not measured). Its verdict is the
+# script's exit status, given after the report.
 soak_status=0
 [ "${SKIP_SOAK:-0}" = 1 ] || bash scripts/soak.sh "$bin" "$out/soak" || soak_status=$?
 
