@@ -39,7 +39,17 @@ add_test(NAME module_arrows
 add_test(NAME module_arrows_self_test
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_module_arrows.py
                  --self-test)
-set_tests_properties(module_arrows module_arrows_self_test PROPERTIES LABELS unit)
+# The linker's half can fail: coupling's archive linked whole without fluid and solid (as if
+# its arrows were cut) leaves undefined references into them.
+add_test(NAME module_arrows_link_refuses
+         COMMAND ${CMAKE_CXX_COMPILER} $<TARGET_OBJECTS:shockfrac_arrows_coupling> -o
+                 ${CMAKE_CURRENT_BINARY_DIR}/arrows_link_refuses -fopenmp -Wl,--whole-archive
+                 $<TARGET_FILE:shockfrac_coupling> -Wl,--no-whole-archive
+                 $<TARGET_FILE:shockfrac_core> $<TARGET_LINKER_FILE:fmt::fmt>)
+set_tests_properties(module_arrows_link_refuses PROPERTIES
+  PASS_REGULAR_EXPRESSION "undefined reference to `shockfrac::(fluid|solid)::")
+set_tests_properties(module_arrows module_arrows_self_test module_arrows_link_refuses
+                     PROPERTIES LABELS unit)
 # The soak's memory check (scripts/soak.sh in make validate) tells a leak from a flat run.
 add_test(NAME memory_growth_self_test
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_memory_growth.py
