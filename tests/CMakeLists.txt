@@ -29,3 +29,29 @@ foreach(tier unit verification regression)
     endif()
   endforeach()
 endforeach()
+
+# design.md section 2's module arrows: the includes and the module links follow them, and the
+# check itself tells a broken tree from a clean one (the linker's half: CMakeLists.txt).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME module_arrows
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_module_arrows.py
+                 ${PROJECT_SOURCE_DIR})
+add_test(NAME module_arrows_self_test
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_module_arrows.py
+                 --self-test)
+# The linker's half can fail: coupling's archive linked whole without fluid and solid (as if
+# its arrows were cut) leaves undefined references into them.
+add_test(NAME module_arrows_link_refuses
+         COMMAND ${CMAKE_CXX_COMPILER} $<TARGET_OBJECTS:shockfrac_arrows_coupling> -o
+                 ${CMAKE_CURRENT_BINARY_DIR}/arrows_link_refuses -fopenmp -Wl,--whole-archive
+                 $<TARGET_FILE:shockfrac_coupling> -Wl,--no-whole-archive
+                 $<TARGET_FILE:shockfrac_core> $<TARGET_LINKER_FILE:fmt::fmt>)
+set_tests_properties(module_arrows_link_refuses PROPERTIES
+  PASS_REGULAR_EXPRESSION "undefined reference to `shockfrac::(fluid|solid)::")
+set_tests_properties(module_arrows module_arrows_self_test module_arrows_link_refuses
+                     PROPERTIES LABELS unit)
+# The soak's memory check (scripts/soak.sh in make validate) tells a leak from a flat run.
+add_test(NAME memory_growth_self_test
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_memory_growth.py
+                 --self-test)
+set_tests_properties(memory_growth_self_test PROPERTIES LABELS unit)
