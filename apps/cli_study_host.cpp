@@ -1,6 +1,7 @@
 // cli_study_host: the run's argv for `shockfrac run`, plots by scripts/*.py.
 #include "cli_study_host.hpp"
 
+#include "core/interrupt.hpp"
 #include "plot_script.hpp"
 
 namespace shockfrac::app {
@@ -15,6 +16,7 @@ study::StudyHost cli_study_host() {
     return argv;
   };
   host.plot = run_plot_script;
+  host.interrupted = core::pending_interrupt;
   return host;
 }
 

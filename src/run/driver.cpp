@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <new>
@@ -45,6 +46,15 @@ double peak_rss_mb() {
   return usage.ru_maxrss / 1024.0; // ru_maxrss is in KiB on Linux
 }
 
+// A run that never finished (no summary, or one with status interrupted): its folder is replaced
+// without --overwrite (issue 21), as nothing in it is a result.
+bool holds_unfinished_run(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  if (!in) return true;
+  const auto summary = nlohmann::json::parse(in, nullptr, false);
+  return summary.is_object() && summary.value("status", "") == "interrupted";
+}
+
 // Refuses to overwrite a previous run unless asked to: nothing a user produced is lost silently.
 // A folder the file system refuses is an IOError naming it.
 void prepare_output_dir(const fs::path& dir, bool overwrite) {
@@ -52,7 +62,7 @@ void prepare_output_dir(const fs::path& dir, bool overwrite) {
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw InputError(fmt::format("output.dir: '{}' exists and is not a folder", dir.string()));
   if (fs::exists(dir / "summary.json", ec) || fs::exists(dir / "case.resolved.yaml", ec)) {
-    if (!overwrite)
+    if (!overwrite && !holds_unfinished_run(dir))
       throw InputError(fmt::format("output.dir: '{}' already holds a run; choose another folder "
                                    "(--out DIR) or pass --overwrite to replace it",
                                    dir.string()));

@@ -36,7 +36,8 @@ std::vector<EnsembleRow> ensemble_rows(const StudyOptions& options, const StudyR
     for (std::size_t k = 0; k < r.point.values.size(); ++k)
       key.push_back(seed[k] ? std::string() : r.point.values[k].second);
     if (!groups.contains(key)) keys.push_back(key);
-    if (r.status != RunStatus::failed) groups[key].push_back(&r);
+    if (r.status == RunStatus::completed || r.status == RunStatus::skipped)
+      groups[key].push_back(&r);
   }
   std::vector<EnsembleRow> rows;
   for (const auto& key : keys) {

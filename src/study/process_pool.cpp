@@ -1,15 +1,19 @@
-// run_command, run_commands: posix_spawn (output redirected to the log, if any), waitpid.
+// run_command, run_commands: posix_spawn (output redirected to the log, if any), waitpid; the
+// batch polls for an interruption and forwards it to its children.
 #include "study/process_pool.hpp"
 
 #include "core/error.hpp"
 
 #include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstring>
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <map>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
 
 extern char** environ;
@@ -17,7 +21,7 @@ extern char** environ;
 namespace shockfrac::study {
 namespace {
 
-pid_t spawn(const Command& c) {
+pid_t spawn(const Command& c, bool own_group) {
   std::vector<char*> argv;
   for (const auto& a : c.argv) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -41,8 +45,15 @@ pid_t spawn(const Command& c) {
     posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
     posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   }
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  if (own_group) {
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setpgroup(&attributes, 0);
+  }
   pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), envp.data());
+  const int rc = posix_spawn(&pid, argv[0], &actions, &attributes, argv.data(), envp.data());
+  posix_spawnattr_destroy(&attributes);
   posix_spawn_file_actions_destroy(&actions);
   return rc == 0 ? pid : -1;
 }
@@ -55,7 +66,7 @@ int exit_code(int status) {
 } // namespace
 
 int run_command(const Command& command) {
-  const pid_t pid = spawn(command);
+  const pid_t pid = spawn(command, false);
   if (pid < 0) return -127;
   int status = 0;
   while (waitpid(pid, &status, 0) < 0)
@@ -63,13 +74,21 @@ int run_command(const Command& command) {
   return exit_code(status);
 }
 
-void run_commands(const std::vector<Command>& commands, int jobs,
-                  const std::function<void(std::size_t, int)>& done) {
+int run_commands(const std::vector<Command>& commands, int jobs,
+                 const std::function<void(std::size_t, int)>& done,
+                 const InterruptPoll& interrupt) {
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0;
-  while (next < commands.size() || !running.empty()) {
-    while (next < commands.size() && static_cast<int>(running.size()) < std::max(jobs, 1)) {
-      const pid_t pid = spawn(commands[next]);
+  int stop = 0;
+  const auto poll = [&] {
+    if (!stop && interrupt) stop = interrupt();
+    return stop;
+  };
+  bool forwarded = false;
+  while ((next < commands.size() && !poll()) || !running.empty()) {
+    while (next < commands.size() && !poll() &&
+           static_cast<int>(running.size()) < std::max(jobs, 1)) {
+      const pid_t pid = spawn(commands[next], true);
       if (pid < 0)
         done(next, -127);
       else
@@ -77,11 +96,20 @@ void run_commands(const std::vector<Command>& commands, int jobs,
       ++next;
     }
     if (running.empty()) continue;
+    if (poll() && !forwarded) { // once: a second signal would end the children without a summary
+      for (const auto& entry : running) kill(entry.first, stop);
+      forwarded = true;
+    }
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
+    // Polled (not blocking) so that a signal arriving between two checks is seen within 20 ms.
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
     if (pid < 0) {
       if (errno == EINTR) continue;
       throw Error(fmt::format("waitpid failed: {}", std::strerror(errno)));
+    }
+    if (pid == 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      continue;
     }
     auto it = running.find(pid);
     if (it == running.end()) continue;
@@ -89,6 +117,7 @@ void run_commands(const std::vector<Command>& commands, int jobs,
     running.erase(it);
     done(index, exit_code(status));
   }
+  return stop;
 }
 
 } // namespace shockfrac::study

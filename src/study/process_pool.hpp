@@ -1,5 +1,5 @@
 // Runs external commands by argv (no shell): one and wait, or up to `jobs` at a time, each with
-// its output in a log file.
+// its output in a log file; an interruption is forwarded to the running ones (issue 21).
 #pragma once
 
 #include <filesystem>
@@ -19,9 +19,16 @@ struct Command {
 /// start.
 int run_command(const Command& command);
 
-/// Runs every command, at most `jobs` at once; calls `done(index, exit_code)` as each finishes
-/// (exit_code < 0: killed by signal -exit_code, or could not start).
-void run_commands(const std::vector<Command>& commands, int jobs,
-                  const std::function<void(std::size_t, int)>& done);
+/// The signal that asks a batch to stop (SIGINT, SIGTERM), 0 while none has come.
+using InterruptPoll = std::function<int()>;
+
+/// Runs every command, at most `jobs` at once, each in its own process group (a Ctrl-C on the
+/// terminal reaches only this process); calls `done(index, exit_code)` as each finishes
+/// (exit_code < 0: killed by signal -exit_code, or could not start). When `interrupt` reports a
+/// signal, no further command starts, the signal is sent once to every running one and they are
+/// waited for. Returns that signal (0: every command ran); commands never started get no `done`.
+int run_commands(const std::vector<Command>& commands, int jobs,
+                 const std::function<void(std::size_t, int)>& done,
+                 const InterruptPoll& interrupt = {});
 
 } // namespace shockfrac::study

@@ -2,6 +2,7 @@
 #include "study/study.hpp"
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "io/atomic_file.hpp"
 #include "io/case.hpp"
 #include "io/run_inputs.hpp"
@@ -9,6 +10,7 @@
 #include "study/process_pool.hpp"
 
 #include <algorithm>
+#include <csignal>
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
@@ -42,7 +44,32 @@ std::string csv_value(const nlohmann::json& v) {
 }
 
 const char* status_name(RunStatus s) {
-  return s == RunStatus::skipped ? "skipped" : s == RunStatus::completed ? "completed" : "failed";
+  switch (s) {
+  case RunStatus::skipped:
+    return "skipped";
+  case RunStatus::completed:
+    return "completed";
+  case RunStatus::failed:
+    return "failed";
+  case RunStatus::interrupted:
+    return "interrupted";
+  case RunStatus::not_run:
+    return "not run";
+  }
+  return "failed";
+}
+
+// The status column of study.csv: a skipped run is a completed one.
+const char* csv_status(RunStatus s) {
+  return s == RunStatus::skipped ? "completed" : status_name(s);
+}
+
+// A run stopped by SIGINT or SIGTERM: its exit code 130/143, killed by the signal before its
+// handler was in place, or a summary that says so.
+bool was_interrupted(int exit_code, const nlohmann::json& summary) {
+  const bool by_signal = exit_code == 128 + SIGINT || exit_code == 128 + SIGTERM ||
+                         exit_code == -SIGINT || exit_code == -SIGTERM;
+  return by_signal || (summary.is_object() && summary.value("status", "") == "interrupted");
 }
 
 void write_csv(const StudyOptions& options, const StudyReport& report) {
@@ -52,7 +79,7 @@ void write_csv(const StudyOptions& options, const StudyReport& report) {
     for (const auto& c : summary_columns()) out << ',' << c;
     out << ",message\n";
     for (const auto& r : report.runs) {
-      out << r.point.index << ',' << (r.status == RunStatus::failed ? "failed" : "completed");
+      out << r.point.index << ',' << csv_status(r.status);
       for (const auto& [key, value] : r.point.values) out << ',' << csv_cell(value);
       for (const auto& c : summary_columns()) out << ',' << csv_value(summary_value(r.summary, c));
       out << ',' << csv_cell(r.message) << '\n';
@@ -176,6 +203,8 @@ StudyReport run_study(const StudyOptions& options, const StudyHost& host, std::F
         continue;
       }
     }
+    outcome.status = RunStatus::not_run; // until it has run
+    outcome.message = "not run: the study was interrupted first";
     Command c;
     c.argv = host.launch({options.base, point.overrides, point.folder});
     c.log = options.dir / "runs" / fmt::format("{:03d}.log", point.index);
@@ -190,12 +219,17 @@ StudyReport run_study(const StudyOptions& options, const StudyHost& host, std::F
                    std::count_if(report.runs.begin(), report.runs.end(), [](const RunOutcome& r) {
                      return r.status == RunStatus::skipped;
                    })));
-  run_commands(commands, jobs, [&](std::size_t i, int exit_code) {
+  const auto on_done = [&](std::size_t i, int exit_code) {
     RunOutcome& r = report.runs[command_run[i]];
+    r.message.clear();
     const fs::path summary = r.point.folder / "summary.json";
     if (fs::exists(summary)) r.summary = nlohmann::json::parse(read_file(summary), nullptr, false);
     if (exit_code == 0 && r.summary.is_object() && r.summary.value("status", "") == "completed") {
       r.status = RunStatus::completed;
+    } else if (was_interrupted(exit_code, r.summary)) {
+      r.status = RunStatus::interrupted;
+      r.message = fmt::format("interrupted (exit code {}); runs again on resume", exit_code);
+      if (!r.summary.is_object()) r.summary = nullptr;
     } else {
       r.status = RunStatus::failed;
       const std::string error = r.summary.is_object() ? r.summary.value("error", "") : "";
@@ -207,16 +241,36 @@ StudyReport run_study(const StudyOptions& options, const StudyHost& host, std::F
     }
     std::fprintf(log, "study: run %03d %s\n", r.point.index, status_name(r.status));
     std::fflush(log);
-  });
+  };
+  report.signal = run_commands(commands, jobs, on_done, host.interrupted);
   for (const auto& r : report.runs) {
-    if (r.status == RunStatus::completed)
+    switch (r.status) {
+    case RunStatus::completed:
       ++report.completed;
-    else if (r.status == RunStatus::skipped)
+      break;
+    case RunStatus::skipped:
       ++report.skipped;
-    else
+      break;
+    case RunStatus::failed:
       ++report.failed;
+      break;
+    case RunStatus::interrupted:
+      ++report.interrupted;
+      break;
+    case RunStatus::not_run:
+      ++report.not_run;
+      break;
+    }
   }
   write_csv(options, report);
+  if (report.signal) {
+    std::fprintf(log,
+                 "study: interrupted by %s: %d completed, %d skipped (unchanged), %d failed, %d "
+                 "interrupted, %d not run; partial %s\n",
+                 core::signal_name(report.signal), report.completed, report.skipped, report.failed,
+                 report.interrupted, report.not_run, report.csv.c_str());
+    return report;
+  }
   write_plots(options, report, host.plot, log);
   std::fprintf(log, "study: %d completed, %d skipped (unchanged), %d failed; %s\n",
                report.completed, report.skipped, report.failed, report.csv.c_str());

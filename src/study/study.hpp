@@ -28,7 +28,9 @@ struct StudyPoint {
 /// The product (or zip) of the varied lists, in order; the first key varies slowest.
 std::vector<StudyPoint> study_points(const StudyOptions& options);
 
-enum class RunStatus { skipped, completed, failed };
+/// interrupted: stopped by a signal (its summary says so, or none); not_run: never started
+/// because the study was interrupted first. Both run again when the study is resumed.
+enum class RunStatus { skipped, completed, failed, interrupted, not_run };
 
 struct RunOutcome {
   StudyPoint point;
@@ -40,7 +42,8 @@ struct RunOutcome {
 struct StudyReport {
   std::vector<RunOutcome> runs;
   std::filesystem::path csv;
-  int completed = 0, skipped = 0, failed = 0;
+  int completed = 0, skipped = 0, failed = 0, interrupted = 0, not_run = 0;
+  int signal = 0; // SIGINT or SIGTERM that stopped the study, 0 when it ran to its end
 };
 
 /// The summary scalars study.csv lists after the varied keys (JSON key paths).
@@ -48,7 +51,9 @@ const std::vector<std::string>& summary_columns();
 
 /// Runs (or skips, when its summary exists and its resolved case is unchanged) every point as the
 /// process `host.launch` names, writes study.csv and the plots (`host.plot`); a failing run is
-/// reported, the others go on. Progress lines go to `log`.
+/// reported, the others go on. When `host.interrupted` reports a signal, the running points get
+/// it, no other starts, and the partial study.csv is written (no plots). Progress lines go to
+/// `log`.
 StudyReport run_study(const StudyOptions& options, const StudyHost& host, std::FILE* log);
 
 /// The value at a dotted key path of a summary ("stress.sigma_max.value"), null if absent.

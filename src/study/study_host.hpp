@@ -1,6 +1,6 @@
 // What a study needs from the program that drives it (design.md 6: apps/ provides it): the
-// command line of one run and a way to draw a plot. The library knows neither its CLI nor where
-// the plotting scripts are.
+// command line of one run, a way to draw a plot and whether the user asked it to stop. The library
+// knows neither its CLI nor where the plotting scripts are.
 #pragma once
 
 #include <filesystem>
@@ -26,9 +26,13 @@ using RunLauncher = std::function<std::vector<std::string>(const RunRequest& req
 using PlotRunner =
     std::function<bool(const std::string& script, const std::vector<std::string>& arguments)>;
 
+/// The SIGINT or SIGTERM the program received, 0 while none (empty: never interrupted).
+using InterruptSource = std::function<int()>;
+
 struct StudyHost {
   RunLauncher launch;
   PlotRunner plot;
+  InterruptSource interrupted;
 };
 
 } // namespace shockfrac::study
