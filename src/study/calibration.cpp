@@ -1,54 +1,20 @@
-// calibrate: scan, bracket, bisect (or compass search); every batch of runs is a zipped study.
+// calibrate: scan, bracket, bisect (or compass search) for one target; the two-target
+// calibration in two_target.cpp. Every batch of runs is a zipped study (calibration_runs.hpp).
 #include "study/calibration.hpp"
 
 #include "core/error.hpp"
-#include "io/atomic_file.hpp"
-#include "study/study.hpp"
+#include "study/calibration_output.hpp"
+#include "study/calibration_runs.hpp"
+#include "study/compass_search.hpp"
+#include "study/two_target.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
-#include <ostream>
 
 namespace shockfrac::study {
 namespace {
-
-struct Pair {
-  double s, alpha;
-};
-
-// Runs every pair (one zipped study in dir/<stage>) and returns the predicted locations.
-std::vector<CalibrationSample> evaluate(const CalibrationOptions& o, const std::vector<Pair>& pairs,
-                                        const std::string& stage, const StudyHost& host,
-                                        std::FILE* log) {
-  StudyOptions study;
-  study.name = "calibration " + stage;
-  study.base = o.base;
-  study.set = o.set;
-  study.zip = true;
-  study.jobs = o.jobs;
-  std::string folder = stage;
-  for (char& c : folder)
-    if (c == ' ') c = '_';
-  study.dir = o.dir / folder;
-  Variation s{"solid.damage.s", {}}, alpha{"solid.damage.alpha", {}};
-  for (const auto& p : pairs) {
-    s.values.push_back(fmt::format("{:.17g}", p.s));
-    alpha.values.push_back(fmt::format("{:.17g}", p.alpha));
-  }
-  study.vary = {s, alpha};
-  const StudyReport report = run_study(study, host, log);
-  std::vector<CalibrationSample> samples;
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    CalibrationSample sample{pairs[i].s, pairs[i].alpha, std::nullopt, stage};
-    const auto x = summary_value(report.runs[i].summary, "fracture.location_x");
-    if (report.runs[i].status != RunStatus::failed && x.is_number())
-      sample.location = x.get<double>();
-    samples.push_back(sample);
-  }
-  return samples;
-}
 
 double log_mid(double a, double b) {
   return std::sqrt(a * b);
@@ -58,67 +24,25 @@ double miss(const CalibrationSample& c, double target) {
   return c.location ? std::abs(*c.location - target) : std::numeric_limits<double>::infinity();
 }
 
-} // namespace
-
-std::vector<CalibrationSample> compass_search(const CalibrationOptions& o,
-                                              const CalibrationSample& start,
-                                              const BatchEvaluator& evaluate) {
-  std::vector<CalibrationSample> tried;
-  CalibrationSample best = start;
-  double ds = o.s_points > 1 ? 0.5 * (o.s_max - o.s_min) / (o.s_points - 1) : 0.0;
-  double dlog = 0.5 * std::log(o.alpha_max / o.alpha_min) / (o.alpha_points - 1);
-  for (int it = 1; it <= o.iterations && miss(best, o.target) > 1e-6; ++it) {
-    std::vector<std::pair<double, double>> pairs;
-    auto add = [&](double s, double alpha) {
-      s = std::clamp(s, o.s_min, o.s_max);
-      alpha = std::clamp(alpha, o.alpha_min, o.alpha_max);
-      if (s == best.s && alpha == best.alpha) return;
-      for (const auto& p : pairs)
-        if (p.first == s && p.second == alpha) return;
-      pairs.emplace_back(s, alpha);
-    };
-    if (ds > 0) {
-      add(best.s - ds, best.alpha);
-      add(best.s + ds, best.alpha);
-    }
-    add(best.s, best.alpha * std::exp(-dlog));
-    add(best.s, best.alpha * std::exp(dlog));
-    if (pairs.empty()) break;
-    const auto batch = evaluate(pairs, fmt::format("search {}", it));
-    tried.insert(tried.end(), batch.begin(), batch.end());
-    const CalibrationSample* step = nullptr;
-    for (const auto& c : batch)
-      if (miss(c, o.target) < miss(step ? *step : best, o.target)) step = &c;
-    if (step) {
-      best = *step;
-    } else {
-      ds *= 0.5;
-      dlog *= 0.5;
-    }
-  }
-  return tried;
-}
-
-CalibrationResult calibrate(const CalibrationOptions& o, const StudyHost& host, std::FILE* log) {
+void check_ranges(const CalibrationOptions& o) {
   if (o.s_points < 1 || o.alpha_points < 2)
     throw InputError("calibrate: need at least 1 s value and 2 alpha values");
   if (!(o.s_min > 0 && o.s_max >= o.s_min))
     throw InputError("calibrate: expected 0 < s_min <= s_max");
   if (!(o.alpha_min > 0 && o.alpha_max > o.alpha_min))
     throw InputError("calibrate: expected 0 < alpha_min < alpha_max");
-  CalibrationResult result;
-  std::vector<Pair> scan;
-  for (int i = 0; i < o.s_points; ++i) {
-    const double s =
-        o.s_points == 1 ? o.s_min : o.s_min + (o.s_max - o.s_min) * i / (o.s_points - 1);
-    for (int j = 0; j < o.alpha_points; ++j)
-      scan.push_back(
-          {s, o.alpha_min * std::pow(o.alpha_max / o.alpha_min, double(j) / (o.alpha_points - 1))});
-  }
-  auto scanned = evaluate(o, scan, "scan", host, log);
-  result.samples = scanned;
+  if (o.target_shots < 0)
+    throw InputError(
+        fmt::format("--shots: expected a number of shots >= 1, got {}", o.target_shots));
+  if (o.target_shots == 0 && o.length_points > 0)
+    throw InputError("--length: l is searched by the two-target calibration only; expected "
+                     "--shots N with it");
+}
 
-  // Brackets: consecutive alpha values at one s with fractured runs on both sides of the target.
+// The ridge location(s, alpha) = target: per s, bisection in log alpha from the scan's first
+// bracket (from low alpha). Sets result.bracketed and result.ridge.
+void bisect_ridges(const CalibrationOptions& o, const std::vector<CalibrationSample>& scanned,
+                   CalibrationRuns& runs, CalibrationResult& result) {
   struct Bracket {
     double s, lo, hi; // alpha
     double f_lo;      // location(lo) - target
@@ -139,11 +63,10 @@ CalibrationResult calibrate(const CalibrationOptions& o, const StudyHost& host, 
   result.bracketed = !brackets.empty();
   std::vector<CalibrationSample> latest(brackets.size());
   for (int it = 1; it <= o.iterations && !brackets.empty(); ++it) {
-    std::vector<Pair> mids;
-    for (const auto& b : brackets) mids.push_back({b.s, log_mid(b.lo, b.hi)});
-    auto refined = evaluate(o, mids, fmt::format("refine {}", it), host, log);
+    std::vector<CalibrationParameters> mids;
+    for (const auto& b : brackets) mids.push_back({b.s, log_mid(b.lo, b.hi), 0.0});
+    const auto refined = runs.run(mids, fmt::format("refine {}", it));
     for (std::size_t k = 0; k < brackets.size(); ++k) {
-      result.samples.push_back(refined[k]);
       auto& b = brackets[k];
       if (!refined[k].location) { // no fracture at the midpoint: damage too slow, move up
         b.lo = mids[k].alpha;
@@ -161,58 +84,72 @@ CalibrationResult calibrate(const CalibrationOptions& o, const StudyHost& host, 
   }
   for (const auto& r : latest)
     if (r.location) result.ridge.push_back(r);
+}
+
+SearchBox search_box(const CalibrationOptions& o) {
+  SearchBox box;
+  box.s_min = o.s_min, box.s_max = o.s_max;
+  box.s_step = o.s_points > 1 ? 0.5 * (o.s_max - o.s_min) / (o.s_points - 1) : 0.0;
+  box.alpha_min = o.alpha_min, box.alpha_max = o.alpha_max;
+  box.log_alpha_step = 0.5 * std::log(o.alpha_max / o.alpha_min) / (o.alpha_points - 1);
+  return box;
+}
+
+} // namespace
+
+std::vector<CalibrationSample> compass_search(const CalibrationOptions& o,
+                                              const CalibrationSample& start,
+                                              const BatchEvaluator& evaluate) {
+  return compass_descent(
+      search_box(o), start, [&](const CalibrationSample& c) { return miss(c, o.target); }, 1e-6,
+      o.iterations,
+      [&](const std::vector<CalibrationParameters>& batch, const std::string& stage) {
+        std::vector<std::pair<double, double>> pairs;
+        for (const auto& p : batch) pairs.emplace_back(p.s, p.alpha);
+        return evaluate(pairs, stage);
+      });
+}
+
+CalibrationResult calibrate(const CalibrationOptions& o, const StudyHost& host, std::FILE* log) {
+  check_ranges(o);
+  if (o.target_shots > 0) return calibrate_two_targets(o, host, log);
+  CalibrationRuns runs({o.base, o.set, o.dir, o.jobs, 0, false}, host, log);
+  CalibrationResult result;
+  std::vector<CalibrationParameters> scan;
+  for (int i = 0; i < o.s_points; ++i) {
+    const double s =
+        o.s_points == 1 ? o.s_min : o.s_min + (o.s_max - o.s_min) * i / (o.s_points - 1);
+    for (int j = 0; j < o.alpha_points; ++j)
+      scan.push_back(
+          {s, o.alpha_min * std::pow(o.alpha_max / o.alpha_min, double(j) / (o.alpha_points - 1)),
+           0.0});
+  }
+  const auto scanned = runs.run(scan, "scan");
+  bisect_ridges(o, scanned, runs, result);
 
   auto closest = [&] {
-    const CalibrationSample* c = &result.samples.front();
-    for (const auto& x : result.samples)
-      if (miss(x, o.target) < miss(*c, o.target)) c = &x;
-    return *c;
+    const auto& all = runs.samples();
+    return *std::min_element(all.begin(), all.end(), [&](const auto& a, const auto& b) {
+      return miss(a, o.target) < miss(b, o.target);
+    });
   };
   if (!result.bracketed && closest().location) {
-    const auto batch = [&](const std::vector<std::pair<double, double>>& pairs,
-                           const std::string& stage) {
-      std::vector<Pair> ps;
-      for (const auto& [s, alpha] : pairs) ps.push_back({s, alpha});
-      return evaluate(o, ps, stage, host, log);
-    };
-    const auto searched = compass_search(o, closest(), batch);
-    result.samples.insert(result.samples.end(), searched.begin(), searched.end());
+    const auto searched = compass_descent(
+        search_box(o), closest(), [&](const CalibrationSample& c) { return miss(c, o.target); },
+        1e-6, o.iterations,
+        [&](const std::vector<CalibrationParameters>& batch, const std::string& stage) {
+          return runs.run(batch, stage);
+        });
     result.searched = !searched.empty();
   }
-
-  double best = std::numeric_limits<double>::max();
-  for (const auto& s : result.samples)
-    if (s.location && std::abs(*s.location - o.target) < best) {
-      best = std::abs(*s.location - o.target);
-      result.best = s;
-      result.residual = *s.location - o.target;
-    }
+  result.samples = runs.samples();
+  result.reused = runs.reused();
+  result.best = closest();
   if (!result.best.location)
     throw Error(fmt::format(
         "calibrate: no run of the scan fractured; widen the ranges (runs in {})", o.dir.string()));
-
-  result.csv = o.dir / "calibration.csv";
-  io::write_atomically(result.csv, [&](std::ostream& out) {
-    out << "stage,s,alpha,location_x,residual\n";
-    for (const auto& s : result.samples)
-      out << s.stage << ',' << fmt::format("{:.10g},{:.10g}", s.s, s.alpha) << ','
-          << (s.location ? fmt::format("{:.10g},{:.10g}", *s.location, *s.location - o.target)
-                         : ",")
-          << '\n';
-  });
-  result.map_png = o.dir / "calibration_map.png";
-  const std::vector<std::string> arguments{result.csv.string(),
-                                           "--target",
-                                           fmt::format("{}", o.target),
-                                           "--best",
-                                           fmt::format("{}", result.best.s),
-                                           fmt::format("{}", result.best.alpha),
-                                           "--out",
-                                           result.map_png.string()};
-  if (!host.plot("plot_calibration.py", arguments)) {
-    std::fprintf(log, "calibrate: the map could not be drawn\n");
-    result.map_png.clear();
-  }
+  result.residual = *result.best.location - o.target;
+  write_calibration_outputs(o, result, host, log);
   return result;
 }
 
