@@ -93,7 +93,7 @@ def frame(ax, rows):
     ax.set_ylim(min(al) / ratio, max(al) * ratio)
 
 
-def main():
+def arguments(argv=None):
     p = argparse.ArgumentParser(description=__doc__)
     p.add_argument("csv")
     p.add_argument("--target", type=float, required=True, help="target location, m")
@@ -102,9 +102,11 @@ def main():
     p.add_argument("--shots", type=int, help="target shots to fracture (two-target calibration)")
     p.add_argument("--best", type=float, nargs=2, metavar=("S", "ALPHA"))
     p.add_argument("--out", required=True)
-    a = p.parse_args()
-    with open(a.csv, newline="") as f:
-        rows = list(csv.DictReader(f))
+    return p.parse_args(argv)
+
+
+def draw(rows, a):
+    """The figure: per scanned l a row of panels (shots to fracture when --shots, location)."""
     two = a.shots is not None and rows and "first_shot" in rows[0]
     lengths = sorted({value(r, "length") or 0.0 for r in rows if r["stage"] == "scan"} or {0.0})
 
@@ -118,8 +120,8 @@ def main():
     for i, l in enumerate(lengths):
         sub = [r for r in rows if nearest(r) == l]
         panels = [shots_panel, location_panel] if two else [location_panel]
-        for ax, draw in zip(axes[i], panels):
-            draw(ax, sub, a)
+        for ax, panel in zip(axes[i], panels):
+            panel(ax, sub, a)
             if a.best:
                 ax.plot([a.best[0]], [a.best[1]], "r*", ms=14, label="best")
             ax.set_yscale("log")
@@ -132,7 +134,14 @@ def main():
     title = f"Tuler-Butcher calibration against x = {a.target * 1e3:.2f} mm"
     fig.suptitle(title + (f" after {a.shots} shots" if two else ""), fontsize=11)
     fig.tight_layout()
-    fig.savefig(a.out, dpi=110)
+    return fig
+
+
+def main():
+    a = arguments()
+    with open(a.csv, newline="") as f:
+        rows = list(csv.DictReader(f))
+    draw(rows, a).savefig(a.out, dpi=110)
 
 
 if __name__ == "__main__":
