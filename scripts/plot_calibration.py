@@ -62,7 +62,7 @@ def shots_panel(ax, rows, a):
     none = [r for r in rows if not r["first_shot"]]
     if frac:
         n = [int(value(r, "first_shot")) for r in frac]
-        top = max(n + [a.shots])
+        top = max(n + [a.shots, getattr(a, "top_shot", 1)])
         norm = mcolors.BoundaryNorm([k + 0.5 for k in range(top + 1)], 256)  # one colour a shot
         sc = ax.scatter([value(r, "s") for r in frac], [value(r, "alpha") for r in frac], c=n,
                         cmap="plasma_r", norm=norm, s=90, edgecolors="k", linewidths=0.4)
@@ -101,6 +101,7 @@ def arguments(argv=None):
                    help="half width of the experiment's band (or the location tolerance), m")
     p.add_argument("--shots", type=int, help="target shots to fracture (two-target calibration)")
     p.add_argument("--best", type=float, nargs=2, metavar=("S", "ALPHA"))
+    p.add_argument("--best-length", type=float, help="l of the best set, m (when l is searched)")
     p.add_argument("--out", required=True)
     return p.parse_args(argv)
 
@@ -114,6 +115,8 @@ def draw(rows, a):
         l = value(r, "length") or 0.0
         return min(lengths, key=lambda x: abs(math.log(x / l)) if x > 0 and l > 0 else abs(x - l))
 
+    a.top_shot = max([int(value(r, "first_shot")) for r in rows if r.get("first_shot")] or [1])
+    best_row = nearest({"length": str(a.best_length)}) if a.best_length else None
     ncols = 2 if two else 1
     fig, axes = plt.subplots(len(lengths), ncols, figsize=(6.4 * ncols, 4.6 * len(lengths)),
                              squeeze=False)
@@ -122,7 +125,7 @@ def draw(rows, a):
         panels = [shots_panel, location_panel] if two else [location_panel]
         for ax, panel in zip(axes[i], panels):
             panel(ax, sub, a)
-            if a.best:
+            if a.best and best_row in (None, l):
                 ax.plot([a.best[0]], [a.best[1]], "r*", ms=14, label="best")
             ax.set_yscale("log")
             frame(ax, rows)

@@ -59,6 +59,8 @@ void write_calibration_outputs(const CalibrationOptions& o, CalibrationResult& r
                                      fmt::format("{}", result.best.alpha),
                                      "--out",
                                      result.map_png.string()};
+  if (result.length_searched)
+    arguments.insert(arguments.end(), {"--best-length", fmt::format("{}", result.best.length)});
   if (o.target_shots > 0)
     arguments.insert(arguments.end(), {"--shots", fmt::format("{}", o.target_shots), "--band",
                                        fmt::format("{}", o.location_tolerance)});
