@@ -30,6 +30,13 @@ output: {every: 0 us}
   return root / "case.yaml";
 }
 
+// Without the plotting scripts (python is slow to start; test_plot_units.cpp draws the map).
+test::ChildOptions no_plots() {
+  test::ChildOptions o;
+  o.env = {{"SHOCKFRAC_SCRIPTS", "/nonexistent"}};
+  return o;
+}
+
 } // namespace
 
 TEST(CalibrateCli, TwoTargetsPrintBothResiduals) {
@@ -39,7 +46,8 @@ TEST(CalibrateCli, TwoTargetsPrintBothResiduals) {
   const auto r =
       test::run_program({"calibrate", c.string(), "--target", "2.5mm", "--shots", "3",
                          "--max-shots", "4", "--s", "2.5,3.5,2", "--alpha", "2.5e-6,1e-5,2",
-                         "--iterations", "0", "--jobs", "2", "--out", (root / "out").string()});
+                         "--iterations", "0", "--jobs", "2", "--out", (root / "out").string()},
+                        no_plots());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, HasSubstr("against x = 2.5 mm after 3 shots (4 sets run"));
   EXPECT_THAT(r.out, HasSubstr("best: s = 3.5, alpha = 2.5e-06"));
@@ -47,6 +55,7 @@ TEST(CalibrateCli, TwoTargetsPrintBothResiduals) {
   EXPECT_THAT(r.out, HasSubstr("shots to fracture: 3, residual +0 shots"));
   EXPECT_THAT(r.out, HasSubstr("a single shot does not fracture"));
   EXPECT_TRUE(fs::exists(root / "out/calibration.csv"));
+  EXPECT_THAT(r.out, HasSubstr("map: (none)"));
 }
 
 TEST(CalibrateCli, BadTwoTargetOptionsAreRefused) {

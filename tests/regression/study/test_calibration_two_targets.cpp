@@ -1,13 +1,14 @@
 // Two-target calibration (physics.md 6.7) on a tiny solid-only cylinder (4 x 4 mm, h = 0.1 mm,
 // 3 us shots): a synthetic experiment at s = 3, alpha = 5e-6 fractures first in shot 3; the
 // calibration over a coarse scan finds a set that fractures in shot 3 near the same place and
-// not in one shot, writes the map, and a second invocation reuses every run.
+// not in one shot, writes the table for the map, and a second invocation reuses every run.
 #include "io/case.hpp"
 #include "run/driver.hpp"
 #include "study/calibration.hpp"
 #include "support/study_host.hpp"
 #include "support/temp_dir.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fmt/format.h>
 #include <fstream>
@@ -77,8 +78,15 @@ output: {every: 0 us}
   o.iterations = 2;
   o.dir = root / "out";
   o.jobs = 2;
+  // The map's arguments are recorded (test_plot_units.cpp draws one): python is slow to start.
+  auto host = test::study_host();
+  std::vector<std::string> map_arguments;
+  host.plot = [&](const std::string&, const std::vector<std::string>& arguments) {
+    map_arguments = arguments;
+    return true;
+  };
   std::FILE* log = std::fopen((root / "log.txt").c_str(), "w");
-  const auto r = study::calibrate(o, test::study_host(), log);
+  const auto r = study::calibrate(o, host, log);
   std::fclose(log);
 
   EXPECT_FALSE(r.length_searched); // a local case: no l
@@ -100,13 +108,15 @@ output: {every: 0 us}
   int rows = -1;
   for (std::string line; std::getline(csv, line);) ++rows;
   EXPECT_EQ(rows, static_cast<int>(r.samples.size()));
-  EXPECT_TRUE(fs::exists(r.map_png));
+  const auto shots = std::find(map_arguments.begin(), map_arguments.end(), "--shots");
+  ASSERT_NE(shots, map_arguments.end());
+  EXPECT_EQ(*(shots + 1), "3");
   const auto first = count_batches(root / "log.txt");
   EXPECT_EQ(first.completed, static_cast<int>(r.samples.size()));
 
   // Resumed: every run is reused, none completed anew.
   std::FILE* again = std::fopen((root / "log2.txt").c_str(), "w");
-  const auto r2 = study::calibrate(o, test::study_host(), again);
+  const auto r2 = study::calibrate(o, host, again);
   std::fclose(again);
   EXPECT_EQ(r2.best.s, r.best.s);
   EXPECT_EQ(r2.best.alpha, r.best.alpha);
