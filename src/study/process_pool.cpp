@@ -10,7 +10,10 @@
 #include <cstring>
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <fstream>
 #include <map>
+#include <optional>
+#include <set>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <thread>
@@ -58,6 +61,17 @@ pid_t spawn(const Command& c, bool own_group) {
   return rc == 0 ? pid : -1;
 }
 
+// Whether `pid` has a handler for `signal` now (Linux: the SigCgt mask of /proc/PID/status);
+// empty when that cannot be read. A run's handler is reset by the first signal it receives
+// (core/interrupt.hpp), so a clear bit means: not installed yet, or the signal already came.
+std::optional<bool> catches(pid_t pid, int signal) {
+  std::ifstream status(fmt::format("/proc/{}/status", pid));
+  for (std::string line; std::getline(status, line);)
+    if (line.starts_with("SigCgt:"))
+      return (std::stoull(line.substr(7), nullptr, 16) >> (signal - 1) & 1u) != 0;
+  return std::nullopt;
+}
+
 // The exit code of a waitpid status: the code, or -signal.
 int exit_code(int status) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
@@ -84,7 +98,11 @@ int run_commands(const std::vector<Command>& commands, int jobs,
     if (!stop && interrupt) stop = interrupt();
     return stop;
   };
-  bool forwarded = false;
+  // Each running command gets the signal once, when it catches it: one that received it already
+  // (a scheduler signals every process of a job) must not get a second, which would end it before
+  // its summary. One that still does not catch it 30 s after the stop gets it anyway.
+  std::set<pid_t> forwarded;
+  std::chrono::steady_clock::time_point stopped_at;
   while ((next < commands.size() && !poll()) || !running.empty()) {
     while (next < commands.size() && !poll() &&
            static_cast<int>(running.size()) < std::max(jobs, 1)) {
@@ -96,9 +114,18 @@ int run_commands(const std::vector<Command>& commands, int jobs,
       ++next;
     }
     if (running.empty()) continue;
-    if (poll() && !forwarded) { // once: a second signal would end the children without a summary
-      for (const auto& entry : running) kill(entry.first, stop);
-      forwarded = true;
+    if (poll()) {
+      const auto now = std::chrono::steady_clock::now();
+      if (stopped_at == std::chrono::steady_clock::time_point{}) stopped_at = now;
+      for (const auto& entry : running) {
+        const pid_t pid = entry.first;
+        if (forwarded.contains(pid)) continue;
+        const auto handler = catches(pid, stop);
+        if (!handler || *handler || now - stopped_at > std::chrono::seconds(30)) {
+          kill(pid, stop);
+          forwarded.insert(pid);
+        }
+      }
     }
     int status = 0;
     // Polled (not blocking) so that a signal arriving between two checks is seen within 20 ms.

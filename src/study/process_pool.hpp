@@ -25,8 +25,9 @@ using InterruptPoll = std::function<int()>;
 /// Runs every command, at most `jobs` at once, each in its own process group (a Ctrl-C on the
 /// terminal reaches only this process); calls `done(index, exit_code)` as each finishes
 /// (exit_code < 0: killed by signal -exit_code, or could not start). When `interrupt` reports a
-/// signal, no further command starts, the signal is sent once to every running one and they are
-/// waited for. Returns that signal (0: every command ran); commands never started get no `done`.
+/// signal, no further command starts, the signal is sent once to every running one that has not
+/// received it already, and they are waited for. Returns that signal (0: every command ran);
+/// commands never started get no `done`.
 int run_commands(const std::vector<Command>& commands, int jobs,
                  const std::function<void(std::size_t, int)>& done,
                  const InterruptPoll& interrupt = {});

@@ -8,6 +8,7 @@
 #include <csignal>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -87,6 +88,33 @@ TEST(StudyInterrupt, SigintStopsTheRunningPointAndTheStudyResumes) {
 
 TEST(StudyInterrupt, SigtermStopsTheRunningPointAndTheStudyResumes) {
   interrupt_and_resume(SIGTERM, "study_sigterm");
+}
+
+// A scheduler at its time limit signals every process of the job: the run that got SIGTERM
+// itself must not get a second one from the study (that would end it without its summary).
+TEST(StudyInterrupt, ARunSignalledDirectlyIsNotSignalledTwice) {
+  const fs::path root = test::scratch_dir("study_scheduler");
+  fs::remove_all(root);
+  const fs::path study = write_study(root);
+  const fs::path out = root / "out";
+  const std::string folder = (out / "runs/001").string();
+  test::ChildOptions o;
+  o.signal = SIGTERM;
+  o.ready = [&] {
+    if (!fs::exists(out / "runs/001/case.resolved.yaml")) return false;
+    for (const auto& p : fs::directory_iterator("/proc")) { // the run's own process first
+      std::ifstream cmdline(p.path() / "cmdline");
+      std::string text((std::istreambuf_iterator<char>(cmdline)), {});
+      if (text.find(folder) != std::string::npos && text.find("run") != std::string::npos)
+        kill(std::stoi(p.path().filename().string()), SIGTERM);
+    }
+    return true;
+  };
+  const auto r = test::run_program({"study", study.string(), "--out", out.string()}, o);
+  EXPECT_EQ(r.exit_code, 143) << r.err;
+  ASSERT_TRUE(fs::exists(out / "runs/001/summary.json")) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(out / "runs/001/summary.json"))["status"],
+            "interrupted");
 }
 
 TEST(StudyInterrupt, OutChoosesTheFolder) {
