@@ -96,8 +96,13 @@ TEST(StudyInterrupt, ARunSignalledDirectlyIsNotSignalledTwice) {
   const fs::path root = test::scratch_dir("study_scheduler");
   fs::remove_all(root);
   const fs::path study = write_study(root);
+  // The middle run on 40,000 cells: it needs longer to finish its step and write its summary
+  // than the study takes to pass a signal on.
+  std::ofstream(study) << "name: scheduler\nbase: base.yaml\njobs: 1\nzip: true\nvary:\n"
+                          "  time.end: [0.05 us, 200 us, 0.05 us]\n"
+                          "  fluid.grid.h: [0.005 mm, 0.00005 mm, 0.005 mm]\n";
   const fs::path out = root / "out";
-  const std::string folder = (out / "runs/001").string();
+  const std::string folder = (out / "runs/001").string() + '\0'; // an argument of its own
   test::ChildOptions o;
   o.signal = SIGTERM;
   o.ready = [&] {
