@@ -6,7 +6,7 @@ packages=(
   build-essential cmake ninja-build pkg-config clang-format
   libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libspdlog-dev
-  libgmsh-dev
+  libgmsh-dev libhdf5-dev
   python3 python3-numpy python3-matplotlib python3-yaml
 )
 

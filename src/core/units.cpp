@@ -44,6 +44,7 @@ constexpr std::array base_symbols{
     Symbol{"bar", {1e5, 1.0, dim::pressure}}, Symbol{"J", {1.0, 1.0, dim::energy}},
     Symbol{"N", {1.0, 1.0, {1, 1, -2}}},      Symbol{"Hz", {1.0, 1.0, dim::frequency}},
     Symbol{"W", {1.0, 1.0, {2, 1, -3}}},      Symbol{"l", {1.0, 1e3, {3, 0, 0}}},
+    Symbol{"min", {60.0, 1.0, dim::time}},    Symbol{"h", {3600.0, 1.0, dim::time}},
 };
 
 struct Prefix {

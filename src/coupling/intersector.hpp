@@ -6,6 +6,7 @@
 // the topology changes or the surface moved more than a fraction of a cell since the last one.
 #pragma once
 
+#include "core/state_archive.hpp"
 #include "coupling/moving_surface.hpp"
 
 #include <cstddef>
@@ -94,6 +95,10 @@ public:
   /// a centre): borrowed from the adjacent edge on the same ray, or (unmatched) the face midpoint.
   std::size_t borrowed() const { return borrowed_; }
   std::size_t unmatched() const { return unmatched_; }
+
+  /// Checkpoint (physics.md 6.6): flags, crossings, swept cells and the last search's positions.
+  void save_state(core::StateArchive& archive, const std::string& prefix) const;
+  void restore_state(const core::StateArchive& archive, const std::string& prefix);
 
 private:
   struct EdgeHits {

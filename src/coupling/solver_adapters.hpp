@@ -36,6 +36,9 @@ public:
   /// Face-stages where the cavitation cut-off acted (physics.md 6.3): the wall star pressure held
   /// at p_min, or a second-order W_mid below p_min replaced by W*.
   std::size_t star_clips() const { return star_clips_; }
+  /// Checkpoint (physics.md 6.6): the two counters.
+  void save_state(core::StateArchive& archive, const std::string& prefix) const;
+  void restore_state(const core::StateArchive& archive, const std::string& prefix);
 
 private:
   const Intersector& x_;

@@ -52,6 +52,11 @@ public:
   /// Gauge pressures at the solid's Gauss points at the current fluid time.
   const std::vector<double>& loads() const { return p_now_; }
 
+  /// Checkpoint (physics.md 6.6): the lagged loads, previous velocities and step sizes, the
+  /// intersector and the flux counters (the fluid and the solid save themselves).
+  void save_state(core::StateArchive& archive, const std::string& prefix) const;
+  void restore_state(const core::StateArchive& archive, const std::string& prefix);
+
 private:
   void transfer_loads(const Surface& motion, std::span<const double> v);
 

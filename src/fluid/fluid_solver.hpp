@@ -3,6 +3,7 @@
 // and the views VTK output needs.
 #pragma once
 
+#include "core/state_archive.hpp"
 #include "fluid/cavitation.hpp"
 #include "fluid/fields.hpp"
 #include "fluid/fluid_options.hpp"
@@ -89,6 +90,12 @@ public:
   std::span<const std::uint8_t> active() const { return active_; }
   /// Faces between an active interior cell and an inactive interior neighbour.
   std::vector<InterfaceFace> interface_faces() const;
+
+  /// Checkpoint (physics.md 6.6): conserved and Runge-Kutta arrays, the operator's primitives,
+  /// active flags, time and cavitation tally, under `prefix`. Restoring needs a solver built
+  /// from the same options; the next step then continues bit for bit.
+  void save_state(core::StateArchive& archive, const std::string& prefix) const;
+  void restore_state(const core::StateArchive& archive, const std::string& prefix);
 
 private:
   void check_state(std::size_t bad, double t_stage) const;

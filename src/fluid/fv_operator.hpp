@@ -7,6 +7,7 @@
 // The cavitation cut-off (physics.md 6.3) clips every new stage state on the way.
 #pragma once
 
+#include "core/state_archive.hpp"
 #include "fluid/boundary.hpp"
 #include "fluid/fields.hpp"
 #include "fluid/fluid_options.hpp"
@@ -78,6 +79,9 @@ public:
   const StageClip& last_clip() const { return clip_; }
   /// Whether stage updates look for a clipped cell to report in StageClip::first_cell.
   void find_first_clip(bool on) { find_first_ = on; }
+  /// Checkpoint (physics.md 6.6): both primitive buffers, which one is current, the clip search.
+  void save_state(core::StateArchive& archive, const std::string& prefix) const;
+  void restore_state(const core::StateArchive& archive, const std::string& prefix);
 
 private:
   struct Workspace {

@@ -439,6 +439,19 @@ ProbeOptions read_probe(MapReader m, int n_dims) {
   return p;
 }
 
+CheckpointOptions read_checkpoint(MapReader m) {
+  CheckpointOptions c;
+  c.every = m.quantity("every", dim::time, c.every);
+  c.wall = m.quantity("wall", dim::time, c.wall);
+  if (c.every < 0.0)
+    m.fail("every", "expected a non-negative interval of simulated time (0 = no periodic "
+                    "checkpoints)");
+  if (c.wall < 0.0)
+    m.fail("wall", "expected a non-negative wall-clock interval such as 30 min (0 = none)");
+  m.refuse_unknown_keys();
+  return c;
+}
+
 OutputOptions read_output(MapReader m, const std::string& name, int n_dims) {
   OutputOptions o;
   o.dir = m.text("dir", "out/" + name);
@@ -453,6 +466,7 @@ OutputOptions read_output(MapReader m, const std::string& name, int n_dims) {
     for (std::size_t j = 0; j < i; ++j)
       if (o.probes[i].name == o.probes[j].name)
         m.fail("probes", fmt::format("two probes are named '{}'", o.probes[i].name));
+  o.checkpoint = read_checkpoint(m.map("checkpoint"));
   m.refuse_unknown_keys();
   return o;
 }

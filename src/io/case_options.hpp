@@ -30,12 +30,20 @@ struct ProbeOptions {
   std::vector<double> at; // s
 };
 
+/// Checkpoints (physics.md 6.6): every `every` of simulated time (0: none) and every `wall` of
+/// wall-clock time (0: none), and always on SIGTERM or SIGINT.
+struct CheckpointOptions {
+  double every = 0.0;   // s of simulated time
+  double wall = 1800.0; // s of wall-clock time
+};
+
 struct OutputOptions {
   std::string dir;            // default: out/<name>
   double every = 0.5e-6;      // s between field snapshots; 0 = none
   std::vector<double> at;     // s, extra snapshot times
   double history_every = 0.0; // s between history rows; 0 = every step
   std::vector<ProbeOptions> probes;
+  CheckpointOptions checkpoint{};
 };
 
 enum class LoadType { none, surface_pressure };

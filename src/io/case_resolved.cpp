@@ -160,6 +160,8 @@ YAML::Node output_node(const OutputOptions& o) {
     if (!p.at.empty()) probe["at"] = list(p.at, dim::time);
     n["probes"].push_back(probe);
   }
+  n["checkpoint"]["every"] = with_unit(o.checkpoint.every, dim::time);
+  n["checkpoint"]["wall"] = with_unit(o.checkpoint.wall, dim::time);
   return n;
 }
 

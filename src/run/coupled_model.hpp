@@ -31,6 +31,8 @@ public:
   std::vector<WrittenField> write_fields(const std::filesystem::path& dir,
                                          int index) const override;
   void summarize(nlohmann::json& summary) const override;
+  void save_state(core::StateArchive& archive) const override;
+  void restore_state(const core::StateArchive& archive) override;
   double fluid_cell_stages() const override { return cell_stages_; }
   double solid_element_steps() const override { return element_steps_; }
   TimeShares time_shares() const override;

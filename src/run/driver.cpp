@@ -8,6 +8,7 @@
 #include "io/run_inputs.hpp"
 #include "io/vtk.hpp"
 #include "run/case_warnings.hpp"
+#include "run/checkpoints.hpp"
 #include "run/memory_preflight.hpp"
 #include "run/output_schedule.hpp"
 #include "run/probe_recorder.hpp"
@@ -56,8 +57,8 @@ void prepare_output_dir(const fs::path& dir, bool overwrite) {
       throw InputError(fmt::format("output.dir: '{}' already holds a run; choose another folder "
                                    "(--out DIR) or pass --overwrite to replace it",
                                    dir.string()));
-    for (const char* old :
-         {"summary.json", "history.csv", "case.resolved.yaml", "log.txt", "fields", "probes"})
+    for (const char* old : {"summary.json", "history.csv", "case.resolved.yaml", "log.txt",
+                            "fields", "probes", "checkpoint"})
       if (fs::remove_all(dir / old, ec); ec)
         throw IOError(fmt::format("cannot remove '{}' of the previous run: {}",
                                   (dir / old).string(), ec.message()));
@@ -66,11 +67,11 @@ void prepare_output_dir(const fs::path& dir, bool overwrite) {
   io::create_folder(dir / "probes");
 }
 
-std::shared_ptr<spdlog::logger> make_logger(const fs::path& dir, bool echo) {
+std::shared_ptr<spdlog::logger> make_logger(const fs::path& dir, bool echo, bool append) {
   std::vector<spdlog::sink_ptr> sinks;
   try {
     sinks.push_back(
-        std::make_shared<spdlog::sinks::basic_file_sink_mt>((dir / "log.txt").string(), true));
+        std::make_shared<spdlog::sinks::basic_file_sink_mt>((dir / "log.txt").string(), !append));
   } catch (const spdlog::spdlog_ex& e) {
     throw IOError(
         fmt::format("cannot open '{}' for writing: {}", (dir / "log.txt").string(), e.what()));
@@ -92,6 +93,9 @@ public:
     columns_.insert(columns_.end(), model_columns.begin(), model_columns.end());
   }
   void set_shot(int shot) { shot_ = shot; }
+  /// Checkpoint (physics.md 6.6): the rows so far.
+  const std::vector<double>& values() const { return rows_; }
+  void restore(std::vector<double> rows) { rows_ = std::move(rows); }
   void add(double t, double dt, const std::vector<double>& values) {
     if (shots_) rows_.push_back(shot_);
     rows_.push_back(t);
@@ -123,7 +127,17 @@ struct RunOutputs {
   fs::path dir;
   std::shared_ptr<spdlog::logger> log;
   double output_seconds = 0;
+  std::unique_ptr<Checkpoints> checkpoints;
 };
+
+/// A checkpoint to continue from (physics.md 6.6): its state and the shot it was written in.
+struct Resume {
+  core::StateArchive archive;
+  int shot = 1;
+};
+
+/// Adds the state of the loops around a shot (the shot sequence's) to a checkpoint.
+using SaveOuter = std::function<void(core::StateArchive&)>;
 
 struct ShotOutcome {
   bool completed = true;
@@ -134,18 +148,25 @@ struct ShotOutcome {
 
 /// The time loop of one shot (the whole run when there is one): steps `model` to time.end with
 /// its snapshots into `fields`, its probes into `probes` and its rows into `history`.
+/// `resume`: continue from a checkpoint written in this shot (the model restored already).
 ShotOutcome run_shot(const io::CaseOptions& options, PhysicsModel& model, const RunControl& control,
                      RunOutputs& out, const fs::path& fields, const fs::path& probe_dir,
-                     History& history, const std::string& label) {
+                     History& history, const std::string& label, int shot_number,
+                     const core::StateArchive* resume, const SaveOuter& save_outer) {
   const double end = options.time.end;
   OutputSchedule snapshots(options.output.every, options.output.at, end, true);
   OutputSchedule history_schedule(options.output.history_every, {}, end, true);
   std::vector<ProbeRecorder> probes;
   for (const auto& p : options.output.probes) probes.emplace_back(p, end);
   std::map<std::string, io::PvdCollection> collections;
+  nlohmann::json snapshot_list = nlohmann::json::array(); // [collection, time, file] (checkpoint)
   int snapshot_index = 0;
   ShotOutcome shot;
   double last_dt = 0;
+  auto add_to_collection = [&](const std::string& collection, double t, const std::string& file) {
+    collections.try_emplace(collection, fields / (collection + ".pvd")).first->second.add(t, file);
+    snapshot_list.push_back({collection, t, file});
+  };
 
   auto write_tables = [&] {
     history.write(out.dir / "history.csv");
@@ -157,21 +178,60 @@ ShotOutcome run_shot(const io::CaseOptions& options, PhysicsModel& model, const 
     if (options.output.history_every <= 0 || history_schedule.due(model.time()))
       history.add(model.time(), last_dt, model.history_values());
     if (snapshots.due(model.time())) {
-      for (const auto& written : model.write_fields(fields, snapshot_index)) {
-        auto it =
-            collections.try_emplace(written.collection, fields / (written.collection + ".pvd"))
-                .first;
-        it->second.add(model.time(), written.file);
-      }
+      for (const auto& written : model.write_fields(fields, snapshot_index))
+        add_to_collection(written.collection, model.time(), written.file);
       ++snapshot_index;
       write_tables();
     }
     out.output_seconds += seconds_since(start);
   };
 
+  // Checkpoint (physics.md 6.6): at a step boundary, after the outputs due at that time.
+  auto save_loop = [&](core::StateArchive& a) {
+    a.put_text("run.shot_loop", nlohmann::json{{"snapshot_index", snapshot_index},
+                                               {"snapshots", snapshot_list},
+                                               {"steps", shot.steps}}
+                                    .dump());
+    a.put_value("run.last_dt", last_dt);
+    a.put_value("run.output_seconds", out.output_seconds);
+    a.put("run.history", history.values());
+    for (const auto& p : probes) a.put("run.probe." + p.name(), p.values());
+  };
+  auto checkpoint = [&](const char* why) {
+    core::StateArchive a;
+    a.put_value("run.shot", shot_number);
+    model.save_state(a);
+    save_loop(a);
+    if (save_outer) save_outer(a);
+    const fs::path manifest = out.checkpoints->write(a, model.time(), shot.steps, shot_number);
+    out.log->info("checkpoint {} at t = {} s, step {} ({})", manifest.filename().string(),
+                  model.time(), shot.steps, why);
+  };
+  if (resume) {
+    const auto loop = nlohmann::json::parse(resume->text("run.shot_loop"));
+    snapshot_index = loop.at("snapshot_index").get<int>();
+    shot.steps = loop.at("steps").get<long>();
+    for (const auto& e : loop.at("snapshots"))
+      add_to_collection(e.at(0).get<std::string>(), e.at(1).get<double>(),
+                        e.at(2).get<std::string>());
+    resume->get_value("run.last_dt", last_dt);
+    resume->get_value("run.output_seconds", out.output_seconds);
+    std::vector<double> rows;
+    resume->get("run.history", rows);
+    history.restore(std::move(rows));
+    for (auto& p : probes) {
+      std::vector<double> probe_rows;
+      resume->get("run.probe." + p.name(), probe_rows);
+      p.restore(std::move(probe_rows), model.time());
+    }
+    snapshots.skip_through(model.time());
+    history_schedule.skip_through(model.time());
+    out.checkpoints->resume_after(model.time());
+  }
+
   core::Progress progress(end, control.progress, stderr, label);
   try {
-    do_outputs();
+    if (!resume) do_outputs();
     while (model.time() < end * (1 - schedule_tolerance)) {
       const double t = model.time();
       double dt = model.stable_dt();
@@ -198,8 +258,12 @@ ShotOutcome run_shot(const io::CaseOptions& options, PhysicsModel& model, const 
       ++shot.steps;
       do_outputs();
       progress.update(model.time(), shot.steps);
-      if (const int signal = core::pending_interrupt())
-        throw Interrupted(fmt::format("{} received", core::signal_name(signal)), signal);
+      const int signal = core::pending_interrupt();
+      if (signal)
+        checkpoint(core::signal_name(signal));
+      else if (out.checkpoints->due(model.time()))
+        checkpoint("output.checkpoint");
+      if (signal) throw Interrupted(fmt::format("{} received", core::signal_name(signal)), signal);
     }
   } catch (const NumericalError& e) {
     shot.completed = false;
@@ -222,13 +286,28 @@ ShotOutcome run_shot(const io::CaseOptions& options, PhysicsModel& model, const 
   return shot;
 }
 
-RunOutputs open_outputs(const io::CaseOptions& options, const RunControl& control) {
+/// The run folder, its log and case files; `restart`: the checkpoint a restart continues from
+/// (the folder is kept, the log appended to).
+RunOutputs open_outputs(const io::CaseOptions& options, const RunControl& control,
+                        const LoadedCheckpoint* restart = nullptr) {
   refuse_impossible_case(options); // before anything is written
   RunOutputs out;
   out.start = run_start();
   out.dir = control.out_dir.empty() ? fs::path(options.output.dir) : control.out_dir;
-  prepare_output_dir(out.dir, control.overwrite);
-  out.log = make_logger(out.dir, control.echo_log);
+  if (restart) {
+    io::create_folder(out.dir / "fields");
+    io::create_folder(out.dir / "probes");
+  } else {
+    prepare_output_dir(out.dir, control.overwrite);
+  }
+  out.log = make_logger(out.dir, control.echo_log, restart != nullptr);
+  if (restart)
+    out.log->info("restart from {} (t = {} s, step {}, shot {})", restart->manifest_path.string(),
+                  restart->manifest.value("time", 0.0), restart->manifest.value("step", 0L),
+                  restart->manifest.value("shot", 1));
+  out.checkpoints = std::make_unique<Checkpoints>(options.output.checkpoint, out.dir,
+                                                  checkpoint_case_hash(options),
+                                                  restart ? restart->index + 1 : 0);
   io::copy_run_inputs(options, out.dir); // traces and meshes, so the resolved case runs again
   io::write_text_atomically(out.dir / "case.resolved.yaml",
                             io::resolved_case_yaml(io::with_run_inputs(options)));
@@ -319,35 +398,79 @@ nlohmann::json shot_entry(int shot, const ShotOutcome& outcome, const nlohmann::
 
 /// A sequence of identical shots (physics.md 6.4): each a fresh model (new incident wave, solid
 /// at rest) that inherits the damage and the erosion of the one before.
-RunResult run_shots(const io::CaseOptions& options, const RunControl& control) {
+/// `restart`: continue from this checkpoint (written in shot restart->shot).
+RunResult run_shots(const io::CaseOptions& options, const RunControl& control,
+                    const LoadedCheckpoint* restart) {
   const auto wall_start = Clock::now();
   RunResult result;
-  RunOutputs out = open_outputs(options, control);
+  RunOutputs out = open_outputs(options, control, restart);
   result.dir = out.dir;
   const int count = options.shots.count;
-  std::unique_ptr<PhysicsModel> model = make_model(options);
   std::optional<solid::DamageHistory> carried;
-  History history(model->history_columns(), true);
   nlohmann::json shots = nlohmann::json::array(), first_fracture;
   std::vector<double> d_avg, eroded;
   long steps = 0;
   TimeShares shares;
   double cell_stages = 0, element_steps = 0;
   std::optional<int> first_shot;
+  int first = 1;
+  if (restart) { // the sequence's state before the shot the checkpoint was written in
+    const core::StateArchive& a = restart->archive;
+    first = a.value<int>("run.shot");
+    const auto seq = nlohmann::json::parse(a.text("run.sequence"));
+    shots = seq.at("shots");
+    first_fracture = seq.at("first_fracture");
+    d_avg = seq.at("D_avg").get<std::vector<double>>();
+    eroded = seq.at("eroded").get<std::vector<double>>();
+    steps = seq.at("steps").get<long>();
+    if (!seq.at("first_shot").is_null()) first_shot = seq.at("first_shot").get<int>();
+    a.get_value("run.shares", shares);
+    a.get_value("run.cell_stages", cell_stages);
+    a.get_value("run.element_steps", element_steps);
+    if (a.value<std::uint8_t>("run.carried.present")) {
+      carried.emplace();
+      a.get("run.carried.D", carried->D);
+      a.get("run.carried.removed", carried->removed);
+    }
+  }
+  std::unique_ptr<PhysicsModel> model = make_model(options, carried ? &*carried : nullptr);
+  History history(model->history_columns(), true);
+  auto save_sequence = [&](core::StateArchive& a) {
+    a.put_text(
+        "run.sequence",
+        nlohmann::json{{"shots", shots},
+                       {"first_fracture", first_fracture},
+                       {"D_avg", d_avg},
+                       {"eroded", eroded},
+                       {"steps", steps},
+                       {"first_shot", first_shot ? nlohmann::json(*first_shot) : nlohmann::json()}}
+            .dump());
+    a.put_value("run.shares", shares);
+    a.put_value("run.cell_stages", cell_stages);
+    a.put_value("run.element_steps", element_steps);
+    a.put_value<std::uint8_t>("run.carried.present", carried.has_value());
+    if (carried) {
+      a.put("run.carried.D", carried->D);
+      a.put("run.carried.removed", carried->removed);
+    }
+  };
   result.completed = true;
-  for (int k = 1; k <= count; ++k) {
-    if (k > 1) {
+  for (int k = first; k <= count; ++k) {
+    const bool resumed = restart && k == first;
+    if (k > first) {
       model.reset(); // one shot's memory at a time
       model = make_model(options, &*carried);
     }
-    out.log->info("shot {} of {}", k, count);
+    if (resumed) model->restore_state(restart->archive);
+    out.log->info("shot {} of {}{}", k, count, resumed ? " (continued)" : "");
     history.set_shot(k);
     const std::string tag = fmt::format("shot_{:02d}", k);
     fs::create_directories(out.dir / "fields" / tag);
     fs::create_directories(out.dir / "probes" / tag);
     const ShotOutcome shot =
         run_shot(options, *model, control, out, out.dir / "fields" / tag, out.dir / "probes" / tag,
-                 history, fmt::format("shot {}/{}", k, count));
+                 history, fmt::format("shot {}/{}", k, count), k,
+                 resumed ? &restart->archive : nullptr, save_sequence);
     steps += shot.steps;
     shares += model->time_shares();
     cell_stages += model->fluid_cell_stages(), element_steps += model->solid_element_steps();
@@ -390,17 +513,18 @@ RunResult run_shots(const io::CaseOptions& options, const RunControl& control) {
   return result;
 }
 
-} // namespace
-
-RunResult run_model(const io::CaseOptions& options, PhysicsModel& model,
-                    const RunControl& control) {
+/// One shot, from the start or (`restart`) from a checkpoint restored into `model`.
+RunResult run_single(const io::CaseOptions& options, PhysicsModel& model, const RunControl& control,
+                     const LoadedCheckpoint* restart) {
   const auto wall_start = Clock::now();
   RunResult result;
-  RunOutputs out = open_outputs(options, control);
+  RunOutputs out = open_outputs(options, control, restart);
   result.dir = out.dir;
   History history(model.history_columns(), false);
+  if (restart) model.restore_state(restart->archive);
   const ShotOutcome shot =
-      run_shot(options, model, control, out, out.dir / "fields", out.dir / "probes", history, "");
+      run_shot(options, model, control, out, out.dir / "fields", out.dir / "probes", history, "", 1,
+               restart ? &restart->archive : nullptr, nullptr);
   result.completed = shot.completed;
   result.signal = shot.signal;
   result.message = shot.message;
@@ -409,13 +533,25 @@ RunResult run_model(const io::CaseOptions& options, PhysicsModel& model,
   return result;
 }
 
+} // namespace
+
+RunResult run_model(const io::CaseOptions& options, PhysicsModel& model,
+                    const RunControl& control) {
+  return run_single(options, model, control, nullptr);
+}
+
 RunResult run_case(const io::CaseOptions& options, const RunControl& control) {
   // Issue 19: refuse before any large allocation a case the memory cannot hold.
   const MemoryEstimate need = estimate_memory(options);
   if (!control.force) refuse_if_too_large(need, available_memory());
   RunControl with_estimate = control;
   with_estimate.memory_estimate = need.total();
-  if (options.shots.count > 1) return run_shots(options, with_estimate);
+  std::optional<LoadedCheckpoint> restart;
+  if (control.restart)
+    restart = load_latest_checkpoint(control.out_dir, checkpoint_case_hash(options),
+                                     omp_get_max_threads());
+  const LoadedCheckpoint* from = restart ? &*restart : nullptr;
+  if (options.shots.count > 1) return run_shots(options, with_estimate, from);
   std::unique_ptr<PhysicsModel> model;
   try {
     model = make_model(options);
@@ -424,7 +560,7 @@ RunResult run_case(const io::CaseOptions& options, const RunControl& control) {
                                   "mesh); {}",
                                   memory_line(need)));
   }
-  return run_model(options, *model, with_estimate);
+  return run_single(options, *model, with_estimate, from);
 }
 
 } // namespace shockfrac::run

@@ -20,6 +20,9 @@ struct RunControl {
   bool echo_log = true;       // log lines also on stderr
   bool force = false;         // run even when the memory preflight says the case does not fit
   double memory_estimate = 0; // bytes, the preflight's peak estimate (summary.json), 0: none
+  /// Continue the run in out_dir from its latest checkpoint (physics.md 6.6; shockfrac run
+  /// --restart): the outputs end equal to those of the run never interrupted.
+  bool restart = false;
 };
 
 struct RunResult {
@@ -39,7 +42,8 @@ std::unique_ptr<PhysicsModel> make_model(const io::CaseOptions& options,
 /// folder; a NumericalError during the run ends it with completed = false and the outputs kept.
 RunResult run_model(const io::CaseOptions& options, PhysicsModel& model, const RunControl& control);
 
-/// make_model + run_model.
+/// make_model + run_model (with control.restart: restored from out_dir's latest checkpoint;
+/// InputError for a foreign checkpoint, IOError for a damaged one, naming the file).
 RunResult run_case(const io::CaseOptions& options, const RunControl& control);
 
 } // namespace shockfrac::run

@@ -47,6 +47,8 @@ public:
     return {write_fluid_fields(solver_, dir, index)};
   }
   void summarize(nlohmann::json& summary) const override;
+  void save_state(core::StateArchive& archive) const override;
+  void restore_state(const core::StateArchive& archive) override;
   double fluid_cell_stages() const override { return cell_stages_; }
   TimeShares time_shares() const override { return {fluid_seconds_, 0, 0, 0}; }
   std::vector<Notice> take_notices() override { return std::exchange(notices_, {}); }

@@ -14,6 +14,8 @@ public:
   double next_after(double t) const;
   /// True (once per time) when t has reached the next pending time.
   bool due(double t);
+  /// Marks every time up to t as done, as due(t) does (a restart at t, physics.md 6.6).
+  void skip_through(double t) { (void)due(t); }
   const std::vector<double>& times() const { return times_; }
 
 private:

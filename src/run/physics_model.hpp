@@ -2,6 +2,8 @@
 // sample it, write its fields, summarise it. Adapters in src/run/*_model.cpp implement it.
 #pragma once
 
+#include "core/error.hpp"
+#include "core/state_archive.hpp"
 #include "solid/solid_model.hpp"
 
 #include <array>
@@ -69,6 +71,15 @@ public:
   virtual std::optional<solid::DamageHistory> damage_history() const { return std::nullopt; }
   /// The notices raised since the last call (the driver logs them after every step).
   virtual std::vector<Notice> take_notices() { return {}; }
+
+  /// Checkpoint (physics.md 6.6): everything that evolves, so that a model built from the same
+  /// case and restored continues bit for bit (run/model_state.cpp).
+  virtual void save_state(core::StateArchive&) const {
+    throw InputError("output.checkpoint: this model cannot be checkpointed");
+  }
+  virtual void restore_state(const core::StateArchive&) {
+    throw InputError("--restart: this model cannot be restored from a checkpoint");
+  }
 };
 
 } // namespace shockfrac::run

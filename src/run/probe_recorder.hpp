@@ -27,6 +27,12 @@ public:
   void write(const std::filesystem::path& probes_dir) const;
   const std::vector<std::array<double, 3>>& points() const { return points_; }
   std::size_t rows() const { return rows_.size() / columns(); }
+  /// Checkpoint (physics.md 6.6): the rows so far; restoring at time t skips the samples up to t.
+  const std::vector<double>& values() const { return rows_; }
+  void restore(std::vector<double> rows, double t) {
+    rows_ = std::move(rows);
+    schedule_.skip_through(t);
+  }
 
 private:
   std::size_t columns() const { return 4 + options_.fields.size(); }

@@ -47,6 +47,8 @@ public:
     return {write_solid_fields(model_, dir, index)};
   }
   void summarize(nlohmann::json& summary) const override;
+  void save_state(core::StateArchive& archive) const override;
+  void restore_state(const core::StateArchive& archive) override;
   double solid_element_steps() const override { return element_steps_; }
   TimeShares time_shares() const override { return {0, solid_seconds_, 0, 0}; }
   std::optional<solid::DamageHistory> damage_history() const override {

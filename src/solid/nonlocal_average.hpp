@@ -3,6 +3,7 @@
 // elements f within l of e, with W = w(|x_e - x_f|) V_f and w(r) = (1 - r^2/l^2)^2.
 #pragma once
 
+#include "core/state_archive.hpp"
 #include "solid/mesh.hpp"
 
 #include <array>
@@ -60,6 +61,10 @@ public:
   double weight_sum(std::size_t e) const { return total_[e]; } // m^3 (the kernel's volume)
   /// The live neighbours of e and their weights W(e, f) (m^3), in list order.
   std::vector<std::pair<std::uint32_t, double>> list(std::size_t e) const;
+
+  /// Checkpoint (physics.md 6.6): the pruned lists and the bin maxima (solid_state.cpp).
+  void save_state(core::StateArchive& archive, const std::string& prefix) const;
+  void restore_state(const core::StateArchive& archive, const std::string& prefix);
 
 private:
   std::vector<std::uint64_t> start_;

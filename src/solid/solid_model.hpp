@@ -2,6 +2,7 @@
 // central-difference stepping, symmetry, wetted-surface pressure loads, damage and erosion.
 #pragma once
 
+#include "core/state_archive.hpp"
 #include "solid/material.hpp"
 #include "solid/mesh.hpp"
 #include "solid/point_locator.hpp"
@@ -158,6 +159,13 @@ public:
   /// a step or for another mesh.
   DamageHistory damage_history() const;
   void inherit_damage(const DamageHistory& history);
+
+  /// Checkpoint (physics.md 6.6): everything that evolves (nodal fields, per-thread internal
+  /// forces, element states, masses after erosion, wetted surface and loads, nonlocal window,
+  /// energy ledger, peaks, erosion events) under `prefix`. Restoring needs a model built from
+  /// the same options (and carried damage) and the same thread count.
+  void save_state(core::StateArchive& archive, const std::string& prefix) const;
+  void restore_state(const core::StateArchive& archive, const std::string& prefix);
 
   struct Impl; // implementation detail (solid_model_impl.hpp)
 

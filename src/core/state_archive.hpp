@@ -1,0 +1,121 @@
+// A checkpoint's content in memory (physics.md 6.6): named arrays that every evolving part of a
+// run saves and restores bit for bit. io/checkpoint_file writes it as HDF5; the physics modules
+// only fill and read it (they never touch a file).
+#pragma once
+
+#include "core/error.hpp"
+
+#include <cstdint>
+#include <cstring>
+#include <map>
+#include <optional>
+#include <span>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace shockfrac::core {
+
+/// FNV-1a 64-bit digest of bytes, continued from `h` (the checkpoint's checksum).
+inline std::uint64_t fnv1a_64(std::span<const std::uint8_t> bytes,
+                              std::uint64_t h = 14695981039346656037ull) {
+  for (const std::uint8_t c : bytes) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+class StateArchive {
+public:
+  /// An entry's bytes; `real`: they are doubles (written as such, readable by any HDF5 tool).
+  struct Entry {
+    std::vector<std::uint8_t> bytes;
+    bool real = false;
+  };
+
+  /// Any trivially copyable elements (structs are stored as their bytes: the same build and
+  /// machine read them back).
+  template <class T>
+  void put(const std::string& name, std::span<const T> values) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    Entry& e = entries_[name];
+    e.bytes.resize(values.size_bytes());
+    if (!values.empty()) std::memcpy(e.bytes.data(), values.data(), values.size_bytes());
+    e.real = std::is_same_v<T, double>;
+  }
+  template <class T, class A>
+  void put(const std::string& name, const std::vector<T, A>& values) {
+    put(name, std::span<const T>(values.data(), values.size()));
+  }
+  template <class T>
+  void put_value(const std::string& name, const T& value) {
+    put(name, std::span<const T>(&value, 1));
+  }
+  void put_text(const std::string& name, const std::string& text) {
+    put(name, std::span<const char>(text.data(), text.size()));
+  }
+  template <class T>
+  void put_optional(const std::string& name, const std::optional<T>& value) {
+    put_value<std::uint8_t>(name + ".present", value.has_value());
+    if (value) put_value(name, *value);
+  }
+  void put_entry(const std::string& name, Entry entry) { entries_[name] = std::move(entry); }
+
+  /// Replaces `out` with the entry's elements. InputError when it is missing or of another size.
+  template <class T, class A>
+  void get(const std::string& name, std::vector<T, A>& out) const {
+    static_assert(std::is_trivially_copyable_v<T>);
+    const Entry& e = entry(name);
+    if (e.bytes.size() % sizeof(T) != 0)
+      throw InputError("checkpoint entry '" + name + "' has " + std::to_string(e.bytes.size()) +
+                       " bytes, not a whole number of elements of " + std::to_string(sizeof(T)));
+    out.resize(e.bytes.size() / sizeof(T));
+    if (!out.empty()) std::memcpy(out.data(), e.bytes.data(), e.bytes.size());
+  }
+  template <class T>
+  T value(const std::string& name) const {
+    std::vector<T> v;
+    get(name, v);
+    if (v.size() != 1)
+      throw InputError("checkpoint entry '" + name + "' holds " + std::to_string(v.size()) +
+                       " values, expected one");
+    return v[0];
+  }
+  template <class T>
+  void get_value(const std::string& name, T& out) const {
+    out = value<T>(name);
+  }
+  std::string text(const std::string& name) const {
+    const Entry& e = entry(name);
+    return std::string(e.bytes.begin(), e.bytes.end());
+  }
+  template <class T>
+  void get_optional(const std::string& name, std::optional<T>& out) const {
+    out.reset();
+    if (value<std::uint8_t>(name + ".present")) out = value<T>(name);
+  }
+
+  bool contains(const std::string& name) const { return entries_.count(name) > 0; }
+  const Entry& entry(const std::string& name) const {
+    const auto it = entries_.find(name);
+    if (it == entries_.end())
+      throw InputError("checkpoint entry '" + name + "' is missing (written by another version?)");
+    return it->second;
+  }
+  const std::map<std::string, Entry>& entries() const { return entries_; }
+
+  /// FNV-1a over every entry's name, size and bytes in name order (the manifest's checksum).
+  std::uint64_t digest() const {
+    std::uint64_t h = 14695981039346656037ull;
+    for (const auto& [name, e] : entries_) {
+      h = fnv1a_64({reinterpret_cast<const std::uint8_t*>(name.data()), name.size()}, h);
+      const std::uint64_t n = e.bytes.size();
+      h = fnv1a_64({reinterpret_cast<const std::uint8_t*>(&n), sizeof n}, h);
+      h = fnv1a_64(e.bytes, h);
+    }
+    return h;
+  }
+
+private:
+  std::map<std::string, Entry> entries_;
+};
+
+} // namespace shockfrac::core

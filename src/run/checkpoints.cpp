@@ -1,0 +1,181 @@
+// Checkpoint scheduling, files and checks (physics.md 6.6).
+#include "run/checkpoints.hpp"
+
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/case.hpp"
+#include "io/checkpoint_file.hpp"
+#include "io/run_inputs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <fstream>
+#include <iterator>
+#include <omp.h>
+#include <regex>
+
+namespace shockfrac::run {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string hex(std::uint64_t h) {
+  return fmt::format("fnv1a64:{:016x}", h);
+}
+
+fs::path manifest_path(const fs::path& dir, int index) {
+  return dir / fmt::format("checkpoint_{:04d}.json", index);
+}
+
+/// The per-process file of checkpoint `index` (rank 0 until the code runs on several ranks).
+std::string state_file_name(int index, int rank) {
+  return fmt::format("checkpoint_{:04d}.rank{:04d}.h5", index, rank);
+}
+
+/// FNV-1a of a whole file, with its size; IOError naming it when it cannot be read.
+std::pair<std::uint64_t, std::uintmax_t> file_digest(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IOError(fmt::format("cannot read the checkpoint file '{}'", path.string()));
+  std::uint64_t h = 14695981039346656037ull;
+  std::uintmax_t size = 0;
+  std::vector<char> buffer(1 << 20);
+  while (in) {
+    in.read(buffer.data(), std::streamsize(buffer.size()));
+    const auto n = std::size_t(in.gcount());
+    h = core::fnv1a_64({reinterpret_cast<const std::uint8_t*>(buffer.data()), n}, h);
+    size += n;
+  }
+  return {h, size};
+}
+
+/// Checkpoint numbers that have a manifest in `dir`, ascending.
+std::vector<int> manifests(const fs::path& dir) {
+  std::vector<int> found;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return found;
+  static const std::regex name(R"(checkpoint_(\d{4,})\.json)");
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    std::smatch m;
+    const std::string file = e.path().filename().string();
+    if (std::regex_match(file, m, name)) found.push_back(std::stoi(m[1]));
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+} // namespace
+
+std::string checkpoint_case_hash(const io::CaseOptions& options) {
+  io::CaseOptions c = io::with_run_inputs(options);
+  c.time.end = 1.0;
+  c.output = io::OutputOptions{};
+  c.output.dir = "";
+  const std::string text = io::resolved_case_yaml(c);
+  return hex(core::fnv1a_64({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()}));
+}
+
+Checkpoints::Checkpoints(const io::CheckpointOptions& options, fs::path run_dir,
+                         std::string case_hash, int next_index)
+    : options_(options), dir_(std::move(run_dir) / "checkpoint"), case_hash_(std::move(case_hash)),
+      next_index_(next_index), next_time_(options.every),
+      last_write_(std::chrono::steady_clock::now()) {}
+
+bool Checkpoints::due(double t) const {
+  if (options_.every > 0 && t + 1e-9 * next_time_ >= next_time_) return true;
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - last_write_).count();
+  return options_.wall > 0 && wall >= options_.wall;
+}
+
+void Checkpoints::resume_after(double t) {
+  if (options_.every > 0) next_time_ = options_.every * (std::floor(t / options_.every + 1e-9) + 1);
+}
+
+fs::path Checkpoints::write(const core::StateArchive& archive, double t, long step, int shot) {
+  io::create_folder(dir_);
+  const int index = next_index_++;
+  const fs::path file = dir_ / state_file_name(index, 0);
+  io::write_state_file(file, archive);
+  const auto [file_hash, bytes] = file_digest(file);
+  const nlohmann::json manifest = {{"format", "shockfrac checkpoint"},
+                                   {"format_version", checkpoint_format_version},
+                                   {"shockfrac_version", SHOCKFRAC_VERSION},
+                                   {"case_hash", case_hash_},
+                                   {"index", index},
+                                   {"time", t},
+                                   {"step", step},
+                                   {"shot", shot},
+                                   {"threads", omp_get_max_threads()},
+                                   {"ranks", 1},
+                                   {"files",
+                                    {{{"rank", 0},
+                                      {"file", file.filename().string()},
+                                      {"bytes", bytes},
+                                      {"file_checksum", hex(file_hash)},
+                                      {"data_checksum", hex(archive.digest())}}}}};
+  const fs::path path = manifest_path(dir_, index);
+  io::write_text_atomically(path, manifest.dump(2) + "\n"); // last: the checkpoint is complete
+  for (const int old : manifests(dir_))
+    if (old < index - 1) {
+      std::error_code ec;
+      fs::remove(manifest_path(dir_, old), ec);
+      fs::remove(dir_ / state_file_name(old, 0), ec);
+    }
+  last_write_ = std::chrono::steady_clock::now();
+  resume_after(t);
+  return path;
+}
+
+LoadedCheckpoint load_latest_checkpoint(const fs::path& run_dir, const std::string& case_hash,
+                                        int threads) {
+  const fs::path dir = run_dir / "checkpoint";
+  const std::vector<int> found = manifests(dir);
+  if (found.empty())
+    throw InputError(fmt::format("--restart: '{}' holds no complete checkpoint (no {})",
+                                 run_dir.string(), (dir / "checkpoint_NNNN.json").string()));
+  LoadedCheckpoint c;
+  c.index = found.back();
+  c.manifest_path = manifest_path(dir, c.index);
+  const std::string where = c.manifest_path.string();
+  {
+    std::ifstream in(c.manifest_path);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    c.manifest = nlohmann::json::parse(text, nullptr, false);
+  }
+  if (c.manifest.is_discarded() || !c.manifest.is_object() || !c.manifest.contains("files"))
+    throw IOError(
+        fmt::format("checkpoint manifest '{}' is damaged (not the JSON shockfrac writes)", where));
+  const auto& m = c.manifest;
+  if (m.value("format_version", -1) != checkpoint_format_version)
+    throw InputError(fmt::format("checkpoint '{}' has format version {}; this shockfrac reads "
+                                 "version {}",
+                                 where, m.value("format_version", -1), checkpoint_format_version));
+  if (m.value("case_hash", "") != case_hash)
+    throw InputError(fmt::format("checkpoint '{}' belongs to another case (case hash {}, this "
+                                 "case {}); a restart may change only time.end and output.*",
+                                 where, m.value("case_hash", ""), case_hash));
+  if (m.value("threads", -1) != threads)
+    throw InputError(fmt::format("checkpoint '{}' was written with {} threads, this run has {}: "
+                                 "set OMP_NUM_THREADS={} (a bit-for-bit restart needs the same "
+                                 "thread count)",
+                                 where, m.value("threads", -1), threads, m.value("threads", -1)));
+  const auto& entry = m["files"].at(0);
+  c.file = dir / entry.value("file", "");
+  const auto [file_hash, bytes] = file_digest(c.file);
+  if (bytes != entry.value("bytes", std::uintmax_t(0)))
+    throw IOError(fmt::format("checkpoint file '{}' is truncated or damaged: {} bytes, its "
+                              "manifest says {}",
+                              c.file.string(), bytes, entry.value("bytes", std::uintmax_t(0))));
+  if (hex(file_hash) != entry.value("file_checksum", ""))
+    throw IOError(fmt::format("checkpoint file '{}' is damaged: checksum {}, its manifest says {}",
+                              c.file.string(), hex(file_hash), entry.value("file_checksum", "")));
+  c.archive = io::read_state_file(c.file);
+  if (hex(c.archive.digest()) != entry.value("data_checksum", ""))
+    throw IOError(fmt::format("checkpoint file '{}' is damaged: its data do not match the "
+                              "manifest's checksum",
+                              c.file.string()));
+  return c;
+}
+
+} // namespace shockfrac::run

@@ -1,0 +1,57 @@
+// Checkpoints of a run (physics.md 6.6): when to write one (simulated time, wall time, a signal),
+// its files (checkpoint/checkpoint_NNNN.rank0000.h5, one per process, and the manifest
+// checkpoint_NNNN.json written last), and the latest one found and checked on restart.
+#pragma once
+
+#include "core/state_archive.hpp"
+#include "io/case_options.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace shockfrac::run {
+
+inline constexpr int checkpoint_format_version = 1;
+
+/// FNV-1a hash of the resolved case without time.end and output (what a restart may change).
+std::string checkpoint_case_hash(const io::CaseOptions& options);
+
+class Checkpoints {
+public:
+  /// `next_index`: the number of the next checkpoint (after a restart: the loaded one + 1).
+  Checkpoints(const io::CheckpointOptions& options, std::filesystem::path run_dir,
+              std::string case_hash, int next_index);
+
+  /// Whether output.checkpoint asks for one at simulated time t (every) or now (wall).
+  bool due(double t) const;
+  /// Writes the next checkpoint at simulated time t (step `step` of shot `shot`): the state
+  /// file, then the manifest; removes all but the last two. Returns the manifest's path.
+  std::filesystem::path write(const core::StateArchive& archive, double t, long step, int shot);
+  /// The periodic checkpoints continue after simulated time t (a restart).
+  void resume_after(double t);
+
+private:
+  io::CheckpointOptions options_;
+  std::filesystem::path dir_; // run_dir/checkpoint
+  std::string case_hash_;
+  int next_index_ = 0;
+  double next_time_ = 0.0;
+  std::chrono::steady_clock::time_point last_write_;
+};
+
+struct LoadedCheckpoint {
+  core::StateArchive archive;
+  nlohmann::json manifest;
+  std::filesystem::path manifest_path, file;
+  int index = 0;
+};
+
+/// The latest complete checkpoint of `run_dir`, checked against the case and the thread count:
+/// InputError for none or a foreign one (format version, case hash, threads), IOError for a
+/// truncated or damaged one; every message names the file.
+LoadedCheckpoint load_latest_checkpoint(const std::filesystem::path& run_dir,
+                                        const std::string& case_hash, int threads);
+
+} // namespace shockfrac::run

@@ -1,0 +1,64 @@
+// Checkpoint of the driver's models (physics.md 6.6): each saves its solvers and its own
+// counters under "model.".
+#include "run/coupled_model.hpp"
+#include "run/fluid_model.hpp"
+#include "run/solid_run.hpp"
+
+namespace shockfrac::run {
+
+void FluidModel::save_state(core::StateArchive& a) const {
+  solver_.save_state(a, "model.fluid");
+  const double s[] = {cell_stages_, fluid_seconds_, last_dt_, min_dt_};
+  a.put("model.counters", std::span<const double>(s));
+  a.put_value<std::uint8_t>("model.clip_noticed", clip_noticed_);
+}
+
+void FluidModel::restore_state(const core::StateArchive& a) {
+  solver_.restore_state(a, "model.fluid");
+  std::vector<double> s;
+  a.get("model.counters", s);
+  if (s.size() != 4) throw InputError("checkpoint: the fluid model's counters are incomplete");
+  cell_stages_ = s[0], fluid_seconds_ = s[1], last_dt_ = s[2], min_dt_ = s[3];
+  clip_noticed_ = a.value<std::uint8_t>("model.clip_noticed") != 0;
+}
+
+void SolidRun::save_state(core::StateArchive& a) const {
+  model_.save_state(a, "model.solid");
+  const double s[] = {element_steps_, solid_seconds_};
+  a.put("model.counters", std::span<const double>(s));
+}
+
+void SolidRun::restore_state(const core::StateArchive& a) {
+  model_.restore_state(a, "model.solid");
+  std::vector<double> s;
+  a.get("model.counters", s);
+  if (s.size() != 2) throw InputError("checkpoint: the solid model's counters are incomplete");
+  element_steps_ = s[0], solid_seconds_ = s[1];
+}
+
+void CoupledModel::save_state(core::StateArchive& a) const {
+  fluid_.save_state(a, "model.fluid");
+  solid_.save_state(a, "model.solid");
+  integrator_.save_state(a, "model.coupling");
+  const double s[] = {cell_stages_,           element_steps_,          hit_time_,
+                      fluid_initial_.total,   fluid_initial_.acoustic, outflow_rate_.total,
+                      outflow_rate_.acoustic, outflow_.total,          outflow_.acoustic};
+  a.put("model.counters", std::span<const double>(s));
+  a.put_value<std::uint8_t>("model.clip_noticed", clip_noticed_);
+}
+
+void CoupledModel::restore_state(const core::StateArchive& a) {
+  fluid_.restore_state(a, "model.fluid");
+  solid_.restore_state(a, "model.solid");
+  integrator_.restore_state(a, "model.coupling");
+  std::vector<double> s;
+  a.get("model.counters", s);
+  if (s.size() != 9) throw InputError("checkpoint: the coupled model's counters are incomplete");
+  cell_stages_ = s[0], element_steps_ = s[1], hit_time_ = s[2];
+  fluid_initial_ = {s[3], s[4]};
+  outflow_rate_ = {s[5], s[6]};
+  outflow_ = {s[7], s[8]};
+  clip_noticed_ = a.value<std::uint8_t>("model.clip_noticed") != 0;
+}
+
+} // namespace shockfrac::run
