@@ -55,8 +55,11 @@ void prepare_output_dir(const fs::path& dir, bool overwrite) {
   if (fs::exists(dir / "summary.json", ec) || fs::exists(dir / "case.resolved.yaml", ec)) {
     if (!overwrite)
       throw InputError(fmt::format("output.dir: '{}' already holds a run; choose another folder "
-                                   "(--out DIR) or pass --overwrite to replace it",
-                                   dir.string()));
+                                   "(--out DIR) or pass --overwrite to replace it{}",
+                                   dir.string(),
+                                   fs::exists(dir / "checkpoint", ec)
+                                       ? " (or shockfrac run --restart DIR to continue it)"
+                                       : ""));
     for (const char* old : {"summary.json", "history.csv", "case.resolved.yaml", "log.txt",
                             "fields", "probes", "checkpoint"})
       if (fs::remove_all(dir / old, ec); ec)
@@ -198,14 +201,18 @@ ShotOutcome run_shot(const io::CaseOptions& options, PhysicsModel& model, const 
     for (const auto& p : probes) a.put("run.probe." + p.name(), p.values());
   };
   auto checkpoint = [&](const char* why) {
+    const auto start = Clock::now();
     core::StateArchive a;
     a.put_value("run.shot", shot_number);
     model.save_state(a);
     save_loop(a);
     if (save_outer) save_outer(a);
     const fs::path manifest = out.checkpoints->write(a, model.time(), shot.steps, shot_number);
-    out.log->info("checkpoint {} at t = {} s, step {} ({})", manifest.filename().string(),
-                  model.time(), shot.steps, why);
+    double bytes = 0;
+    for (const auto& [name, entry] : a.entries()) bytes += double(entry.bytes.size());
+    out.log->info("checkpoint {} at t = {} s, step {} ({}): {:.1f} MB in {:.3f} s",
+                  manifest.filename().string(), model.time(), shot.steps, why, bytes / 1048576.0,
+                  seconds_since(start));
   };
   if (resume) {
     const auto loop = nlohmann::json::parse(resume->text("run.shot_loop"));

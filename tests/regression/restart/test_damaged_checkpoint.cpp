@@ -111,3 +111,23 @@ TEST(DamagedCheckpoint, CheckpointKeysAreValidated) {
   EXPECT_EQ(k.exit_code, 1) << k.err;
   EXPECT_THAT(k.err, HasSubstr("evry"));
 }
+
+TEST(DamagedCheckpoint, WallCheckpointsKeepTheLastTwo) {
+  const fs::path dir = test::scratch_dir("ckpt_wall");
+  fs::remove_all(dir);
+  const auto r = test::shockfrac_run(
+      test::with_sets({(source / "cases/free_pulse.yaml").string(), "--out", dir.string()},
+                      {"fluid.grid.h=0.5 mm", "time.end=0.2 us", "output.checkpoint.wall=1 ns",
+                       "output.probes=[]"}),
+      1);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir / "checkpoint"))
+    names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  ASSERT_EQ(names.size(), 4u) << "a manifest and a file for each of the last two";
+  EXPECT_THAT(names[0], testing::EndsWith(".json"));
+  const int last = std::stoi(names[2].substr(11, 4));
+  EXPECT_GT(last, 1) << "one checkpoint a step";
+  EXPECT_THAT(test::file_text(dir / "log.txt"), HasSubstr("(output.checkpoint)"));
+}
