@@ -27,6 +27,8 @@ TEST(Units, CaseFileUnits) {
   EXPECT_DOUBLE_EQ(si("1 GPa", dim::pressure), 1e9);
   EXPECT_DOUBLE_EQ(si("10 us", dim::time), 10e-6);
   EXPECT_DOUBLE_EQ(si("7.6e-4 us", dim::time), 7.6e-10);
+  EXPECT_DOUBLE_EQ(si("30 min", dim::time), 1800.0); // output.checkpoint.wall
+  EXPECT_DOUBLE_EQ(si("2 h", dim::time), 7200.0);
   EXPECT_DOUBLE_EQ(si("1000 kg/m3", dim::density), 1000.0);
   EXPECT_DOUBLE_EQ(si("1000 kg/m^3", dim::density), 1000.0);
   EXPECT_DOUBLE_EQ(si("1 g/cm3", dim::density), 1000.0);
