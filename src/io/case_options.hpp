@@ -36,6 +36,13 @@ inline const std::vector<std::string> vtk_field_names{
     "p",      "rho",    "velocity", "active", "displacement",
     "stress", "sigma1", "D",        "eroded", "sigma_star"};
 
+/// Checkpoints (physics.md 6.6): every `every` of simulated time (0: none) and every `wall` of
+/// wall-clock time (0: none), and always on SIGTERM or SIGINT.
+struct CheckpointOptions {
+  double every = 0.0;   // s of simulated time
+  double wall = 1800.0; // s of wall-clock time
+};
+
 struct OutputOptions {
   std::string dir;            // default: out/<name>
   double every = 0.5e-6;      // s between field snapshots; 0 = none
@@ -44,6 +51,7 @@ struct OutputOptions {
   std::vector<ProbeOptions> probes;
   std::vector<std::string> fields; // VTK arrays to write (vtk_field_names); empty: all
   bool history_memory = false;     // history.csv gets peak_rss_MB (differs run to run: off)
+  CheckpointOptions checkpoint{};
 };
 
 enum class LoadType { none, surface_pressure };
