@@ -22,4 +22,9 @@ EnergyBudget energy_budget(const waveform::Waveform& incident, double diameter,
                            waveform::RadialProfile profile, const waveform::Water& water, double Z2,
                            double fracture_area, double surface_energy);
 
+/// The same over a given weighted area (m^2, integral of g^2 dA over the body's shadow).
+EnergyBudget energy_budget_over(const waveform::Waveform& incident, double weighted_area,
+                                const waveform::Water& water, double Z2, double fracture_area,
+                                double surface_energy);
+
 } // namespace shockfrac::diagnostics

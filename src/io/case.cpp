@@ -304,7 +304,7 @@ solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::p
   if (s.body.length <= 0.0) body.fail("length", "expected a positive length");
   if (s.body.diameter <= 0.0) body.fail("diameter", "expected a positive diameter");
   if (s.body.shape == solid::BodyShape::gmsh) {
-    if (s.body.file.empty()) body.fail("file", "shape: gmsh needs a .msh file");
+    if (s.body.file.empty()) body.fail("file", "shape: gmsh needs a .msh or .geo file");
     if (std::filesystem::path(s.body.file).is_relative() && !base_dir.empty())
       s.body.file = (base_dir / s.body.file).lexically_normal().string();
   }

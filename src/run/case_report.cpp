@@ -1,6 +1,8 @@
 // case_report: derived quantities of physics.md 1.1-1.2 and the run's sizes.
 #include "run/case_report.hpp"
 
+#include "diagnostics/body_shadow.hpp"
+#include "diagnostics/energy_budget.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "fluid/grid.hpp"
 #include "run/memory_preflight.hpp"
@@ -49,7 +51,7 @@ std::string case_report(const io::CaseOptions& c) {
                          p_abs < cav.p_min ? "BELOW the incident wave's tension, which will be "
                                              "clipped in the free field"
                                            : "the free incident wave stays above it");
-      if (c.solid) {
+      if (c.solid && c.solid->body.shape == solid::BodyShape::cylinder) {
         const waveform::Water water = fluid::ambient_water(c.fluid);
         const auto e =
             waveform::acoustic_energy(w, c.solid->body.diameter, c.shock->radial_profile, water);
@@ -77,6 +79,18 @@ std::string case_report(const io::CaseOptions& c) {
                      model.volume() * 1e9);
     r += fmt::format("solid stable step: {:.4g} us (dt_safety {} x {:.4g} us)\n",
                      model.stable_dt() * 1e6, c.solid->dt_safety, model.critical_dt() * 1e6);
+    if (model.mesh().reoriented > 0)
+      r += fmt::format("solid mesh: {} negatively oriented elements reoriented\n",
+                       model.mesh().reoriented);
+    if (c.has_fluid && c.shock && c.solid->body.shape == solid::BodyShape::gmsh) {
+      const double area = diagnostics::shadow_weighted_area(model.mesh(), c.shock->radial_profile);
+      const auto e =
+          diagnostics::energy_budget_over(waveform::make_waveform(c.shock->waveform), area,
+                                          fluid::ambient_water(c.fluid), m.rho * cl, 0.0, 0.0);
+      r += fmt::format("incident energy on the body's shadow (Eq. 20, {:.4g} mm2 weighted): E_p "
+                       "{:.4g} mJ, tensile phase {:.4g} mJ\n",
+                       area * 1e6, e.E_p * 1e3, e.E_p_tensile * 1e3);
+    }
   }
   r += memory_line(need) + "\n";
   if (const auto free = available_memory())

@@ -22,7 +22,9 @@ std::vector<std::string> case_warnings(const io::CaseOptions& c) {
   const double radius = c.solid ? 0.5 * c.solid->body.diameter : 0.0;
   const double length = c.solid ? c.solid->body.length : 0.0;
   const bool radial = g.min.size() > 1; // the body spans [0, radius] across the axis
-  if (c.solid && g.refine) {
+  // The body's extent is known here for the cylinder only (a Gmsh body's is in its file).
+  const bool cylinder = c.solid && c.solid->body.shape == solid::BodyShape::cylinder;
+  if (cylinder && g.refine) {
     const bool inside = g.refine_min[0] <= 0.0 && g.refine_max[0] >= length &&
                         (!radial || g.refine_max[1] >= radius);
     if (!inside)
@@ -76,7 +78,7 @@ std::vector<std::string> case_warnings(const io::CaseOptions& c) {
                               "or scale",
                               peak * 1e-6));
   }
-  if (c.solid && (length > 0.1 || length < 0.2e-3 || radius > 0.05 || radius < 0.1e-3))
+  if (cylinder && (length > 0.1 || length < 0.2e-3 || radius > 0.05 || radius < 0.1e-3))
     w.push_back(fmt::format("the body (length {:.4g} mm, diameter {:.4g} mm; solid.body) is far "
                             "outside the size of kidney stones and specimens (about 1-30 mm): "
                             "check its unit",

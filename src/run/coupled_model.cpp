@@ -1,6 +1,7 @@
 // CoupledModel: construction from a case, stepping, and the combined outputs and summary.
 #include "run/coupled_model.hpp"
 
+#include "diagnostics/body_shadow.hpp"
 #include "diagnostics/energy_budget.hpp"
 #include "diagnostics/fluid_balance.hpp"
 #include "fluid/initial_conditions.hpp"
@@ -23,6 +24,10 @@ CoupledModel::CoupledModel(const io::CaseOptions& options, const solid::DamageHi
       outflow_rate_(diagnostics::far_field_outflow(fluid_)) {
   const auto& f = options.fluid;
   hit_load_ = features_ ? 0.01 * features_->p_peak : 0.01 * (f.ambient.p - f.cavitation.p_min);
+  if (const std::size_t n = solid_.mesh().reoriented; n > 0)
+    notices_.push_back({false, fmt::format("solid.body.file: {} of {} elements were negatively "
+                                           "oriented and have been reoriented",
+                                           n, solid_.mesh().elements())});
 }
 
 // physics.md 6.3: the first clip is logged, saying whether it came in the free field before the
@@ -98,9 +103,15 @@ void CoupledModel::summarize(nlohmann::json& s) const {
   if (incident_) {
     const waveform::Water water = fluid::ambient_water(options_.fluid);
     const solid::ElasticMaterial& m = options_.solid->material;
-    const auto b = diagnostics::energy_budget(
-        *incident_, options_.solid->body.diameter, options_.shock->radial_profile, water,
-        m.rho * m.C_L(), solid.fracture.area, options_.solid->surface_energy);
+    // Eq. 20 over the body's own shadow: the closed form for the cylinder, the mesh's otherwise.
+    const auto& body = options_.solid->body;
+    const double area =
+        body.shape == solid::BodyShape::cylinder
+            ? waveform::weighted_area(body.diameter, options_.shock->radial_profile)
+            : diagnostics::shadow_weighted_area(solid_.mesh(), options_.shock->radial_profile);
+    const auto b =
+        diagnostics::energy_budget_over(*incident_, area, water, m.rho * m.C_L(),
+                                        solid.fracture.area, options_.solid->surface_energy);
     const waveform::WaveformFeatures& incident = *features_;
     s["shock"] = {{"p_max", incident.p_peak}, {"p_min", incident.p_min}, {"t_r", incident.t_r}};
     // E_T, E_fr, efficiency: measured (summarize_solid); the acoustic E_T stays as the estimate.

@@ -136,7 +136,46 @@ Mesh gmsh_cylinder_slice(double length, double radius, double h) {
   return m;
 }
 
-Mesh read_msh(const std::filesystem::path& path, Geometry geometry) {
+namespace {
+
+/// A .geo (geometry only, or one that meshes itself) is meshed here at size h: the size options
+/// replace the points' own sizes, and any mesh the file made is regenerated.
+void mesh_geometry_file(const std::string& src, int dim, double h) {
+  if (!(h > 0.0) || !std::isfinite(h))
+    throw InputError(
+        fmt::format("solid.h: {} m is not a positive element size for meshing '{}'", h, src));
+  gmsh::option::setNumber("Mesh.MeshSizeMin", 0.5 * h);
+  gmsh::option::setNumber("Mesh.MeshSizeMax", h);
+  gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
+  gmsh::model::mesh::clear();
+  gmsh::model::mesh::generate(dim);
+}
+
+/// Swaps two nodes of every negatively oriented element (Gmsh promises no orientation); returns
+/// how many. Degenerate elements are left for check_elements to refuse.
+std::size_t reorient_elements(Mesh& m) {
+  std::size_t count = 0;
+  const int npe = nodes_per_element(m.type);
+  double scale = 0.0;
+  for (std::size_t e = 0; e < m.elements(); ++e)
+    scale = std::max(scale, std::abs(signed_measure(m, e)));
+  for (std::size_t e = 0; e < m.elements(); ++e)
+    if (signed_measure(m, e) < -1e-12 * scale) {
+      std::swap(m.connectivity[npe * e + npe - 2], m.connectivity[npe * e + npe - 1]);
+      ++count;
+    }
+  return count;
+}
+
+} // namespace
+
+bool is_geometry_file(const std::filesystem::path& path) {
+  return path.extension() == ".geo";
+}
+
+Mesh read_msh(const std::filesystem::path& path, Geometry geometry, double h) {
   const std::string src = path.string();
   if (geometry != Geometry::three_d && geometry != Geometry::axisymmetric)
     throw InputError(fmt::format("{}: Gmsh meshes are read for the 3d or axisymmetric geometry, "
@@ -159,6 +198,7 @@ Mesh read_msh(const std::filesystem::path& path, Geometry geometry) {
   RawMesh raw;
   try {
     gmsh::open(src);
+    if (is_geometry_file(path)) mesh_geometry_file(src, dim, h);
     raw = raw_mesh(three_d ? gmsh_tet : gmsh_triangle);
     std::vector<int> types;
     gmsh::model::mesh::getElementTypes(types, dim, -1);
@@ -238,6 +278,7 @@ Mesh read_msh(const std::filesystem::path& path, Geometry geometry) {
                                    three_d ? "symmetry planes y = 0 and z = 0" : "axis r = 0"));
   m.nodes = std::move(raw.nodes);
   m.connectivity = std::move(raw.elements);
+  m.reoriented = reorient_elements(m);
   double size = 0.0;
   for (const auto& x : m.nodes)
     size = std::max({size, std::abs(x[0]), std::abs(x[1]), std::abs(x[2])});

@@ -9,10 +9,15 @@
 
 namespace shockfrac::solid {
 
-/// Reads tet4 (3d) or tri3 (axisymmetric, (x, r) in the file's (x, y)) elements. InputError when
-/// the file cannot be read, a required group is missing, a boundary face is in no group, a
-/// symmetry face is off its plane, or an element is inverted or degenerate.
-Mesh read_msh(const std::filesystem::path& path, Geometry geometry);
+/// Reads tet4 (3d) or tri3 (axisymmetric, (x, r) in the file's (x, y)) elements from a .msh, or
+/// meshes a .geo at element size h (m; the file's own sizes and mesh commands are overridden).
+/// Negatively oriented elements are reoriented (counted in Mesh::reoriented). InputError when
+/// the file cannot be read or meshed, a required group is missing, a boundary face is in no
+/// group, a symmetry face is off its plane, or an element is degenerate.
+Mesh read_msh(const std::filesystem::path& path, Geometry geometry, double h = 0.0);
+
+/// True for a Gmsh geometry script (.geo), which read_msh meshes itself.
+bool is_geometry_file(const std::filesystem::path& path);
 
 /// Writes nodes, elements and the tagged boundary faces (one physical group per tag in use).
 void write_msh(const Mesh& mesh, const std::filesystem::path& path);

@@ -216,11 +216,11 @@ void check_elements(const Mesh& m, std::string_view source) {
     const double v = signed_measure(m, e);
     if (!(v > 1e-12 * scale)) {
       const auto& x = m.nodes[m.node(e, 0)];
-      throw InputError(
-          fmt::format("{}: element {} (first node at ({:.6g}, {:.6g}, {:.6g}) m) is {} "
-                      "(signed {} {:.3e}); elements must be positively oriented",
-                      source, e, x[0], x[1], x[2], v < 0 ? "inverted" : "degenerate",
-                      m.type == ElementType::tet4 ? "volume" : "measure", v));
+      throw InputError(fmt::format(
+          "{}: element {} (first node at ({:.6g}, {:.6g}, {:.6g}) m) is {} "
+          "(signed {} {:.3e}); elements must be positively oriented",
+          source, e, x[0], x[1], x[2], std::abs(v) <= 1e-12 * scale ? "degenerate" : "inverted",
+          m.type == ElementType::tet4 ? "volume" : "measure", v));
     }
   }
 }

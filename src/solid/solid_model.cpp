@@ -21,7 +21,7 @@ namespace {
 Mesh build_mesh(const SolidOptions& o, Geometry g) {
   if (g == Geometry::axisymmetric && o.element == AxisymmetricElement::quad4)
     throw InputError("solid.element: quad4 is not implemented; use tri3");
-  if (o.body.shape == BodyShape::gmsh) return read_msh(o.body.file, g);
+  if (o.body.shape == BodyShape::gmsh) return read_msh(o.body.file, g, o.h);
   return cylinder_mesh(g, o.body.length, o.body.diameter, o.h);
 }
 

@@ -1,5 +1,5 @@
-// Gmsh .msh 4.1 round trip and the refusal of files without required groups or with inverted
-// elements.
+// Gmsh .msh 4.1 round trip, inverted elements reoriented, and the refusal of files without
+// required groups or with degenerate elements.
 #include "core/error.hpp"
 #include "solid/gmsh_io.hpp"
 #include "solid/mesh_generation.hpp"
@@ -97,12 +97,20 @@ TEST(SolidGmsh, FileWithoutSymmetryGroupIsRefused) {
   fs::remove(path);
 }
 
-TEST(SolidGmsh, InvertedElementAndMissingFileAreRefused) {
+// Issue 18: Gmsh promises no orientation; an inverted element is reoriented and counted, a
+// degenerate one refused.
+TEST(SolidGmsh, InvertedElementIsReorientedDegenerateAndMissingAreRefused) {
   Mesh m = axisymmetric_rectangle(2e-3, 1e-3, 4, 2);
+  const double measure = total_measure(m);
   std::swap(m.connectivity[3 * 5 + 1], m.connectivity[3 * 5 + 2]);
   const auto path = temp_file("inverted.msh");
   write_msh(m, path);
-  EXPECT_THAT(error_of(path, Geometry::axisymmetric), testing::HasSubstr("inverted"));
+  const Mesh r = read_msh(path, Geometry::axisymmetric);
+  EXPECT_EQ(r.reoriented, 1u);
+  EXPECT_NEAR(total_measure(r), measure, 1e-12 * measure);
+  m.connectivity[3 * 5 + 2] = m.connectivity[3 * 5 + 1];
+  write_msh(m, path);
+  EXPECT_THAT(error_of(path, Geometry::axisymmetric), testing::HasSubstr("degenerate"));
   EXPECT_THAT(error_of(temp_file("absent.msh"), Geometry::three_d),
               testing::HasSubstr("cannot open"));
   fs::remove(path);
