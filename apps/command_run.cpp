@@ -1,9 +1,11 @@
-// `shockfrac run CASE [--out DIR] [--set key=value ...] [--overwrite] [--force] [--quiet]`.
+// `shockfrac run CASE [--out DIR] [--set key=value ...] [--overwrite] [--force] [--quiet]
+// [--report]`.
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "io/case.hpp"
 #include "run/driver.hpp"
+#include "run_report.hpp"
 
 #include <cstdio>
 #include <fmt/format.h>
@@ -15,7 +17,7 @@ void add_run_command(CLI::App& app) {
   struct Args {
     std::string case_file, out;
     std::vector<std::string> set;
-    bool overwrite = false, quiet = false, plain = false, force = false;
+    bool overwrite = false, quiet = false, plain = false, force = false, report = false;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("case", args->case_file, "Case file (YAML)")
@@ -29,6 +31,8 @@ void add_run_command(CLI::App& app) {
                 "Run even if the memory preflight estimates more than the memory available");
   cmd->add_flag("--quiet", args->quiet, "No progress line or log on the terminal");
   cmd->add_flag("--plain-progress", args->plain, "Periodic progress lines even on a terminal");
+  cmd->add_flag("--report", args->report,
+                "Write the run's report.html at the end (as `shockfrac report`)");
   cmd->callback([args] {
     const io::CaseOptions options = io::load_case(args->case_file, args->set);
     run::RunControl control;
@@ -41,6 +45,12 @@ void add_run_command(CLI::App& app) {
     control.echo_log = !args->quiet;
     core::catch_interrupts();
     const run::RunResult result = run::run_case(options, control);
+    // The report of a stopped run shows what was written; its failure does not fail the run.
+    if (args->report) try {
+        write_run_report(result.dir);
+      } catch (const Error& e) {
+        std::fprintf(stderr, "shockfrac: warning: %s\n", e.what());
+      }
     if (result.signal)
       throw Interrupted(
           fmt::format("{} (outputs so far are in {})", result.message, result.dir.string()),

@@ -12,5 +12,6 @@ void add_study_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 void add_waveform_command(CLI::App& app);
 void add_mesh_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 
 } // namespace shockfrac::app

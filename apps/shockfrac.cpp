@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   shockfrac::app::add_calibrate_command(app);
   shockfrac::app::add_waveform_command(app);
   shockfrac::app::add_mesh_command(app);
+  shockfrac::app::add_report_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libspdlog-dev
   libgmsh-dev
   python3 python3-numpy python3-matplotlib python3-yaml
+  chromium  # the report test loads report.html in headless Chromium (skipped without it)
 )
 
 missing=()

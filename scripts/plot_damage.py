@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
-"""Pictures of an axisymmetric run: damage D and sigma_1 in the (x, r) section of the stone,
-mirrored about the axis, from a solid_NNNN.vtu snapshot. Usage: plot_damage.py SNAPSHOT.vtu OUT.png"""
+"""Pictures of damage D and sigma_1 from a solid_NNNN.vtu snapshot. Axisymmetric: the (x, r)
+section of the stone, mirrored about the axis. 3D (the 90-degree slice): the faces of the elements
+on its two symmetry planes, y = 0 (the (x, z) section) and z = 0 (the (x, y) section), each
+mirrored about the axis. Usage: plot_damage.py SNAPSHOT.vtu OUT.png [TITLE]"""
 import os
 import sys
 
@@ -11,33 +13,89 @@ import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.tri as mtri  # noqa: E402
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(__file__))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import vtk_appended  # noqa: E402
 
+VTK_TRIANGLE, VTK_TETRA = 5, 10
+FIELDS = [("D", 1.0, "damage D", "magma_r"), ("sigma1", 1e-6, "sigma_1 (MPa)", "RdBu_r")]
 
-def main(vtu, png, title=None):
-    a = vtk_appended.read(vtu)
-    if not np.all(a["types"] == 5):
-        raise SystemExit("plot_damage: expects an axisymmetric (triangle) mesh")
+
+def colour_limits(name, values):
+    if name == "D":
+        return {"vmin": 0, "vmax": 1}
+    top = float(np.abs(values).max()) if values.size else 1.0
+    return {"vmin": -top, "vmax": top or 1.0}
+
+
+def draw_section(ax, fig, x, r, tri, values, keep, name, label, cmap):
+    """tripcolor of triangles (x, r) and their mirror image (x, -r), eroded ones left out."""
+    pc = None
+    for sign in (1, -1):
+        t = mtri.Triangulation(x, sign * r, tri, mask=~keep)
+        pc = ax.tripcolor(t, facecolors=values, cmap=cmap, **colour_limits(name, values))
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (mm)")
+    fig.colorbar(pc, ax=ax, label=label, shrink=0.8)
+
+
+def plane_faces(pts, tets, axis, tol):
+    """The faces of tetrahedra lying on the plane pts[:, axis] = 0: (triangles, element of each)."""
+    on = np.abs(pts[:, axis]) <= tol
+    faces, owner = [], []
+    for drop in range(4):
+        local = [a for a in range(4) if a != drop]
+        f = tets[:, local]
+        hit = on[f].all(axis=1)
+        faces.append(f[hit])
+        owner.append(np.nonzero(hit)[0])
+    return np.concatenate(faces), np.concatenate(owner)
+
+
+def plot_axisymmetric(a, title):
     pts = a["Points"] * 1e3
     tri = a["connectivity"].reshape(-1, 3)
     keep = a["eroded"] < 0.5
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
-    for ax, (name, scale, label, cmap) in zip(axes, [("D", 1.0, "damage D", "magma_r"),
-                                                      ("sigma1", 1e-6, "sigma_1 (MPa)", "RdBu_r")]):
-        values = a[name] * scale
-        for sign in (1, -1):
-            t = mtri.Triangulation(pts[:, 0], sign * pts[:, 1], tri, mask=~keep)
-            kw = {"vmin": 0, "vmax": 1} if name == "D" else {"vmin": -np.abs(values).max(), "vmax": np.abs(values).max()}
-            pc = ax.tripcolor(t, facecolors=values, cmap=cmap, **kw)
-        ax.set_aspect("equal")
-        ax.set_xlabel("x (mm)")
+    for ax, (name, scale, label, cmap) in zip(axes, FIELDS):
+        draw_section(ax, fig, pts[:, 0], pts[:, 1], tri, a[name] * scale, keep, name, label, cmap)
         ax.set_ylabel("r (mm)")
-        fig.colorbar(pc, ax=ax, label=label, shrink=0.8)
+    return fig
+
+
+def plot_slice(a, title):
+    pts = a["Points"] * 1e3
+    tets = a["connectivity"].reshape(-1, 4)
+    tol = 1e-9 * max(1.0, float(np.abs(pts).max()))
+    fig, axes = plt.subplots(2, 2, figsize=(11, 8))
+    # plane y = 0 shows (x, z); plane z = 0 shows (x, y)
+    for col, (axis, other, plane, across) in enumerate([(1, 2, "y = 0", "z"), (2, 1, "z = 0", "y")]):
+        tri, owner = plane_faces(pts, tets, axis, tol)
+        if len(tri) == 0:
+            raise SystemExit(f"plot_damage: no element faces on the symmetry plane {plane}")
+        keep = a["eroded"][owner] < 0.5
+        for row, (name, scale, label, cmap) in enumerate(FIELDS):
+            ax = axes[row, col]
+            values = a[name][owner] * scale
+            draw_section(ax, fig, pts[:, 0], pts[:, other], tri, values, keep, name, label, cmap)
+            ax.set_ylabel(f"{across} (mm)")
+            ax.set_title(f"symmetry plane {plane}", fontsize=10)
+    return fig
+
+
+def main(vtu, png, title=None):
+    a = vtk_appended.read(vtu)
+    types = np.asarray(a["types"])
+    if np.all(types == VTK_TRIANGLE):
+        fig = plot_axisymmetric(a, title)
+    elif np.all(types == VTK_TETRA):
+        fig = plot_slice(a, title)
+    else:
+        raise SystemExit("plot_damage: expects an axisymmetric (triangle) or 3D (tetrahedron) mesh")
     if title:
         fig.suptitle(title)
     fig.tight_layout()
     fig.savefig(png, dpi=100)
+    plt.close(fig)
 
 
 if __name__ == "__main__":
