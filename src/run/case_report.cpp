@@ -7,6 +7,7 @@
 #include "fluid/grid.hpp"
 #include "run/memory_preflight.hpp"
 #include "run/trace_report.hpp"
+#include "solid/gmsh_io.hpp"
 #include "solid/solid_model.hpp"
 #include "waveform/acoustic_energy.hpp"
 #include "waveform/features.hpp"
@@ -79,6 +80,9 @@ std::string case_report(const io::CaseOptions& c) {
                      model.volume() * 1e9);
     r += fmt::format("solid stable step: {:.4g} us (dt_safety {} x {:.4g} us)\n",
                      model.stable_dt() * 1e6, c.solid->dt_safety, model.critical_dt() * 1e6);
+    if (c.solid->body.shape == solid::BodyShape::gmsh &&
+        !solid::is_geometry_file(c.solid->body.file))
+      r += "solid.h: not used (the .msh file brings its own mesh; a .geo is meshed at solid.h)\n";
     if (model.mesh().reoriented > 0)
       r += fmt::format("solid mesh: {} negatively oriented elements reoriented\n",
                        model.mesh().reoriented);

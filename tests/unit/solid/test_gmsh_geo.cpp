@@ -6,6 +6,7 @@
 #include "support/temp_dir.hpp"
 
 #include <cmath>
+#include <fstream>
 #include <gtest/gtest.h>
 #include <numbers>
 
@@ -78,6 +79,20 @@ TEST(SolidGmshGeo, SphereSliceIsMeshedWithTetrahedra) {
   EXPECT_LE(longest_edge(m), 2.5 * 0.5e-3); // a target size: tetrahedra stretch more
   const double quarter = std::numbers::pi * R * R * R / 3.0; // the slice: (4/3 pi R^3) / 4
   EXPECT_NEAR(total_measure(m), quarter, 0.03 * quarter);
+  std::filesystem::remove_all(dir);
+}
+
+// A file that meshes itself (`Mesh 2;`, its own point sizes) is remeshed at solid.h.
+TEST(SolidGmshGeo, MeshCommandInTheFileIsOverridden) {
+  const auto dir = test::scratch_dir("geo_mesh_command");
+  std::filesystem::create_directories(dir);
+  test::write_axisymmetric_sphere_geo(dir / "plain.geo", R, false);
+  test::write_axisymmetric_sphere_geo(dir / "meshed.geo", R, false);
+  std::ofstream(dir / "meshed.geo", std::ios::app)
+      << "Characteristic Length{1, 2, 3, 4} = 1e-3;\nMesh 2;\n";
+  const Mesh plain = read_msh(dir / "plain.geo", Geometry::axisymmetric, 0.3e-3);
+  const Mesh meshed = read_msh(dir / "meshed.geo", Geometry::axisymmetric, 0.3e-3);
+  EXPECT_EQ(meshed.elements(), plain.elements());
   std::filesystem::remove_all(dir);
 }
 
