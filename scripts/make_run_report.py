@@ -193,6 +193,24 @@ def last_folder(base):
     return os.path.join(base, shots[-1]) if shots else base
 
 
+def field_scale(field):
+    return (1e-6, " (MPa)") if field == "p" or field.startswith("sigma") else (1.0, "")
+
+
+def point_probe_figure(name, p, fields):
+    fig, axes = plt.subplots(1, len(fields), figsize=(4.2 * len(fields), 3.4), squeeze=False)
+    for ax, field in zip(axes[0], fields):
+        scale, unit = field_scale(field)
+        ax.plot([t * 1e6 for t in p["t"]], [v * scale for v in p[field]])
+        ax.set_xlabel("t (us)")
+        ax.set_ylabel(field + unit)
+        ax.grid(alpha=0.3)
+    x0, y0, z0 = p["x"][0], p["y"][0], p["z"][0]
+    fig.suptitle(f"probe {name} at ({x0 * 1e3:.3g}, {y0 * 1e3:.3g}, {z0 * 1e3:.3g}) mm", fontsize=10)
+    fig.tight_layout()
+    return figure(png_uri(fig), f"probe {name} over time")
+
+
 def probe_figures(run_dir):
     folder = last_folder(os.path.join(run_dir, "probes"))
     if not folder:
@@ -203,6 +221,9 @@ def probe_figures(run_dir):
         fields = [c for c in p if c not in ("t", "x", "y", "z")]
         if not p.get("t") or not fields:
             continue
+        if len(set(zip(p["x"], p["y"], p["z"]))) == 1:  # a point probe: its time series
+            out.append(point_probe_figure(name[:-4], p, fields))
+            continue
         times = sorted(set(p["t"]))
         if len(times) > MAX_PROFILE_TIMES:
             step = (len(times) - 1) / (MAX_PROFILE_TIMES - 1)
@@ -212,7 +233,7 @@ def probe_figures(run_dir):
         fig, axes = plt.subplots(1, len(fields), figsize=(4.2 * len(fields), 3.4), squeeze=False)
         cmap = plt.get_cmap("viridis")
         for ax, field in zip(axes[0], fields):
-            scale, unit = (1e-6, " (MPa)") if field in ("p",) or field.startswith("sigma") else (1.0, "")
+            scale, unit = field_scale(field)
             for k, t in enumerate(times):
                 idx = [i for i, ti in enumerate(p["t"]) if ti == t]
                 ax.plot([dist[i] for i in idx], [p[field][i] * scale for i in idx],
@@ -285,7 +306,7 @@ def main(run_dir, out=None):
     parts = [case_section(s), energy_section(s), history_section(run_dir, s), shots_section(s)]
     profiles = probe_figures(run_dir)
     if profiles:
-        parts.append("<h2>Profiles at the output times</h2>\n" + "\n".join(profiles))
+        parts.append("<h2>Probes: profiles at the output times, point probes over time</h2>\n" + "\n".join(profiles))
     parts.append(damage_section(run_dir, os.path.dirname(os.path.abspath(out))))
     parts.append(performance_section(s))
     resolved = os.path.join(run_dir, "case.resolved.yaml")

@@ -91,7 +91,7 @@ TEST(RunReport, CoupledRunWithReportFlag) {
   // history, two probes, the damage picture
   expect_self_contained(out / "report.html", 4);
   const std::string html = text_of(out / "report.html");
-  for (const char* section : {"Energy budget", "Over time", "Profiles at the output times",
+  for (const char* section : {"Energy budget", "Over time", "Probes: profiles at the output times",
                               "Damage at the last snapshot", "Performance"})
     EXPECT_NE(html.find(section), std::string::npos) << section;
 }
