@@ -13,6 +13,7 @@
 #include "waveform/features.hpp"
 #include "waveform/waveform.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -72,8 +73,15 @@ std::string case_report(const io::CaseOptions& c) {
     r += fmt::format("solid C_L: {:.1f} m/s, C_T: {:.1f} m/s, bar speed: {:.1f} m/s\n", cl, ct,
                      std::sqrt(m.E / m.rho));
     r += fmt::format("solid impedance Z2: {:.5g} kg/(m2 s)\n", m.rho * cl);
-    r += fmt::format("P-wave transit L / C_L: {:.3f} us\n", c.solid->body.length / cl * 1e6);
     const solid::SolidModel model(*c.solid, c.geometry);
+    double length = c.solid->body.length; // a Gmsh body: its extent along x
+    if (c.solid->body.shape == solid::BodyShape::gmsh) {
+      const auto [lo, hi] =
+          std::minmax_element(model.mesh().nodes.begin(), model.mesh().nodes.end(),
+                              [](const auto& a, const auto& b) { return a[0] < b[0]; });
+      length = (*hi)[0] - (*lo)[0];
+    }
+    r += fmt::format("P-wave transit L / C_L: {:.3f} us\n", length / cl * 1e6);
     r += fmt::format("solid mesh: {} nodes, {} elements, smallest size {:.4g} mm, volume {:.5g} "
                      "mm3 (full body)\n",
                      model.nodes(), model.elements(), model.min_element_size() * 1e3,
