@@ -1,15 +1,19 @@
 // case_report: derived quantities of physics.md 1.1-1.2 and the run's sizes.
 #include "run/case_report.hpp"
 
+#include "diagnostics/body_shadow.hpp"
+#include "diagnostics/energy_budget.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "fluid/grid.hpp"
 #include "run/memory_preflight.hpp"
 #include "run/trace_report.hpp"
+#include "solid/gmsh_io.hpp"
 #include "solid/solid_model.hpp"
 #include "waveform/acoustic_energy.hpp"
 #include "waveform/features.hpp"
 #include "waveform/waveform.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -49,7 +53,7 @@ std::string case_report(const io::CaseOptions& c) {
                          p_abs < cav.p_min ? "BELOW the incident wave's tension, which will be "
                                              "clipped in the free field"
                                            : "the free incident wave stays above it");
-      if (c.solid) {
+      if (c.solid && c.solid->body.shape == solid::BodyShape::cylinder) {
         const waveform::Water water = fluid::ambient_water(c.fluid);
         const auto e =
             waveform::acoustic_energy(w, c.solid->body.diameter, c.shock->radial_profile, water);
@@ -69,14 +73,36 @@ std::string case_report(const io::CaseOptions& c) {
     r += fmt::format("solid C_L: {:.1f} m/s, C_T: {:.1f} m/s, bar speed: {:.1f} m/s\n", cl, ct,
                      std::sqrt(m.E / m.rho));
     r += fmt::format("solid impedance Z2: {:.5g} kg/(m2 s)\n", m.rho * cl);
-    r += fmt::format("P-wave transit L / C_L: {:.3f} us\n", c.solid->body.length / cl * 1e6);
     const solid::SolidModel model(*c.solid, c.geometry);
+    double length = c.solid->body.length; // a Gmsh body: its extent along x
+    if (c.solid->body.shape == solid::BodyShape::gmsh) {
+      const auto [lo, hi] =
+          std::minmax_element(model.mesh().nodes.begin(), model.mesh().nodes.end(),
+                              [](const auto& a, const auto& b) { return a[0] < b[0]; });
+      length = (*hi)[0] - (*lo)[0];
+    }
+    r += fmt::format("P-wave transit L / C_L: {:.3f} us\n", length / cl * 1e6);
     r += fmt::format("solid mesh: {} nodes, {} elements, smallest size {:.4g} mm, volume {:.5g} "
                      "mm3 (full body)\n",
                      model.nodes(), model.elements(), model.min_element_size() * 1e3,
                      model.volume() * 1e9);
     r += fmt::format("solid stable step: {:.4g} us (dt_safety {} x {:.4g} us)\n",
                      model.stable_dt() * 1e6, c.solid->dt_safety, model.critical_dt() * 1e6);
+    if (c.solid->body.shape == solid::BodyShape::gmsh &&
+        !solid::is_geometry_file(c.solid->body.file))
+      r += "solid.h: not used (the .msh file brings its own mesh; a .geo is meshed at solid.h)\n";
+    if (model.mesh().reoriented > 0)
+      r += fmt::format("solid mesh: {} negatively oriented elements reoriented\n",
+                       model.mesh().reoriented);
+    if (c.has_fluid && c.shock && c.solid->body.shape == solid::BodyShape::gmsh) {
+      const double area = diagnostics::shadow_weighted_area(model.mesh(), c.shock->radial_profile);
+      const auto e =
+          diagnostics::energy_budget_over(waveform::make_waveform(c.shock->waveform), area,
+                                          fluid::ambient_water(c.fluid), m.rho * cl, 0.0, 0.0);
+      r += fmt::format("incident energy on the body's shadow (Eq. 20, {:.4g} mm2 weighted): E_p "
+                       "{:.4g} mJ, tensile phase {:.4g} mJ\n",
+                       area * 1e6, e.E_p * 1e3, e.E_p_tensile * 1e3);
+    }
   }
   r += memory_line(need) + "\n";
   if (const auto free = available_memory())

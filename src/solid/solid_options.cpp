@@ -22,7 +22,8 @@ void need(bool ok, std::string_view key, std::string_view expected, double value
 void validate_body(const BodyOptions& b) {
   need(!(b.length <= 0.0), "body.length", "expected a positive length");
   need(!(b.diameter <= 0.0), "body.diameter", "expected a positive diameter");
-  need(b.shape != BodyShape::gmsh || !b.file.empty(), "body.file", "shape: gmsh needs a .msh file");
+  need(b.shape != BodyShape::gmsh || !b.file.empty(), "body.file",
+       "shape: gmsh needs a .msh or .geo file");
 }
 
 // The Tuler-Butcher law (physics.md 1.4), its scatter (6.5), erosion and regularization (6.1).
