@@ -4,7 +4,7 @@ JOBS    ?= $(shell nproc)
 BIN     := $(BUILD)/bin/shockfrac
 CTEST_ARGS ?=
 
-.PHONY: all deps configure build test demo bench validate format clean
+.PHONY: all deps configure build test fuzz demo bench validate format clean
 
 all: build
 
@@ -21,6 +21,11 @@ build: configure
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) $(CTEST_ARGS)
+
+# The fuzz tests of `make test` with FUZZ_SCALE times as many mutants (tests/regression/fuzz).
+FUZZ_SCALE ?= 10
+fuzz: build
+	SHOCKFRAC_FUZZ_SCALE=$(FUZZ_SCALE) ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -R Fuzz
 
 demo: build
 	@bash scripts/demo.sh $(BIN)

@@ -126,7 +126,7 @@ waveform::WaveformSpec read_waveform(MapReader m, const std::filesystem::path& b
   w.trace = m.text("trace", "");
   if (!w.trace.empty() && std::filesystem::path(w.trace).is_relative() && !base_dir.empty())
     w.trace = (base_dir / w.trace).lexically_normal().string();
-  if (!w.trace.empty() && !std::filesystem::exists(w.trace))
+  if (!w.trace.empty() && !detail::is_file(w.trace))
     m.fail("trace", fmt::format("no trace file '{}'", w.trace));
   w.trace_time_unit = m.choice<std::string>(
       "time_unit", {{"s", "s"}, {"ms", "ms"}, {"us", "us"}, {"ns", "ns"}}, w.trace_time_unit);
@@ -550,7 +550,10 @@ CaseOptions parse_case(std::string_view yaml, std::string_view source,
   }
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap())
-    throw InputError(fmt::format("{}: expected a map of keys at the top level", source));
+    throw InputError(fmt::format("{}:{}: expected a map of keys at the top level (name: ..., "
+                                 "geometry: ...), got {}",
+                                 source, std::max(root.Mark().line, 0) + 1,
+                                 detail::shown_as_root(root)));
   for (const auto& assignment : overrides) apply_override(root, assignment);
   auto name = std::make_shared<const std::string>(source);
   auto set = std::make_shared<const std::vector<std::string>>(overrides.begin(), overrides.end());
@@ -563,7 +566,8 @@ CaseOptions parse_case(std::string_view yaml, std::string_view source,
 
 CaseOptions load_case(const std::filesystem::path& file, std::span<const std::string> overrides) {
   std::ifstream in(file);
-  if (!in) throw InputError(fmt::format("cannot open case file '{}'", file.string()));
+  if (!in || !detail::is_file(file.string()))
+    throw InputError(fmt::format("cannot open case file '{}'", file.string()));
   std::stringstream text;
   text << in.rdbuf();
   return parse_case(text.str(), file.string(), overrides, file.parent_path());

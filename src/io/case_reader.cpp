@@ -5,6 +5,7 @@
 #include "io/case.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <fmt/format.h>
 #include <sstream>
 
@@ -15,6 +16,34 @@ MapReader::MapReader(YAML::Node node, std::string path, std::shared_ptr<const st
     : node_(std::move(node)), path_(std::move(path)), source_(std::move(source)),
       overrides_(std::move(overrides)) {
   if (node_ && !node_.IsNull() && !node_.IsMap()) fail("", "expected a block of keys (a map)");
+  refuse_repeated_keys();
+}
+
+bool is_file(const std::string& path) {
+  std::error_code ec; // a name too long or not allowed is no file either
+  return std::filesystem::is_regular_file(path, ec);
+}
+
+std::string shown_as_root(const YAML::Node& root) {
+  if (root.IsSequence()) return "a list";
+  std::string text = root.IsScalar() ? root.Scalar() : "";
+  if (text.size() > 40) text = text.substr(0, 40) + "...";
+  return fmt::format("the single value '{}'", text);
+}
+
+void MapReader::refuse_repeated_keys() const {
+  // yaml-cpp keeps both entries of a repeated key and finds the first: refuse the second.
+  if (!node_ || !node_.IsMap()) return;
+  std::vector<std::pair<std::string, YAML::Mark>> seen;
+  for (const auto& item : node_) {
+    if (!item.first.IsScalar()) fail("", "expected names as keys, got a list or a block");
+    const std::string key = item.first.Scalar();
+    for (const auto& [name, mark] : seen)
+      if (name == key)
+        throw InputError(fmt::format("{}: {}: the key is given twice (first on line {})",
+                                     where(item.first, key), key_path(key), mark.line + 1));
+    seen.emplace_back(key, item.first.Mark());
+  }
 }
 
 std::string MapReader::key_path(const std::string& key) const {
@@ -33,6 +62,11 @@ std::string MapReader::where(const YAML::Node& node, const std::string& key) con
     }
   const YAML::Mark mark = node.IsDefined() ? node.Mark() : node_.Mark();
   if (mark.line >= 0) return fmt::format("{}:{}", *source_, mark.line + 1);
+  // A block that only a --set below it created ("a.b" for --set a.b.c=1) has no line: name that.
+  if (overrides_ && !path.empty())
+    for (auto it = overrides_->rbegin(); it != overrides_->rend(); ++it)
+      if (it->substr(0, it->find('=')).starts_with(path + "."))
+        return fmt::format("(--set {})", *it);
   return *source_; // an absent block has no position
 }
 

@@ -14,6 +14,13 @@
 
 namespace shockfrac::io::detail {
 
+/// Whether `path` names a regular file (false for a folder, a missing file or an impossible name).
+bool is_file(const std::string& path);
+
+/// What a top-level YAML node that is not a map is, for messages ("a list", "the single value
+/// 'x'").
+std::string shown_as_root(const YAML::Node& root);
+
 class MapReader {
 public:
   /// `overrides` are the --set assignments ("key.path=value"): errors in the keys they set name
@@ -61,6 +68,7 @@ public:
   [[noreturn]] void fail_at_path(const std::string& dotted, const std::string& message) const;
 
 private:
+  void refuse_repeated_keys() const;
   YAML::Node child(const std::string& key) const;
   YAML::Node scalar(const std::string& key);
   int choice_index(const std::string& key, const std::vector<std::string>& names);

@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 #include "io/case_reader.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
@@ -30,21 +31,7 @@ std::string flow_text(const YAML::Node& node) {
   return out.c_str();
 }
 
-} // namespace
-
-io::StudyOptions load_study(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(fmt::format("cannot open study file '{}'", file.string()));
-  std::stringstream text;
-  text << in.rdbuf();
-  YAML::Node root;
-  try {
-    root = YAML::Load(text.str());
-  } catch (const YAML::ParserException& e) {
-    throw InputError(
-        fmt::format("{}:{}: not valid YAML: {}", file.string(), e.mark.line + 1, e.msg));
-  }
-  if (!root.IsMap()) throw InputError(fmt::format("{}: expected a map of keys", file.string()));
+io::StudyOptions read_study(const YAML::Node& root, const std::filesystem::path& file) {
   detail::MapReader top(root, "", std::make_shared<const std::string>(file.string()));
   const auto folder = file.parent_path();
 
@@ -53,7 +40,7 @@ io::StudyOptions load_study(const std::filesystem::path& file) {
   const std::string base = top.text("base", "");
   if (base.empty()) top.fail("base", "a study needs a base case file");
   s.base = (folder / base).lexically_normal();
-  if (!std::filesystem::exists(s.base))
+  if (!detail::is_file(s.base.string()))
     top.fail("base", fmt::format("no case file '{}'", s.base.string()));
   const YAML::Node& const_root = root;
   if (top.has("set")) {
@@ -101,6 +88,37 @@ io::StudyOptions load_study(const std::filesystem::path& file) {
   if (s.jobs < 0) top.fail("jobs", "expected a non-negative number of concurrent runs");
   top.refuse_unknown_keys();
   return s;
+}
+
+} // namespace
+
+io::StudyOptions parse_study(std::string_view yaml, const std::filesystem::path& file) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(yaml));
+  } catch (const YAML::ParserException& e) {
+    throw InputError(
+        fmt::format("{}:{}: not valid YAML: {}", file.string(), e.mark.line + 1, e.msg));
+  }
+  if (!root.IsMap())
+    throw InputError(fmt::format("{}:{}: expected a map of keys at the top level (base: ..., "
+                                 "vary: ...), got {}",
+                                 file.string(), std::max(root.Mark().line, 0) + 1,
+                                 detail::shown_as_root(root)));
+  try {
+    return read_study(root, file);
+  } catch (const YAML::Exception& e) {
+    throw InputError(fmt::format("{}:{}: {}", file.string(), e.mark.line + 1, e.msg));
+  }
+}
+
+io::StudyOptions load_study(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in || !detail::is_file(file.string()))
+    throw InputError(fmt::format("cannot open study file '{}'", file.string()));
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_study(text.str(), file);
 }
 
 } // namespace shockfrac::io

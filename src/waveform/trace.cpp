@@ -110,6 +110,7 @@ TraceSamples read_trace_csv(const std::string& path, const TraceUnits& units) {
   TraceSamples s;
   std::string raw;
   bool first_row = true;
+  int header_line = 0; // 0: no header
   double tf = 0.0, pf = 0.0;
   for (int line = 1; std::getline(in, raw); ++line) {
     const std::string_view row = trim(raw);
@@ -122,6 +123,7 @@ TraceSamples read_trace_csv(const std::string& path, const TraceUnits& units) {
     const auto t = to_number(a), p = to_number(b);
     if (first_row && !t && !p) { // header
       first_row = false;
+      header_line = line;
       header_time = column_unit(a), header_pressure = column_unit(b);
       try {
         if (!header_time.empty()) time_unit_factor(header_time);
@@ -137,15 +139,17 @@ TraceSamples read_trace_csv(const std::string& path, const TraceUnits& units) {
       try {
         tf = time_unit_factor(column_or_given(header_time, units.time, "time"));
         pf = pressure_unit_factor(column_or_given(header_pressure, units.pressure, "pressure"));
-      } catch (const InputError& e) {
-        throw InputError(fmt::format("trace '{}': {}", path, e.what()));
+      } catch (const InputError& e) { // at the header, or at the first sample without one
+        fail(header_line > 0 ? header_line : line, e.what());
       }
     }
-    const double ts = *t * tf;
+    const double ts = *t * tf, ps = *p * pf;
+    if (!std::isfinite(ts) || !std::isfinite(ps))
+      fail(line, fmt::format("'{}' is out of range once converted to s and Pa", row));
     if (!s.t.empty() && !(ts > s.t.back()))
       fail(line, fmt::format("time {} s does not increase (previous {} s)", ts, s.t.back()));
     s.t.push_back(ts);
-    s.p.push_back(*p * pf);
+    s.p.push_back(ps);
   }
   if (in.bad())
     throw IOError(
