@@ -131,6 +131,7 @@ if(SHOCKFRAC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+add_subdirectory(python)
 
 option(SHOCKFRAC_BUILD_BENCH "Build the benchmarks" ON)
 if(SHOCKFRAC_BUILD_BENCH)

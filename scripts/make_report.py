@@ -8,6 +8,8 @@ import shutil
 import sys
 
 import convergence_table  # scripts/: the mesh-convergence table
+import shockfrac_path  # noqa: F401 (puts the shockfrac package on sys.path)
+import shockfrac
 
 import matplotlib
 
@@ -23,6 +25,14 @@ def load_json(path):
     try:
         with open(path) as f:
             return json.load(f)
+    except (OSError, ValueError):
+        return None
+
+
+def run_summary(folder):
+    """The summary of the run in `folder` (shockfrac.read_run), or None when it has none."""
+    try:
+        return shockfrac.read_run(folder).summary or None
     except (OSError, ValueError):
         return None
 
@@ -50,18 +60,21 @@ def get(d, path):
     return d
 
 
-def axis_profiles(probe_csv, times, fields, png, title):
-    rows = read_csv(probe_csv)
-    if not rows:
+def axis_profiles(run_dir, probe, times, fields, png, title):
+    try:
+        rows = shockfrac.read_run(run_dir).probes.get(probe)
+    except OSError:
         return False
-    samples = sorted({float(r["t"]) for r in rows})
+    if rows is None or rows.empty:
+        return False
+    samples = rows["t"].unique()
     fig, axes = plt.subplots(len(fields), 1, figsize=(6.5, 2.6 * len(fields)), squeeze=False)
     for want in times:
         t = min(samples, key=lambda s: abs(s - want))
-        sel = [r for r in rows if float(r["t"]) == t]
-        x = [float(r["x"]) * 1e3 for r in sel]
+        sel = rows[rows["t"] == t]
+        x = sel["x"] * 1e3
         for ax, (field, scale, label) in zip(axes[:, 0], fields):
-            ax.plot(x, [float(r[field]) * scale for r in sel], label=f"t = {t * 1e6:.2f} us")
+            ax.plot(x, sel[field] * scale, label=f"t = {t * 1e6:.2f} us")
             ax.set_ylabel(label)
     for ax in axes[:, 0]:
         ax.grid(alpha=0.3)
@@ -202,9 +215,9 @@ def main(out, docs):
         md.append("")
 
     md += ["## The validation case (model.md 6.6)", ""]
-    v = load_json(os.path.join(out, "validation", "summary.json"))
-    vc = load_json(os.path.join(out, "validation-calibrated", "summary.json"))
-    v3 = load_json(os.path.join(out, "validation-3d", "summary.json"))
+    v = run_summary(os.path.join(out, "validation"))
+    vc = run_summary(os.path.join(out, "validation-calibrated"))
+    v3 = run_summary(os.path.join(out, "validation-3d"))
     md += [f"Experiment: fracture plane at L_f = {EXPERIMENT_LF * 1e3:.1f} +- {EXPERIMENT_STD * 1e3:.2f} mm "
            "from the proximal face (8 specimens); the paper's simulation with the default parameters: 6.85 mm. "
            "The axisymmetric runs use solid h = 0.03 mm and fluid h = 0.05 mm with MP5 unless stated.", "",
@@ -213,14 +226,14 @@ def main(out, docs):
            summary_row("axisymmetric, calibrated parameters", vc),
            summary_row("3D slice (solid and fluid h = 0.1 mm)", v3),
            summary_row("axisymmetric at the 3D slice's h (validation-coarse)",
-                       load_json(os.path.join(out, "validation-coarse", "summary.json"))), ""]
+                       run_summary(os.path.join(out, "validation-coarse"))), ""]
     for label, run in (("The 3D slice", v3), ("The calibrated run", vc), ("The default run", v)):
         if run and run.get("status") != "completed":
             md += [f"{label} stopped at t = {num(get(run, 'time.reached'), 1e6)} us: "
                    f"{cell(run.get('error', ''))} Its summary up to the stop is in the table.", ""]
-    vl = load_json(os.path.join(out, "validation-van-leer", "summary.json"))
-    vf = load_json(os.path.join(out, "validation-fluid-h025", "summary.json"))
-    vff = load_json(os.path.join(out, "validation-fluid-h0125", "summary.json"))
+    vl = run_summary(os.path.join(out, "validation-van-leer"))
+    vf = run_summary(os.path.join(out, "validation-fluid-h025"))
+    vff = run_summary(os.path.join(out, "validation-fluid-h0125"))
     md += ["### Fluid scheme and resolution", "",
            "The predicted fracture hinges on the incident peak the fluid delivers to the stone. Van Leer "
            "MUSCL (model.md 7.1, the paper's scheme) flattens the peak of the steepening 52 MPa wave at "
@@ -241,7 +254,7 @@ def main(out, docs):
         md += [f"Energy budget (axisymmetric, default parameters): E_p = {num(e['E_p'], 1e3)} mJ, "
                f"E_T = {num(e['E_T'], 1e3)} mJ, E_fr = {num(e['E_fr'], 1e3)} mJ, efficiency = {num(e['efficiency'])} "
                "(the paper: E_p ~ 40.0 mJ, E_T ~ 20.3 mJ).", ""]
-    if axis_profiles(os.path.join(out, "validation", "probes", "L3.csv"), [4.21e-6, 6.45e-6, 7.25e-6],
+    if axis_profiles(os.path.join(out, "validation"), "L3", [4.21e-6, 6.45e-6, 7.25e-6],
                      [("sigma1", 1e-6, "sigma_1 (MPa)"), ("D", 1.0, "D")],
                      os.path.join(figs, "axis_profiles.png"), "L3: on the axis, default parameters"):
         md += ["![sigma_1 and D on the axis](figures/axis_profiles.png)", ""]
@@ -261,7 +274,7 @@ def main(out, docs):
                "rule on). Volumes and areas for the full body; efficiency = E_fr / W_in.", "",
                *convergence_table.table(conv), ""]
 
-    shots = load_json(os.path.join(out, "validation-shots", "summary.json"))
+    shots = run_summary(os.path.join(out, "validation-shots"))
     if shots and shots.get("shots"):
         md += ["## Many shots (docs/model.md 5.6)", "",
                "The validation case shot five times, the damage carried from shot to shot; D_avg and "

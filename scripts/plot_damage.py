@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Pictures of an axisymmetric run: damage D and sigma_1 in the (x, r) section of the stone,
-mirrored about the axis, from a solid_NNNN.vtu snapshot. Usage: plot_damage.py SNAPSHOT.vtu OUT.png"""
+mirrored about the axis, from a solid_NNNN.vtu snapshot (or a run folder: its last solid snapshot).
+Usage: plot_damage.py SNAPSHOT.vtu|RUN_DIR OUT.png [TITLE]"""
 import os
 import sys
 
@@ -11,16 +12,16 @@ import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.tri as mtri  # noqa: E402
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(__file__))
-import vtk_appended  # noqa: E402
+import shockfrac_path  # noqa: E402,F401 (puts the shockfrac package on sys.path)
+import shockfrac  # noqa: E402
 
 
 def main(vtu, png, title=None):
-    a = vtk_appended.read(vtu)
-    if not np.all(a["types"] == 5):
+    a = shockfrac.read_run(vtu).solid[-1] if os.path.isdir(vtu) else shockfrac.Snapshot(vtu)
+    if not np.all(a.cell_types == 5):
         raise SystemExit("plot_damage: expects an axisymmetric (triangle) mesh")
-    pts = a["Points"] * 1e3
-    tri = a["connectivity"].reshape(-1, 3)
+    pts = a.points * 1e3
+    tri = a.cells
     keep = a["eroded"] < 0.5
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     for ax, (name, scale, label, cmap) in zip(axes, [("D", 1.0, "damage D", "magma_r"),

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
-"""Prints the fracture, damage and performance summary of a run's summary.json."""
-import json
+"""Prints the fracture, damage and performance summary of a run (its folder or summary.json)."""
 import sys
+
+import shockfrac_path  # noqa: F401 (puts the shockfrac package on sys.path)
+import shockfrac  # noqa: E402
 
 
 def fmt(value, scale=1.0, unit="", digits=4):
@@ -11,8 +13,9 @@ def fmt(value, scale=1.0, unit="", digits=4):
 
 
 def main(path):
-    with open(path) as f:
-        s = json.load(f)
+    s = shockfrac.read_run(path).summary
+    if not s:
+        raise SystemExit(f"print_summary: no summary.json in {path}")
     print(f"case {s.get('case')} ({s.get('geometry')}): {s.get('status')}, "
           f"t = {fmt(s['time'].get('reached'), 1e6, 'us')}, {s['time'].get('steps')} steps")
     if "damage" in s:

@@ -32,7 +32,7 @@ constexpr double L = 10.34e-3, d = 9.43e-3, t_end = 6e-6;
 using test::read_csv;
 
 /// The DataArrays of a VTK XML file as written by io/vtk (appended raw binary, UInt64 block
-/// headers; scripts/vtk_appended.py), converted to double.
+/// headers), converted to double.
 std::map<std::string, std::vector<double>> read_vtk_appended(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
