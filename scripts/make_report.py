@@ -143,7 +143,7 @@ def summary_row(name, s):
 
 
 def study_rows(out, name):
-    return [r for r in read_csv(os.path.join(out, "studies", name, "study.csv"))
+    return [r for r in read_csv(os.path.join(out, "studies", name, "study.csv")) or []
             if r.get("status") == "completed" and r.get("damage.D_avg")]
 
 

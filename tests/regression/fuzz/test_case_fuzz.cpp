@@ -10,6 +10,7 @@
 #include "text_mutator.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -83,6 +84,7 @@ TEST_P(CaseFuzz, EveryMutantLoadsOrIsRefusedWithAKeyOrLine) {
   int loaded = 0, refused = 0, broken = 0;
   double slowest = 0.0;
   const int count = test::fuzz_count(mutations_per_file);
+  const bool show_refusals = std::getenv("SHOCKFRAC_FUZZ_SHOW") != nullptr; // to read them all
   for (int i = 0; i < count; ++i) {
     auto rng = test::fuzz_rng(file_index, static_cast<std::uint64_t>(i));
     const test::Mutant mutant = test::mutate_yaml(original, rng);
@@ -96,6 +98,7 @@ TEST_P(CaseFuzz, EveryMutantLoadsOrIsRefusedWithAKeyOrLine) {
       break;
     case test::FuzzOutcome::Kind::refused:
       ++refused;
+      if (show_refusals) std::printf("%s\n", outcome.message.c_str());
       break;
     case test::FuzzOutcome::Kind::broken:
       if (++broken <= 5)
