@@ -44,7 +44,9 @@ Estimate gk15(const std::function<double(double)>& f, double a, double b) {
 
 double adapt(const std::function<double(double)>& f, double a, double b, Estimate whole, double tol,
              int depth) {
-  if (std::abs(whole.kronrod - whole.gauss) <= tol || depth >= 40 || b - a <= 1e-15 * std::abs(b))
+  // A non-finite integrand never meets the tolerance: return it rather than bisect 2^40 times.
+  const double error = std::abs(whole.kronrod - whole.gauss);
+  if (error <= tol || !std::isfinite(error) || depth >= 40 || b - a <= 1e-15 * std::abs(b))
     return whole.kronrod;
   const double c = 0.5 * (a + b);
   const Estimate left = gk15(f, a, c), right = gk15(f, c, b);

@@ -96,6 +96,8 @@ double pressure_unit_factor(const std::string& unit) {
   return lookup(unit, table, "pressure");
 }
 
+constexpr double longest_trace_span = 1.0; // s
+
 TraceSamples read_trace_csv(const std::string& path, const TraceUnits& units) {
   std::ifstream in(path);
   // The case checked that the file exists: one that cannot be opened now vanished or is
@@ -146,6 +148,11 @@ TraceSamples read_trace_csv(const std::string& path, const TraceUnits& units) {
     const double ts = *t * tf, ps = *p * pf;
     if (!std::isfinite(ts) || !std::isfinite(ps))
       fail(line, fmt::format("'{}' is out of range once converted to s and Pa", row));
+    if (!s.t.empty() && !(ts - s.t.front() <= longest_trace_span))
+      fail(line,
+           fmt::format("time {:.6g} s is {:.6g} s after the first sample: a trace spans at "
+                       "most {} s (shock-wave records span microseconds; check the time unit)",
+                       ts, ts - s.t.front(), longest_trace_span));
     if (!s.t.empty() && !(ts > s.t.back()))
       fail(line, fmt::format("time {} s does not increase (previous {} s)", ts, s.t.back()));
     s.t.push_back(ts);

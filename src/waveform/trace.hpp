@@ -5,7 +5,7 @@
 // ("time_us,pressure_MPa", "t [s], p [Pa]", "t (ns), p (bar)"), or the caller gives them for a
 // column whose header names none (the case's time_unit / pressure_unit); a header and a caller
 // that disagree are refused. Time units: s, ms, us, ns; pressure units: Pa, kPa, MPa, bar.
-// Times must increase strictly; at least 2 samples. Samples are returned in SI units as read.
+// Times must increase strictly and span at most 1 s; at least 2 samples. Samples are returned in SI units as read.
 #pragma once
 
 #include <string>

@@ -61,6 +61,9 @@ Waveform Waveform::trace(const TraceSamples& samples, Interpolation interpolatio
   std::vector<double> shifted(t.size());
   for (std::size_t i = 0; i < t.size(); ++i) shifted[i] = t[i] - t.front();
   w.duration_ = shifted.back();
+  if (!std::isfinite(w.duration_))
+    throw InputError(
+        fmt::format("waveform.trace: the span {} s to {} s is out of range", t.front(), t.back()));
   const auto peak = std::max_element(p.begin(), p.end());
   w.p_max_ = *peak;
   w.interpolant_.emplace(shifted, p, interpolation);

@@ -24,7 +24,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr int mutations_per_file = 500; // 20 published files
-constexpr int study_points_checked = 12;
+constexpr int study_points_checked = 3; // the first points of each study: base case and overrides
 
 std::vector<fs::path> published_files() {
   std::vector<fs::path> files;

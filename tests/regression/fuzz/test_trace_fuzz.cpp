@@ -68,7 +68,8 @@ TEST_P(TraceFuzz, EveryMutantIsReadOrRefusedWithItsLine) {
   const fs::path dir = test::scratch_dir("trace_fuzz");
   fs::create_directories(dir);
   const fs::path file = dir / source.filename();
-  const std::uint64_t stream = 1000 + std::hash<std::string>{}(GetParam()) % 1000;
+  std::uint64_t stream = 1000; // the file's own seeds: its name's characters summed
+  for (const char* c = GetParam(); *c; ++c) stream += static_cast<unsigned char>(*c);
   int read = 0, refused = 0, broken = 0;
   const int count = test::fuzz_count(mutations_per_trace);
   for (int i = 0; i < count; ++i) {

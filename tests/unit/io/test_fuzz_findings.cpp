@@ -99,3 +99,16 @@ TEST(FuzzFindings, TraceUnitErrorsNameTheHeaderOrTheFirstSample) {
     EXPECT_THAT(e.what(), HasSubstr("bare.csv', line 1: no time unit"));
   }
 }
+
+// A time of 1e308 us gave a span of 1e302 s: E_p inf and a spline waveform that never finished.
+TEST(FuzzFindings, ATraceSpanningMoreThanASecondIsRefusedAtItsLine) {
+  const fs::path trace = write("long.csv", "time_us,pressure_MPa\n0,0\n1,10\n3,-2\n1e308,0\n");
+  try {
+    waveform::read_trace_csv(trace.string());
+    ADD_FAILURE() << "a span of 1e302 s must be refused";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("line 5: time 1e+302 s is 1e+302 s after the first sample"));
+  }
+  const fs::path ms = write("ms.csv", "time_ms,pressure_MPa\n0,0\n999,1\n");
+  EXPECT_EQ(waveform::read_trace_csv(ms.string()).t.size(), 2u); // 0.999 s is still a trace
+}

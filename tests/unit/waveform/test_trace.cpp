@@ -49,12 +49,12 @@ TEST(TraceCsv, BracketedUnitsAndCallerUnits) {
   EXPECT_DOUBLE_EQ(s.t[1], 10e-9);
   EXPECT_DOUBLE_EQ(s.p[1], 5e5);
   const auto bare = (dir / "shockfrac_trace_bare.csv").string();
-  std::ofstream(bare) << "# no header\n0,0\n\n2, 3\n4,0\n";
+  std::ofstream(bare) << "# no header\n0,0\n\n0.2, 3\n0.4,0\n"; // a trace spans at most 1 s
   EXPECT_THAT(error_of(bare), HasSubstr("no time unit"));
   const auto si = sw::read_trace_csv(bare, {"s", "Pa"});
-  EXPECT_DOUBLE_EQ(si.t[1], 2.0);
+  EXPECT_DOUBLE_EQ(si.t[1], 0.2);
   const auto scaled = sw::read_trace_csv(bare, {"ms", "kPa"});
-  EXPECT_DOUBLE_EQ(scaled.t[1], 2e-3);
+  EXPECT_DOUBLE_EQ(scaled.t[1], 0.2e-3);
   EXPECT_DOUBLE_EQ(scaled.p[1], 3e3);
   EXPECT_THROW(sw::read_trace_csv(bare, {"min", ""}), shockfrac::InputError);
   std::filesystem::remove(bracketed);
