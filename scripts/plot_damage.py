@@ -2,7 +2,8 @@
 """Pictures of damage D and sigma_1 from a solid_NNNN.vtu snapshot. Axisymmetric: the (x, r)
 section of the stone, mirrored about the axis. 3D (the 90-degree slice): the faces of the elements
 on its two symmetry planes, y = 0 (the (x, z) section) and z = 0 (the (x, y) section), each
-mirrored about the axis. Usage: plot_damage.py SNAPSHOT.vtu OUT.png [TITLE]"""
+mirrored about the axis. The snapshot is a solid_NNNN.vtu or a run folder (its last solid
+snapshot). Usage: plot_damage.py SNAPSHOT.vtu|RUN_DIR OUT.png [TITLE]"""
 import os
 import sys
 
@@ -13,8 +14,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.tri as mtri  # noqa: E402
 import numpy as np  # noqa: E402
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import vtk_appended  # noqa: E402
+import shockfrac_path  # noqa: E402,F401 (puts the shockfrac package on sys.path)
+import shockfrac  # noqa: E402
 
 VTK_TRIANGLE, VTK_TETRA = 5, 10
 FIELDS = [("D", 1.0, "damage D", "magma_r"), ("sigma1", 1e-6, "sigma_1 (MPa)", "RdBu_r")]
@@ -52,8 +53,8 @@ def plane_faces(pts, tets, axis, tol):
 
 
 def plot_axisymmetric(a, title):
-    pts = a["Points"] * 1e3
-    tri = a["connectivity"].reshape(-1, 3)
+    pts = a.points * 1e3
+    tri = np.asarray(a.cells).reshape(-1, 3)
     keep = a["eroded"] < 0.5
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     for ax, (name, scale, label, cmap) in zip(axes, FIELDS):
@@ -63,8 +64,8 @@ def plot_axisymmetric(a, title):
 
 
 def plot_slice(a, title):
-    pts = a["Points"] * 1e3
-    tets = a["connectivity"].reshape(-1, 4)
+    pts = a.points * 1e3
+    tets = np.asarray(a.cells).reshape(-1, 4)
     tol = 1e-9 * max(1.0, float(np.abs(pts).max()))
     fig, axes = plt.subplots(2, 2, figsize=(11, 8))
     # plane y = 0 shows (x, z); plane z = 0 shows (x, y)
@@ -83,8 +84,8 @@ def plot_slice(a, title):
 
 
 def main(vtu, png, title=None):
-    a = vtk_appended.read(vtu)
-    types = np.asarray(a["types"])
+    a = shockfrac.read_run(vtu).solid[-1] if os.path.isdir(vtu) else shockfrac.Snapshot(vtu)
+    types = np.asarray(a.cell_types)
     if np.all(types == VTK_TRIANGLE):
         fig = plot_axisymmetric(a, title)
     elif np.all(types == VTK_TETRA):
