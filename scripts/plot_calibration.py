@@ -3,7 +3,6 @@
 location (mm) with the target marked, and, for a two-target calibration (--shots), the
 shots-to-fracture with the target shot count marked; one row of panels per scanned length l."""
 import argparse
-import csv
 import math
 
 import matplotlib
@@ -12,6 +11,9 @@ matplotlib.use("Agg")
 import matplotlib.colors as mcolors  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.tri as mtri  # noqa: E402
+
+import shockfrac_path  # noqa: E402,F401 (puts the shockfrac package on sys.path)
+import shockfrac  # noqa: E402
 
 ALPHA_LABEL = r"$\bar\alpha$ (Pa$^{-1}$ s$^{-1/s}$)"
 
@@ -142,8 +144,7 @@ def draw(rows, a):
 
 def main():
     a = arguments()
-    with open(a.csv, newline="") as f:
-        rows = list(csv.DictReader(f))
+    rows = shockfrac.read_calibration(a.csv).fillna("").astype(str).to_dict("records")
     draw(rows, a).savefig(a.out, dpi=110)
 
 

@@ -2,13 +2,15 @@
 """Plots study.csv columns: one panel per --y against --x (a varied key or a summary column),
 in mm, us, MPa and mJ with labelled axes; --target KEY=VALUE marks a measured value."""
 import argparse
-import csv
 import re
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+import shockfrac_path  # noqa: E402,F401 (puts the shockfrac package on sys.path)
+import shockfrac  # noqa: E402
 
 # Summary columns (SI in study.csv): the display unit, its factor from SI and a readable name.
 SUMMARY_UNITS = [
@@ -87,8 +89,8 @@ def main():
                         help="a measured value of a --y column, in SI (fracture.location_x=7.6e-3)")
     parser.add_argument("--out", required=True)
     args = parser.parse_args()
-    with open(args.csv, newline="") as f:
-        rows = [r for r in csv.DictReader(f) if r.get("status") == "completed"]
+    table = shockfrac.read_study(args.csv).fillna("").astype(str)
+    rows = [r for r in table.to_dict("records") if r.get("status") == "completed"]
     missing = [k for k in [args.x] + args.y if rows and k not in rows[0]]
     if missing:
         raise SystemExit(f"plot_study: no column {missing} in {args.csv}")

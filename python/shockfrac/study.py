@@ -25,7 +25,9 @@ def read_study(path):
     table = _table(path, "study.csv")
     folder = os.path.dirname(table.attrs["path"])
     if "run" in table:
-        table["folder"] = [os.path.join(folder, "runs", f"{int(r):03d}") for r in table["run"]]
+        # an ensemble's closing mean and std rows have no folder
+        table["folder"] = [os.path.join(folder, "runs", f"{int(r):03d}") if str(r).isdigit() else ""
+                           for r in table["run"]]
     return table
 
 

@@ -35,3 +35,14 @@ def test_to_si():
     assert shockfrac.to_si(2) == 2.0
     with pytest.raises(ValueError, match="furlong"):
         shockfrac.to_si("3 furlong")
+
+
+def test_ensemble_rows_have_no_folder(tmp_path):
+    # an ensemble (a study over seeds) ends with mean and std rows, which name no run folder
+    (tmp_path / "study.csv").write_text(
+        "run,status,solid.damage.sigma_star.seed,fracture.location_x\n"
+        "0,completed,1,0.0068\n1,completed,2,0.0066\nmean,,,0.0067\nstd,,,0.00014\n")
+    table = shockfrac.read_study(str(tmp_path))
+    assert list(table["run"]) == ["0", "1", "mean", "std"]
+    assert table["folder"][0].endswith("runs/000") and table["folder"][2] == ""
+    assert table["fracture.location_x"].tolist() == pytest.approx([0.0068, 0.0066, 0.0067, 0.00014])
