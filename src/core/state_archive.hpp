@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 
+#include <array>
 #include <cstdint>
 #include <cstring>
 #include <map>
@@ -12,6 +13,7 @@
 #include <span>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace shockfrac::core {
@@ -116,6 +118,88 @@ public:
 
 private:
   std::map<std::string, Entry> entries_;
+};
+
+/// One list of a state's parts for both directions: a class lists its parts once, in a
+/// `visit_state(io, self)` template, as `io.field(name, part)`; StateSaver puts each part into the
+/// archive, StateLoader gets it back, so no part can be saved and then forgotten on restore.
+class StateSaver {
+public:
+  static constexpr bool loading = false;
+  StateSaver(StateArchive& archive, std::string prefix)
+      : archive_(archive), prefix_(std::move(prefix) + ".") {}
+  template <class T, class A>
+  void field(const std::string& name, const std::vector<T, A>& values) {
+    archive_.put(prefix_ + name, values);
+  }
+  template <class T>
+  void field(const std::string& name, const std::optional<T>& value) {
+    archive_.put_optional(prefix_ + name, value);
+  }
+  void field(const std::string& name, const std::string& text) {
+    archive_.put_text(prefix_ + name, text);
+  }
+  void field(const std::string& name, const bool& flag) { // as a byte (no vector<bool>)
+    archive_.put_value<std::uint8_t>(prefix_ + name, flag);
+  }
+  template <class T, class A, std::size_t N> // a fixed set of arrays (the fluid's fields)
+  void field(const std::string& name, const std::array<std::vector<T, A>, N>& arrays) {
+    for (std::size_t i = 0; i < N; ++i) field(name + "." + std::to_string(i), arrays[i]);
+  }
+  template <class T, class A, class B> // per-thread arrays: their count, then each
+  void field(const std::string& name, const std::vector<std::vector<T, A>, B>& rows) {
+    field(name + ".count", std::uint64_t(rows.size()));
+    for (std::size_t i = 0; i < rows.size(); ++i) field(name + "." + std::to_string(i), rows[i]);
+  }
+  template <class T>
+  requires std::is_trivially_copyable_v<T>
+  void field(const std::string& name, const T& value) { archive_.put_value(prefix_ + name, value); }
+  /// A part with its own visit_state (a member object), under `name`.
+  StateSaver nested(const std::string& name) const { return {archive_, prefix_ + name}; }
+
+private:
+  StateArchive& archive_;
+  std::string prefix_;
+};
+
+class StateLoader {
+public:
+  static constexpr bool loading = true;
+  StateLoader(const StateArchive& archive, std::string prefix)
+      : archive_(archive), prefix_(std::move(prefix) + ".") {}
+  template <class T, class A>
+  void field(const std::string& name, std::vector<T, A>& values) const {
+    archive_.get(prefix_ + name, values);
+  }
+  template <class T>
+  void field(const std::string& name, std::optional<T>& value) const {
+    archive_.get_optional(prefix_ + name, value);
+  }
+  void field(const std::string& name, std::string& text) const {
+    text = archive_.text(prefix_ + name);
+  }
+  void field(const std::string& name, bool& flag) const {
+    flag = archive_.value<std::uint8_t>(prefix_ + name) != 0;
+  }
+  template <class T, class A, std::size_t N>
+  void field(const std::string& name, std::array<std::vector<T, A>, N>& arrays) const {
+    for (std::size_t i = 0; i < N; ++i) field(name + "." + std::to_string(i), arrays[i]);
+  }
+  template <class T, class A, class B>
+  void field(const std::string& name, std::vector<std::vector<T, A>, B>& rows) const {
+    std::uint64_t count = 0;
+    field(name + ".count", count);
+    rows.resize(count);
+    for (std::size_t i = 0; i < rows.size(); ++i) field(name + "." + std::to_string(i), rows[i]);
+  }
+  template <class T>
+  requires std::is_trivially_copyable_v<T>
+  void field(const std::string& name, T& value) const { archive_.get_value(prefix_ + name, value); }
+  StateLoader nested(const std::string& name) const { return {archive_, prefix_ + name}; }
+
+private:
+  const StateArchive& archive_;
+  std::string prefix_;
 };
 
 } // namespace shockfrac::core

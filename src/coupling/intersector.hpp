@@ -97,8 +97,10 @@ public:
   std::size_t unmatched() const { return unmatched_; }
 
   /// Checkpoint (physics.md 6.6): flags, crossings, swept cells and the last search's positions.
-  void save_state(core::StateArchive& archive, const std::string& prefix) const;
-  void restore_state(const core::StateArchive& archive, const std::string& prefix);
+  /// Saved or restored through `io` (core::StateSaver or StateLoader; defined in
+  /// coupling_state.cpp).
+  template <class Io, class Self>
+  static void visit_state(Io& io, Self& self);
 
 private:
   struct EdgeHits {

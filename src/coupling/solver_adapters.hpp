@@ -36,9 +36,10 @@ public:
   /// Face-stages where the cavitation cut-off acted (physics.md 6.3): the wall star pressure held
   /// at p_min, or a second-order W_mid below p_min replaced by W*.
   std::size_t star_clips() const { return star_clips_; }
-  /// Checkpoint (physics.md 6.6): the two counters.
-  void save_state(core::StateArchive& archive, const std::string& prefix) const;
-  void restore_state(const core::StateArchive& archive, const std::string& prefix);
+  /// Checkpoint (physics.md 6.6): the two counters. Saved or restored
+  /// through `io` (core::StateSaver or StateLoader; defined in coupling_state.cpp).
+  template <class Io, class Self>
+  static void visit_state(Io& io, Self& self);
 
 private:
   const Intersector& x_;

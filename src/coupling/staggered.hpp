@@ -58,6 +58,8 @@ public:
   void restore_state(const core::StateArchive& archive, const std::string& prefix);
 
 private:
+  template <class Io, class Self>
+  static void visit_state(Io& io, Self& self);
   void transfer_loads(const Surface& motion, std::span<const double> v);
 
   fluid::FluidSolver& fluid_;

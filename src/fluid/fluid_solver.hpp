@@ -98,6 +98,8 @@ public:
   void restore_state(const core::StateArchive& archive, const std::string& prefix);
 
 private:
+  template <class Io, class Self>
+  static void visit_state(Io& io, Self& self);
   void check_state(std::size_t bad, double t_stage) const;
   /// Adds the operator's last stage clip, its energy weighted by `weight`, to the tally.
   void tally_clips(double weight, double t_stage);

@@ -1,64 +1,53 @@
-// Checkpoint of the fluid (physics.md 6.6): FluidSolver and FvOperator state into an archive.
+// Checkpoint of the fluid (physics.md 6.6): FluidSolver and FvOperator state into an archive,
+// each part listed once (visit_state) for both directions.
 #include "fluid/fluid_solver.hpp"
 #include "fluid/fv_operator.hpp"
 
 #include <fmt/format.h>
 
 namespace shockfrac::fluid {
-namespace {
 
-void put_fields(core::StateArchive& a, const std::string& name, const Fields& f) {
-  for (std::size_t q = 0; q < f.size(); ++q) a.put(fmt::format("{}.{}", name, q), f[q]);
+template <class Io, class Self>
+void FvOperator::visit_state(Io& io, Self& self) {
+  io.field("w0", self.w_[0]);
+  io.field("w1", self.w_[1]);
+  io.field("current", self.cur_);
+  io.field("find_first", self.find_first_);
 }
 
-void get_fields(const core::StateArchive& a, const std::string& name, Fields& f) {
-  for (std::size_t q = 0; q < f.size(); ++q) a.get(fmt::format("{}.{}", name, q), f[q]);
-}
-
-} // namespace
-
-void FvOperator::save_state(core::StateArchive& a, const std::string& prefix) const {
-  put_fields(a, prefix + ".w0", w_[0]);
-  put_fields(a, prefix + ".w1", w_[1]);
-  a.put_value(prefix + ".current", cur_);
-  a.put_value<std::uint8_t>(prefix + ".find_first", find_first_);
-}
-
-void FvOperator::restore_state(const core::StateArchive& a, const std::string& prefix) {
-  get_fields(a, prefix + ".w0", w_[0]);
-  get_fields(a, prefix + ".w1", w_[1]);
-  a.get_value(prefix + ".current", cur_);
-  find_first_ = a.value<std::uint8_t>(prefix + ".find_first") != 0;
+template <class Io, class Self>
+void FluidSolver::visit_state(Io& io, Self& self) {
+  const std::size_t cells = self.grid_.storage_cells();
+  io.field("u0", self.u0_);
+  io.field("stage", self.stage_);
+  io.field("acc", self.acc_);
+  io.field("active", self.active_);
+  if constexpr (Io::loading) {
+    if (self.u0_[0].size() != cells || self.active_.size() != cells)
+      throw InputError(fmt::format("checkpoint: the fluid state has {} cells, the grid {}",
+                                   self.u0_[0].size(), cells));
+    self.op_.set_active(self.active_);
+  }
+  io.field("cavitation", self.cavitation_);
+  io.field("time", self.time_);
+  io.field("prepared", self.prepared_);
+  std::uint8_t has_residual = !self.residual_[0].empty(); // counted by memory_mb
+  io.field("has_residual", has_residual);
+  if constexpr (Io::loading)
+    if (has_residual && self.residual_[0].size() != cells)
+      self.residual_ = make_fields(cells); // overwritten by every stage before it is read
+  auto op = io.nested("operator");
+  FvOperator::visit_state(op, self.op_);
 }
 
 void FluidSolver::save_state(core::StateArchive& a, const std::string& prefix) const {
-  put_fields(a, prefix + ".u0", u0_);
-  put_fields(a, prefix + ".stage", stage_);
-  put_fields(a, prefix + ".acc", acc_);
-  a.put(prefix + ".active", active_);
-  a.put_value(prefix + ".cavitation", cavitation_);
-  a.put_value(prefix + ".time", time_);
-  a.put_value<std::uint8_t>(prefix + ".prepared", prepared_);
-  a.put_value<std::uint8_t>(prefix + ".has_residual", !residual_[0].empty()); // memory_mb
-  op_.save_state(a, prefix + ".operator");
+  core::StateSaver io(a, prefix);
+  visit_state(io, *this);
 }
 
 void FluidSolver::restore_state(const core::StateArchive& a, const std::string& prefix) {
-  const std::size_t cells = grid_.storage_cells();
-  get_fields(a, prefix + ".u0", u0_);
-  get_fields(a, prefix + ".stage", stage_);
-  get_fields(a, prefix + ".acc", acc_);
-  a.get(prefix + ".active", active_);
-  if (u0_[0].size() != cells || active_.size() != cells)
-    throw InputError(
-        fmt::format("checkpoint: the fluid state has {} cells, the grid {}", u0_[0].size(), cells));
-  op_.set_active(active_);
-  a.get_value(prefix + ".cavitation", cavitation_);
-  a.get_value(prefix + ".time", time_);
-  prepared_ = a.value<std::uint8_t>(prefix + ".prepared") != 0;
-  if (a.value<std::uint8_t>(prefix + ".has_residual") && residual_[0].size() != cells)
-    residual_ = make_fields(cells); // overwritten by every stage before it is read
-  op_.restore_state(a, prefix + ".operator");
+  core::StateLoader io(a, prefix);
+  visit_state(io, *this);
 }
 
 } // namespace shockfrac::fluid

@@ -79,9 +79,10 @@ public:
   const StageClip& last_clip() const { return clip_; }
   /// Whether stage updates look for a clipped cell to report in StageClip::first_cell.
   void find_first_clip(bool on) { find_first_ = on; }
-  /// Checkpoint (physics.md 6.6): both primitive buffers, which one is current, the clip search.
-  void save_state(core::StateArchive& archive, const std::string& prefix) const;
-  void restore_state(const core::StateArchive& archive, const std::string& prefix);
+  /// Checkpoint (physics.md 6.6): both primitive buffers, which one is current, the clip search;
+  /// saved or restored through `io` (core::StateSaver or StateLoader; fluid_state.cpp).
+  template <class Io, class Self>
+  static void visit_state(Io& io, Self& self);
 
 private:
   struct Workspace {

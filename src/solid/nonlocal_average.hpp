@@ -62,9 +62,10 @@ public:
   /// The live neighbours of e and their weights W(e, f) (m^3), in list order.
   std::vector<std::pair<std::uint32_t, double>> list(std::size_t e) const;
 
-  /// Checkpoint (physics.md 6.6): the pruned lists and the bin maxima (solid_state.cpp).
-  void save_state(core::StateArchive& archive, const std::string& prefix) const;
-  void restore_state(const core::StateArchive& archive, const std::string& prefix);
+  /// Checkpoint (physics.md 6.6): the pruned lists and the bin maxima, saved or restored through
+  /// `io` (core::StateSaver or StateLoader; defined in solid_state.cpp).
+  template <class Io, class Self>
+  static void visit_state(Io& io, Self& self);
 
 private:
   std::vector<std::uint64_t> start_;

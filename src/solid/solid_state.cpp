@@ -1,116 +1,90 @@
-// Checkpoint of the solid (physics.md 6.6): SolidModel and NonlocalAverage state into an archive.
+// Checkpoint of the solid (physics.md 6.6): SolidModel and NonlocalAverage state into an archive,
+// each part listed once (visit_state) for both directions.
 #include "solid/solid_model_impl.hpp"
 
 #include <fmt/format.h>
 
 namespace shockfrac::solid {
 
-void NonlocalAverage::save_state(core::StateArchive& a, const std::string& prefix) const {
-  a.put(prefix + ".live", live_);
-  a.put(prefix + ".neighbour", neighbour_);
-  a.put(prefix + ".weight", weight_);
-  a.put(prefix + ".total", total_);
-  a.put(prefix + ".reach_max", reach_max_);
-  a.put_value<std::uint64_t>(prefix + ".threads", thread_max_.size());
-  for (std::size_t t = 0; t < thread_max_.size(); ++t)
-    a.put(fmt::format("{}.thread_max.{}", prefix, t), thread_max_[t]);
+template <class Io, class Self>
+void NonlocalAverage::visit_state(Io& io, Self& self) {
+  io.field("live", self.live_);
+  io.field("neighbour", self.neighbour_);
+  io.field("weight", self.weight_);
+  io.field("total", self.total_);
+  io.field("reach_max", self.reach_max_);
+  io.field("thread_max", self.thread_max_);
 }
 
-void NonlocalAverage::restore_state(const core::StateArchive& a, const std::string& prefix) {
-  a.get(prefix + ".live", live_);
-  a.get(prefix + ".neighbour", neighbour_);
-  a.get(prefix + ".weight", weight_);
-  a.get(prefix + ".total", total_);
-  a.get(prefix + ".reach_max", reach_max_);
-  thread_max_.resize(a.value<std::uint64_t>(prefix + ".threads"));
-  for (std::size_t t = 0; t < thread_max_.size(); ++t)
-    a.get(fmt::format("{}.thread_max.{}", prefix, t), thread_max_[t]);
+namespace {
+
+/// Everything of SolidModel::Impl that evolves; `m` is const when saving.
+template <class Io, class Impl>
+void visit_solid_state(Io& io, Impl& m) {
+  io.field("states", m.states);
+  io.field("u", m.u);
+  io.field("sigma1_sum", m.sigma1_sum);
+  io.field("sigma_bar", m.sigma_bar);
+  io.field("window_passes", m.window_passes);
+  io.field("window_dt", m.window_dt);
+  io.field("pending_dt", m.pending_dt);
+  if (m.nonlocal) {
+    auto nested = io.nested("nonlocal");
+    NonlocalAverage::visit_state(nested, *m.nonlocal);
+  }
+  io.field("mass", m.mass);
+  io.field("inv_mass", m.inv_mass);
+  io.field("intact", m.intact);
+  io.field("v", m.v);
+  io.field("fext", m.fext);
+  io.field("fint", m.fint);
+  io.field("surface", m.surface);
+  io.field("pressure", m.pressure);
+  std::uint8_t uniform = m.uniform.has_value();
+  std::string faces = uniform ? m.uniform->first : std::string();
+  double uniform_p = uniform ? m.uniform->second : 0.0;
+  io.field("uniform.present", uniform);
+  if (uniform) {
+    io.field("uniform.faces", faces);
+    io.field("uniform.p", uniform_p);
+  }
+  if constexpr (Io::loading) {
+    m.uniform.reset();
+    if (uniform) m.uniform.emplace(faces, uniform_p);
+  }
+  io.field("time", m.time);
+  io.field("dt_prev", m.dt_prev);
+  io.field("dt_last", m.dt_last);
+  io.field("steps", m.steps);
+  io.field("strain_energy", m.strain_energy);
+  io.field("current", m.current);
+  io.field("peak", m.peak);
+  io.field("peak_before_fracture", m.peak_before_fracture);
+  io.field("events", m.events);
+  io.field("inherited_removed", m.inherited_removed);
+  io.field("critical_zone", m.critical_zone);
+  io.field("ledger", m.ledger);
+  io.field("stiffness_k", m.stiffness_k);
+  io.field("viscous_q", m.viscous_q);
 }
+
+} // namespace
 
 void SolidModel::save_state(core::StateArchive& a, const std::string& prefix) const {
-  const Impl& m = *impl_;
-  const std::string p = prefix + ".";
-  a.put(p + "states", m.states);
-  a.put(p + "sigma1_sum", m.sigma1_sum);
-  a.put(p + "sigma_bar", m.sigma_bar);
-  a.put_value(p + "window_passes", m.window_passes);
-  a.put_value(p + "window_dt", m.window_dt);
-  a.put_value(p + "pending_dt", m.pending_dt);
-  if (m.nonlocal) m.nonlocal->save_state(a, p + "nonlocal");
-  a.put(p + "mass", m.mass);
-  a.put(p + "inv_mass", m.inv_mass);
-  a.put(p + "intact", m.intact);
-  a.put(p + "u", m.u);
-  a.put(p + "v", m.v);
-  a.put(p + "fext", m.fext);
-  a.put_value<std::uint64_t>(p + "threads", m.fint.size());
-  for (std::size_t t = 0; t < m.fint.size(); ++t) a.put(fmt::format("{}fint.{}", p, t), m.fint[t]);
-  a.put(p + "surface", m.surface);
-  a.put(p + "pressure", m.pressure);
-  a.put_value<std::uint8_t>(p + "uniform.present", m.uniform.has_value());
-  if (m.uniform) {
-    a.put_text(p + "uniform.faces", m.uniform->first);
-    a.put_value(p + "uniform.p", m.uniform->second);
-  }
-  a.put_value(p + "time", m.time);
-  a.put_value(p + "dt_prev", m.dt_prev);
-  a.put_value(p + "dt_last", m.dt_last);
-  a.put_value<std::uint64_t>(p + "steps", m.steps);
-  a.put_value(p + "strain_energy", m.strain_energy);
-  a.put_value(p + "current", m.current);
-  a.put_value(p + "peak", m.peak);
-  a.put_optional(p + "peak_before_fracture", m.peak_before_fracture);
-  a.put(p + "events", m.events);
-  a.put_value<std::uint64_t>(p + "inherited_removed", m.inherited_removed);
-  a.put_optional(p + "critical_zone", m.critical_zone);
-  a.put_value(p + "ledger", m.ledger);
-  a.put(p + "stiffness_k", m.stiffness_k);
-  a.put(p + "viscous_q", m.viscous_q);
+  core::StateSaver io(a, prefix);
+  visit_solid_state(io, std::as_const(*impl_));
 }
 
 void SolidModel::restore_state(const core::StateArchive& a, const std::string& prefix) {
   Impl& m = *impl_;
-  const std::string p = prefix + ".";
   const std::size_t elements = m.states.size(), dofs = m.u.size();
-  a.get(p + "states", m.states);
-  a.get(p + "u", m.u);
+  core::StateLoader io(a, prefix);
+  visit_solid_state(io, m);
   if (m.states.size() != elements || m.u.size() != dofs)
     throw InputError(fmt::format("checkpoint: the solid state has {} elements and {} dofs, the "
                                  "mesh {} and {}",
                                  m.states.size(), m.u.size(), elements, dofs));
-  a.get(p + "sigma1_sum", m.sigma1_sum);
-  a.get(p + "sigma_bar", m.sigma_bar);
-  a.get_value(p + "window_passes", m.window_passes);
-  a.get_value(p + "window_dt", m.window_dt);
-  a.get_value(p + "pending_dt", m.pending_dt);
-  if (m.nonlocal) m.nonlocal->restore_state(a, p + "nonlocal");
-  a.get(p + "mass", m.mass);
-  a.get(p + "inv_mass", m.inv_mass);
-  a.get(p + "intact", m.intact);
-  a.get(p + "v", m.v);
-  a.get(p + "fext", m.fext);
-  m.fint.resize(a.value<std::uint64_t>(p + "threads"));
-  for (std::size_t t = 0; t < m.fint.size(); ++t) a.get(fmt::format("{}fint.{}", p, t), m.fint[t]);
   m.scratch.assign(m.fint.size(), Impl::ThreadScratch{});
-  a.get(p + "surface", m.surface);
-  a.get(p + "pressure", m.pressure);
-  m.uniform.reset();
-  if (a.value<std::uint8_t>(p + "uniform.present"))
-    m.uniform = {a.text(p + "uniform.faces"), a.value<double>(p + "uniform.p")};
-  a.get_value(p + "time", m.time);
-  a.get_value(p + "dt_prev", m.dt_prev);
-  a.get_value(p + "dt_last", m.dt_last);
-  m.steps = a.value<std::uint64_t>(p + "steps");
-  a.get_value(p + "strain_energy", m.strain_energy);
-  a.get_value(p + "current", m.current);
-  a.get_value(p + "peak", m.peak);
-  a.get_optional(p + "peak_before_fracture", m.peak_before_fracture);
-  a.get(p + "events", m.events);
-  m.inherited_removed = a.value<std::uint64_t>(p + "inherited_removed");
-  a.get_optional(p + "critical_zone", m.critical_zone);
-  a.get_value(p + "ledger", m.ledger);
-  a.get(p + "stiffness_k", m.stiffness_k);
-  a.get(p + "viscous_q", m.viscous_q);
 }
 
 } // namespace shockfrac::solid
