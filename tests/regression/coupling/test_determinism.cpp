@@ -2,6 +2,7 @@
 // erodes (cases/validation-coarse at solid and fluid h = 0.2 mm, nonlocal damage, 10 us), run
 // twice in two folders, has bit-identical physics in summary.json and history.csv.
 #include "support/eroding_run.hpp"
+#include "support/file_text.hpp"
 #include "support/temp_dir.hpp"
 
 #include <fstream>
@@ -12,17 +13,6 @@
 using namespace shockfrac;
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string text_of(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-} // namespace
-
 TEST(Determinism, AnErodingCoupledRunRepeatsBitForBit) {
   const fs::path a = test::scratch_dir("determinism_a"), b = test::scratch_dir("determinism_b");
   const run::RunResult ra = test::eroding_coupled_run(a), rb = test::eroding_coupled_run(b);
@@ -31,7 +21,7 @@ TEST(Determinism, AnErodingCoupledRunRepeatsBitForBit) {
   for (const char* block : {"damage", "stress", "fracture", "energy", "time", "coupling"})
     EXPECT_EQ(ra.summary[block], rb.summary[block]) << block;
   EXPECT_EQ(ra.summary["fluid"]["cavitation"], rb.summary["fluid"]["cavitation"]);
-  EXPECT_EQ(text_of(a / "history.csv"), text_of(b / "history.csv"));
+  EXPECT_EQ(test::file_text(a / "history.csv"), test::file_text(b / "history.csv"));
 }
 
 TEST(Determinism, TwoThreadsRepeatBitForBitAndFractureWhereOneThreadDoes) {
@@ -49,7 +39,7 @@ TEST(Determinism, TwoThreadsRepeatBitForBitAndFractureWhereOneThreadDoes) {
   ASSERT_TRUE(r1.completed && ra.completed && rb.completed);
   for (const char* block : {"damage", "stress", "fracture", "energy", "time", "coupling"})
     EXPECT_EQ(ra.summary[block], rb.summary[block]) << block;
-  EXPECT_EQ(text_of(a / "history.csv"), text_of(b / "history.csv"));
+  EXPECT_EQ(test::file_text(a / "history.csv"), test::file_text(b / "history.csv"));
   EXPECT_EQ(ra.summary["fracture"]["first_time"], r1.summary["fracture"]["first_time"]);
   EXPECT_EQ(ra.summary["fracture"]["first_position"], r1.summary["fracture"]["first_position"]);
   EXPECT_EQ(ra.summary["fracture"]["location_x"], r1.summary["fracture"]["location_x"]);

@@ -7,6 +7,7 @@
 #include "io/study_file.hpp"
 #include "run/case_warnings.hpp"
 #include "study/study.hpp"
+#include "support/file_text.hpp"
 #include "text_mutator.hpp"
 
 #include <algorithm>
@@ -33,13 +34,6 @@ std::vector<fs::path> published_files() {
       if (entry.path().extension() == ".yaml") files.push_back(entry.path());
   std::sort(files.begin(), files.end());
   return files;
-}
-
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 // What `check` does after loading, without meshing: the impossible-case errors, the warnings, and
@@ -80,7 +74,7 @@ TEST_P(CaseFuzz, EveryMutantLoadsOrIsRefusedWithAKeyOrLine) {
   const auto file_index =
       static_cast<std::uint64_t>(std::find(files.begin(), files.end(), file) - files.begin());
   const bool is_study = file.parent_path().filename() == "studies";
-  const std::string original = read_text(file);
+  const std::string original = test::file_text(file);
   int loaded = 0, refused = 0, broken = 0;
   double slowest = 0.0;
   const int count = test::fuzz_count(mutations_per_file);

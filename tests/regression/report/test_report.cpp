@@ -3,6 +3,7 @@
 // script writes each image's naturalWidth into the DOM, read back with --dump-dom. Axisymmetric
 // coupled run and 3D slice (plot_damage.py's symmetry-plane path).
 #include "support/child_process.hpp"
+#include "support/file_text.hpp"
 #include "support/temp_dir.hpp"
 
 #include <array>
@@ -20,16 +21,10 @@ namespace {
 
 const fs::path chromium = "/usr/bin/chromium";
 
-std::string text_of(const fs::path& p) {
-  std::stringstream s;
-  s << std::ifstream(p).rdbuf();
-  return s.str();
-}
-
 /// The images of the page and their naturalWidth in Chromium (0: not loaded), from --dump-dom.
 /// A broken image is appended to the copy that is loaded, to check the check itself.
 std::vector<int> loaded_widths(const fs::path& page) {
-  std::string html = text_of(page);
+  std::string html = test::file_text(page);
   const std::string probe =
       R"(<img id="broken" src="data:image/png;base64,AAAA"><pre id="check"></pre><script>)"
       R"(window.addEventListener("load", function () { var w = [];)"
@@ -58,7 +53,7 @@ std::vector<int> loaded_widths(const fs::path& page) {
 
 void expect_self_contained(const fs::path& page, std::size_t min_images) {
   ASSERT_TRUE(fs::exists(page));
-  const std::string html = text_of(page);
+  const std::string html = test::file_text(page);
   EXPECT_EQ(html.find("http://"), std::string::npos);
   EXPECT_EQ(html.find("https://"), std::string::npos);
   const std::regex img("<img src=\"([^\"]{0,30})");
@@ -90,7 +85,7 @@ TEST(RunReport, CoupledRunWithReportFlag) {
   EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
   // history, two probes, the damage picture
   expect_self_contained(out / "report.html", 4);
-  const std::string html = text_of(out / "report.html");
+  const std::string html = test::file_text(out / "report.html");
   for (const char* section : {"Energy budget", "Over time", "Probes: profiles at the output times",
                               "Damage at the last snapshot", "Performance"})
     EXPECT_NE(html.find(section), std::string::npos) << section;
@@ -107,7 +102,7 @@ TEST(RunReport, SliceReportShowsTheSymmetryPlanes) {
   const auto report = test::run_program({"report", out.string()});
   ASSERT_EQ(report.exit_code, 0) << report.err;
   expect_self_contained(out / "report.html", 2);
-  EXPECT_NE(text_of(out / "report.html").find("Damage at the last snapshot</h2>\n<figure>"),
+  EXPECT_NE(test::file_text(out / "report.html").find("Damage at the last snapshot</h2>\n<figure>"),
             std::string::npos);
 }
 

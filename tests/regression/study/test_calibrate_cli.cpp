@@ -3,6 +3,7 @@
 // the command that resumes it and exit code 130.
 #include "support/child_process.hpp"
 #include "support/temp_dir.hpp"
+#include "support/tiny_cylinder.hpp"
 
 #include <csignal>
 #include <fstream>
@@ -16,18 +17,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path tiny_case(const fs::path& root) {
-  fs::create_directories(root);
-  std::ofstream(root / "case.yaml") << R"(name: tiny
-geometry: axisymmetric
-time: {end: 3 us}
-solid:
-  body: {shape: cylinder, length: 4 mm, diameter: 4 mm}
-  h: 0.1 mm
-  damage: {regularization: {type: local}}
-  load: {faces: proximal, waveform: {preset: em-lithotripter, scale: 0.6, truncate_tensile: true}}
-output: {every: 0 us}
-)";
-  return root / "case.yaml";
+  return test::write_tiny_cylinder_case(root);
 }
 
 // Without the plotting scripts (python is slow to start; test_plot_units.cpp draws the map).

@@ -7,6 +7,7 @@
 #include "study/calibration.hpp"
 #include "support/study_host.hpp"
 #include "support/temp_dir.hpp"
+#include "support/tiny_cylinder.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -50,17 +51,7 @@ BatchCounts count_batches(const fs::path& log) {
 TEST(TwoTargetCalibration, FindsASetThatFracturesInTheMeasuredShotOnATinyCylinder) {
   const fs::path root = test::scratch_dir("two_target_tiny");
   fs::remove_all(root);
-  fs::create_directories(root);
-  std::ofstream(root / "case.yaml") << R"(name: tiny
-geometry: axisymmetric
-time: {end: 3 us}
-solid:
-  body: {shape: cylinder, length: 4 mm, diameter: 4 mm}
-  h: 0.1 mm
-  damage: {regularization: {type: local}}
-  load: {faces: proximal, waveform: {preset: em-lithotripter, scale: 0.6, truncate_tensile: true}}
-output: {every: 0 us}
-)";
+  test::write_tiny_cylinder_case(root);
   const auto truth = run_once(root / "case.yaml", root / "truth",
                               {"solid.damage.s=3.0", "solid.damage.alpha=5e-6",
                                "shots={count: 6, stop_at_fracture: true}"});

@@ -3,6 +3,7 @@
 #include "io/case.hpp"
 #include "run/driver.hpp"
 #include "support/csv_columns.hpp"
+#include "support/file_text.hpp"
 #include "support/temp_dir.hpp"
 
 #include <fstream>
@@ -13,13 +14,6 @@ using namespace shockfrac;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string text_of(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 bool has_array(const std::string& vtk, const std::string& name) {
   return vtk.find("Name=\"" + name + "\"") != std::string::npos;
@@ -53,7 +47,7 @@ TEST(OutputFields, TheSnapshotHoldsOnlyTheNamedArrays) {
   const fs::path dir = test::scratch_dir("output_fields_some");
   const auto r = run_bar(dir, {"output.fields=[D, sigma1]"});
   ASSERT_TRUE(r.completed) << r.message;
-  const std::string vtu = text_of(dir / "fields/solid_0001.vtu");
+  const std::string vtu = test::file_text(dir / "fields/solid_0001.vtu");
   EXPECT_TRUE(has_array(vtu, "D"));
   EXPECT_TRUE(has_array(vtu, "sigma1"));
   for (const char* dropped : {"stress", "displacement", "velocity", "eroded"})
@@ -61,7 +55,7 @@ TEST(OutputFields, TheSnapshotHoldsOnlyTheNamedArrays) {
   const auto all = run_bar(test::scratch_dir("output_fields_all"), {});
   ASSERT_TRUE(all.completed) << all.message;
   const std::string full =
-      text_of(test::scratch_dir("output_fields_all") / "fields/solid_0001.vtu");
+      test::file_text(test::scratch_dir("output_fields_all") / "fields/solid_0001.vtu");
   for (const char* kept : {"stress", "displacement", "velocity", "eroded", "D", "sigma1"})
     EXPECT_TRUE(has_array(full, kept)) << kept;
   EXPECT_GT(full.size(), vtu.size());
