@@ -147,6 +147,65 @@ def study_rows(out, name):
             if r.get("status") == "completed" and r.get("damage.D_avg")]
 
 
+def shots_figure(shots, figs):
+    """D_avg and the eroded count after each shot of the validation-shots run."""
+    d = get(shots, "damage.D_avg_after_shot") or []
+    eroded = get(shots, "fracture.eroded_after_shot") or []
+    if not d:
+        return []
+    fig, ax = plt.subplots(1, 2, figsize=(9, 3.2))
+    n = list(range(1, len(d) + 1))
+    for a, ys, label in [(ax[0], d, "D_avg after the shot"), (ax[1], eroded, "eroded elements (so far)")]:
+        a.plot(n[:len(ys)], ys, "o-")
+        a.set_xlabel("shot")
+        a.set_ylabel(label)
+        a.set_xticks(n)
+        a.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(figs, "shots_D_avg.png"), dpi=100)
+    plt.close(fig)
+    return ["![D_avg and eroded elements after each shot](figures/shots_D_avg.png)", ""]
+
+
+def ensemble_section(out, figs):
+    """The eight-specimen ensemble (cases/studies/ensemble_s3.yaml): per seed and mean +- std."""
+    rows = read_csv(os.path.join(out, "studies", "ensemble_s3", "study.csv")) or []
+    if not rows:
+        return []
+    seed = "solid.damage.sigma_star.seed"
+    md = ["### Statistical specimens: an ensemble of eight", "",
+          "cases/studies/ensemble_s3.yaml: Weibull sigma_star fields (median 16.3 MPa, modulus 10, "
+          "correlation length 0.3 mm: assumed), up to five shots each, stopping at the first fracture. "
+          "The experiment: 7.6 +- 0.34 mm over 8 specimens after about five shots.", "",
+          "| seed | first shot | first fracture (us) | location (mm) | D_avg | eroded |",
+          "|---|---|---|---|---|---|"]
+    for r in rows:
+        label = r.get(seed) or r.get("run")
+        md.append(f"| {label} | {r.get('fracture.first_shot')} | {num(r.get('fracture.first_time'), 1e6)} | "
+                  f"{num(r.get('fracture.location_x'), 1e3)} | {num(r.get('damage.D_avg'))} | "
+                  f"{num(r.get('fracture.eroded'), 1.0, 5)} |")
+    done = [r for r in rows if r.get("status") == "completed"]
+    if done:
+        study_figure(done, seed, [("fracture.location_x", 1e3, "fracture location (mm)"),
+                                  ("fracture.first_shot", 1.0, "shots to first fracture")],
+                     os.path.join(figs, "ensemble_s3.png"), x_label="seed")
+        md += ["", "![ensemble](figures/ensemble_s3.png)"]
+    return md + [""]
+
+
+def two_target_section(out, figs):
+    """The two-target calibration of make validate (location and shots to fracture)."""
+    txt = os.path.join(out, "calibration_shots.txt")
+    if not os.path.exists(txt):
+        return []
+    md = ["### Two-target calibration (physics.md 6.7)", "", "```", open(txt).read().strip(), "```", ""]
+    png = os.path.join(out, "calibration_shots", "calibration_map.png")
+    if os.path.exists(png):
+        shutil.copy(png, os.path.join(figs, "calibration_two_targets.png"))
+        md += ["![two-target calibration map](figures/calibration_two_targets.png)", ""]
+    return md
+
+
 def monotone(pairs):
     ys = [y for _, y in sorted(pairs)]
     return all(b > a for a, b in zip(ys, ys[1:]))
@@ -291,6 +350,11 @@ def main(out, docs):
         md += ["", f"First fracture in shot {first if first is not None else '(none)'}; wall "
                f"{num(get(shots, 'performance.wall_s'), 1, 4)} s on {get(shots, 'performance.threads')} "
                "threads for the sequence.", ""]
+
+    if shots and shots.get("shots"):
+        md += shots_figure(shots, figs)
+    md += ensemble_section(out, figs)
+    md += two_target_section(out, figs)
 
     md += ["## Calibration (model.md 6.6)", ""]
     cal_txt = os.path.join(out, "calibration.txt")

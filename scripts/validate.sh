@@ -67,6 +67,17 @@ best=$(awk '/best:/ {gsub(",", ""); print $4, $7}' "$out/calibration.txt")
 read -r s_best alpha_best <<< "$best"
 run_once validation-calibrated cases/validation.yaml --set solid.damage.s="$s_best" --set solid.damage.alpha="$alpha_best"
 
+# Two-target calibration (physics.md 6.7): the location and about five shots to first fracture,
+# each set a shot sequence of up to 8 shots (hours at the validation resolution on 2 cores;
+# SKIP_CAL_SHOTS=1 skips it).
+if [ "${SKIP_CAL_SHOTS:-0}" != 1 ]; then
+  echo "== two-target calibration"
+  "$bin" calibrate cases/validation.yaml --target 7.6mm --shots 5 --max-shots 8 \
+    --out "$out/calibration_shots" "${coarse[@]}" --s "${CAL2_S:-3,4,3}" \
+    --alpha "${CAL2_ALPHA:-1e-6,4e-6,3}" --iterations "${CAL_ITERATIONS:-4}" |
+    tee "$out/calibration_shots.txt"
+fi
+
 
 /usr/bin/python3 scripts/make_report.py "$out" docs
 [ "$soak_status" = 0 ] || echo "== soak FAILED: memory grew or a soak run stopped (see $out/soak)"
