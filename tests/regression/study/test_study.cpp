@@ -2,6 +2,7 @@
 // skips both, a changed case reruns, and an invalid point is reported without stopping the others.
 #include "io/study_file.hpp"
 #include "study/study.hpp"
+#include "support/file_text.hpp"
 #include "support/study_host.hpp"
 #include "support/temp_dir.hpp"
 
@@ -20,13 +21,6 @@ const fs::path root = shockfrac::test::scratch_dir("study");
 void write(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
   std::ofstream(p) << text;
-}
-
-std::vector<std::string> lines_of(const fs::path& p) {
-  std::ifstream in(p);
-  std::vector<std::string> lines;
-  for (std::string l; std::getline(in, l);) lines.push_back(l);
-  return lines;
 }
 
 study::StudyReport run(const std::string& study_yaml) {
@@ -58,7 +52,7 @@ TEST(Study, RunsSkipsRerunsAndReportsFailures) {
   auto first = run(study);
   EXPECT_EQ(first.completed, 2);
   EXPECT_EQ(first.failed, 0);
-  auto csv = lines_of(first.csv);
+  auto csv = test::file_lines(first.csv);
   ASSERT_EQ(csv.size(), 3u);
   EXPECT_EQ(csv[0].substr(0, 33), "run,status,fluid.grid.h,damage.D_");
   EXPECT_EQ(csv[1].substr(0, 21), "0,completed,0.1 mm,,,");
@@ -68,7 +62,7 @@ TEST(Study, RunsSkipsRerunsAndReportsFailures) {
   auto second = run(study);
   EXPECT_EQ(second.skipped, 2);
   EXPECT_EQ(second.completed, 0);
-  EXPECT_EQ(lines_of(second.csv).size(), 3u);
+  EXPECT_EQ(test::file_lines(second.csv).size(), 3u);
 
   auto changed =
       run("base: base.yaml\nset: {time.end: 0.1 us}\nvary:\n  fluid.grid.h: [0.1 mm, 0.05 mm]\n");
@@ -78,7 +72,7 @@ TEST(Study, RunsSkipsRerunsAndReportsFailures) {
   auto failing = run("base: base.yaml\nvary:\n  fluid.grid.h: [0.1 mm, -1 mm, 0.05 mm]\n");
   EXPECT_EQ(failing.failed, 1);
   EXPECT_EQ(failing.completed + failing.skipped, 2);
-  auto rows = lines_of(failing.csv);
+  auto rows = test::file_lines(failing.csv);
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[2].substr(0, 9), "1,failed,");
   EXPECT_NE(rows[2].find("fluid.grid.h: expected a positive spacing"), std::string::npos);
@@ -112,7 +106,7 @@ TEST(Study, ResumeRerunsAnInterruptedAndAFailedRun) {
   EXPECT_EQ(resumed.runs[1].status, study::RunStatus::skipped);
   EXPECT_EQ(resumed.runs[2].status, study::RunStatus::completed);
   EXPECT_TRUE(fs::exists(first.runs[0].point.folder / "summary.json"));
-  const auto csv = lines_of(resumed.csv);
+  const auto csv = test::file_lines(resumed.csv);
   ASSERT_EQ(csv.size(), 4u);
   for (std::size_t k = 1; k < csv.size(); ++k)
     EXPECT_NE(csv[k].find(",completed,"), std::string::npos) << csv[k];

@@ -3,6 +3,7 @@
 // how to resume and exits 130 or 143; the resumed study skips the finished point and reruns the
 // interrupted and the unstarted ones.
 #include "support/child_process.hpp"
+#include "support/file_text.hpp"
 #include "support/temp_dir.hpp"
 
 #include <csignal>
@@ -17,13 +18,6 @@ using namespace shockfrac;
 namespace fs = std::filesystem;
 
 namespace {
-
-std::vector<std::string> lines_of(const fs::path& p) {
-  std::ifstream in(p);
-  std::vector<std::string> lines;
-  for (std::string l; std::getline(in, l);) lines.push_back(l);
-  return lines;
-}
 
 // Three 1D runs, one at a time; the middle one lasts long enough to be caught running.
 fs::path write_study(const fs::path& root) {
@@ -57,7 +51,7 @@ void interrupt_and_resume(int signal, const std::string& name) {
   EXPECT_NE(r.err.find("shockfrac study " + study.string() + " --out " + out.string()),
             std::string::npos)
       << r.err;
-  const auto csv = lines_of(out / "study.csv");
+  const auto csv = test::file_lines(out / "study.csv");
   ASSERT_EQ(csv.size(), 4u) << r.err;
   EXPECT_EQ(csv[1].substr(0, 12), "0,completed,");
   EXPECT_EQ(csv[2].substr(0, 14), "1,interrupted,") << csv[2];
@@ -76,7 +70,7 @@ void interrupt_and_resume(int signal, const std::string& name) {
   EXPECT_NE(again.err.find("study: 2 completed, 1 skipped (unchanged), 0 failed"),
             std::string::npos)
       << again.err;
-  for (const auto& line : lines_of(out / "study.csv"))
+  for (const auto& line : test::file_lines(out / "study.csv"))
     if (line.substr(0, 3) != "run") EXPECT_NE(line.find(",completed,"), std::string::npos) << line;
 }
 

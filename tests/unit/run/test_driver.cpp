@@ -4,6 +4,7 @@
 #include "io/case.hpp"
 #include "run/driver.hpp"
 #include "run/output_schedule.hpp"
+#include "support/file_text.hpp"
 #include "support/temp_dir.hpp"
 
 #include <cmath>
@@ -58,13 +59,6 @@ output:
                         "mock.yaml", std::vector<std::string>{"output.dir=" + dir.string()});
 }
 
-std::vector<std::string> lines_of(const fs::path& file) {
-  std::ifstream in(file);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
 fs::path fresh_dir(const char* name) {
   fs::path dir = shockfrac::test::scratch_dir(name);
   fs::remove_all(dir);
@@ -96,11 +90,11 @@ TEST(Driver, WritesEveryOutputAtExactTimes) {
     EXPECT_NEAR(t, expected[i], 1e-18) << "snapshot " << i;
   }
   EXPECT_FALSE(fs::exists(dir / "fields" / "q_0006.txt"));
-  auto probe = lines_of(dir / "probes/line.csv");
+  auto probe = test::file_lines(dir / "probes/line.csv");
   ASSERT_EQ(probe.size(), 1u + 2 * 3);
   EXPECT_EQ(probe[0], "t,x,y,z,p");
   EXPECT_EQ(probe[1].substr(0, 6), "5e-07,");
-  auto history = lines_of(dir / "history.csv");
+  auto history = test::file_lines(dir / "history.csv");
   EXPECT_EQ(history[0], "t,dt,x");
   EXPECT_EQ(history.size(), 2u + static_cast<std::size_t>(r.summary["time"]["steps"].get<long>()));
   EXPECT_EQ(r.summary["status"], "completed");
@@ -136,7 +130,7 @@ TEST(Driver, NumericalFailureStopsTheRunAndKeepsOutputs) {
   EXPECT_NEAR(r.summary["time"]["reached"].get<double>(), 0.6e-6, 1e-18);
   EXPECT_TRUE(fs::exists(dir / "fields/q_0003.txt")); // 0.5 us: the last good snapshot
   EXPECT_FALSE(fs::exists(dir / "fields/q_0004.txt"));
-  EXPECT_EQ(lines_of(dir / "probes/line.csv").size(), 1u + 3); // sampled at 0.5 us only
+  EXPECT_EQ(test::file_lines(dir / "probes/line.csv").size(), 1u + 3); // sampled at 0.5 us only
   std::stringstream log;
   log << std::ifstream(dir / "log.txt").rdbuf();
   EXPECT_NE(log.str().find("run stopped"), std::string::npos);

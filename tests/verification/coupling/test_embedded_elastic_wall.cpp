@@ -11,6 +11,7 @@
 #include "fluid/fluid_solver.hpp"
 #include "solid/mesh_generation.hpp"
 #include "solid/solid_model.hpp"
+#include "support/wall_tube.hpp"
 
 #include <array>
 #include <cmath>
@@ -44,13 +45,7 @@ struct Errors {
 // size in the bar), the bar's face `offset` of a cell past the last fluid face before it.
 Errors elastic_wall_errors(int cells, double offset, InterfaceOrder order) {
   const double h = fluid_length / cells;
-  fluid::FluidOptions fo;
-  fo.geometry = Geometry::one_d;
-  fo.grid.min = {-(cells + offset) * h};
-  fo.grid.max = {fo.grid.min[0] + (cells + 10) * h};
-  fo.grid.h = h;
-  fo.initial.type = fluid::InitialType::ambient;
-  fo.scheme.limiter = fluid::Limiter::mp5;
+  const fluid::FluidOptions fo = test::wall_tube(fluid_length, cells, offset, fluid::Limiter::mp5);
   fluid::FluidSolver fluid(fo, std::nullopt);
   fluid.set_state([](const std::array<double, 3>& x) {
     const double dp = gauss(x[0]);

@@ -11,6 +11,7 @@
 #include "fluid/fluid_solver.hpp"
 #include "solid/mesh_generation.hpp"
 #include "solid/solid_model.hpp"
+#include "support/wall_tube.hpp"
 
 #include <array>
 #include <cmath>
@@ -38,13 +39,7 @@ double gauss(double x) {
 // at x = 0 sits `offset` of a cell past the last face before it.
 double reflection_error(int cells, double offset, InterfaceOrder order, fluid::Limiter limiter) {
   const double h = fluid_length / cells;
-  fluid::FluidOptions fo;
-  fo.geometry = Geometry::one_d;
-  fo.grid.min = {-(cells + offset) * h};
-  fo.grid.max = {fo.grid.min[0] + (cells + 10) * h};
-  fo.grid.h = h;
-  fo.initial.type = fluid::InitialType::ambient;
-  fo.scheme.limiter = limiter;
+  const fluid::FluidOptions fo = test::wall_tube(fluid_length, cells, offset, limiter);
   fluid::FluidSolver fluid(fo, std::nullopt);
   fluid.set_state([](const std::array<double, 3>& x) {
     const double dp = gauss(x[0]);
