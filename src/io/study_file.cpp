@@ -46,14 +46,20 @@ io::StudyOptions read_study(const YAML::Node& root, const std::filesystem::path&
   if (top.has("set")) {
     const YAML::Node set = const_root["set"];
     if (!set.IsMap()) top.fail("set", "expected a map of key.path: value");
+    top.map("set"); // refuses a key given twice
     for (const auto& item : set)
       s.set.push_back(item.first.Scalar() + "=" + flow_text(item.second));
   }
   if (top.has("vary")) {
     const YAML::Node vary = const_root["vary"];
     if (!vary.IsMap()) top.fail("vary", "expected a map of key.path: [values]");
+    top.map("vary"); // refuses a key given twice
     for (const auto& item : vary) {
       io::Variation v{item.first.Scalar(), {}};
+      for (const auto& fixed : s.set)
+        if (fixed.substr(0, fixed.find('=')) == v.key)
+          top.fail("vary",
+                   fmt::format("'{}' is both set and varied: keep it in one of them", v.key));
       if (!item.second.IsSequence() || item.second.size() == 0)
         top.fail("vary", fmt::format("'{}' needs a non-empty list of values", v.key));
       for (const auto& value : item.second) v.values.push_back(flow_text(value));

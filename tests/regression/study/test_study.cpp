@@ -1,5 +1,6 @@
 // A tiny study of two coarse 1D runs: the CSV has the right rows and columns, a second invocation
 // skips both, a changed case reruns, and an invalid point is reported without stopping the others.
+#include "core/error.hpp"
 #include "io/study_file.hpp"
 #include "study/study.hpp"
 #include "support/file_text.hpp"
@@ -110,6 +111,29 @@ TEST(Study, ResumeRerunsAnInterruptedAndAFailedRun) {
   ASSERT_EQ(csv.size(), 4u);
   for (std::size_t k = 1; k < csv.size(); ++k)
     EXPECT_NE(csv[k].find(",completed,"), std::string::npos) << csv[k];
+}
+
+TEST(Study, RefusesAKeyGivenTwiceOrBothSetAndVaried) {
+  write(root / "base.yaml", base_case);
+  auto message = [&](const std::string& text) {
+    write(root / "twice.yaml", text);
+    try {
+      io::load_study(root / "twice.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message("base: base.yaml\nvary:\n  time.end: [1 us]\n  time.end: [2 us]\n")
+                .find("vary.time.end: the key is given twice"),
+            std::string::npos);
+  EXPECT_NE(message("base: base.yaml\nset:\n  time.end: 1 us\n  time.end: 2 us\n"
+                    "vary:\n  fluid.grid.h: [1 mm]\n")
+                .find("set.time.end: the key is given twice"),
+            std::string::npos);
+  EXPECT_NE(message("base: base.yaml\nset:\n  time.end: 1 us\nvary:\n  time.end: [2 us]\n")
+                .find("'time.end' is both set and varied"),
+            std::string::npos);
 }
 
 TEST(Study, ListValuesStayOnOneLine) {
