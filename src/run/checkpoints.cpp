@@ -6,6 +6,7 @@
 #include "io/case.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/run_inputs.hpp"
+#include "run/provenance.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -101,6 +102,7 @@ fs::path Checkpoints::write(const core::StateArchive& archive, double t, long st
   const nlohmann::json manifest = {{"format", "shockfrac checkpoint"},
                                    {"format_version", checkpoint_format_version},
                                    {"shockfrac_version", SHOCKFRAC_VERSION},
+                                   {"build", build_provenance()},
                                    {"case_hash", case_hash_},
                                    {"index", index},
                                    {"time", t},
@@ -125,6 +127,19 @@ fs::path Checkpoints::write(const core::StateArchive& archive, double t, long st
   last_write_ = std::chrono::steady_clock::now();
   resume_after(t);
   return path;
+}
+
+std::string build_difference(const nlohmann::json& manifest) {
+  // The state is read by name and size, so another build restarts; bit for bit only the same.
+  if (!manifest.contains("build")) return "the checkpoint does not record the build that wrote it";
+  const nlohmann::json& written = manifest["build"];
+  const nlohmann::json now = build_provenance();
+  std::string differs;
+  for (const auto& [key, value] : now.items())
+    if (written.value(key, nlohmann::json()) != value)
+      differs += fmt::format("{}{} {} (now {})", differs.empty() ? "" : ", ", key,
+                             written.value(key, nlohmann::json()).dump(), value.dump());
+  return differs.empty() ? "" : "the checkpoint was written by another build: " + differs;
 }
 
 LoadedCheckpoint load_latest_checkpoint(const fs::path& run_dir, const std::string& case_hash,
@@ -170,6 +185,7 @@ LoadedCheckpoint load_latest_checkpoint(const fs::path& run_dir, const std::stri
   if (hex(file_hash) != entry.value("file_checksum", ""))
     throw IOError(fmt::format("checkpoint file '{}' is damaged: checksum {}, its manifest says {}",
                               c.file.string(), hex(file_hash), entry.value("file_checksum", "")));
+  c.build_difference = build_difference(m);
   c.archive = io::read_state_file(c.file);
   if (hex(c.archive.digest()) != entry.value("data_checksum", ""))
     throw IOError(fmt::format("checkpoint file '{}' is damaged: its data do not match the "

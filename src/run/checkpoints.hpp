@@ -46,7 +46,12 @@ struct LoadedCheckpoint {
   nlohmann::json manifest;
   std::filesystem::path manifest_path, file;
   int index = 0;
+  std::string build_difference; // empty when this build wrote it (see build_difference)
 };
+
+/// Empty when `manifest` was written by this build (commit, tree, compiler, flags, SIMD target);
+/// else what differs. A restart across builds continues, but need not be bit for bit.
+std::string build_difference(const nlohmann::json& manifest);
 
 /// The latest complete checkpoint of `run_dir`, checked against the case and the thread count:
 /// InputError for none or a foreign one (format version, case hash, threads), IOError for a

@@ -325,6 +325,9 @@ RunOutputs open_outputs(const io::CaseOptions& options, const RunControl& contro
     out.log->info("restart from {} (t = {} s, step {}, shot {})", restart->manifest_path.string(),
                   restart->manifest.value("time", 0.0), restart->manifest.value("step", 0L),
                   restart->manifest.value("shot", 1));
+  if (restart && !restart->build_difference.empty())
+    out.log->warn("warning: {}; the restart continues, but need not be bit for bit",
+                  restart->build_difference);
   out.checkpoints = std::make_unique<Checkpoints>(options.output.checkpoint, out.dir,
                                                   checkpoint_case_hash(options),
                                                   restart ? restart->index + 1 : 0);

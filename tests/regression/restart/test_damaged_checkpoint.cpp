@@ -3,7 +3,9 @@
 // key other than time.end or output.*.
 #include "restart_support.hpp"
 
+#include <fstream>
 #include <gmock/gmock.h>
+#include <nlohmann/json.hpp>
 
 using namespace shockfrac;
 using testing::HasSubstr;
@@ -86,6 +88,20 @@ TEST(DamagedCheckpoint, ForeignCaseThreadsAndPhysicsOverridesAreRefused) {
   const auto none = restart(other, {"time.end=2 us"});
   EXPECT_EQ(none.exit_code, 1) << none.err;
   EXPECT_THAT(none.err, HasSubstr("no complete checkpoint"));
+}
+
+TEST(DamagedCheckpoint, AnotherBuildRestartsWithAWarningNamingWhatDiffers) {
+  const fs::path dir = checkpointed_run("ckpt_build");
+  auto m = nlohmann::json::parse(test::file_text(dir / manifest));
+  ASSERT_TRUE(m.contains("build")) << m.dump(1);
+  EXPECT_FALSE(m["build"].value("commit", "").empty());
+  EXPECT_TRUE(m["build"].contains("compiler"));
+  m["build"]["commit"] = "0123abc";
+  std::ofstream(dir / manifest) << m.dump(2);
+  const auto r = restart(dir, {"time.end=1.5 us"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(test::file_text(dir / "log.txt"),
+              HasSubstr("written by another build: commit \"0123abc\""));
 }
 
 TEST(DamagedCheckpoint, CheckpointKeysAreValidated) {

@@ -42,10 +42,14 @@ RestartCase solid_case() {
           "fields/solid_0004.vtu"};
 }
 
-RestartCase coupled_case() { // tests/support/eroding_run.hpp's case: erodes from about 6.2 us
+// tests/support/eroding_run.hpp's case with a cavitation floor of -2 MPa, which the incident
+// wave's tail reaches from the start: the restart carries the clipping counters and the solid's 2
+// sub-steps per fluid step; erodes from about 8 us.
+RestartCase coupled_case() {
   return {"coupled",
           source / "cases/validation-coarse.yaml",
-          {"solid.h=0.2 mm", "fluid.grid.h=0.2 mm", "output.every=2 us", "output.at=[]",
+          {"solid.h=0.2 mm", "fluid.grid.h=0.2 mm", "fluid.cavitation.p_min=-2 MPa",
+           "output.every=2 us", "output.at=[]",
            "output.probes=[{name: L3, from: [0 mm, 0 mm], to: [10.34 mm, 0 mm], "
            "n: 30, fields: [sigma1, D, p], every: 0.5 us}]"},
           "10 us",
@@ -91,6 +95,13 @@ TEST_P(Restart, AfterSigtermAndAfterACheckpointTimeEqualsTheUninterruptedRun) {
   const fs::path ref = fresh("restart_ref_" + tag());
   const auto full = test::shockfrac_run(case_args(c, ref), threads());
   ASSERT_EQ(full.exit_code, 0) << full.err;
+  if (c.name == "coupled") { // what the restart must carry happens in the run
+    const auto s = nlohmann::json::parse(test::file_text(ref / "summary.json"));
+    EXPECT_GT(s["coupling"]["solid_substeps"].get<int>(), 1);
+    EXPECT_GT(s["fracture"]["eroded"].get<int>(), 0);
+    EXPECT_GT(s["fluid"]["cavitation"]["clipped_cell_stages"].get<long>(), 0);
+    EXPECT_GT(s["fluid"]["cavitation"]["wall_star_clips"].get<long>(), 0);
+  }
 
   // (a) SIGTERM in the middle: a checkpoint, an interrupted summary, exit 143; then --restart.
   const fs::path a = fresh("restart_sigterm_" + tag());
