@@ -1,6 +1,7 @@
 // trace_report: the traces a case reads, with their onset and trimmed baseline.
 #include "run/trace_report.hpp"
 
+#include "waveform/interpolant.hpp"
 #include "waveform/onset.hpp"
 #include "waveform/waveform.hpp"
 
@@ -13,6 +14,28 @@ namespace {
 
 // Untrimmed leading span, as a fraction of the trace's, above which a baseline is suspected.
 constexpr double suspected_baseline_fraction = 0.02;
+// Spline excursion beyond the samples' range, as a fraction of that range, that is reported.
+constexpr double reported_overshoot_fraction = 0.02;
+
+struct Overshoot {
+  double amount = 0.0, time = 0.0; // beyond the samples' range (Pa), where (s)
+};
+
+/// The largest excursion of the interpolant beyond [min p, max p] of the samples, looked for at
+/// 16 points per sample interval: a cubic spline rings after a front sampled too coarsely.
+Overshoot spline_overshoot(const waveform::TraceSamples& s, waveform::Interpolation kind) {
+  const waveform::Interpolant f(s.t, s.p, kind);
+  const auto [lo, hi] = std::minmax_element(s.p.begin(), s.p.end());
+  Overshoot worst;
+  for (std::size_t i = 0; i + 1 < s.t.size(); ++i)
+    for (int k = 1; k < 16; ++k) {
+      const double t = s.t[i] + (s.t[i + 1] - s.t[i]) * k / 16.0;
+      const double p = f(t);
+      const double beyond = std::max(p - *hi, *lo - p);
+      if (beyond > worst.amount) worst = {beyond, t};
+    }
+  return worst;
+}
 
 std::vector<std::pair<std::string, const waveform::WaveformSpec*>>
 traces(const io::CaseOptions& c) {
@@ -45,9 +68,19 @@ std::vector<std::string> trace_report(const io::CaseOptions& c) {
 std::vector<std::string> trace_warnings(const io::CaseOptions& c) {
   std::vector<std::string> warnings;
   for (const auto& [key, spec] : traces(c)) {
-    if (spec->onset_auto || spec->onset_time) continue;
     const waveform::LoadedTrace trace = waveform::load_trace(*spec);
     const auto& s = trace.samples;
+    if (spec->interpolation == waveform::Interpolation::spline) {
+      const auto [lo, hi] = std::minmax_element(s.p.begin(), s.p.end());
+      const Overshoot o = spline_overshoot(s, spec->interpolation);
+      if (o.amount > reported_overshoot_fraction * (*hi - *lo))
+        warnings.push_back(fmt::format(
+            "{}.trace '{}': the spline through the samples overshoots their range by {:.3g} MPa "
+            "({:.1f} % of it) at t = {:.4g} us (a front sampled too coarsely rings); set "
+            "{}.interpolation: linear to follow the samples",
+            key, spec->trace, o.amount * 1e-6, 100.0 * o.amount / (*hi - *lo), o.time * 1e6, key));
+    }
+    if (spec->onset_auto || spec->onset_time) continue;
     const waveform::TraceOnset found = waveform::find_onset(s);
     if (found.baseline > suspected_baseline_fraction * (s.t.back() - s.t.front()))
       warnings.push_back(fmt::format(

@@ -97,3 +97,27 @@ shock: {waveform: {trace: traces/hydrophone_example.csv}, front: -0.5 mm}
   EXPECT_NE(run::case_report(trimmed).find("trimmed baseline: 1 us (200 samples"),
             std::string::npos);
 }
+
+// A front sampled in one step (0 to 40 MPa between two samples) makes the cubic spline ring
+// beyond the samples' range: `check` says so, and says nothing with interpolation: linear.
+TEST(RunInputs, CheckWarnsOfASplineOvershootingTheSamples) {
+  const fs::path dir = test::scratch_dir("trace_overshoot");
+  fs::create_directories(dir);
+  std::ofstream(dir / "step.csv") << "time_us,pressure_MPa\n0,0\n0.1,0\n0.2,0\n0.3,40\n0.4,40\n"
+                                     "0.5,40\n0.6,0\n0.7,0\n0.8,0\n";
+  const std::string yaml = R"(geometry: 1d
+time: {end: 0.05 us}
+fluid:
+  grid: {min: [-20 mm], max: [1 mm], h: 0.05 mm}
+shock: {waveform: {trace: step.csv, onset: 0 us}, front: -0.5 mm}
+)";
+  const auto spline = run::case_warnings(io::parse_case(yaml, "c.yaml", {}, dir));
+  ASSERT_EQ(spline.size(), 1u);
+  EXPECT_NE(spline[0].find("step.csv': the spline through the samples overshoots their range by"),
+            std::string::npos)
+      << spline[0];
+  EXPECT_NE(spline[0].find("shock.waveform.interpolation: linear"), std::string::npos);
+  const auto linear = run::case_warnings(io::parse_case(
+      yaml, "c.yaml", std::vector<std::string>{"shock.waveform.interpolation=linear"}, dir));
+  EXPECT_TRUE(linear.empty());
+}
