@@ -206,6 +206,32 @@ def two_target_section(out, figs):
     return md
 
 
+def soak_section(out):
+    """The soak runs of scripts/soak.sh (issue 19): peak RSS at a quarter of the run and at its end."""
+    soak = os.path.join(out, "soak")
+    rows = []
+    for name, label in (("fluid-20x", "free_pulse, 20x its steps (to 120 us)"),
+                        ("coupled-fragmentation", "SW-A4 x 1.5 to 20 us (heavy fragmentation)")):
+        hist = read_csv(os.path.join(soak, name, "history.csv"))
+        s = run_summary(os.path.join(soak, name))
+        if not hist or not s or "peak_rss_MB" not in hist[0]:
+            continue
+        t_end = float(hist[-1]["t"])
+        quarter = next(r for r in hist if float(r["t"]) >= 0.25 * t_end)
+        rss_q, rss_end = float(quarter["peak_rss_MB"]), float(hist[-1]["peak_rss_MB"])
+        rows.append(f"| {label} | {len(hist) - 1} | {get(s, 'fracture.eroded') or 0} | "
+                    f"{num(rss_q, 1, 4)} | {num(rss_end, 1, 4)} | {100 * (rss_end / rss_q - 1):+.1f} % | "
+                    f"{num(get(s, 'performance.wall_s'), 1, 4)} |")
+    if not rows:
+        return []
+    return ["## Soak runs (bounded memory)", "",
+            "scripts/soak.sh, in `make validate`: each run at the case's own h with the peak resident "
+            "memory in history.csv (`output.history_memory`); scripts/check_memory_growth.py fails a "
+            "run whose end exceeds its value at a quarter of the run by more than 10 %.", "",
+            "| run | history rows | eroded | peak RSS at 1/4 (MB) | at the end (MB) | growth | wall (s) |",
+            "|---|---|---|---|---|---|---|", *rows, ""]
+
+
 def monotone(pairs):
     ys = [y for _, y in sorted(pairs)]
     return all(b > a for a, b in zip(ys, ys[1:]))
@@ -407,6 +433,7 @@ def main(out, docs):
                         png, x_scale or 1.0, x_label):
             md += [f"![{name}](figures/study_{name}.png)", ""]
 
+    md += soak_section(out)
     md += trends(out)
     with open(os.path.join(docs, "validation.md"), "w") as f:
         f.write("\n".join(md) + "\n")
