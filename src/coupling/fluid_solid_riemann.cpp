@@ -25,17 +25,53 @@ fluid::Primitive wall_star(const fluid::Primitive& q, const CrossedFace& face,
           q.w - u_l * n[2] + u_w * n[2], s.p};
 }
 
+namespace {
+
+// a + k (b - a), component by component.
+fluid::Primitive along(const fluid::Primitive& a, const fluid::Primitive& b, double k) {
+  return {a.rho + k * (b.rho - a.rho), a.u + k * (b.u - a.u), a.v + k * (b.v - a.v),
+          a.w + k * (b.w - a.w), a.p + k * (b.p - a.p)};
+}
+
+// The van Leer mean of two slopes: 2 a b / (a + b), 0 where they differ in sign.
+double van_leer(double a, double b) {
+  return a * b > 0.0 ? 2.0 * a * b / (a + b) : 0.0;
+}
+
+} // namespace
+
+fluid::Primitive crossing_state(const fluid::Primitive& q, const CrossedFace& face,
+                                const StiffenedGas& eos) {
+  if (!face.behind || !face.two_behind) return q;
+  const fluid::Primitive& k = *face.behind;
+  const fluid::Primitive& k2 = *face.two_behind;
+  const double t = face.theta;
+  const fluid::Primitive g{
+      q.rho + t * van_leer(q.rho - k.rho, k.rho - k2.rho),
+      q.u + t * van_leer(q.u - k.u, k.u - k2.u), q.v + t * van_leer(q.v - k.v, k.v - k2.v),
+      q.w + t * van_leer(q.w - k.w, k.w - k2.w), q.p + t * van_leer(q.p - k.p, k.p - k2.p)};
+  return eos.admissible(g.rho, g.p) ? g : q;
+}
+
+fluid::Primitive face_state(const fluid::Primitive& q, const fluid::Primitive& star,
+                            const CrossedFace& face) {
+  // x_k, x_i, the face and x_G lie at -1, 0, 1/2 and theta cell widths along e_face.
+  if (face.behind) return along(*face.behind, star, 1.5 / (1.0 + face.theta));
+  return along(q, star, 0.5 / std::max(face.theta, theta_min));
+}
+
 fluid::Conserved interface_flux(const fluid::Primitive& q, const CrossedFace& face,
                                 InterfaceOrder order, const StiffenedGas& eos, double p_min,
                                 fluid::WallStar* star_out) {
   fluid::WallStar s;
-  const fluid::Primitive star = wall_star(q, face, eos, p_min, &s);
+  if (order == InterfaceOrder::first) {
+    const fluid::Primitive star = wall_star(q, face, eos, p_min, &s);
+    if (star_out) *star_out = s;
+    return euler_flux(star, face.e_face, eos);
+  }
+  const fluid::Primitive star = wall_star(crossing_state(q, face, eos), face, eos, p_min, &s);
   if (star_out) *star_out = s;
-  if (order == InterfaceOrder::first) return euler_flux(star, face.e_face, eos);
-  const double k = 0.5 / std::max(face.theta, theta_min);
-  const fluid::Primitive mid{q.rho + k * (star.rho - q.rho), q.u + k * (star.u - q.u),
-                             q.v + k * (star.v - q.v), q.w + k * (star.w - q.w),
-                             q.p + k * (star.p - q.p)};
+  const fluid::Primitive mid = face_state(q, star, face);
   if (!eos.admissible(mid.rho, mid.p)) return euler_flux(star, face.e_face, eos);
   if (!(mid.p >= p_min)) { // physics.md 6.3: below the floor, W* instead
     if (star_out) star_out->floored = true;

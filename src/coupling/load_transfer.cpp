@@ -3,6 +3,7 @@
 #include "coupling/load_transfer.hpp"
 
 #include "coupling/fluid_solid_riemann.hpp"
+#include "coupling/solver_adapters.hpp"
 #include "coupling/star_index.hpp"
 
 #include <algorithm>
@@ -11,7 +12,7 @@
 namespace shockfrac::coupling {
 
 std::vector<InterfaceStar> interface_stars(const Intersector& x, const fluid::FluidSolver& fluid,
-                                           const Surface& motion) {
+                                           const Surface& motion, InterfaceOrder order) {
   const StiffenedGas& eos = fluid.eos();
   const double p_min = fluid.star_pressure_floor();
   std::vector<InterfaceStar> out;
@@ -24,8 +25,15 @@ std::vector<InterfaceStar> interface_stars(const Intersector& x, const fluid::Fl
     CrossedFace cf;
     cf.n_wall = n;
     cf.u_wall = v[0] * n[0] + v[1] * n[1] + v[2] * n[2];
+    cf.theta = f.theta;
     fluid::WallStar s;
-    wall_star(q, cf, eos, p_min, &s);
+    if (order == InterfaceOrder::second) { // the flux's star state (fluid_solid_riemann.hpp)
+      add_cells_behind(
+          fluid.grid(), fluid.active(), f, [&](std::size_t c) { return fluid.cell_state(c); }, cf);
+      wall_star(crossing_state(q, cf, eos), cf, eos, p_min, &s);
+    } else {
+      wall_star(q, cf, eos, p_min, &s);
+    }
     const double c = eos.sound_speed(s.rho, s.p);
     out.push_back({f.hit.point, n, s.p, s.rho * c});
   }

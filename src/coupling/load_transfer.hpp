@@ -4,6 +4,7 @@
 // inverse-distance weights over the crossings facing the same way (normals within 70 degrees).
 #pragma once
 
+#include "coupling/coupling_options.hpp"
 #include "coupling/intersector.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "solid/surface.hpp"
@@ -24,9 +25,10 @@ struct InterfaceStar {
 };
 
 /// The stars of every matched interface face from the fluid's current cell states, with the wall
-/// velocity taken from `motion` (same faces as the intersector's last search) at each hit.
+/// velocity taken from `motion` (same faces as the intersector's last search) at each hit; the
+/// second order solves for the crossing state, as the flux does (fluid_solid_riemann.hpp).
 std::vector<InterfaceStar> interface_stars(const Intersector& x, const fluid::FluidSolver& fluid,
-                                           const Surface& motion);
+                                           const Surface& motion, InterfaceOrder order);
 
 /// Pressure (Pa, minus `p_reference`) and impedance (kg/(m^2 s)) at every Gauss point of
 /// `faces`, in face order (face.first_gauss + g); 0 where no star is near.

@@ -64,6 +64,9 @@ void FiverFluxes::add_fluxes(const fluid::FluidState& state, double, fluid::Resi
     cf.theta = f.theta;
     cf.e_face = {};
     cf.e_face[f.axis] = double(f.side);
+    if (order_ == InterfaceOrder::second)
+      add_cells_behind(
+          state.grid, state.active, f, [&](std::size_t c) { return state.at(c); }, cf);
     fluid::WallStar star;
     const fluid::Conserved F = interface_flux(q, cf, order_, state.eos, state.p_star_min, &star);
     if (star.floored) ++star_clips_;

@@ -9,6 +9,7 @@
 #include "fluid/interface_fluxes.hpp"
 #include "solid/solid_model.hpp"
 
+#include <optional>
 #include <span>
 
 namespace shockfrac::coupling {
@@ -24,6 +25,20 @@ struct SolidSurface {
 };
 SolidSurface make_surface(const solid::SolidModel& solid, std::span<const double> u,
                           std::span<const double> v);
+
+/// The states of cells k = i - side e_axis and k2 = i - 2 side e_axis behind an interface face's
+/// fluid cell i on its edge line, into `face` (fluid_solid_riemann.hpp), where they are interior
+/// fluid cells (k2 only with k). `state_of(cell)` gives a cell's primitive state.
+template <class StateOf>
+void add_cells_behind(const fluid::Grid& grid, std::span<const std::uint8_t> active,
+                      const InterfaceCrossing& f, StateOf state_of, CrossedFace& face) {
+  const std::ptrdiff_t step = -std::ptrdiff_t(f.side) * grid.strides()[f.axis];
+  const std::size_t k = std::size_t(std::ptrdiff_t(f.fluid_cell) + step);
+  if (!grid.is_interior(k) || !active[k]) return;
+  face.behind = state_of(k);
+  const std::size_t k2 = std::size_t(std::ptrdiff_t(k) + step);
+  if (grid.is_interior(k2) && active[k2]) face.two_behind = state_of(k2);
+}
 
 /// The FIVER fluxes (physics.md 3.2) of the intersector's interface faces, added every RK stage.
 class FiverFluxes final : public fluid::InterfaceFluxes {

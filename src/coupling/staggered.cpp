@@ -51,7 +51,7 @@ StaggeredIntegrator::StaggeredIntegrator(fluid::FluidSolver& fluid, solid::Solid
 
 void StaggeredIntegrator::transfer_loads(const Surface& motion, std::span<const double> v) {
   const double t0 = now();
-  const auto stars = interface_stars(*x_, fluid_, motion);
+  const auto stars = interface_stars(*x_, fluid_, motion, options_.order);
   GaussLoads g = gauss_loads(solid_.wetted_faces(), stars, bin_, fluid_.options().ambient.p);
   const auto w = gauss_normal_velocity(solid_.wetted_faces(), v, solid_.components());
   p_now_ = std::move(g.p);
