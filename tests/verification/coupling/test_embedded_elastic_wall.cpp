@@ -88,43 +88,47 @@ std::array<double, 3> orders(const std::array<double, 4>& e) {
 }
 
 // Offsets 0.2 and 0.8 (theta 0.7 and 0.3), h = 50, 25, 12.5, 6.25 um (6 to 48 cells per pulse
-// half-width). Measured, reflected wave: second-order flux 1.96-2.15, first-order 1.02-1.28
-// (offset 0.4, theta 0.9: 1.95-1.98 and 1.01-1.06). The bounds are those of the rigid wall
-// (test_embedded_wall_order.cpp): the interior's own error is the same.
-// The transmitted stress is first order with either flux (measured 1.01-1.16): the load (the
-// star pressure of the fluid cell's state, physics.md 3.3) runs (theta - 1/2) h / c0 ahead of
-// the exact one at every resolution (measured within 0.001 of 0.2 and -0.2), the timing of a wall
-// on the crossed face: that face's flux is upwind for the wave running into the wall, so the cell
-// holds that wave as it is at the face (docs/model.md, load transfer). The fluid's reflected wave
-// stays second order. Broken on purpose: a flux that takes theta as 1/2 fails the reflected
-// order; a load from the cell state extrapolated to the crossing (lead -0.87) fails the lead; a
-// load extrapolated from the face to the crossing (lead 0, transmitted stress second order)
-// fails the lead and the reflected order (1.09-1.46).
-TEST(EmbeddedElasticWall, ReflectedWaveSecondOrderTransmittedStressFirstOrder) {
+// half-width). First-order flux: both answers first order (reflected 1.01-1.28, transmitted
+// 1.01-1.16), the load (W* of the cell state) running (theta - 1/2) h / c0 ahead at every
+// resolution (within 0.001 of 0.2 and -0.2): the timing of a wall on the crossed face. Second-order
+// flux: the flux and the load share one star state, that of the state reconstructed at the
+// crossing (fluid_solid_riemann.hpp), and both answers are second order: reflected 2.25 2.06 1.90
+// and 2.06 1.87 1.80, transmitted 2.18 2.02 2.02 and 2.44 2.10 1.95, the lead under 0.05 h / c0
+// from 100 cells up. Bounds: 1.8, and 1.7 on the finest reflected pair at theta 0.3 (the rigid
+// wall's floor, test_embedded_wall_order.cpp). Broken on purpose: the face state from W_i (the
+// former W_i + (W* - W_i) / (2 theta)) makes the transmitted stress first order at theta 0.7
+// (1.16 1.03 1.01) and fails.
+TEST(EmbeddedElasticWall, ReflectedWaveAndTransmittedStress) {
   for (double offset : {0.2, 0.8}) {
     const double theta = offset < 0.5 ? offset + 0.5 : offset - 0.5;
     for (auto order : {InterfaceOrder::first, InterfaceOrder::second}) {
-      std::array<double, 4> r{}, t{};
+      const bool second = order == InterfaceOrder::second;
+      std::array<double, 4> r{}, t{}, lead{};
       for (int k = 0; k < 4; ++k) {
         const Errors e = elastic_wall_errors(100 << k, offset, order);
-        r[k] = e.reflected, t[k] = e.transmitted;
-        EXPECT_NEAR(e.load_lead, theta - 0.5, 0.03) << offset << " " << k;
+        r[k] = e.reflected, t[k] = e.transmitted, lead[k] = e.load_lead;
+        if (second)
+          EXPECT_NEAR(e.load_lead, 0.0, 0.05) << offset << " " << k;
+        else
+          EXPECT_NEAR(e.load_lead, theta - 0.5, 0.03) << offset << " " << k;
       }
       const auto o = orders(r), ot = orders(t);
       std::printf("elastic wall at offset %.1f (theta %.1f), %s-order flux: reflected L1 %.3e "
                   "%.3e %.3e %.3e, orders %.2f %.2f %.2f; transmitted L1 %.3e %.3e %.3e %.3e, "
-                  "orders %.2f %.2f %.2f\n",
-                  offset, theta, order == InterfaceOrder::first ? "first" : "second", r[0], r[1],
-                  r[2], r[3], o[0], o[1], o[2], t[0], t[1], t[2], t[3], ot[0], ot[1], ot[2]);
-      if (order == InterfaceOrder::second) {
-        for (double x : o) EXPECT_GE(x, 1.8) << offset;
+                  "orders %.2f %.2f %.2f; load lead %.3f %.3f %.3f %.3f h/c0\n",
+                  offset, theta, second ? "second" : "first", r[0], r[1], r[2], r[3], o[0], o[1],
+                  o[2], t[0], t[1], t[2], t[3], ot[0], ot[1], ot[2], lead[0], lead[1], lead[2],
+                  lead[3]);
+      if (second) {
+        for (int k = 0; k < 3; ++k) EXPECT_GE(o[k], k == 2 && theta < 0.5 ? 1.7 : 1.8) << offset;
+        for (double x : ot) EXPECT_GE(x, 1.8) << offset;
       } else {
         for (double x : o) EXPECT_GT(x, 0.85) << offset;
         for (double x : o) EXPECT_LT(x, 1.5) << offset;
         EXPECT_LT(o[2], 1.15) << offset;
+        for (double x : ot) EXPECT_GT(x, 0.85) << offset;
+        for (double x : ot) EXPECT_LT(x, 1.25) << offset;
       }
-      for (double x : ot) EXPECT_GT(x, 0.85) << offset;
-      for (double x : ot) EXPECT_LT(x, 1.25) << offset;
     }
   }
 }

@@ -162,18 +162,15 @@ Orders orders(const Channel& ch, InterfaceOrder order, int levels = 3) {
 // Walls on the grid's axes (0 degrees) but inside cells on both axes: the end wall 0.35 of a cell
 // past a face (theta 0.85), the side walls at theta 0.3 and 0.7. The 2D machinery (crossings on
 // both axes, the corners, the wave running along the side walls) is then as good as in 1D:
-// measured second-order flux 1.76, 1.98 with the reflected pulse in place (shift -0.045, -0.006,
-// -0.001 cells); first-order flux 1.16, 1.05 with the pulse displaced by a constant -0.69 cells
-// (the wall on the face: an O(h) position error, i.e. first order). Bounds: the coarse pair
-// carries the interior's own error at 4 cells per half-width (1D: 1.92 at 6 cells), hence 1.7
-// there and 1.8 on the fine pair; a wall placed on the face (theta taken as 1/2) gives 1.2, 1.1
-// and fails both.
+// measured second-order flux 2.11, 2.13 with the reflected pulse in place (shift -0.01, 0.03,
+// 0.03 cells); first-order flux 1.16, 1.05 with the pulse displaced by a constant -0.69 cells
+// (the wall on the face: an O(h) position error, i.e. first order). Bounds: 1.8; a wall placed
+// on the face (theta taken as 1/2) gives 1.2, 1.1 and fails both.
 TEST(EmbeddedWallAngle, GridAlignedWallsInsideCellsSecondOrder) {
   const Channel aligned{0.0, 1.5 * w, 1.5 * w, {0.35, 0.2}};
   const Orders second = orders(aligned, InterfaceOrder::second);
-  EXPECT_GE(second.all[0], 1.7);
-  EXPECT_GE(second.all[1], 1.8);
-  EXPECT_LT(std::abs(second.shift_cells[2]), 0.01);
+  for (double o : second.all) EXPECT_GE(o, 1.8);
+  EXPECT_LT(std::abs(second.shift_cells[2]), 0.05);
   const Orders first = orders(aligned, InterfaceOrder::first);
   for (double o : first.all) {
     EXPECT_GT(o, 0.85);
@@ -185,68 +182,68 @@ TEST(EmbeddedWallAngle, GridAlignedWallsInsideCellsSecondOrder) {
 
 // The end wall alone at 45 degrees (a channel L = 6 w wide, read over |eta| < w/2: the side walls'
 // error does not reach the strip by t_end), every crossing at one theta on every level (snap),
-// h = w/4 and w/8. With theta >= theta_min on every crossing the second-order flux is second order
-// on an oblique wall too (measured 1.89; reflected pulse -0.06 cells), the first-order flux first
-// (1.16; -0.34, -0.35 cells: the wall on the faces). With every crossing below theta_min the
-// second-order flux is first order (1.08; the pulse 0.21, 0.20 cells nearer the wall), the bound's
-// price seen in 1D (test_embedded_wall_order.cpp). Bounds as in 1D; a constant shift of the pulse
-// in cells is the O(h) position error's signature.
+// h = w/4 and w/8, at two grid offsets: every crossing at theta >= 0.25, and every crossing below
+// 0.25 (where the former W_i + (W* - W_i) / (2 max(theta, 0.25)) misplaced the wall: 1.08, the
+// pulse 0.21, 0.20 cells nearer the wall). Measured second-order flux 2.22 and 2.10 (shifts
+// 0.02 and -0.03 cells), first-order flux 1.16 (-0.34, -0.35 cells: the wall on the faces).
+// Bounds as in 1D; a constant shift of the pulse in cells is the O(h) position error's
+// signature. Broken on purpose: the former face state fails the offset below 0.25.
 TEST(EmbeddedWallAngle, EndWallAtFortyFiveDegrees) {
   const Orders above = orders({45.0, 6 * w, 0.5 * w, {0.45, 0.3}, true}, InterfaceOrder::second, 2);
   EXPECT_GE(above.all[0], 1.8);
+  EXPECT_LT(std::abs(above.shift_cells[1]), 0.1);
   const Orders face = orders({45.0, 6 * w, 0.5 * w, {0.45, 0.3}, true}, InterfaceOrder::first, 2);
   EXPECT_GT(face.all[0], 0.85);
   EXPECT_LT(face.all[0], 1.3);
   const Orders below = orders({45.0, 6 * w, 0.5 * w, {0.0, 0.15}, true}, InterfaceOrder::second, 2);
-  EXPECT_GT(below.all[0], 0.85);
-  EXPECT_LT(below.all[0], 1.3);
-  EXPECT_NEAR(below.shift_cells[1], below.shift_cells[0], 0.02);
-  EXPECT_GT(below.shift_cells[1], 0.1);
+  EXPECT_GE(below.all[0], 1.8);
+  EXPECT_LT(std::abs(below.shift_cells[1]), 0.1);
 }
 
-// The same end wall closing a narrow channel (L = 1.5 w, read over the whole width), every
-// crossing of the end and side walls at theta >= theta_min: the second-order flux is first order
-// (measured 0.83, 0.98; reflected pulse 0.92, 1.01, 1.02 cells nearer the wall). What the wide
-// channel does not have are the side walls along which the wave runs: at an oblique wall W*
-// keeps the cell's tangential velocity and pressure, so a crossed face sees W_i where the wave
-// has moved on by (n . e) h / 2 along it, an O(h) error of its mass flux (zero on grid-aligned
-// walls, where n . e = 0 for the faces the side walls cross; see the 0-degree test).
-TEST(EmbeddedWallAngle, ObliqueSideWallsMakeTheSecondOrderFluxFirstOrder) {
+// The same end wall closing a narrow channel (L = 1.5 w, read over the whole width): side walls
+// along which the wave runs. W* of the cell's own state keeps the cell's tangential velocity and
+// pressure, i.e. the state where the wave has moved on by (n . e) h along the wall, an O(h) error
+// of the face's fluxes (zero on grid-aligned walls, where n . e = 0 for the faces the side walls
+// cross): with it (the W_i-based star, same face state) the flux reads 0.75, 0.99 with the pulse
+// 0.98, 0.97, 0.91 cells nearer the wall. The star of the state reconstructed at the crossing
+// removes that: measured 1.64, 1.40 (more than w/2 from the walls 1.68, 1.75), pulse 0.20, 0.11,
+// 0.13 cells, errors 5.2e-2, 1.7e-2, 6.3e-3 of the amplitude. Not yet second order (docs/
+// model.md 7.2.2), hence bounds 1.3 on the orders and 0.3 cells on the shift, which the W_i-based
+// star fails (broken on purpose: crossing_state returning W_i).
+TEST(EmbeddedWallAngle, ObliqueSideWallsAtFortyFiveDegrees) {
   const Orders o = orders({45.0, 1.5 * w, 1.5 * w, {0.45, 0.3}, true}, InterfaceOrder::second);
-  for (double x : o.all) {
-    EXPECT_GT(x, 0.7);
-    EXPECT_LT(x, 1.3);
-  }
-  for (double s : o.shift_cells) EXPECT_GT(s, 0.3);
+  for (double x : o.all) EXPECT_GT(x, 1.3);
+  for (double s : o.shift_cells) EXPECT_LT(std::abs(s), 0.3);
 }
 
-// At 25 degrees both variants are first order (measured: first-order flux 0.93, 1.09; second-order
-// flux 0.92, 0.94), and not through an O(1) error confined to the cut cells: the error more than
-// w/2 from every wall converges at the same rate (second-order flux 0.99, 1.04), and the reflected
-// pulse lags by a constant fraction of a cell (its centroid 0.59, 0.64, 0.55 cells nearer the
-// wall with the second-order flux, 0.47, 0.50, 0.42 with the first): the oblique walls act as if
-// displaced by about 0.3 h into the solid, an O(h) error carried by the whole reflected wave
-// (docs/model.md, measured orders). Bound: with e(h) = C1 h + C2 h^2 the pair's order is 1 +
-// log2((1 + r) / (1 + r / 2)), r = C2 h / C1 at the coarser h; [0.7, 1.3] holds while |r| <= 0.4 at
-// h = w/4, i.e. while the O(h) wall error is at least 2.5 times the O(h^2) one. A recovered second
-// order (or a scheme that stops converging) leaves the band and fails the test, and so does a pulse
-// in place (shift below 0.3 cells: the grid-aligned case above reads 0.001).
-TEST(EmbeddedWallAngle, BothFluxesFirstOrderAtTwentyFiveDegrees) {
+// At 25 degrees. First-order flux: first order (0.93, 1.09), the reflected pulse lagging by a
+// constant fraction of a cell (0.47, 0.50, 0.42 cells nearer the wall): the wall on the faces.
+// Second-order flux: the pulse is in place (0.04, 0.03, -0.04 cells; with the W_i-based star
+// 0.45, 0.42, 0.30) and the error about half the first-order flux's (3.8e-2, 1.6e-2, 8.5e-3),
+// but its order is still about 1 (1.29, 0.87; more than w/2 from the walls 1.56, 0.96): an error
+// that is not a position error of the wall and is carried by the whole reflected wave (docs/
+// model.md 7.2.2). Bound for a first-order pair: with e(h) = C1 h + C2 h^2 the pair's order is
+// 1 + log2((1 + r) / (1 + r / 2)), r = C2 h / C1 at the coarser h; [0.7, 1.3] holds while |r| <=
+// 0.4 at h = w/4, i.e. while the O(h) error is at least 2.5 times the O(h^2) one; the second-order
+// flux's coarse pair gets 1.5 (its O(h) constant is half as large). A recovered second order
+// fails the test (the finest pair leaves the band), and so does a displaced pulse (broken on
+// purpose: the W_i-based star's 0.45 cells fails the 0.15 bound).
+TEST(EmbeddedWallAngle, TwentyFiveDegreesPulseInPlaceOrderStillOne) {
   for (auto order : {InterfaceOrder::first, InterfaceOrder::second}) {
     const char* name = order == InterfaceOrder::first ? "first" : "second";
     const Orders o = orders(Channel{}, order);
-    for (int k = 0; k < 2; ++k) {
-      EXPECT_GT(o.all[k], 0.7) << name;
-      EXPECT_LT(o.all[k], 1.3) << name;
-    }
-    if (order == InterfaceOrder::second)
-      for (double x : o.away) {
-        EXPECT_GT(x, 0.7);
-        EXPECT_LT(x, 1.3);
-      }
+    const bool second = order == InterfaceOrder::second;
+    EXPECT_GT(o.all[0], 0.7) << name;
+    EXPECT_LT(o.all[0], second ? 1.5 : 1.3) << name;
+    EXPECT_GT(o.all[1], 0.7) << name;
+    EXPECT_LT(o.all[1], 1.3) << name;
     for (double s : o.shift_cells) {
-      EXPECT_GT(s, 0.3) << name;
-      EXPECT_LT(s, 0.9) << name;
+      if (second) {
+        EXPECT_LT(std::abs(s), 0.15) << name;
+      } else {
+        EXPECT_GT(s, 0.3) << name;
+        EXPECT_LT(s, 0.9) << name;
+      }
     }
   }
 }

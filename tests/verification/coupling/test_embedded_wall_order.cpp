@@ -1,8 +1,9 @@
 // Spatial order of the embedded-boundary flux (physics.md 3.2): a linear acoustic pulse reflects
 // from a rigid wall that sits inside a cell, at several sub-cell offsets. The exact answer is the
 // incident pulse plus its mirror image about the wall; the first-order flux (W* on the crossed
-// face) puts the wall on the face, (theta - 1/2) h from where it is, the enhanced second-order
-// flux (W_mid = W_i + (W* - W_i) / (2 theta)) puts it where it is while theta >= theta_min.
+// face) puts the wall on the face, (theta - 1/2) h from where it is, the second-order flux (W* of
+// the state reconstructed at the crossing, interpolated to the face from the cell behind,
+// fluid_solid_riemann.hpp) puts it where it is at every theta.
 // Also in axisymmetry: the radial mode of a rigid tube whose bore sits inside a cell.
 // The fluid interior runs MP5 (fifth order on this pulse), so the wall's error dominates the L1
 // error from 100 cells up (with van Leer the interior's own second-order error blurs the first
@@ -80,11 +81,16 @@ std::array<double, 3> orders(double offset, InterfaceOrder order) {
 }
 
 // Offsets 0.2, 0.4, 0.8: theta 0.7, 0.9, 0.3 (an active cell centre on either side of the wall
-// cell's centre). Measured: second order 1.92-2.12, first order 1.00-1.28 (the coarse pair
-// reads above 1 where the interior's error still counts).
+// cell's centre). Measured: second order 2.12 2.13 2.00, 2.13 2.15 1.88, 2.08 1.93 1.77; first
+// order 1.00-1.28 (the coarse pair reads above 1 where the interior's error still counts). The
+// finest pair at theta 0.3 (and 0.1, below) drops as the error nears about 6e-5 at 800 cells,
+// which is not the time step's (CFL 0.2 reads the same to three digits): 1.7 there, 1.8 on the
+// rest. Broken on purpose: the face state from W_i instead of the cell behind (the former
+// W_i + (W* - W_i) / (2 theta) form) reads 1.04 1.00 1.01 at theta 0.9 and fails.
 TEST(EmbeddedWallOrder, SecondOrderFluxIsSecondOrderFirstOrderFluxFirstOrder) {
   for (double offset : {0.2, 0.4, 0.8}) {
-    for (double o : orders(offset, InterfaceOrder::second)) EXPECT_GE(o, 1.8) << offset;
+    const auto second = orders(offset, InterfaceOrder::second);
+    for (int k = 0; k < 3; ++k) EXPECT_GE(second[k], k == 2 && offset > 0.5 ? 1.7 : 1.8) << offset;
     const auto first = orders(offset, InterfaceOrder::first);
     for (double o : first) EXPECT_GT(o, 0.85) << offset;
     for (double o : first) EXPECT_LT(o, 1.5) << offset;
@@ -92,13 +98,17 @@ TEST(EmbeddedWallOrder, SecondOrderFluxIsSecondOrderFirstOrderFluxFirstOrder) {
   }
 }
 
-// Below theta_min (0.25) the enhanced form extrapolates with theta_min instead of theta: the wall
-// sits (theta_min - theta) h from where it is, and the flux is first order (measured 1.07, 1.02,
-// 1.01 at theta = 0.1). The documented price of bounding the extrapolation.
-TEST(EmbeddedWallOrder, SecondOrderFluxIsFirstOrderBelowThetaMin) {
+// A wall 0.1 of a cell past the fluid cell's centre (theta 0.1): the face state comes from the
+// cell behind and W* (a factor 1.5 / 1.1 of extrapolation), so no small theta divides anything.
+// Measured 2.00 1.73 1.44 (the former W_i + (W* - W_i) / (2 max(theta, 0.25)) read 1.07 1.02
+// 1.01: the wall (0.25 - theta) h from where it is). The finest pair meets the floor of the test
+// above; bounds 1.8, 1.6, 1.3 sit above every first-order reading. Broken on purpose: the former
+// form fails all three.
+TEST(EmbeddedWallOrder, SecondOrderFluxAtSmallTheta) {
   const auto o = orders(0.6, InterfaceOrder::second);
-  EXPECT_LT(o[2], 1.3);
-  EXPECT_GT(o[2], 0.85);
+  EXPECT_GE(o[0], 1.8);
+  EXPECT_GE(o[1], 1.6);
+  EXPECT_GE(o[2], 1.3);
 }
 
 // The first radial mode of water in a rigid tube (verification.md 6): p' = a J0(k r) cos(w t),
@@ -146,8 +156,8 @@ std::pair<double, double> tube_mode_error(int cells, double offset, InterfaceOrd
   return {err / (a * volume), h};
 }
 
-// 10, 20, 40 cells across the bore (theta 0.7 and 0.3). Measured: second order 2.02-2.34, first
-// order 1.01-1.25.
+// 10, 20, 40 cells across the bore (theta 0.7 and 0.3). Measured: second order 2.09 2.11 and
+// 2.10 2.05, first order 1.01-1.25.
 TEST(EmbeddedWallOrder, RadialModeInATube) {
   for (double offset : {0.2, 0.8})
     for (auto order : {InterfaceOrder::first, InterfaceOrder::second}) {
