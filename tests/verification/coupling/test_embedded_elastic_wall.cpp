@@ -93,11 +93,12 @@ std::array<double, 3> orders(const std::array<double, 4>& e) {
 // resolution (within 0.001 of 0.2 and -0.2): the timing of a wall on the crossed face. Second-order
 // flux: the flux and the load share one star state, that of the state reconstructed at the
 // crossing (fluid_solid_riemann.hpp), and both answers are second order: reflected 2.25 2.06 1.90
-// and 2.06 1.87 1.80, transmitted 2.18 2.02 2.02 and 2.44 2.10 1.95, the lead under 0.05 h / c0
-// from 100 cells up. Bounds: 1.8, and 1.7 on the finest reflected pair at theta 0.3 (the rigid
-// wall's floor, test_embedded_wall_order.cpp). Broken on purpose: the face state from W_i (the
-// former W_i + (W* - W_i) / (2 theta)) makes the transmitted stress first order at theta 0.7
-// (1.16 1.03 1.01) and fails.
+// and 2.06 1.87 1.80, transmitted 2.18 2.02 2.02 and 2.44 2.10 1.95, the lead within 0.002 h / c0
+// at every resolution. Bounds: 1.8, and 1.7 on the finest reflected pair at theta 0.3 (the rigid
+// wall's floor, test_embedded_wall_order.cpp), 0.05 h / c0 on the lead. Broken on purpose: the
+// face state from W_i (the former W_i + (W* - W_i) / (2 theta)) makes the reflected wave first
+// order (1.32 1.04 1.00 and 1.33 1.08 1.01) and fails; the former scheme as a whole (that face
+// state and the load of W* of W_i) also leads by theta - 1/2 and fails the lead.
 TEST(EmbeddedElasticWall, ReflectedWaveAndTransmittedStress) {
   for (double offset : {0.2, 0.8}) {
     const double theta = offset < 0.5 ? offset + 0.5 : offset - 0.5;

@@ -164,8 +164,9 @@ Orders orders(const Channel& ch, InterfaceOrder order, int levels = 3) {
 // both axes, the corners, the wave running along the side walls) is then as good as in 1D:
 // measured second-order flux 2.11, 2.13 with the reflected pulse in place (shift -0.01, 0.03,
 // 0.03 cells); first-order flux 1.16, 1.05 with the pulse displaced by a constant -0.69 cells
-// (the wall on the face: an O(h) position error, i.e. first order). Bounds: 1.8; a wall placed
-// on the face (theta taken as 1/2) gives 1.2, 1.1 and fails both.
+// (the wall on the face: an O(h) position error, i.e. first order). Bounds: 1.8; broken on
+// purpose, the former face state W_i + (W* - W_i) / (2 theta) reads 1.36, 0.98 (shift 0.35
+// cells) and fails.
 TEST(EmbeddedWallAngle, GridAlignedWallsInsideCellsSecondOrder) {
   const Channel aligned{0.0, 1.5 * w, 1.5 * w, {0.35, 0.2}};
   const Orders second = orders(aligned, InterfaceOrder::second);
@@ -187,7 +188,8 @@ TEST(EmbeddedWallAngle, GridAlignedWallsInsideCellsSecondOrder) {
 // pulse 0.21, 0.20 cells nearer the wall). Measured second-order flux 2.22 and 2.10 (shifts
 // 0.02 and -0.03 cells), first-order flux 1.16 (-0.34, -0.35 cells: the wall on the faces).
 // Bounds as in 1D; a constant shift of the pulse in cells is the O(h) position error's
-// signature. Broken on purpose: the former face state fails the offset below 0.25.
+// signature. Broken on purpose: the former face state reads 1.36 and 1.54 (shifts 0.15, 0.07
+// cells) and fails both.
 TEST(EmbeddedWallAngle, EndWallAtFortyFiveDegrees) {
   const Orders above = orders({45.0, 6 * w, 0.5 * w, {0.45, 0.3}, true}, InterfaceOrder::second, 2);
   EXPECT_GE(above.all[0], 1.8);

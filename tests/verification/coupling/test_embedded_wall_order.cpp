@@ -86,7 +86,9 @@ std::array<double, 3> orders(double offset, InterfaceOrder order) {
 // finest pair at theta 0.3 (and 0.1, below) drops as the error nears about 6e-5 at 800 cells,
 // which is not the time step's (CFL 0.2 reads the same to three digits): 1.7 there, 1.8 on the
 // rest. Broken on purpose: the face state from W_i instead of the cell behind (the former
-// W_i + (W* - W_i) / (2 theta) form) reads 1.04 1.00 1.01 at theta 0.9 and fails.
+// W_i + (W* - W_i) / (2 max(theta, 0.25)) form) reads 1.31 1.06 1.03, 1.00 0.99 1.01 and
+// 1.29 1.10 1.03, and fails. (The star of W_i instead of the crossing state passes here: in 1D
+// the face state alone decides, test_embedded_wall_angle.cpp shows where the star matters.)
 TEST(EmbeddedWallOrder, SecondOrderFluxIsSecondOrderFirstOrderFluxFirstOrder) {
   for (double offset : {0.2, 0.4, 0.8}) {
     const auto second = orders(offset, InterfaceOrder::second);
@@ -103,7 +105,7 @@ TEST(EmbeddedWallOrder, SecondOrderFluxIsSecondOrderFirstOrderFluxFirstOrder) {
 // Measured 2.00 1.73 1.44 (the former W_i + (W* - W_i) / (2 max(theta, 0.25)) read 1.07 1.02
 // 1.01: the wall (0.25 - theta) h from where it is). The finest pair meets the floor of the test
 // above; bounds 1.8, 1.6, 1.3 sit above every first-order reading. Broken on purpose: the former
-// form fails all three.
+// face state reads 1.17 1.02 1.00 and fails all three.
 TEST(EmbeddedWallOrder, SecondOrderFluxAtSmallTheta) {
   const auto o = orders(0.6, InterfaceOrder::second);
   EXPECT_GE(o[0], 1.8);
@@ -157,7 +159,8 @@ std::pair<double, double> tube_mode_error(int cells, double offset, InterfaceOrd
 }
 
 // 10, 20, 40 cells across the bore (theta 0.7 and 0.3). Measured: second order 2.09 2.11 and
-// 2.10 2.05, first order 1.01-1.25.
+// 2.10 2.05, first order 1.01-1.25. Broken on purpose: the former face state reads 1.26 1.07 and
+// 1.25 1.09 and fails.
 TEST(EmbeddedWallOrder, RadialModeInATube) {
   for (double offset : {0.2, 0.8})
     for (auto order : {InterfaceOrder::first, InterfaceOrder::second}) {
