@@ -129,9 +129,11 @@ Orders time_orders(const Variant& v, int coarsest) {
   return o;
 }
 
-// Coarsest runs: 1D 100 steps of 12 ns (fluid CFL 0.43, one solid step each); axisymmetric 120
-// steps of 10 ns (the axis triangles' stable step is 13 ns: one solid step each).
-constexpr int coarsest_1d = 100, coarsest_axi = 120;
+// Coarsest runs: 1D 100 steps of 12 ns (fluid CFL 0.43, one solid step each); axisymmetric 240
+// steps of 5 ns (the axis triangles' stable step is 13 ns: one solid step each). With the
+// second-order embedded wall's face state from the cell behind (fluid_solid_riemann.hpp) 120
+// axisymmetric steps are not yet asymptotic: the load's coarse pair read 1.32 (then 2.03).
+constexpr int coarsest_1d = 100, coarsest_axi = 240;
 
 void expect_second_order(const Orders& o) {
   for (int k = 0; k < 2; ++k) {
@@ -142,12 +144,15 @@ void expect_second_order(const Orders& o) {
 
 // The wall velocity of the loads half a step behind (StaggeredOptions::predict_wall_velocity
 // false) is first order: the check that the measure can fail. About 1 (0.99-1.02 measured on the
-// fine pairs; a coarse pair reads up to 1.33 in axisymmetry, still far from 2).
+// fine pairs; a coarse pair reads up to 1.33 in axisymmetry, still far from 2). The axisymmetric
+// stress reads 0.67, 0.86 (load 0.998, 0.999): with e(dt) = C1 dt + C2 dt^2 a pair's order is
+// 1 + log2((1 + r) / (1 + r / 2)), r = C2 dt / C1 at the coarser dt, and r = -0.34 halving gives
+// both; [0.6, 1.4] holds for -0.39 <= r <= 0.9, and a second-order stress (2) still fails.
 void expect_first_order(const Orders& o) {
   for (int k = 0; k < 2; ++k) {
     EXPECT_GT(o.load[k], 0.8) << "load, pair " << k;
     EXPECT_LT(o.load[k], 1.4) << "load, pair " << k;
-    EXPECT_GT(o.stress[k], 0.8) << "stress, pair " << k;
+    EXPECT_GT(o.stress[k], 0.6) << "stress, pair " << k;
     EXPECT_LT(o.stress[k], 1.4) << "stress, pair " << k;
   }
 }
