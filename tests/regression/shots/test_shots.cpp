@@ -133,8 +133,11 @@ TEST(Shots, ACoupledStoneKeepsItsWettedCracksIntoTheNextShot) {
   intact->summarize(s0);
   shot2->summarize(s2);
   EXPECT_GT(s2["fracture"]["area"].get<double>(), 0.0);
-  // Elements still releasing at the end of the shot are removed too: the area can only grow.
-  EXPECT_GE(s2["fracture"]["area"].get<double>(), r1.summary["fracture"]["area"].get<double>());
+  // Elements still releasing at the end of the shot are removed too: the eroded count can only
+  // grow. (The area, the faces between removed and intact elements, can shrink when a removed
+  // element borders the crack on more faces than not: 1.52e-4 against 1.58e-4 m^2 here with
+  // the second-order embedded wall of branch ebwall.)
+  EXPECT_GE(s2["fracture"]["eroded"].get<double>(), r1.summary["fracture"]["eroded"].get<double>());
   // Water only where the stone was: the fresh initial condition fills every active cell, and a
   // removed element can only add fluid (at this resolution the cracks stay closed pockets).
   EXPECT_GE(v2[col("fluid_mass")], v0[col("fluid_mass")]);
