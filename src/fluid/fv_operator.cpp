@@ -53,6 +53,11 @@ inline SlopeRows slope_rows(const FieldRows& left, const FieldRows& right) {
   return p;
 }
 
+// Where the cells' active flags come from: the stored flags (1 or 0 per storage cell, a
+// `const double*`), or AllActive for a slab whose stencils meet no inactive cell (every flag 1:
+// the masks fold away, the results are the same bit for bit).
+struct AllActive {};
+
 template <class T>
 inline T ld(const double* p) {
   if constexpr (std::is_same_v<T, double>) {
@@ -68,6 +73,21 @@ inline void st(double* p, T v) {
   } else {
     simd::store(p, v);
   }
+}
+
+template <class T>
+inline T flag(const double* act, Index c) {
+  return ld<T>(act + c);
+}
+template <class T>
+inline T flag(AllActive, Index) {
+  return T{} + 1.0;
+}
+inline const double* shift(const double* act, Index c) {
+  return act + c;
+}
+inline AllActive shift(AllActive, Index) {
+  return {};
 }
 
 // The five primitive fields seen in the face frame of one axis, and the flux outputs.
@@ -110,16 +130,15 @@ admissible_or(const FaceState<T>& rec, const FaceState<T>& alt, T use, double p_
           select_(ok, rec.w, alt.w), select_(ok, rec.p, alt.p)};
 }
 
-template <Limiter L, class T>
-void face_states(const FaceFrame& q, const double* act, Index c, Index off, int m, double p_lo,
-                 FaceState<T>& l, FaceState<T>& r);
+template <Limiter L, class T, class A>
+void face_states(const FaceFrame& q, A act, Index c, Index off, int m, double p_lo, FaceState<T>& l,
+                 FaceState<T>& r);
 
 // MP5's van Leer fallback next to inactive cells, out of line: inlined, it would crowd the
 // registers of the MP5 kernel (measured 10-25 % slower).
-template <class T>
-[[gnu::noinline]] void muscl_fallback_states(const FaceFrame& q, const double* act, Index c,
-                                             Index off, int m, double p_lo, FaceState<T>& l,
-                                             FaceState<T>& r) {
+template <class T, class A>
+[[gnu::noinline]] void muscl_fallback_states(const FaceFrame& q, A act, Index c, Index off, int m,
+                                             double p_lo, FaceState<T>& l, FaceState<T>& r) {
   face_states<Limiter::van_leer, T>(q, act, c, off, m, p_lo, l, r);
 }
 
@@ -127,18 +146,18 @@ template <class T>
 // cells c - off and c (physics.md 3.1). MUSCL: a side whose three-cell stencil meets an
 // inactive cell stays first order. MP5: a side whose five-cell stencil meets one falls back to
 // van Leer MUSCL. Inadmissible reconstructions (p < p_lo) fall back to the cell values.
-template <Limiter L, class T>
-inline void face_states(const FaceFrame& q, const double* act, Index c, Index off, int m,
-                        double p_lo, FaceState<T>& l, FaceState<T>& r) {
+template <Limiter L, class T, class A>
+inline void face_states(const FaceFrame& q, A act, Index c, Index off, int m, double p_lo,
+                        FaceState<T>& l, FaceState<T>& r) {
   const Index cm = c - off, cmm = c - 2 * off, cp = c + off;
   if constexpr (L == Limiter::none) {
     l = cell_state<T>(q, cm);
     r = cell_state<T>(q, c);
   } else if constexpr (L == Limiter::mp5) {
     const Index cm3 = c - 3 * off, cp2 = c + 2 * off;
-    const T inner = ld<T>(act + cmm) * ld<T>(act + cm) * ld<T>(act + c) * ld<T>(act + cp);
-    const T full_l = inner * ld<T>(act + cm3), full_r = inner * ld<T>(act + cp2);
-    if (simd::all_(full_l * full_r > 0.5)) {
+    const T inner = flag<T>(act, cmm) * flag<T>(act, cm) * flag<T>(act, c) * flag<T>(act, cp);
+    const T full_l = inner * flag<T>(act, cm3), full_r = inner * flag<T>(act, cp2);
+    if (std::is_same_v<A, AllActive> || simd::all_(full_l * full_r > 0.5)) {
       l = cell_state<T>(q, cm);
       r = cell_state<T>(q, c);
     } else {
@@ -178,20 +197,20 @@ inline void face_states(const FaceFrame& q, const double* act, Index c, Index of
                           lc.w + 0.5 * sl.w, lc.p + 0.5 * sl.p};
     const FaceState<T> rr{rc.rho - 0.5 * sr.rho, rc.u - 0.5 * sr.u, rc.v - 0.5 * sr.v,
                           rc.w - 0.5 * sr.w, rc.p - 0.5 * sr.p};
-    l = admissible_or(lr, lc, ld<T>(act + cmm) * ld<T>(act + c), p_lo);
-    r = admissible_or(rr, rc, ld<T>(act + cm) * ld<T>(act + cp), p_lo);
+    l = admissible_or(lr, lc, flag<T>(act, cmm) * flag<T>(act, c), p_lo);
+    r = admissible_or(rr, rc, flag<T>(act, cm) * flag<T>(act, cp), p_lo);
   }
 }
 
 // HLLC fluxes of T-many consecutive faces, the first between cells c - off and c; outputs go
 // to index m. Faces next to an inactive cell carry no flux.
-template <Limiter L, class T>
-inline void hllc_faces(const FaceFrame& q, const double* act, Index c, Index off, double g,
-                       double pinf, double p_lo, int m) {
+template <Limiter L, class T, class A>
+inline void hllc_faces(const FaceFrame& q, A act, Index c, Index off, double g, double pinf,
+                       double p_lo, int m) {
   FaceState<T> l, r;
   face_states<L, T>(q, act, c, off, m, p_lo, l, r);
   const FaceFlux<T> f = hllc<T>(l, r, g, pinf);
-  const T mask = ld<T>(act + c - off) * ld<T>(act + c);
+  const T mask = flag<T>(act, c - off) * flag<T>(act, c);
   st<T>(q.f0 + m, mask * f.rho);
   st<T>(q.fn + m, mask * f.mn);
   st<T>(q.f1 + m, mask * f.mt1);
@@ -218,9 +237,9 @@ void cell_slopes(const Fields& w, Index c0, Index stride, int n, std::array<doub
 
 // Fluxes through n faces along `axis`; face m lies between cells c0 + m - off and c0 + m. The
 // velocity is rotated into the face frame by choosing the normal and tangential components.
-template <Limiter L, FluxScheme S>
-void face_kernel(const Fields& w, const double* __restrict act, Index c0, Index off, int n,
-                 int axis, const StiffenedGas eos, double p_lo, std::array<double*, 5> f,
+template <Limiter L, FluxScheme S, class A>
+void face_kernel(const Fields& w, A act, Index c0, Index off, int n, int axis,
+                 const StiffenedGas eos, double p_lo, std::array<double*, 5> f,
                  const SlopeRows* slopes) {
   const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
   FaceFrame q{w[0].data(), w[1 + axis].data(), w[1 + a1].data(), w[1 + a2].data(), w[4].data(),
@@ -235,8 +254,8 @@ void face_kernel(const Fields& w, const double* __restrict act, Index c0, Index 
   if constexpr (S == FluxScheme::hllc) {
     int m = 0;
     for (; m + simd::lanes <= n; m += simd::lanes)
-      hllc_faces<L, simd::vd>(q, act, c0 + m, off, eos.gamma, eos.p_inf, p_lo, m);
-    for (; m < n; ++m) hllc_faces<L, double>(q, act, c0 + m, off, eos.gamma, eos.p_inf, p_lo, m);
+      hllc_faces<L, simd::vd, A>(q, act, c0 + m, off, eos.gamma, eos.p_inf, p_lo, m);
+    for (; m < n; ++m) hllc_faces<L, double, A>(q, act, c0 + m, off, eos.gamma, eos.p_inf, p_lo, m);
   } else {
     for (int m = 0; m < n; ++m) {
       const Index c = c0 + m;
@@ -245,7 +264,7 @@ void face_kernel(const Fields& w, const double* __restrict act, Index c0, Index 
       const Primitive pl{l.rho, l.u, l.v, l.w, l.p}, pr{r.rho, r.u, r.v, r.w, r.p};
       const Conserved flux =
           S == FluxScheme::exact ? exact_flux(pl, pr, eos) : roe_flux(pl, pr, eos);
-      const double mask = act[c - off] * act[c];
+      const double mask = flag<double>(act, c - off) * flag<double>(act, c);
       q.f0[m] = mask * flux.rho;
       q.fn[m] = mask * flux.mx;
       q.f1[m] = mask * flux.my;
@@ -255,19 +274,19 @@ void face_kernel(const Fields& w, const double* __restrict act, Index c0, Index 
   }
 }
 
-template <Limiter L>
-void dispatch_flux(FluxScheme s, const Fields& w, const double* act, Index c0, Index off, int n,
-                   int axis, const StiffenedGas& eos, double p_lo, std::array<double*, 5> f,
+template <Limiter L, class A>
+void dispatch_flux(FluxScheme s, const Fields& w, A act, Index c0, Index off, int n, int axis,
+                   const StiffenedGas& eos, double p_lo, std::array<double*, 5> f,
                    const SlopeRows* slopes) {
   switch (s) {
   case FluxScheme::hllc:
-    face_kernel<L, FluxScheme::hllc>(w, act, c0, off, n, axis, eos, p_lo, f, slopes);
+    face_kernel<L, FluxScheme::hllc, A>(w, act, c0, off, n, axis, eos, p_lo, f, slopes);
     break;
   case FluxScheme::exact:
-    face_kernel<L, FluxScheme::exact>(w, act, c0, off, n, axis, eos, p_lo, f, slopes);
+    face_kernel<L, FluxScheme::exact, A>(w, act, c0, off, n, axis, eos, p_lo, f, slopes);
     break;
   case FluxScheme::roe:
-    face_kernel<L, FluxScheme::roe>(w, act, c0, off, n, axis, eos, p_lo, f, slopes);
+    face_kernel<L, FluxScheme::roe, A>(w, act, c0, off, n, axis, eos, p_lo, f, slopes);
     break;
   }
 }
@@ -309,9 +328,9 @@ struct RowClip {
 // returns how many of them are active (mk[i] > 0) and inadmissible. With Clip, active cells with
 // -inf < p < p_min get p = p_min first (physics.md 6.3; branchless) and `clipped` says whether
 // any did.
-template <bool Clip>
-long primitives_row(std::array<const double*, 5> u, const double* mk, Fields& w, Index c, int n,
-                    double g, double pinf, double p_min = 0.0, bool* clipped = nullptr) {
+template <bool Clip, class A>
+long primitives_row(std::array<const double*, 5> u, A mk, Fields& w, Index c, int n, double g,
+                    double pinf, double p_min = 0.0, bool* clipped = nullptr) {
   std::array<double*, 5> out;
   for (int q = 0; q < 5; ++q) out[q] = w[q].data() + c;
   long bad = 0;
@@ -321,7 +340,7 @@ long primitives_row(std::array<const double*, 5> u, const double* mk, Fields& w,
     std::array<T, 5> cu, cw;
     for (int q = 0; q < 5; ++q) cu[q] = ld<T>(u[q] + i);
     primitive_of<T>(cu, g, pinf, cw);
-    const auto active = ld<T>(mk + i) > 0.0;
+    const auto active = flag<T>(mk, i) > 0.0;
     if constexpr (Clip) {
       const auto lo = clip_mask(cw[4], p_min, active);
       cw[4] = simd::select_(lo, T{} + p_min, cw[4]);
@@ -345,8 +364,9 @@ long primitives_row(std::array<const double*, 5> u, const double* mk, Fields& w,
 // clipped: the lift p_min - p of each into lift[0 .. n-1] (0 where not clipped), the count, the
 // sum of lift x vx (vx aligned with u) and a clipped cell into `clip`. Runs only for runs of
 // cells with a clip.
-void tally_row(std::array<const double*, 5> u, const double* mk, const double* vx, Index c, int n,
-               double g, double pinf, RowClip& clip, double* lift) {
+template <class A>
+void tally_row(std::array<const double*, 5> u, A mk, const double* vx, Index c, int n, double g,
+               double pinf, RowClip& clip, double* lift) {
   long cells = 0;
   simd::vd lift_vx{};
   double lift_vx_tail = 0.0;
@@ -354,7 +374,7 @@ void tally_row(std::array<const double*, 5> u, const double* mk, const double* v
     std::array<T, 5> cu, cw;
     for (int q = 0; q < 5; ++q) cu[q] = ld<T>(u[q] + i);
     primitive_of<T>(cu, g, pinf, cw);
-    const PressureClip<T> pc = clip_pressure(cw[4], clip.p_min, ld<T>(mk + i) > 0.0);
+    const PressureClip<T> pc = clip_pressure(cw[4], clip.p_min, flag<T>(mk, i) > 0.0);
     st<T>(lift + i, pc.lift);
     cells += simd::count_(pc.lift > 0.0);
     if constexpr (std::is_same_v<T, double>)
@@ -403,10 +423,9 @@ inline double stage_value(double& u0, double* st, double* acc, double rr, double
 // active cells. With Clip, the cut-off clips the new stage state (physics.md 6.3): the
 // primitives, and the total energy of a stored state (U0 after the last stage, the SSP stage);
 // vx: the x volume factors of the row's cells.
-template <StageKind K, bool Clip>
-long update_row_t(const StageUpdate& up, Index c, int nx, std::array<const double*, 5> r,
-                  const double* __restrict act, Fields& w, double g, double pinf, RowClip* clip,
-                  const double* vx) {
+template <StageKind K, bool Clip, class A>
+long update_row_t(const StageUpdate& up, Index c, int nx, std::array<const double*, 5> r, A act,
+                  Fields& w, double g, double pinf, RowClip* clip, const double* vx) {
   const double a = up.a, b = up.b, d = up.d, e = up.e;
   const bool has_st = !up.stage->at(0).empty(), has_acc = !up.acc->at(0).empty();
   constexpr int chunk = 256;
@@ -415,7 +434,7 @@ long update_row_t(const StageUpdate& up, Index c, int nx, std::array<const doubl
   for (int i0 = 0; i0 < nx; i0 += chunk) {
     const int m = std::min(chunk, nx - i0);
     const Index c0 = c + i0;
-    const double* __restrict mk = act + c0;
+    const auto mk = shift(act, c0);
     // One component at a time (few memory streams), the new stage state into a row buffer.
     for (int q = 0; q < 5; ++q) {
       double* __restrict u0 = up.u0->at(q).data() + c0;
@@ -425,7 +444,7 @@ long update_row_t(const StageUpdate& up, Index c, int nx, std::array<const doubl
       double* __restrict out = buf[q];
 #pragma omp simd
       for (int i = 0; i < m; ++i)
-        out[i] = stage_value<K>(u0[i], st + i, acc + i, mk[i] * rq[i], a, b, d, e);
+        out[i] = stage_value<K>(u0[i], st + i, acc + i, flag<double>(mk, i) * rq[i], a, b, d, e);
     }
     const std::array<const double*, 5> rows{buf[0], buf[1], buf[2], buf[3], buf[4]};
     if constexpr (Clip) {
@@ -449,23 +468,23 @@ long update_row_t(const StageUpdate& up, Index c, int nx, std::array<const doubl
   return bad;
 }
 
-template <bool Clip>
-long update_row(const StageUpdate& up, Index c, int nx, std::array<const double*, 5> r,
-                const double* act, Fields& w, double g, double pinf, RowClip* clip = nullptr,
+template <bool Clip, class A>
+long update_row(const StageUpdate& up, Index c, int nx, std::array<const double*, 5> r, A act,
+                Fields& w, double g, double pinf, RowClip* clip = nullptr,
                 const double* vx = nullptr) {
   switch (up.kind) {
   case StageKind::rk4_first:
-    return update_row_t<StageKind::rk4_first, Clip>(up, c, nx, r, act, w, g, pinf, clip, vx);
+    return update_row_t<StageKind::rk4_first, Clip, A>(up, c, nx, r, act, w, g, pinf, clip, vx);
   case StageKind::rk4_mid:
-    return update_row_t<StageKind::rk4_mid, Clip>(up, c, nx, r, act, w, g, pinf, clip, vx);
+    return update_row_t<StageKind::rk4_mid, Clip, A>(up, c, nx, r, act, w, g, pinf, clip, vx);
   case StageKind::rk4_last:
-    return update_row_t<StageKind::rk4_last, Clip>(up, c, nx, r, act, w, g, pinf, clip, vx);
+    return update_row_t<StageKind::rk4_last, Clip, A>(up, c, nx, r, act, w, g, pinf, clip, vx);
   case StageKind::ssp_first:
-    return update_row_t<StageKind::ssp_first, Clip>(up, c, nx, r, act, w, g, pinf, clip, vx);
+    return update_row_t<StageKind::ssp_first, Clip, A>(up, c, nx, r, act, w, g, pinf, clip, vx);
   case StageKind::ssp_stage:
-    return update_row_t<StageKind::ssp_stage, Clip>(up, c, nx, r, act, w, g, pinf, clip, vx);
+    return update_row_t<StageKind::ssp_stage, Clip, A>(up, c, nx, r, act, w, g, pinf, clip, vx);
   case StageKind::ssp_last:
-    return update_row_t<StageKind::ssp_last, Clip>(up, c, nx, r, act, w, g, pinf, clip, vx);
+    return update_row_t<StageKind::ssp_last, Clip, A>(up, c, nx, r, act, w, g, pinf, clip, vx);
   }
   return 0;
 }
@@ -496,6 +515,7 @@ FvOperator::FvOperator(const Grid& grid, const StiffenedGas& eos, const SchemeOp
   const int dims = grid.dimensions();
   outer_ = dims == 1 ? -1 : dims - 1;
   slabs_ = dims == 1 ? 1 : n[dims - 1];
+  slab_all_active_.assign(std::size_t(slabs_), 1);
   if (dims == 3)
     block_rows_ = column_rows(n[1], int(grid.strides()[1]), grid.parallel(), scheme.limiter);
   for (Fields& w : w_) {
@@ -517,6 +537,19 @@ void FvOperator::ensure_workspaces() {
 
 void FvOperator::set_active(std::span<const std::uint8_t> active) {
   for (std::size_t c = 0; c < act_.size(); ++c) act_[c] = active[c] ? 1.0 : 0.0;
+  // Storage planes along the outer axis (the slowest) with no inactive cell; a slab's stencils
+  // reach at most 3 planes either way (MP5).
+  const int axis = std::max(outer_, 0);
+  const int planes = outer_ >= 0 ? grid_.storage_extent()[std::size_t(axis)] : 1;
+  const std::size_t per_plane = act_.size() / std::size_t(planes);
+  std::vector<std::uint8_t> plane_full(std::size_t(planes), 1);
+  for (std::size_t c = 0; c < act_.size(); ++c)
+    if (!active[c]) plane_full[c / per_plane] = 0;
+  const int g = outer_ >= 0 ? grid_.ghosts()[std::size_t(axis)] : 0;
+  slab_all_active_.assign(std::size_t(slabs_), 1);
+  for (int s = 0; s < slabs_; ++s)
+    for (int k = std::max(0, g + s - 3); k <= std::min(planes - 1, g + s + 3); ++k)
+      if (!plane_full[std::size_t(k)]) slab_all_active_[std::size_t(s)] = 0;
 }
 
 std::size_t FvOperator::prepare(const Fields& u) {
@@ -574,10 +607,15 @@ void with_limiter(Limiter limiter, Run&& run) {
 }
 
 void FvOperator::face_fluxes(std::size_t c0, std::ptrdiff_t off, int n, int axis,
-                             std::array<double*, 5> f, const SlopeRows* slopes) const {
+                             std::array<double*, 5> f, const SlopeRows* slopes, bool masked) const {
   with_limiter(scheme_.limiter, [&]<Limiter L>() {
-    dispatch_flux<L>(scheme_.flux, w_[cur_], act_.data(), Index(c0), off, n, axis, eos_, p_face_lo_,
-                     f, slopes);
+    const Index c = Index(c0);
+    if (masked)
+      dispatch_flux<L>(scheme_.flux, w_[cur_], act_.data(), c, off, n, axis, eos_, p_face_lo_, f,
+                       slopes);
+    else
+      dispatch_flux<L>(scheme_.flux, w_[cur_], AllActive{}, c, off, n, axis, eos_, p_face_lo_, f,
+                       slopes);
   });
 }
 
@@ -609,31 +647,37 @@ void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace&
     if (muscl) slopes_along(std::size_t(slab.row_start(s, 0)), st[outer_], span, out);
   };
   // The faces between slabs s - 1 and s, from the outer slopes of their cells.
-  auto outer_faces = [&](int s, const FieldRows& f, const FieldRows& below,
-                         const FieldRows& above) {
+  // Whether the stencils of slab s (its faces and the outer faces on either side) meet an
+  // inactive cell.
+  auto masked_at = [&](int s) { return !slab_all_active_[std::size_t(s)]; };
+  auto outer_faces = [&](int s, const FieldRows& f, const FieldRows& below, const FieldRows& above,
+                         bool masked) {
     const SlopeRows sl = slope_rows(below, above);
     face_fluxes(std::size_t(slab.row_start(s, 0)), st[outer_], span, outer_, f,
-                muscl ? &sl : nullptr);
+                muscl ? &sl : nullptr, masked);
   };
   if (outer_ >= 0) {
     outer_slopes(s_begin - 1, ws.outer_slope_lo);
     outer_slopes(s_begin, ws.outer_slope_hi);
-    outer_faces(s_begin, ws.outer_flux_lo, ws.outer_slope_lo, ws.outer_slope_hi);
+    outer_faces(s_begin, ws.outer_flux_lo, ws.outer_slope_lo, ws.outer_slope_hi,
+                masked_at(s_begin));
   }
   for (int s = s_begin; s < s_end; ++s) {
     const Index c0 = slab.row_start(s, 0);
+    const bool masked = masked_at(s);
     if (muscl) slopes_along(std::size_t(c0 - 1), 1, span + 2, ws.x_slope);
     const SlopeRows xs = slope_rows(ws.x_slope, shifted(ws.x_slope, 1)); // cells m - 1 and m
-    face_fluxes(std::size_t(c0), 1, span + 1, 0, ws.x_flux, muscl ? &xs : nullptr);
+    face_fluxes(std::size_t(c0), 1, span + 1, 0, ws.x_flux, muscl ? &xs : nullptr, masked);
     if (dims == 3) {
       if (muscl) slopes_along(std::size_t(c0 - pitch), st[1], int(slab.y_span + pitch), ws.y_slope);
       const SlopeRows ys = slope_rows(ws.y_slope, shifted(ws.y_slope, pitch)); // below c0 + m
-      face_fluxes(std::size_t(c0), st[1], int(slab.y_span), 1, ws.y_flux, muscl ? &ys : nullptr);
+      face_fluxes(std::size_t(c0), st[1], int(slab.y_span), 1, ws.y_flux, muscl ? &ys : nullptr,
+                  masked);
     }
     // Outer faces (y in 2D, z in 3D): the upper face plane becomes the next slab's lower one.
     if (outer_ >= 0) {
       outer_slopes(s + 1, ws.outer_slope_lo); // the next slab's, over the previous one's
-      outer_faces(s + 1, ws.outer_flux_hi, ws.outer_slope_hi, ws.outer_slope_lo);
+      outer_faces(s + 1, ws.outer_flux_hi, ws.outer_slope_hi, ws.outer_slope_lo, masked);
     }
     double wl = 0.0, wh = 0.0;
     if (outer_ >= 0) {
@@ -661,7 +705,7 @@ void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace&
 #pragma omp simd
         for (int i = 0; i < nx; ++i) out[i] += wsrc * p[i];
       }
-      sink(c, nx, {rs[0], rs[1], rs[2], rs[3], rs[4]});
+      sink(c, nx, {rs[0], rs[1], rs[2], rs[3], rs[4]}, masked);
     }
     if (outer_ >= 0) {
       std::swap(ws.outer_flux_lo, ws.outer_flux_hi);
@@ -696,7 +740,7 @@ void FvOperator::sweep(Sink&& sink) {
 
 void FvOperator::residual(Fields& r) {
   const double* act = act_.data();
-  auto store = [&](Index c, int nx, std::array<const double*, 5> rr) {
+  auto store = [&](Index c, int nx, std::array<const double*, 5> rr, bool) {
     for (int q = 0; q < 5; ++q)
       for (int i = 0; i < nx; ++i) r[q][std::size_t(c + i)] = act[c + i] * rr[q][i];
   };
@@ -735,17 +779,21 @@ std::size_t FvOperator::residual_and_update(const StageUpdate& up) {
   if (cutoff_) {
     reset_clips();
     const double* vx = grid_.volume_factors(0).data() + grid_.ghosts()[0];
-    auto apply = [&](Index c, int nx, std::array<const double*, 5> rr) {
+    auto apply = [&](Index c, int nx, std::array<const double*, 5> rr, bool masked) {
       RowClip rc{p_min_, find_first_};
-      const long b = update_row<true>(up, c, nx, rr, act, next, eos_.gamma, eos_.p_inf, &rc, vx);
+      const double g = eos_.gamma, pinf = eos_.p_inf;
+      const long b = masked ? update_row<true>(up, c, nx, rr, act, next, g, pinf, &rc, vx)
+                            : update_row<true>(up, c, nx, rr, AllActive{}, next, g, pinf, &rc, vx);
       if (rc.cells) add_row_clip(std::size_t(c), rc.cells, rc.lift_vx, rc.first);
       if (b) bad += b;
     };
     sweep(apply);
     reduce_clips();
   } else {
-    auto apply = [&](Index c, int nx, std::array<const double*, 5> rr) {
-      const long b = update_row<false>(up, c, nx, rr, act, next, eos_.gamma, eos_.p_inf);
+    auto apply = [&](Index c, int nx, std::array<const double*, 5> rr, bool masked) {
+      const double g = eos_.gamma, pinf = eos_.p_inf;
+      const long b = masked ? update_row<false>(up, c, nx, rr, act, next, g, pinf)
+                            : update_row<false>(up, c, nx, rr, AllActive{}, next, g, pinf);
       if (b) bad += b;
     };
     sweep(apply);

@@ -93,9 +93,9 @@ private:
   template <class Sink>
   void slab_range(int s_begin, int s_end, int j0, int rows, Workspace& ws, Sink& sink);
   /// Fluxes of n faces along `axis` from c0, with the MUSCL slopes of their cells precomputed
-  /// (or null: computed on the way).
+  /// (or null: computed on the way); `masked`: their stencils may meet inactive cells.
   void face_fluxes(std::size_t c0, std::ptrdiff_t off, int n, int axis, std::array<double*, 5> f,
-                   const SlopeRows* slopes) const;
+                   const SlopeRows* slopes, bool masked) const;
   /// MUSCL slopes along `stride` of the n cells from c0 (consecutive in x) into out[field].
   void slopes_along(std::size_t c0, std::ptrdiff_t stride, int n, std::array<double*, 5> out) const;
   void ensure_workspaces();
@@ -117,6 +117,7 @@ private:
   std::array<Fields, 2> w_; // primitives of the current and the next stage state
   int cur_ = 0;
   CellArray act_;
+  std::vector<std::uint8_t> slab_all_active_; // per slab: its stencils meet no inactive cell
   std::vector<Workspace> workspaces_;
   int slabs_ = 1, block_rows_ = 1, outer_ = -1;
   bool cutoff_ = false;    // the cut-off clips stage states
