@@ -1,8 +1,10 @@
 // `shockfrac check CASE [--set ...]`: validate a case and print what a run would use.
 #include "commands.hpp"
 #include "io/case.hpp"
+#include "par/communicator.hpp"
 #include "run/case_report.hpp"
 #include "run/case_warnings.hpp"
+#include "run/fluid_partition.hpp"
 
 #include <cstdio>
 #include <fmt/format.h>
@@ -16,11 +18,21 @@ void add_check_command(CLI::App& app) {
   auto set = std::make_shared<std::vector<std::string>>();
   cmd->add_option("case", *case_file, "Case file (YAML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--set", *set, "Override a case key: key.path=value (repeatable)");
-  cmd->callback([case_file, set] {
+  auto ranks = std::make_shared<int>(0);
+  cmd->add_option("--ranks", *ranks,
+                  "Print the fluid's decomposition over this many MPI ranks (default: the ranks "
+                  "check runs on)")
+      ->check(CLI::PositiveNumber);
+  cmd->callback([case_file, set, ranks] {
     const io::CaseOptions options = io::load_case(*case_file, *set);
     run::refuse_impossible_case(options);
-    std::printf("%s\n%s", io::resolved_case_yaml(options).c_str(),
-                run::case_report(options).c_str());
+    const int count = *ranks > 0 ? *ranks : par::Communicator::world().size();
+    if (count > 1) run::refuse_on_several_ranks(options, false, count);
+    const std::string decomposition =
+        options.has_fluid ? run::partition_report(options, count) : std::string();
+    if (!par::Communicator::world().root()) return;
+    std::printf("%s\n%s%s", io::resolved_case_yaml(options).c_str(),
+                run::case_report(options).c_str(), decomposition.c_str());
     const auto warnings = run::case_warnings(options);
     for (const auto& w : warnings) std::printf("warning: %s\n", w.c_str());
     std::printf("\n%s: OK%s\n", case_file->c_str(),

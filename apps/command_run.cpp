@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "io/case.hpp"
+#include "par/communicator.hpp"
 #include "run/driver.hpp"
 #include "run_report.hpp"
 
@@ -75,7 +76,7 @@ void add_run_command(CLI::App& app) {
     core::catch_interrupts();
     const run::RunResult result = run::run_case(options, control);
     // The report of a stopped run shows what was written; its failure does not fail the run.
-    if (args->report) try {
+    if (args->report && par::Communicator::world().root()) try {
         write_run_report(result.dir);
       } catch (const Error& e) {
         std::fprintf(stderr, "shockfrac: warning: %s\n", e.what());
@@ -87,7 +88,8 @@ void add_run_command(CLI::App& app) {
     if (!result.completed)
       throw NumericalError(
           fmt::format("{} (outputs so far are in {})", result.message, result.dir.string()));
-    std::printf("%s\n", (result.dir / "summary.json").c_str());
+    if (par::Communicator::world().root())
+      std::printf("%s\n", (result.dir / "summary.json").c_str());
   });
 }
 

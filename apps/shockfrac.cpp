@@ -2,11 +2,14 @@
 #include "commands.hpp"
 #include "core/error_exit.hpp"
 #include "core/exit_codes.hpp"
+#include "par/communicator.hpp"
 
 #include <cstdio>
 #include <exception>
+#include <fmt/format.h>
 
 int main(int argc, char** argv) {
+  shockfrac::par::Session mpi(argc, argv); // one rank without mpirun
   CLI::App app{"shockfrac: shock waves in water hitting brittle solids (FIVER coupling)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", SHOCKFRAC_VERSION);
@@ -27,7 +30,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "shockfrac: error: %s (see shockfrac --help)\n", e.what());
     return shockfrac::exit_code::input_error;
   } catch (...) {
-    return shockfrac::core::report_error(std::current_exception());
+    const auto& world = shockfrac::par::Communicator::world();
+    if (world.size() == 1) return shockfrac::core::report_error(std::current_exception());
+    // design.md 6: an error on one rank stops every rank (no hang), with that rank's message.
+    const auto r = shockfrac::core::describe_error(std::current_exception());
+    world.abort(r.code, fmt::format("shockfrac: rank {} of {}: {}: {}", world.rank(), world.size(),
+                                    r.kind, r.message));
   }
   return shockfrac::exit_code::ok;
 }

@@ -16,15 +16,16 @@ from pathlib import Path
 
 # design.md section 2, arrows pointing down.
 ARROWS = {
-    "apps": ["run", "study", "io"],
+    "apps": ["run", "study", "io", "par"],
     "study": ["run", "io"],
-    "run": ["coupling", "fluid", "solid", "waveform", "diagnostics", "io"],
+    "run": ["coupling", "fluid", "solid", "waveform", "diagnostics", "io", "par"],
     "coupling": ["fluid", "solid"],
     "diagnostics": ["fluid", "solid"],
     "fluid": ["waveform", "core"],
     "solid": ["core"],
     "io": ["core", "waveform", "fluid", "solid", "coupling"],
     "waveform": ["core"],
+    "par": ["core"],
     "core": [],
 }
 # io -> "the modules' option structs and plain data views": option headers only from these.

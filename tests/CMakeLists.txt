@@ -55,3 +55,37 @@ add_test(NAME memory_growth_self_test
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_memory_growth.py
                  --self-test)
 set_tests_properties(memory_growth_self_test PROPERTIES LABELS unit)
+
+# Distributed runs (src/par, design.md 6): programs and runs under mpirun, as root in CI.
+if(SHOCKFRAC_MPI)
+  set(SHOCKFRAC_MPI_TEST_ENV "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+  add_executable(test_mpi_par_ranks ${CMAKE_CURRENT_SOURCE_DIR}/mpi/par_ranks.cpp)
+  target_link_libraries(test_mpi_par_ranks PRIVATE shockfrac_par shockfrac_warnings)
+  foreach(ranks 3 4)
+    add_test(NAME mpi_par_ranks_${ranks}
+             COMMAND ${MPIEXEC_EXECUTABLE} -n ${ranks} --oversubscribe $<TARGET_FILE:test_mpi_par_ranks>)
+    set_tests_properties(mpi_par_ranks_${ranks} PROPERTIES LABELS unit TIMEOUT 60
+      ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}" PASS_REGULAR_EXPRESSION "par_ranks: OK on ${ranks} ranks")
+  endforeach()
+endif()
+if(SHOCKFRAC_MPI)
+  # The same fluid fields on 1 to 4 ranks as on one process (tests/mpi/compare_ranks.py).
+  set(SHOCKFRAC_MPI_CASES ${CMAKE_CURRENT_SOURCE_DIR}/mpi/cases)
+  foreach(geometry axi 3d)
+    foreach(ranks 1 2 3 4)
+      set(name mpi_fluid_${geometry}_ranks_${ranks})
+      add_test(NAME ${name}
+               COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_ranks.py equal
+                       $<TARGET_FILE:shockfrac_cli> ${SHOCKFRAC_MPI_CASES}/pulse_${geometry}.yaml
+                       ${ranks} ${CMAKE_CURRENT_BINARY_DIR}/${name})
+      set_tests_properties(${name} PROPERTIES LABELS regression TIMEOUT 120
+                           ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
+    endforeach()
+  endforeach()
+  add_test(NAME mpi_faults
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_ranks.py faults
+                   $<TARGET_FILE:shockfrac_cli> ${SHOCKFRAC_MPI_CASES}/fails_on_one_rank.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_faults)
+  set_tests_properties(mpi_faults PROPERTIES LABELS regression TIMEOUT 180
+                       ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
+endif()

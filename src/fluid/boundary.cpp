@@ -50,12 +50,14 @@ Primitive characteristic_ghost(const Primitive& in, const Primitive& ext, const 
 } // namespace
 
 void fill_ghosts(const Grid& grid, const SideConditions& sides, const Primitive& ambient,
-                 const StiffenedGas& eos, Fields& w, const FarFieldState& exterior) {
+                 const StiffenedGas& eos, Fields& w, const FarFieldState& exterior,
+                 const SharedSides& shared) {
   const auto n = grid.cells_per_axis();
   const auto g = grid.ghosts();
   for (int a = 0; a < grid.dimensions(); ++a) {
     const int b = (a + 1) % 3, c = (a + 2) % 3; // the two other axes
     for (int side = 0; side < 2; ++side) {
+      if (shared[std::size_t(2 * a + side)]) continue;
       const SideCondition cond = sides[std::size_t(2 * a + side)];
       const double sign = side == 0 ? -1.0 : 1.0;
       const int first = side == 0 ? g[a] : g[a] + n[a] - 1; // interior cell at the boundary

@@ -7,6 +7,7 @@
 #include "fluid/fields.hpp"
 #include "fluid/fluid_options.hpp"
 #include "fluid/grid.hpp"
+#include "fluid/halo_exchange.hpp"
 #include "fluid/stiffened_gas.hpp"
 
 #include <array>
@@ -25,7 +26,9 @@ using FarFieldState = std::function<Primitive(const std::array<double, 3>&)>;
 
 /// Fills the ghost layers of the primitive fields `w` (rho, u, v, w, p) from the interior. The
 /// far field's exterior is `exterior` at the boundary cell's centre if given, else the ambient.
+/// Sides `shared` with a neighbouring box are left to the halo exchange.
 void fill_ghosts(const Grid& grid, const SideConditions& sides, const Primitive& ambient,
-                 const StiffenedGas& eos, Fields& w, const FarFieldState& exterior = {});
+                 const StiffenedGas& eos, Fields& w, const FarFieldState& exterior = {},
+                 const SharedSides& shared = {});
 
 } // namespace shockfrac::fluid

@@ -32,8 +32,9 @@ double estimated_bytes_per_cell(const Grid& grid) {
 }
 
 FluidSolver::FluidSolver(const FluidOptions& options,
-                         std::optional<waveform::IncidentShock> incident)
-    : options_(validated(options)), grid_(options.geometry, options.grid),
+                         std::optional<waveform::IncidentShock> incident, const GridBox& box,
+                         HaloExchange* halo)
+    : options_(validated(options)), grid_(options.geometry, options.grid, box),
       eos_(options.eos), ambient_{options.ambient.rho, 0.0, 0.0, 0.0, options.ambient.p},
       op_(grid_, eos_, options.scheme, resolve_sides(options.geometry, options.boundary), ambient_,
           options.cavitation),
@@ -43,6 +44,7 @@ FluidSolver::FluidSolver(const FluidOptions& options,
       active_(grid_.storage_cells(), 1),
       incident_(options.initial.type == InitialType::incident_shock ? std::move(incident)
                                                                     : std::nullopt) {
+  op_.set_halo(halo);
   set_state([&](const std::array<double, 3>&) { return ambient_; });
   set_state(make_initial_state(options, incident_));
   op_.find_first_clip(options.cavitation.model == CavitationModel::cutoff);
@@ -123,7 +125,8 @@ void FluidSolver::check_state(std::size_t bad, double t) const {
   if (bad == npos_cell) return;
   const auto x = grid_.centre(bad);
   const auto ijk = grid_.coordinates(bad);
-  const auto g = grid_.ghosts();
+  auto g = grid_.ghosts();
+  for (int a = 0; a < 3; ++a) g[a] -= grid_.offset()[a]; // the cell's global index
   const Fields& w = op_.primitive();
   const double rho = w[0][bad], p = w[4][bad];
   std::string field;
@@ -232,55 +235,67 @@ std::size_t FluidSolver::memory_bytes() const {
          active_.capacity() + grid_.storage_cells() * sizeof(double);
 }
 
-Primitive FluidSolver::sample(std::array<double, 3> x) const {
-  const auto g = grid_.ghosts();
-  const auto n = grid_.cells_per_axis();
+Primitive sample_value(const SampleSum& sum) {
+  if (sum.weight == 0.0) {
+    const double nan = std::nan("");
+    return {nan, nan, nan, nan, nan};
+  }
+  const Primitive& q = sum.weighted;
+  const double w = sum.weight;
+  return {q.rho / w, q.u / w, q.v / w, q.w / w, q.p / w};
+}
+
+SampleSum FluidSolver::sample_sum(std::array<double, 3> x) const {
+  // The bracketing centres on the global grid (global interior indices), then the corners of
+  // them that this box holds.
   std::array<int, 3> lo{}, hi{};
   std::array<double, 3> t{};
-  for (int a = 0; a < 3; ++a) {
-    lo[a] = hi[a] = g[a];
-    if (a >= grid_.dimensions()) continue;
-    const int first = g[a], last = g[a] + n[a] - 1;
-    if (x[a] <= grid_.centre(a, first)) {
+  for (int a = 0; a < grid_.dimensions(); ++a) {
+    const auto centre = grid_.global_centres(a);
+    const int first = 0, last = int(centre.size()) - 1;
+    if (x[a] <= centre[first]) {
       lo[a] = hi[a] = first;
-    } else if (x[a] >= grid_.centre(a, last)) {
+    } else if (x[a] >= centre[last]) {
       lo[a] = hi[a] = last;
     } else {
       int l = first, h = last;
       while (h - l > 1) {
         const int m = (l + h) / 2;
-        (grid_.centre(a, m) <= x[a] ? l : h) = m;
+        (centre[m] <= x[a] ? l : h) = m;
       }
       lo[a] = l;
       hi[a] = h;
-      t[a] = (x[a] - grid_.centre(a, l)) / (grid_.centre(a, h) - grid_.centre(a, l));
+      t[a] = (x[a] - centre[l]) / (centre[h] - centre[l]);
     }
   }
-  Primitive sum{};
-  double wsum = 0.0;
+  const auto g = grid_.ghosts();
+  const auto n = grid_.cells_per_axis();
+  const auto offset = grid_.offset();
+  SampleSum sum;
+  Primitive& acc = sum.weighted;
   for (int corner = 0; corner < 8; ++corner) {
     std::array<int, 3> s{};
     double w = 1.0;
+    bool held = true;
     for (int a = 0; a < 3; ++a) {
       const bool up = (corner >> a) & 1;
       if (up && hi[a] == lo[a]) {
         w = 0.0;
         break;
       }
-      s[a] = up ? hi[a] : lo[a];
+      const int local = (up ? hi[a] : lo[a]) - offset[a];
+      held = held && local >= 0 && local < n[a];
+      s[a] = local + g[a];
       w *= up ? t[a] : 1.0 - t[a];
     }
+    if (w == 0.0 || !held) continue;
     const std::size_t c = grid_.index(s[0], s[1], s[2]);
-    if (w == 0.0 || !active_[c]) continue;
+    if (!active_[c]) continue;
     const Primitive q = cell_state(c);
-    sum = {sum.rho + w * q.rho, sum.u + w * q.u, sum.v + w * q.v, sum.w + w * q.w, sum.p + w * q.p};
-    wsum += w;
+    acc = {acc.rho + w * q.rho, acc.u + w * q.u, acc.v + w * q.v, acc.w + w * q.w, acc.p + w * q.p};
+    sum.weight += w;
   }
-  if (wsum == 0.0) {
-    const double nan = std::nan("");
-    return {nan, nan, nan, nan, nan};
-  }
-  return {sum.rho / wsum, sum.u / wsum, sum.v / wsum, sum.w / wsum, sum.p / wsum};
+  return sum;
 }
 
 Totals FluidSolver::totals() const {

@@ -9,6 +9,7 @@
 #include "fluid/fluid_options.hpp"
 #include "fluid/fv_operator.hpp"
 #include "fluid/grid.hpp"
+#include "fluid/halo_exchange.hpp"
 #include "fluid/interface_fluxes.hpp"
 #include "fluid/stiffened_gas.hpp"
 #include "waveform/incident_shock.hpp"
@@ -38,6 +39,15 @@ struct CellFields {
   std::vector<std::uint8_t> active; // 1 fluid, 0 inside the body
 };
 
+/// A share of a probe's interpolation (FluidSolver::sample_sum): the weighted sum of the corner
+/// states a box holds and their weight. Boxes' shares add up to the whole grid's.
+struct SampleSum {
+  Primitive weighted{};
+  double weight = 0.0;
+};
+/// The sample of summed shares: weighted / weight, NaN where no active corner had weight.
+Primitive sample_value(const SampleSum& sum);
+
 /// Bytes of solver storage per interior cell for a grid (for `shockfrac check`).
 double estimated_bytes_per_cell(const Grid& grid);
 
@@ -45,7 +55,9 @@ class FluidSolver {
 public:
   /// Validates the options (InputError naming the key) and sets the initial condition;
   /// `incident`: the incident wave of an incident_shock initial state (incident_wave()).
-  FluidSolver(const FluidOptions& options, std::optional<waveform::IncidentShock> incident);
+  /// A distributed run's rank holds only `box` of the grid, its cut sides filled by `halo`.
+  FluidSolver(const FluidOptions& options, std::optional<waveform::IncidentShock> incident,
+              const GridBox& box = {}, HaloExchange* halo = nullptr);
 
   /// CFL step (s): cfl / max over active cells of sum_d (|u_d| + c) / dx_d.
   double stable_dt() const;
@@ -62,7 +74,9 @@ public:
 
   /// Multilinear interpolation of cell-centre primitives (rho, u, v, w, p; p absolute) at x (m),
   /// over active cells; points outside the centres are clamped to the nearest centre.
-  Primitive sample(std::array<double, 3> x) const;
+  Primitive sample(std::array<double, 3> x) const { return sample_value(sample_sum(x)); }
+  /// This box's share of sample(x) on the global grid.
+  SampleSum sample_sum(std::array<double, 3> x) const;
   Totals totals() const;
   /// What the cavitation cut-off did so far (zero with model none).
   const CavitationTally& cavitation() const { return cavitation_; }

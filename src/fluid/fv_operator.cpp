@@ -535,7 +535,9 @@ std::size_t FvOperator::prepare(const Fields& u) {
 }
 
 std::size_t FvOperator::finish(long bad) {
-  fill_ghosts(grid_, sides_, ambient_, eos_, w_[cur_], far_field_);
+  fill_ghosts(grid_, sides_, ambient_, eos_, w_[cur_], far_field_,
+              halo_ ? halo_->shared_sides() : SharedSides{});
+  if (halo_) halo_->exchange(grid_, w_[cur_]);
   if (bad == 0) return npos_cell;
   // Report the first offending cell (serial, only on failure).
   const IndexBox box = grid_.interior();

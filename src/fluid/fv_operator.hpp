@@ -61,6 +61,8 @@ public:
   void set_active(std::span<const std::uint8_t> active);
   /// The far field's exterior state for the ghosts filled from now on (empty: the ambient).
   void set_far_field(FarFieldState exterior) { far_field_ = std::move(exterior); }
+  /// A distributed run's halo exchange, called after the boundary ghosts are filled (null: none).
+  void set_halo(HaloExchange* halo) { halo_ = halo; }
 
   /// Primitives of `u` on the interior, then the ghost layers. Returns the storage index of the
   /// first active interior cell that is non-finite or has rho <= 0 or p + p_inf <= 0, or npos.
@@ -114,6 +116,7 @@ private:
   SideConditions sides_;
   Primitive ambient_;
   FarFieldState far_field_;
+  HaloExchange* halo_ = nullptr;
   std::array<Fields, 2> w_; // primitives of the current and the next stage state
   int cur_ = 0;
   CellArray act_;

@@ -67,7 +67,7 @@ std::vector<double> axis_nodes(double min, double max, double h, bool refine, do
   return nodes;
 }
 
-Grid::Grid(Geometry geometry, const GridOptions& o)
+Grid::Grid(Geometry geometry, const GridOptions& o, const GridBox& box)
     : geometry_(geometry), dims_(shockfrac::dimensions(geometry)) {
   validate_grid(o, geometry); // the one check of the bounds, also for grids built without io
   for (int a = 0; a < 3; ++a) {
@@ -125,6 +125,34 @@ Grid::Grid(Geometry geometry, const GridOptions& o)
   source_.assign(storage_extent()[1], 0.0);
   if (geometry == Geometry::axisymmetric)
     for (int s = 0; s < storage_extent()[1]; ++s) source_[s] = 1.0 / std::abs(centre_[1][s]);
+  global_n_ = n_;
+  for (int a = 0; a < 3; ++a)
+    global_centre_[a].assign(centre_[a].begin() + g_[a], centre_[a].begin() + g_[a] + n_[a]);
+  keep_box(box);
+}
+
+void Grid::keep_box(const GridBox& box) {
+  // The metrics were computed on the whole grid: the box's, ghosts included, are a slice of them.
+  for (int a = 0; a < dims_; ++a) {
+    const int lo = box.lo[a], hi = box.hi[a] > 0 ? box.hi[a] : n_[a];
+    if (lo < 0 || hi > n_[a] || hi - lo < ghost_layers)
+      throw InputError(fmt::format("fluid grid box: cells [{}, {}) along axis {} of a grid of {} "
+                                   "(expected a range of at least {} cells inside it)",
+                                   lo, hi, a, n_[a], ghost_layers));
+    const auto slice = [&](std::vector<double>& v, int first, int count) {
+      v = std::vector<double>(v.begin() + first, v.begin() + first + count);
+    };
+    const int extent = hi - lo + 2 * g_[a];
+    for (auto* v : {&centre_[a], &width_[a], &lo_weight_[a], &hi_weight_[a], &volume_[a]})
+      slice(*v, lo, extent);
+    if (a == 1) slice(source_, lo, extent);
+    slice(nodes_[a], lo, hi - lo + 1);
+    offset_[a] = lo;
+    n_[a] = hi - lo;
+  }
+  const auto ext = storage_extent();
+  stride_ = {1, ext[0], std::ptrdiff_t(ext[0]) * ext[1]};
+  storage_ = std::size_t(ext[0]) * ext[1] * ext[2];
 }
 
 IndexBox Grid::interior() const {

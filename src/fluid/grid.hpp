@@ -20,6 +20,13 @@ struct IndexBox {
   std::array<int, 3> hi{1, 1, 1};
 };
 
+/// The part of the global grid a rank owns (design.md 6): global interior cells [lo, hi) per axis;
+/// hi = 0 on an axis: the whole axis. Its ghost cells on a cut carry the neighbour's metrics.
+struct GridBox {
+  std::array<int, 3> lo{0, 0, 0};
+  std::array<int, 3> hi{0, 0, 0};
+};
+
 /// Node positions of one axis: uniform h inside [refine_lo, refine_hi], cells growing by
 /// `stretch` outward. The stretched part is scaled by one common factor (<= 1) so that the last
 /// node lands exactly on the bound; the uniform part uses h' = length / ceil(length / h) <= h.
@@ -32,7 +39,9 @@ class Grid {
 public:
   static constexpr int ghost_layers = 3;
 
-  Grid(Geometry geometry, const GridOptions& options);
+  /// The grid of `options`, or only its `box` (InputError for a box outside the grid or thinner
+  /// than ghost_layers cells).
+  Grid(Geometry geometry, const GridOptions& options, const GridBox& box = {});
 
   Geometry geometry() const { return geometry_; }
   int dimensions() const { return dims_; }
@@ -86,11 +95,20 @@ public:
   bool parallel() const { return interior_cells() >= 32768; }
   /// Smallest interior cell width over the active axes (m).
   double min_width() const;
+  /// A box of the global grid: global index of the first interior cell, global cells per axis and
+  /// global interior cell centres of an axis (m). The whole grid: offset 0.
+  std::array<int, 3> offset() const { return offset_; }
+  std::array<int, 3> global_cells_per_axis() const { return global_n_; }
+  std::span<const double> global_centres(int axis) const { return global_centre_[axis]; }
 
 private:
+  /// Restricts the whole grid's arrays to `box`.
+  void keep_box(const GridBox& box);
+
   Geometry geometry_;
   int dims_ = 1;
-  std::array<int, 3> n_{1, 1, 1}, g_{0, 0, 0};
+  std::array<int, 3> n_{1, 1, 1}, g_{0, 0, 0}, offset_{0, 0, 0}, global_n_{1, 1, 1};
+  std::array<std::vector<double>, 3> global_centre_;
   std::array<std::ptrdiff_t, 3> stride_{1, 1, 1};
   std::size_t storage_ = 1;
   std::array<std::vector<double>, 3> nodes_, centre_, width_, lo_weight_, hi_weight_, volume_;

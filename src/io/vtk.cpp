@@ -91,14 +91,18 @@ void write_vtk_file(const std::filesystem::path& path, const std::string& xml,
 
 void write_vtr(const std::filesystem::path& path, std::span<const double> x_nodes,
                std::span<const double> y_nodes, std::span<const double> z_nodes,
-               std::span<const VtkField> cell_fields, double time) {
+               std::span<const VtkField> cell_fields, double time, const VtrPiece& piece) {
   const std::size_t nx = x_nodes.size() - 1, ny = y_nodes.size() - 1, nz = z_nodes.size() - 1;
   const std::size_t cells =
       std::max<std::size_t>(nx, 1) * std::max<std::size_t>(ny, 1) * std::max<std::size_t>(nz, 1);
   AppendedData data;
-  std::string extent = fmt::format("0 {} 0 {} 0 {}", nx, ny, nz);
+  const auto& o = piece.first_node;
+  std::string extent =
+      fmt::format("{} {} {} {} {} {}", o[0], o[0] + nx, o[1], o[1] + ny, o[2], o[2] + nz);
+  const auto& w = piece.whole_cells;
+  const std::string whole = w[0] < 0 ? extent : fmt::format("0 {} 0 {} 0 {}", w[0], w[1], w[2]);
   std::string xml = fmt::format(vtk_header, "RectilinearGrid");
-  xml += fmt::format("  <RectilinearGrid WholeExtent=\"{}\">\n", extent) + data.time_value(time);
+  xml += fmt::format("  <RectilinearGrid WholeExtent=\"{}\">\n", whole) + data.time_value(time);
   xml += fmt::format("    <Piece Extent=\"{}\">\n", extent);
   xml += field_block("CellData", cell_fields, cells, data);
   xml += "      <Coordinates>\n";
@@ -129,6 +133,32 @@ void write_vtu(const std::filesystem::path& path, const VtuMesh& mesh,
   xml += "        " + data.array<std::uint8_t>("types", "UInt8", 1, mesh.types) + "\n";
   xml += "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n";
   write_vtk_file(path, xml, data);
+}
+
+void write_pvtr(const std::filesystem::path& path, const std::array<int, 3>& whole_cells,
+                std::span<const VtkField> fields, std::span<const PvtrPieceFile> pieces) {
+  std::string xml =
+      fmt::format("<?xml version=\"1.0\"?>\n<VTKFile type=\"PRectilinearGrid\" version=\"1.0\" "
+                  "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n  <PRectilinearGrid "
+                  "WholeExtent=\"0 {} 0 {} 0 {}\" GhostLevel=\"0\">\n    <PCellData>\n",
+                  whole_cells[0], whole_cells[1], whole_cells[2]);
+  for (const auto& f : fields) {
+    std::string names;
+    for (std::size_t c = 0; c < f.component_names.size(); ++c)
+      names += fmt::format(R"( ComponentName{}="{}")", c, f.component_names[c]);
+    xml += fmt::format(
+        "      <PDataArray type=\"Float32\" Name=\"{}\" NumberOfComponents=\"{}\"{}/>\n", f.name,
+        f.components, names);
+  }
+  xml += "    </PCellData>\n    <PCoordinates>\n";
+  for (const char* axis : {"x", "y", "z"})
+    xml += fmt::format("      <PDataArray type=\"Float64\" Name=\"{}\"/>\n", axis);
+  xml += "    </PCoordinates>\n";
+  for (const auto& p : pieces)
+    xml += fmt::format("    <Piece Extent=\"{} {} {} {} {} {}\" Source=\"{}\"/>\n", p.first[0],
+                       p.last[0], p.first[1], p.last[1], p.first[2], p.last[2], p.file);
+  xml += "  </PRectilinearGrid>\n</VTKFile>\n";
+  write_text_atomically(path, xml);
 }
 
 PvdCollection::PvdCollection(std::filesystem::path path) : path_(std::move(path)) {}

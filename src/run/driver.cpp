@@ -7,8 +7,10 @@
 #include "io/case.hpp"
 #include "io/run_inputs.hpp"
 #include "io/vtk.hpp"
+#include "par/communicator.hpp"
 #include "run/case_warnings.hpp"
 #include "run/checkpoints.hpp"
+#include "run/fluid_partition.hpp"
 #include "run/memory_preflight.hpp"
 #include "run/output_schedule.hpp"
 #include "run/probe_recorder.hpp"
@@ -27,6 +29,7 @@
 #include <optional>
 #include <ostream>
 #include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/null_sink.h>
 #include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
 #include <sys/resource.h>
@@ -36,6 +39,15 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+
+// design.md 6: on several ranks, rank 0 writes the run's tables, log and summary; every rank
+// takes part in the collective steps (time step, probes, totals, field pieces).
+bool writes_tables() {
+  return par::Communicator::world().root();
+}
+int ranks() {
+  return par::Communicator::world().size();
+}
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -81,6 +93,9 @@ void prepare_output_dir(const fs::path& dir, bool overwrite) {
 }
 
 std::shared_ptr<spdlog::logger> make_logger(const fs::path& dir, bool echo, bool append) {
+  if (!writes_tables())
+    return std::make_shared<spdlog::logger>("shockfrac",
+                                            std::make_shared<spdlog::sinks::null_sink_mt>());
   std::vector<spdlog::sink_ptr> sinks;
   try {
     sinks.push_back(
@@ -119,6 +134,7 @@ public:
     if (memory_) rows_.push_back(peak_rss_mb());
   }
   void write(const fs::path& path) const {
+    if (!writes_tables()) return;
     io::write_atomically(path, [&](std::ostream& out) {
       for (std::size_t c = 0; c < columns_.size(); ++c) out << (c ? "," : "") << columns_[c];
       out << '\n';
@@ -180,13 +196,16 @@ ShotOutcome run_shot(const io::CaseOptions& options, PhysicsModel& model, const 
   ShotOutcome shot;
   double last_dt = 0;
   auto add_to_collection = [&](const std::string& collection, double t, const std::string& file) {
-    collections.try_emplace(collection, fields / (collection + ".pvd")).first->second.add(t, file);
+    if (writes_tables())
+      collections.try_emplace(collection, fields / (collection + ".pvd"))
+          .first->second.add(t, file);
     snapshot_list.push_back({collection, t, file});
   };
 
   auto write_tables = [&] {
     history.write(out.dir / "history.csv");
-    for (const auto& p : probes) p.write(probe_dir);
+    if (writes_tables())
+      for (const auto& p : probes) p.write(probe_dir);
   };
   auto do_outputs = [&] {
     const auto start = Clock::now();
@@ -249,7 +268,8 @@ ShotOutcome run_shot(const io::CaseOptions& options, PhysicsModel& model, const 
     out.checkpoints->resume_after(model.time());
   }
 
-  core::Progress progress(end, control.progress, stderr, label);
+  core::Progress progress(end, writes_tables() ? control.progress : core::Progress::Mode::quiet,
+                          stderr, label);
   try {
     if (!resume) do_outputs();
     while (model.time() < end * (1 - schedule_tolerance)) {
@@ -278,8 +298,10 @@ ShotOutcome run_shot(const io::CaseOptions& options, PhysicsModel& model, const 
       ++shot.steps;
       do_outputs();
       progress.update(model.time(), shot.steps);
-      const int signal = core::pending_interrupt();
-      if (signal)
+      int signal = core::pending_interrupt();
+      if (ranks() > 1) // every rank stops at the same step (no checkpoints yet on several ranks)
+        signal = int(par::Communicator::world().max(signal));
+      else if (signal)
         checkpoint(core::signal_name(signal));
       else if (out.checkpoints->due(model.time()))
         checkpoint("output.checkpoint");
@@ -314,12 +336,19 @@ RunOutputs open_outputs(const io::CaseOptions& options, const RunControl& contro
   RunOutputs out;
   out.start = run_start();
   out.dir = control.out_dir.empty() ? fs::path(options.output.dir) : control.out_dir;
+  if (!writes_tables()) { // rank 0 prepares the folder; the others write their field pieces
+    par::Communicator::world().barrier();
+    out.log = make_logger(out.dir, false, false);
+    out.checkpoints = std::make_unique<Checkpoints>(io::CheckpointOptions{0, 0}, out.dir, "", 0);
+    return out;
+  }
   if (restart) {
     io::create_folder(out.dir / "fields");
     io::create_folder(out.dir / "probes");
   } else {
     prepare_output_dir(out.dir, control.overwrite);
   }
+  if (ranks() > 1) par::Communicator::world().barrier();
   out.log = make_logger(out.dir, control.echo_log, restart != nullptr);
   if (restart)
     out.log->info("restart from {} (t = {} s, step {}, shot {})", restart->manifest_path.string(),
@@ -376,6 +405,7 @@ void finish_summary(const io::CaseOptions& options, const RunControl& control,
   const int threads = omp_get_max_threads();
   nlohmann::json perf = {
       {"wall_s", wall}, {"threads", threads}, {"peak_rss_mb", peak_rss_mb()}, {"steps", steps}};
+  if (s.contains("performance")) perf.update(s["performance"]); // the model's (ranks, halo)
   if (control.memory_estimate > 0) perf["memory_estimate_mb"] = control.memory_estimate / 1048576.0;
   if (cell_stages > 0) perf["ns_per_cell_stage"] = shares.fluid * threads * 1e9 / cell_stages;
   if (element_steps > 0) perf["ns_per_element_step"] = shares.solid * threads * 1e9 / element_steps;
@@ -385,9 +415,10 @@ void finish_summary(const io::CaseOptions& options, const RunControl& control,
                    {"intersector", shares.intersector / total},
                    {"load_transfer", shares.load_transfer / total},
                    {"output", out.output_seconds / total}};
+  if (perf.contains("halo_s")) perf["share"]["halo"] = perf["halo_s"].get<double>() / total;
   s["performance"] = perf;
   s["provenance"] = provenance(out.start, io::resolved_case_yaml(options));
-  io::write_text_atomically(result.dir / "summary.json", s.dump(2) + "\n");
+  if (writes_tables()) io::write_text_atomically(result.dir / "summary.json", s.dump(2) + "\n");
   out.log->info("{} after {} steps, t = {} s, wall {}{}",
                 result.completed ? "completed"
                 : result.signal  ? "INTERRUPTED"
@@ -562,6 +593,7 @@ RunResult run_model(const io::CaseOptions& options, PhysicsModel& model,
 
 RunResult run_case(const io::CaseOptions& options, const RunControl& control) {
   // Issue 19: refuse before any large allocation a case the memory cannot hold.
+  if (ranks() > 1) refuse_on_several_ranks(options, control.restart, ranks());
   const MemoryEstimate need = estimate_memory(options);
   if (!control.force) refuse_if_too_large(need, available_memory());
   RunControl with_estimate = control;

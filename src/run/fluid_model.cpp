@@ -1,9 +1,11 @@
 // FluidModel and the fluid output helpers.
 #include "run/fluid_model.hpp"
 
+#include "core/error_exit.hpp"
 #include "fluid/initial_conditions.hpp"
 #include "io/vtk.hpp"
 #include "run/field_selection.hpp"
+#include "run/fluid_partition.hpp"
 #include "run/incident_waveform.hpp"
 
 #include <chrono>
@@ -13,9 +15,28 @@
 
 namespace shockfrac::run {
 
+FluidRanks distribute_fluid(const io::CaseOptions& options) {
+  const par::Communicator& world = par::Communicator::world();
+  if (world.size() == 1) return {};
+  const FluidPartition partition = partition_fluid(options, world.size());
+  par::CartesianPlace place;
+  par::Communicator cart = world.cartesian(partition.dims, place);
+  FluidRanks ranks;
+  ranks.box = box_of(partition, place.coords);
+  ranks.halo = std::make_unique<FluidHalo>(std::move(cart), place);
+  return ranks;
+}
+
 double fluid_probe(const fluid::FluidSolver& solver, std::string_view field,
-                   const std::array<double, 3>& x) {
-  const fluid::Primitive q = solver.sample(x);
+                   const std::array<double, 3>& x, const FluidHalo* ranks) {
+  fluid::SampleSum share = solver.sample_sum(x);
+  if (ranks) { // the shares of the boxes holding the corners, summed
+    auto& q = share.weighted;
+    std::array<double, 6> v{q.rho, q.u, q.v, q.w, q.p, share.weight};
+    ranks->comm().sum(std::span<double>(v));
+    share = {{v[0], v[1], v[2], v[3], v[4]}, v[5]};
+  }
+  const fluid::Primitive q = fluid::sample_value(share);
   if (field == "rho") return q.rho;
   if (field == "u") return q.u;
   if (field == "v") return q.v;
@@ -25,7 +46,8 @@ double fluid_probe(const fluid::FluidSolver& solver, std::string_view field,
 }
 
 WrittenField write_fluid_fields(const fluid::FluidSolver& solver, const std::filesystem::path& dir,
-                                int index, const std::vector<std::string>& only) {
+                                int index, const std::vector<std::string>& only,
+                                const FluidHalo* ranks) {
   fluid::CellFields f;
   solver.cell_fields(f);
   std::vector<double> active(f.active.begin(), f.active.end());
@@ -35,9 +57,39 @@ WrittenField write_fluid_fields(const fluid::FluidSolver& solver, const std::fil
                        {"velocity", 3, f.velocity, {"x", "y", "z"}},
                        {"active", 1, active}},
                       only);
-  const std::string name = fmt::format("fluid_{:04d}.vtr", index);
-  io::write_vtr(dir / name, solver.node_coordinates(0), solver.node_coordinates(1),
-                solver.node_coordinates(2), fields, solver.time());
+  if (!ranks) {
+    const std::string name = fmt::format("fluid_{:04d}.vtr", index);
+    io::write_vtr(dir / name, solver.node_coordinates(0), solver.node_coordinates(1),
+                  solver.node_coordinates(2), fields, solver.time());
+    return {"fluid", name};
+  }
+  // design.md 6: a piece per rank, and rank 0's .pvtr (listed in the .pvd) that joins them.
+  const fluid::Grid& grid = solver.grid();
+  const int rank = ranks->comm().rank(), size = ranks->comm().size();
+  const auto piece_name = [&](int r) { return fmt::format("fluid_{:04d}_r{}.vtr", index, r); };
+  std::array<int, 3> whole = grid.global_cells_per_axis(), first = grid.offset();
+  for (int a = grid.dimensions(); a < 3; ++a) whole[a] = 0;
+  io::write_vtr(dir / piece_name(rank), solver.node_coordinates(0), solver.node_coordinates(1),
+                solver.node_coordinates(2), fields, solver.time(), {first, whole});
+  std::array<double, 6> extent{};
+  for (int a = 0; a < 3; ++a) {
+    extent[std::size_t(2 * a)] = first[a];
+    extent[std::size_t(2 * a + 1)] = first[a] + double(solver.node_coordinates(a).size()) - 1;
+  }
+  const std::vector<double> extents = ranks->comm().gather(extent);
+  const std::string name = fmt::format("fluid_{:04d}.pvtr", index);
+  if (rank == 0) {
+    std::vector<io::PvtrPieceFile> pieces(static_cast<std::size_t>(size));
+    for (int r = 0; r < size; ++r) {
+      auto& p = pieces[std::size_t(r)];
+      for (std::size_t a = 0; a < 3; ++a) {
+        p.first[a] = int(extents[6 * std::size_t(r) + 2 * a]);
+        p.last[a] = int(extents[6 * std::size_t(r) + 2 * a + 1]);
+      }
+      p.file = piece_name(r);
+    }
+    io::write_pvtr(dir / name, whole, fields, pieces);
+  }
   return {"fluid", name};
 }
 
@@ -46,11 +98,16 @@ std::vector<std::string> fluid_history_columns() {
           "max_speed",  "clipped_cell_stages", "cavitation_energy"};
 }
 
-std::vector<double> fluid_history_values(const fluid::FluidSolver& solver) {
-  const fluid::Totals t = solver.totals();
+std::vector<double> fluid_history_values(const fluid::FluidSolver& solver, const FluidHalo* ranks) {
+  fluid::Totals t = solver.totals();
   const fluid::CavitationTally& c = solver.cavitation();
-  return {t.mass,        t.energy, t.max_overpressure, t.max_speed, double(c.clipped_cell_stages),
-          c.energy_added};
+  std::array<double, 4> sums{t.mass, t.energy, double(c.clipped_cell_stages), c.energy_added};
+  if (ranks) {
+    ranks->comm().sum(std::span<double>(sums));
+    t.max_overpressure = ranks->comm().max(t.max_overpressure);
+    t.max_speed = ranks->comm().max(t.max_speed);
+  }
+  return {sums[0], sums[1], t.max_overpressure, t.max_speed, sums[2], sums[3]};
 }
 
 namespace {
@@ -73,12 +130,28 @@ nlohmann::json cavitation_summary(const fluid::FluidSolver& solver) {
 
 } // namespace
 
-nlohmann::json fluid_summary(const fluid::FluidSolver& solver) {
-  return {{"cells", solver.cells()},
-          {"active_cells", solver.active_cells()},
-          {"memory_mb", solver.memory_bytes() / 1048576.0},
-          {"min_spacing", solver.grid().min_width()},
-          {"cavitation", cavitation_summary(solver)}};
+nlohmann::json fluid_summary(const fluid::FluidSolver& solver, const FluidHalo* ranks) {
+  nlohmann::json s = {{"cells", solver.cells()},
+                      {"active_cells", solver.active_cells()},
+                      {"memory_mb", solver.memory_bytes() / 1048576.0},
+                      {"min_spacing", solver.grid().min_width()},
+                      {"cavitation", cavitation_summary(solver)}};
+  if (!ranks) return s;
+  // The whole grid's counts; memory summed over the ranks; the rank's boxes.
+  const par::Communicator& comm = ranks->comm();
+  std::array<double, 3> sums{double(solver.cells()), double(solver.active_cells()),
+                             solver.memory_bytes() / 1048576.0};
+  comm.sum(std::span<double>(sums));
+  s["cells"] = std::size_t(sums[0]);
+  s["active_cells"] = std::size_t(sums[1]);
+  s["memory_mb"] = sums[2];
+  s["memory_mb_per_rank_max"] = comm.max(solver.memory_bytes() / 1048576.0);
+  s["min_spacing"] = comm.min(solver.grid().min_width());
+  s["ranks"] = comm.size();
+  s["boxes"] = ranks->place().dims;
+  s["cells_per_rank"] = {{"min", -comm.max(-double(solver.cells()))},
+                         {"max", comm.max(double(solver.cells()))}};
+  return s;
 }
 
 std::string first_clip_text(const fluid::FluidSolver& solver, std::string_view context) {
@@ -92,13 +165,30 @@ std::string first_clip_text(const fluid::FluidSolver& solver, std::string_view c
 }
 
 FluidModel::FluidModel(const io::CaseOptions& options)
-    : solver_(options.fluid,
-              fluid::incident_wave(options.fluid, options.shock, incident_waveform(options))),
+    : ranks_(distribute_fluid(options)),
+      solver_(options.fluid,
+              fluid::incident_wave(options.fluid, options.shock, incident_waveform(options)),
+              ranks_.box, ranks_.halo.get()),
       vtk_fields_(options.output.fields) {}
+
+double FluidModel::stable_dt() const {
+  const double dt = solver_.stable_dt();
+  return ranks_.halo ? ranks_.halo->comm().min(dt) : dt;
+}
 
 void FluidModel::advance(double dt) {
   const auto start = std::chrono::steady_clock::now();
-  solver_.advance(dt);
+  try {
+    solver_.advance(dt);
+  } catch (...) {
+    // design.md 6: a failure on one rank stops every rank (the others wait in the halo
+    // exchange), with this rank's message.
+    if (!ranks_.halo) throw;
+    const par::Communicator& comm = ranks_.halo->comm();
+    const core::ErrorReport r = core::describe_error(std::current_exception());
+    comm.abort(r.code, fmt::format("shockfrac: rank {} of {}: {}: {} (every rank stopped)",
+                                   comm.rank(), comm.size(), r.kind, r.message));
+  }
   fluid_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   cell_stages_ += static_cast<double>(solver_.active_cells()) * solver_.stages_per_step();
   last_dt_ = dt;
@@ -111,8 +201,15 @@ void FluidModel::advance(double dt) {
 }
 
 void FluidModel::summarize(nlohmann::json& summary) const {
-  summary["fluid"] = fluid_summary(solver_);
-  summary["time"]["dt_fluid"] = solver_.stable_dt();
+  summary["fluid"] = fluid_summary(solver_, ranks_.halo.get());
+  summary["time"]["dt_fluid"] = stable_dt();
+  if (ranks_.halo) { // the driver adds these to its performance block
+    const FluidHalo& h = *ranks_.halo;
+    const double steps = std::max(1.0, double(h.exchanges()) / solver_.stages_per_step());
+    summary["performance"] = {{"ranks", h.comm().size()},
+                              {"halo_s", h.comm().max(h.seconds())},
+                              {"halo_bytes_per_rank_step", h.comm().max(h.bytes_sent()) / steps}};
+  }
   summary["time"]["dt_fluid_min"] = min_dt_;
 }
 

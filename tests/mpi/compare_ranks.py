@@ -1,0 +1,133 @@
+#!/usr/bin/env python3
+"""Distributed fluid runs (design.md 6) against the serial run of the same case.
+
+compare_ranks.py equal BINARY CASE RANKS WORKDIR: `shockfrac run` on one process and under
+`mpirun -n RANKS`; the probes, the history and every snapshot's cell fields (the serial .vtr read
+by VTK's vtkXMLRectilinearGridReader, the ranks' .pvtr by vtkXMLPRectilinearGridReader) agree to
+1e-12 relative (the probes and history to their 10 printed digits).
+compare_ranks.py faults BINARY CASE WORKDIR: a run failing on one rank stops every rank with that
+rank's message (no hang); too many ranks and checkpoints are refused with messages; `check
+--ranks` prints the decomposition.
+"""
+import csv
+import json
+import os
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+import numpy as np
+
+
+def run(args, timeout=120, check=True):
+    env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1",
+               OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
+    p = subprocess.run(args, capture_output=True, text=True, timeout=timeout, env=env)
+    if check and p.returncode != 0:
+        sys.exit(f"FAILED ({p.returncode}): {' '.join(args)}\n{p.stdout}\n{p.stderr}")
+    return p
+
+
+def mpirun(ranks):
+    return ["mpirun", "-n", str(ranks), "--oversubscribe"]
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    return rows[0], np.array([[float(x) for x in r] for r in rows[1:]])
+
+
+def close(a, b, rel, what):
+    scale = max(np.nanmax(np.abs(b)) if b.size else 0.0, 1e-300)
+    diff = np.nanmax(np.abs(a - b)) if a.size else 0.0
+    if a.shape != b.shape or not np.array_equal(np.isnan(a), np.isnan(b)) or diff > rel * scale:
+        sys.exit(f"FAILED: {what}: shapes {a.shape} {b.shape}, max difference {diff:.3g} "
+                 f"of {scale:.3g} (allowed {rel:g} relative)")
+    return diff / scale
+
+
+def datasets(run_dir):
+    tree = ET.parse(os.path.join(run_dir, "fields", "fluid.pvd"))
+    return [(float(d.get("timestep")), os.path.join(run_dir, "fields", d.get("file")))
+            for d in tree.getroot().iter("DataSet")]
+
+
+def read_grid(path):
+    from vtkmodules.vtkIOXML import vtkXMLPRectilinearGridReader, vtkXMLRectilinearGridReader
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    reader = vtkXMLPRectilinearGridReader() if path.endswith(".pvtr") else \
+        vtkXMLRectilinearGridReader()
+    reader.SetFileName(path)
+    reader.Update()
+    grid = reader.GetOutput()
+    coords = [vtk_to_numpy(c) for c in (grid.GetXCoordinates(), grid.GetYCoordinates(),
+                                        grid.GetZCoordinates())]
+    cells = grid.GetCellData()
+    fields = {cells.GetArrayName(i): vtk_to_numpy(cells.GetArray(i)).astype(float)
+              for i in range(cells.GetNumberOfArrays())}
+    return grid.GetDimensions(), coords, fields
+
+
+def equal(binary, case, ranks, work):
+    serial, parallel = os.path.join(work, "serial"), os.path.join(work, f"ranks{ranks}")
+    run([binary, "run", case, "--out", serial, "--overwrite", "--quiet"])
+    run(mpirun(ranks) + [binary, "run", case, "--out", parallel, "--overwrite", "--quiet"])
+    worst = 0.0
+    for name in sorted(os.listdir(os.path.join(serial, "probes"))):
+        hs, a = read_csv(os.path.join(serial, "probes", name))
+        hp, b = read_csv(os.path.join(parallel, "probes", name))
+        assert hs == hp, f"probe {name}: columns {hs} vs {hp}"
+        worst = max(worst, close(b, a, 1e-9, f"probe {name}"))
+    hs, a = read_csv(os.path.join(serial, "history.csv"))
+    hp, b = read_csv(os.path.join(parallel, "history.csv"))
+    assert hs == hp
+    for c, column in enumerate(hs):
+        close(b[:, c], a[:, c], 1e-9, f"history {column}")
+    ds, dp = datasets(serial), datasets(parallel)
+    assert [t for t, _ in ds] == [t for t, _ in dp] and len(ds) >= 2, (ds, dp)
+    for (t, fs), (_, fp) in zip(ds, dp):
+        assert fp.endswith(".pvtr"), fp
+        pieces = len(ET.parse(fp).getroot().findall(".//Piece"))
+        assert pieces == ranks, f"{fp}: {pieces} pieces for {ranks} ranks"
+        dims_s, xs, fields_s = read_grid(fs)
+        dims_p, xp, fields_p = read_grid(fp)
+        assert dims_s == dims_p, (dims_s, dims_p)
+        for a in range(3):
+            close(xp[a], xs[a], 0.0, f"t = {t}: coordinates {a}")
+        assert sorted(fields_s) == sorted(fields_p), (fields_s.keys(), fields_p.keys())
+        for name in fields_s:
+            worst = max(worst, close(fields_p[name], fields_s[name], 1e-12, f"t = {t}: {name}"))
+    ss = json.load(open(os.path.join(serial, "summary.json")))
+    sp = json.load(open(os.path.join(parallel, "summary.json")))
+    assert ss["time"]["steps"] == sp["time"]["steps"]
+    assert ss["fluid"]["cells"] == sp["fluid"]["cells"]
+    assert sp["performance"]["ranks"] == ranks and "halo" in sp["performance"]["share"]
+    print(f"compare_ranks: {ranks} ranks equal the serial run ({len(ds)} snapshots, "
+          f"{sp['time']['steps']} steps, largest relative difference {worst:.3g}); "
+          f"halo {sp['performance']['halo_bytes_per_rank_step'] / 1e3:.1f} kB per rank and step")
+
+
+def faults(binary, case, work):
+    out = os.path.join(work, "fails")
+    p = run(mpirun(2) + [binary, "run", case, "--out", out, "--overwrite", "--quiet"],
+            timeout=60, check=False)
+    assert p.returncode != 0, "the failing run succeeded"
+    assert "rank 1 of 2" in p.stderr and "every rank stopped" in p.stderr, p.stderr
+    assert "pressure" in p.stderr or "non-finite" in p.stderr, p.stderr
+    p = run(mpirun(4) + [binary, "run", case, "--out", out, "--overwrite", "--quiet",
+                         "--set", "fluid.grid.h=1 mm"], timeout=60, check=False)
+    assert p.returncode != 0 and "4 ranks" in p.stderr and "along x" in p.stderr, p.stderr
+    p = run(mpirun(2) + [binary, "run", case, "--out", out, "--overwrite", "--quiet",
+                         "--set", "output.checkpoint.every=1 us"], timeout=60, check=False)
+    assert p.returncode != 0 and "output.checkpoint.every" in p.stderr, p.stderr
+    p = run([binary, "check", case, "--ranks", "3"])
+    assert "decomposition: 3 ranks, fluid boxes 3 x 1 x 1" in p.stdout, p.stdout
+    print("compare_ranks: faults stop every rank; refusals name the count, axis and option")
+
+
+if __name__ == "__main__":
+    if sys.argv[1] == "equal":
+        equal(sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5])
+    else:
+        faults(sys.argv[2], sys.argv[3], sys.argv[4])
