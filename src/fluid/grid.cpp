@@ -135,10 +135,11 @@ void Grid::keep_box(const GridBox& box) {
   // The metrics were computed on the whole grid: the box's, ghosts included, are a slice of them.
   for (int a = 0; a < dims_; ++a) {
     const int lo = box.lo[a], hi = box.hi[a] > 0 ? box.hi[a] : n_[a];
-    if (lo < 0 || hi > n_[a] || hi - lo < ghost_layers)
+    const bool cut = lo > 0 || hi < n_[a]; // a neighbour fills ghost_layers cells from its box
+    if (lo < 0 || hi > n_[a] || hi - lo < (cut ? ghost_layers : 1))
       throw InputError(fmt::format("fluid grid box: cells [{}, {}) along axis {} of a grid of {} "
                                    "(expected a range of at least {} cells inside it)",
-                                   lo, hi, a, n_[a], ghost_layers));
+                                   lo, hi, a, n_[a], cut ? ghost_layers : 1));
     const auto slice = [&](std::vector<double>& v, int first, int count) {
       v = std::vector<double>(v.begin() + first, v.begin() + first + count);
     };

@@ -171,9 +171,24 @@ FluidModel::FluidModel(const io::CaseOptions& options)
               ranks_.box, ranks_.halo.get()),
       vtk_fields_(options.output.fields) {}
 
+void FluidModel::stop_every_rank() const {
+  // design.md 6: a failure on one rank stops every rank (the others would wait for it in the
+  // next collective step), with this rank's message.
+  const par::Communicator& comm = ranks_.halo->comm();
+  const core::ErrorReport r = core::describe_error(std::current_exception());
+  comm.abort(r.code, fmt::format("shockfrac: rank {} of {}: {}: {} (every rank stopped)",
+                                 comm.rank(), comm.size(), r.kind, r.message));
+}
+
 double FluidModel::stable_dt() const {
-  const double dt = solver_.stable_dt();
-  return ranks_.halo ? ranks_.halo->comm().min(dt) : dt;
+  if (!ranks_.halo) return solver_.stable_dt();
+  double dt = 0;
+  try {
+    dt = solver_.stable_dt();
+  } catch (...) {
+    stop_every_rank();
+  }
+  return ranks_.halo->comm().min(dt);
 }
 
 void FluidModel::advance(double dt) {
@@ -181,13 +196,8 @@ void FluidModel::advance(double dt) {
   try {
     solver_.advance(dt);
   } catch (...) {
-    // design.md 6: a failure on one rank stops every rank (the others wait in the halo
-    // exchange), with this rank's message.
     if (!ranks_.halo) throw;
-    const par::Communicator& comm = ranks_.halo->comm();
-    const core::ErrorReport r = core::describe_error(std::current_exception());
-    comm.abort(r.code, fmt::format("shockfrac: rank {} of {}: {}: {} (every rank stopped)",
-                                   comm.rank(), comm.size(), r.kind, r.message));
+    stop_every_rank();
   }
   fluid_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   cell_stages_ += static_cast<double>(solver_.active_cells()) * solver_.stages_per_step();

@@ -73,6 +73,9 @@ public:
   std::vector<Notice> take_notices() override { return std::exchange(notices_, {}); }
 
 private:
+  /// On several ranks, in a catch block: MPI_Abort with this rank's error.
+  [[noreturn]] void stop_every_rank() const;
+
   FluidRanks ranks_;
   fluid::FluidSolver solver_;
   std::vector<std::string> vtk_fields_; // output.fields

@@ -87,9 +87,10 @@ def equal(binary, case, ranks, work):
     ds, dp = datasets(serial), datasets(parallel)
     assert [t for t, _ in ds] == [t for t, _ in dp] and len(ds) >= 2, (ds, dp)
     for (t, fs), (_, fp) in zip(ds, dp):
-        assert fp.endswith(".pvtr"), fp
-        pieces = len(ET.parse(fp).getroot().findall(".//Piece"))
-        assert pieces == ranks, f"{fp}: {pieces} pieces for {ranks} ranks"
+        if ranks > 1:  # one rank writes the one-process .vtr
+            assert fp.endswith(".pvtr"), fp
+            pieces = len(ET.parse(fp).getroot().findall(".//Piece"))
+            assert pieces == ranks, f"{fp}: {pieces} pieces for {ranks} ranks"
         dims_s, xs, fields_s = read_grid(fs)
         dims_p, xp, fields_p = read_grid(fp)
         assert dims_s == dims_p, (dims_s, dims_p)
@@ -102,10 +103,13 @@ def equal(binary, case, ranks, work):
     sp = json.load(open(os.path.join(parallel, "summary.json")))
     assert ss["time"]["steps"] == sp["time"]["steps"]
     assert ss["fluid"]["cells"] == sp["fluid"]["cells"]
-    assert sp["performance"]["ranks"] == ranks and "halo" in sp["performance"]["share"]
+    halo = ""
+    if ranks > 1:
+        assert sp["performance"]["ranks"] == ranks and "halo" in sp["performance"]["share"]
+        halo = f"; halo {sp['performance']['halo_bytes_per_rank_step'] / 1e3:.1f} kB per rank " \
+            "and step"
     print(f"compare_ranks: {ranks} ranks equal the serial run ({len(ds)} snapshots, "
-          f"{sp['time']['steps']} steps, largest relative difference {worst:.3g}); "
-          f"halo {sp['performance']['halo_bytes_per_rank_step'] / 1e3:.1f} kB per rank and step")
+          f"{sp['time']['steps']} steps, largest relative difference {worst:.3g}){halo}")
 
 
 def faults(binary, case, work):
