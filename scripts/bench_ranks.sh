@@ -10,7 +10,9 @@ bin="$build/bin/shockfrac"
 case=bench/cases/fluid_3d_ranks.yaml
 out=out/bench_ranks
 mkdir -p "$out"
+# On a shared machine MPI ranks waiting in the halo exchange yield the core (as OpenMP threads do).
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_WAIT_POLICY=passive
+export OMPI_MCA_mpi_yield_when_idle=1
 for round in $(seq 1 "$rounds"); do
   OMP_NUM_THREADS=2 "$bin" run "$case" --out "$out/t2_$round" --overwrite --quiet >/dev/null
   OMP_NUM_THREADS=1 mpirun -n 2 --bind-to none "$bin" run "$case" --out "$out/r2_$round" \

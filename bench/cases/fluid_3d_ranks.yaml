@@ -16,4 +16,4 @@ shock:
   front: -3 mm
   radial_profile: lithotripter_focal
 output:
-  every: 0
+  every: 0 s

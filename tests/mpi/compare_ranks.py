@@ -125,6 +125,11 @@ def faults(binary, case, work):
     p = run(mpirun(2) + [binary, "run", case, "--out", out, "--overwrite", "--quiet",
                          "--set", "output.checkpoint.every=1 us"], timeout=60, check=False)
     assert p.returncode != 0 and "output.checkpoint.every" in p.stderr, p.stderr
+    coupled = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases",
+                           "validation-coarse.yaml")
+    p = run(mpirun(2) + [binary, "run", coupled, "--out", out, "--overwrite", "--quiet"],
+            timeout=60, check=False)
+    assert p.returncode != 0 and "the solid is not yet distributed" in p.stderr, p.stderr
     p = run([binary, "check", case, "--ranks", "3"])
     assert "decomposition: 3 ranks, fluid boxes 3 x 1 x 1" in p.stdout, p.stdout
     print("compare_ranks: faults stop every rank; refusals name the count, axis and option")
