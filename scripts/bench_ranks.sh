@@ -32,7 +32,9 @@ for tag, label in (("t2", "1 rank x 2 threads"), ("r2", "2 ranks x 1 thread")):
     p = runs[0]["performance"]
     if "halo_s" in p:
         shares = [s["performance"]["share"]["halo"] for s in runs]
-        line += (f"; halo share min {min(shares):.3f}, median {statistics.median(shares):.3f}, "
+        waits = [s["performance"]["halo_wait_s"] / s["performance"]["wall_s"] for s in runs]
+        line += (f"; halo share min {min(shares):.3f}, median {statistics.median(shares):.3f} "
+                 f"(waiting: median {statistics.median(waits):.3f}), "
                  f"{p['halo_bytes_per_rank_step'] / 1e6:.2f} MB per rank and step")
     print(line, f"({runs[0]['fluid']['cells']} cells, {runs[0]['time']['steps']} steps)")
 PY

@@ -64,7 +64,9 @@ void FluidHalo::exchange(const fluid::Grid& grid, fluid::Fields& w) {
       batch.send(std::span<const double>(buffer), peer, s);
       bytes_sent_ += double(buffer.size() * sizeof(double));
     }
+    const auto wait = std::chrono::steady_clock::now();
     batch.wait();
+    wait_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - wait).count();
   }
   for (int s = 0; s < 6; ++s) {
     if (place_.neighbours[std::size_t(s)] < 0) continue;

@@ -19,7 +19,9 @@ public:
 
   const par::Communicator& comm() const { return comm_; }
   const par::CartesianPlace& place() const { return place_; }
+  /// Seconds in exchange() (packing, messages, unpacking), and the part spent waiting for them.
   double seconds() const { return seconds_; }
+  double wait_seconds() const { return wait_seconds_; }
   double bytes_sent() const { return bytes_sent_; }
   long exchanges() const { return exchanges_; }
 
@@ -27,7 +29,7 @@ private:
   par::Communicator comm_;
   par::CartesianPlace place_;
   std::vector<std::vector<double>> send_, receive_; // per side
-  double seconds_ = 0, bytes_sent_ = 0;
+  double seconds_ = 0, wait_seconds_ = 0, bytes_sent_ = 0;
   long exchanges_ = 0;
 };
 

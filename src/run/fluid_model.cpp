@@ -218,6 +218,7 @@ void FluidModel::summarize(nlohmann::json& summary) const {
     const double steps = std::max(1.0, double(h.exchanges()) / solver_.stages_per_step());
     summary["performance"] = {{"ranks", h.comm().size()},
                               {"halo_s", h.comm().max(h.seconds())},
+                              {"halo_wait_s", h.comm().max(h.wait_seconds())},
                               {"halo_bytes_per_rank_step", h.comm().max(h.bytes_sent()) / steps}};
   }
   summary["time"]["dt_fluid_min"] = min_dt_;
