@@ -74,9 +74,9 @@ Box inactive_box(const Lattice& lattice, const std::vector<std::uint8_t>& active
 }
 
 // Whether the lower (upper = false) or upper lattice side along `axis` is far field: not the
-// axis or a symmetry plane (lower y in axisymmetric and 3D, lower z in 3D).
-bool far_field_side(Geometry geometry, int axis, bool upper) {
-  return upper || axis == 0 || (axis == 1 && geometry == Geometry::two_d);
+// axis or a symmetry plane (lower y in axisymmetric, the declared planes in 3D).
+bool far_field_side(const Lattice& lattice, int axis, bool upper) {
+  return upper || !lower_side_is_symmetry(lattice.geometry, lattice.symmetry, axis);
 }
 
 // The opening of the fluid cells of `box` by blocks of w cells per axis, on the box padded by
@@ -97,7 +97,7 @@ std::vector<std::uint8_t> opened(const Lattice& lattice, const std::vector<std::
         bool water = false;
         for (int a = 0; a < dims; ++a) {
           c[a] += box.lo[a] - pad;
-          if (c[a] < 0 && !far_field_side(lattice.geometry, a, false)) c[a] = -1 - c[a];
+          if (c[a] < 0 && !far_field_side(lattice, a, false)) c[a] = -1 - c[a];
           if (c[a] < 0 || c[a] >= n[a]) water = true;
         }
         f[p.at(i, j, k)] = water ? 1 : active[lattice.index(c[0], c[1], c[2])];
@@ -117,16 +117,16 @@ std::vector<std::uint8_t> opened(const Lattice& lattice, const std::vector<std::
 // The cells of `fluid` (the cells of `box`) that a face-connected path of fluid cells joins to a
 // far-field side or to the lattice outside the box (all of `fluid` when no such cell lies on the
 // box's faces).
-std::vector<std::uint8_t> reached_from_far_field(Geometry geometry, std::array<int, 3> n,
-                                                 const Box& box,
+std::vector<std::uint8_t> reached_from_far_field(const Lattice& lattice, const Box& box,
                                                  const std::vector<std::uint8_t>& fluid) {
-  const int dims = dimensions(geometry);
+  const auto n = lattice.cells();
+  const int dims = dimensions(lattice.geometry);
   const Dense d = box.dense();
   // Per axis and side: whether the box's face there is a seed (inside the lattice or far field).
   std::array<std::array<bool, 2>, 3> seed{};
   for (int a = 0; a < dims; ++a) {
-    seed[a][0] = box.lo[a] > 0 || far_field_side(geometry, a, false);
-    seed[a][1] = box.hi[a] < n[a] || far_field_side(geometry, a, true);
+    seed[a][0] = box.lo[a] > 0 || far_field_side(lattice, a, false);
+    seed[a][1] = box.hi[a] < n[a] || far_field_side(lattice, a, true);
   }
   std::vector<std::size_t> queue;
   std::vector<std::uint8_t> reached(d.size(), 0);
@@ -182,7 +182,7 @@ std::size_t close_unreachable_fluid(const Lattice& lattice, int min_gap,
       for (int j = 0; j < d.n[1]; ++j)
         for (int i = 0; i < d.n[0]; ++i) keep[d.at(i, j, k)] = cell(i, j, k);
   }
-  keep = reached_from_far_field(lattice.geometry, lattice.cells(), box, keep);
+  keep = reached_from_far_field(lattice, box, keep);
   std::size_t closed = 0;
   for (int k = 0; k < d.n[2]; ++k)
     for (int j = 0; j < d.n[1]; ++j)

@@ -15,8 +15,8 @@ namespace shockfrac::coupling {
 /// no block of min_gap^d fluid cells (a morphological opening; min_gap <= 1: none; beyond a
 /// far-field side the blocks see water, beyond the axis or a symmetry plane the mirror image),
 /// then (2) the fluid cells that no face-connected path of fluid cells joins to a far-field side:
-/// the lattice's sides except the lower y bound (axis or symmetry plane) in axisymmetric and 3D
-/// geometry and the lower z bound (symmetry plane) in 3D. Returns the number of cells
+/// the lattice's sides except the axis (the lower y bound in axisymmetry) and the declared 3D
+/// symmetry planes (Lattice::symmetry). Returns the number of cells
 /// deactivated. Works on the box of the inactive cells (plus one cell); nothing to do without
 /// any. Without any fluid cell on the box's faces that are far field or inside the lattice, (2)
 /// is skipped.

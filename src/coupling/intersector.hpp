@@ -21,6 +21,7 @@ namespace shockfrac::coupling {
 /// stride_a (so that flags are indexed like the fluid's fields, ghosts included).
 struct Lattice {
   Geometry geometry = Geometry::three_d;
+  SymmetryPlanes symmetry{}; // 3d: which lower sides are symmetry planes
   std::array<std::vector<double>, 3> centre;
   std::size_t offset = 0;
   std::array<std::ptrdiff_t, 3> stride{1, 1, 1};

@@ -8,6 +8,7 @@ namespace shockfrac::coupling {
 Lattice make_lattice(const fluid::Grid& grid) {
   Lattice l;
   l.geometry = grid.geometry();
+  l.symmetry = grid.symmetry();
   const auto n = grid.cells_per_axis();
   const auto g = grid.ghosts();
   for (int a = 0; a < 3; ++a) {

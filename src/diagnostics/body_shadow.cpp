@@ -53,36 +53,43 @@ double three_d_shadow(const solid::Mesh& m, waveform::RadialProfile profile, int
   double extent = 0.0;
   for (const auto& x : m.nodes) extent = std::max({extent, std::abs(x[1]), std::abs(x[2])});
   if (!(extent > 0.0)) return 0.0;
+  // The raster: `cells` per extent, from 0 across a symmetry plane, else from -extent.
   const double d = extent / cells;
-  std::vector<char> covered(static_cast<std::size_t>(cells) * cells, 0);
+  const int ny = m.symmetry.y ? cells : 2 * cells, nz = m.symmetry.z ? cells : 2 * cells;
+  const double y0 = m.symmetry.y ? 0.0 : -extent, z0 = m.symmetry.z ? 0.0 : -extent;
+  std::vector<char> covered(static_cast<std::size_t>(ny) * nz, 0);
   for (const auto& f : m.faces) {
     const auto& p = m.nodes[f.nodes[0]];
     const auto& q = m.nodes[f.nodes[1]];
     const auto& s = m.nodes[f.nodes[2]];
     const double area = cross2(q[1] - p[1], q[2] - p[2], s[1] - p[1], s[2] - p[2]);
     if (std::abs(area) < 1e-30) continue; // edge-on: it shades nothing
-    auto cell = [&](double v) { return std::clamp(static_cast<int>(v / d), 0, cells - 1); };
-    const int i0 = cell(std::min({p[1], q[1], s[1]})), i1 = cell(std::max({p[1], q[1], s[1]}));
-    const int j0 = cell(std::min({p[2], q[2], s[2]})), j1 = cell(std::max({p[2], q[2], s[2]}));
+    auto cell = [&](double v, double v0, int n) {
+      return std::clamp(static_cast<int>(std::floor((v - v0) / d)), 0, n - 1);
+    };
+    const int i0 = cell(std::min({p[1], q[1], s[1]}), y0, ny);
+    const int i1 = cell(std::max({p[1], q[1], s[1]}), y0, ny);
+    const int j0 = cell(std::min({p[2], q[2], s[2]}), z0, nz);
+    const int j1 = cell(std::max({p[2], q[2], s[2]}), z0, nz);
     for (int i = i0; i <= i1; ++i)
       for (int j = j0; j <= j1; ++j) {
-        const double y = (i + 0.5) * d, z = (j + 0.5) * d;
+        const double y = y0 + (i + 0.5) * d, z = z0 + (j + 0.5) * d;
         const double w0 = cross2(q[1] - p[1], q[2] - p[2], y - p[1], z - p[2]);
         const double w1 = cross2(s[1] - q[1], s[2] - q[2], y - q[1], z - q[2]);
         const double w2 = cross2(p[1] - s[1], p[2] - s[2], y - s[1], z - s[2]);
         if ((w0 >= 0 && w1 >= 0 && w2 >= 0) || (w0 <= 0 && w1 <= 0 && w2 <= 0))
-          covered[static_cast<std::size_t>(i) * cells + j] = 1;
+          covered[static_cast<std::size_t>(i) * nz + j] = 1;
       }
   }
   double total = 0.0;
-  for (int i = 0; i < cells; ++i)
-    for (int j = 0; j < cells; ++j)
-      if (covered[static_cast<std::size_t>(i) * cells + j]) {
-        const double g =
-            waveform::radial_amplitude(profile, std::hypot((i + 0.5) * d, (j + 0.5) * d));
+  for (int i = 0; i < ny; ++i)
+    for (int j = 0; j < nz; ++j)
+      if (covered[static_cast<std::size_t>(i) * nz + j]) {
+        const double r = std::hypot(y0 + (i + 0.5) * d, z0 + (j + 0.5) * d);
+        const double g = waveform::radial_amplitude(profile, r);
         total += g * g * d * d;
       }
-  return 4.0 * total; // the slice is a quarter of the body
+  return m.symmetry.factor() * total; // the mirror images across the symmetry planes
 }
 
 } // namespace

@@ -8,7 +8,7 @@
 namespace shockfrac::diagnostics {
 
 /// integral of g(r)^2 dA over the body's projection on the (y, z) plane (m^2), the whole body
-/// (the 3D slice is mirrored about its two symmetry planes). Axisymmetric: exact, from the
+/// (a 3D body cut by symmetry planes is mirrored about them). Axisymmetric: exact, from the
 /// radial intervals the section covers; 3D: rasterised from the boundary faces (`cells` across
 /// the larger extent).
 double shadow_weighted_area(const solid::Mesh& mesh, waveform::RadialProfile profile,

@@ -39,7 +39,8 @@ FluidEnergy far_field_outflow(const fluid::FluidSolver& solver) {
   const auto& grid = solver.grid();
   const auto& eos = solver.eos();
   const Ambient a = ambient(solver);
-  const auto sides = fluid::resolve_sides(grid.geometry(), solver.options().boundary);
+  const auto sides =
+      fluid::resolve_sides(grid.geometry(), solver.options().boundary, grid.symmetry());
   const auto active = solver.active();
   FluidEnergy out;
   for (int side = 0; side < 2 * grid.dimensions(); ++side) {

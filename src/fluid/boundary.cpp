@@ -6,14 +6,14 @@
 
 namespace shockfrac::fluid {
 
-SideConditions resolve_sides(Geometry geometry, const BoundaryOptions& options) {
+SideConditions resolve_sides(Geometry geometry, const BoundaryOptions& options,
+                             SymmetryPlanes symmetry) {
   const SideCondition far = options.far_field == FarField::non_reflecting
                                 ? SideCondition::non_reflecting
                                 : SideCondition::outflow;
   SideConditions s{far, far, far, far, far, far};
-  if (geometry == Geometry::axisymmetric || geometry == Geometry::three_d)
-    s[2] = SideCondition::slip_wall;
-  if (geometry == Geometry::three_d) s[4] = SideCondition::slip_wall;
+  for (int a = 1; a < 3; ++a)
+    if (lower_side_is_symmetry(geometry, symmetry, a)) s[2 * a] = SideCondition::slip_wall;
   for (std::size_t i = 0; i < 6; ++i)
     if (options.sides[i]) s[i] = *options.sides[i];
   return s;

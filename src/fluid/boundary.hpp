@@ -16,9 +16,10 @@ namespace shockfrac::fluid {
 
 using SideConditions = std::array<SideCondition, 6>; // x-, x+, y-, y+, z-, z+
 
-/// Symmetry on the axis (axisymmetric r-) and on the 3D cut planes (y-, z-), the far field
-/// elsewhere, then the per-side overrides of `options.sides`.
-SideConditions resolve_sides(Geometry geometry, const BoundaryOptions& options);
+/// Symmetry on the axis (axisymmetric r-) and on the declared 3D symmetry planes (y-, z-), the
+/// far field elsewhere, then the per-side overrides of `options.sides`.
+SideConditions resolve_sides(Geometry geometry, const BoundaryOptions& options,
+                             SymmetryPlanes symmetry = {});
 
 /// The exterior state of the non-reflecting far field at a boundary position (m).
 using FarFieldState = std::function<Primitive(const std::array<double, 3>&)>;

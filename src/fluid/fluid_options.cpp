@@ -51,11 +51,24 @@ void validate_grid(const GridOptions& g, Geometry geometry) {
         throw OptionError("fluid.grid.refine",
                           "the refine box must lie inside the grid's min..max");
   }
-  if ((geometry == Geometry::axisymmetric || geometry == Geometry::three_d) && g.min[1] != 0.0)
-    throw OptionError("fluid.grid.min",
-                      "the lower radial (y) bound must be 0: it is the axis or a symmetry plane");
-  if (geometry == Geometry::three_d && g.min[2] != 0.0)
-    throw OptionError("fluid.grid.min", "the lower z bound must be 0: it is a symmetry plane");
+  if (geometry == Geometry::axisymmetric && g.min[1] != 0.0)
+    throw OptionError(
+        "fluid.grid.min",
+        fmt::format("the lower radial bound must be 0 (the axis), got {} m", g.min[1]));
+  for (int a = 1; geometry == Geometry::three_d && a < 3; ++a) {
+    const char* name = a == 1 ? "y" : "z";
+    if (lower_side_is_symmetry(geometry, g.symmetry, a) && g.min[a] != 0.0)
+      throw OptionError("fluid.grid.min",
+                        fmt::format("the lower {0} bound must be 0, got {1} m: {0} = 0 is a "
+                                    "symmetry plane (fluid.grid.symmetry); leave {0} out of it "
+                                    "for a domain across the axis",
+                                    name, g.min[a]));
+    if (!lower_side_is_symmetry(geometry, g.symmetry, a) && !(g.min[a] < 0.0 && g.max[a] > 0.0))
+      throw OptionError("fluid.grid.min",
+                        fmt::format("the {0} bounds [{1}, {2}] m must hold {0} = 0: the incident "
+                                    "wave's axis is y = z = 0 and {0} = 0 is no symmetry plane",
+                                    name, g.min[a], g.max[a]));
+  }
 }
 
 void validate(const FluidOptions& o) {

@@ -27,6 +27,7 @@ struct GridOptions {
   std::vector<double> refine_min; // m
   std::vector<double> refine_max; // m
   double stretch = 1.08;          // growth ratio of consecutive cells outside the box
+  SymmetryPlanes symmetry{};      // 3d: the planes among y = 0, z = 0 that bound the domain
 };
 
 enum class FluxScheme { hllc, exact, roe };
@@ -47,9 +48,9 @@ enum class FarField { non_reflecting, outflow };
 /// non-reflecting characteristic far field.
 enum class SideCondition { slip_wall, outflow, non_reflecting };
 
-/// Defaults: symmetry (slip wall) on the axis r = 0 (axisymmetric) and on the cut planes y = 0,
-/// z = 0 (3D lower bounds), `far_field` on every other side. `sides` overrides single sides
-/// (order x-, x+, y-, y+, z-, z+); the case file need not expose it.
+/// Defaults: symmetry (slip wall) on the axis r = 0 (axisymmetric) and on the declared symmetry
+/// planes y = 0, z = 0 (3D lower bounds, GridOptions::symmetry), `far_field` on every other side.
+/// `sides` overrides single sides (order x-, x+, y-, y+, z-, z+); the case file need not expose it.
 struct BoundaryOptions {
   FarField far_field = FarField::non_reflecting;
   std::array<std::optional<SideCondition>, 6> sides{};

@@ -22,7 +22,7 @@
 
 namespace shockfrac::fluid {
 
-/// Scalars over the full domain (axisymmetric: times 2 pi; 3D slice: times 4).
+/// Scalars over the full domain (axisymmetric: times 2 pi; 3D: times 2 per symmetry plane).
 struct Totals {
   double mass = 0.0;           // kg (1D: per m2, 2D: per m)
   double energy = 0.0;         // J, total (internal + kinetic)

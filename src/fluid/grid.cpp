@@ -68,7 +68,7 @@ std::vector<double> axis_nodes(double min, double max, double h, bool refine, do
 }
 
 Grid::Grid(Geometry geometry, const GridOptions& o)
-    : geometry_(geometry), dims_(shockfrac::dimensions(geometry)) {
+    : geometry_(geometry), symmetry_(o.symmetry), dims_(shockfrac::dimensions(geometry)) {
   validate_grid(o, geometry); // the one check of the bounds, also for grids built without io
   for (int a = 0; a < 3; ++a) {
     if (a < dims_) {
@@ -164,7 +164,7 @@ double Grid::full_domain_factor() const {
   case Geometry::axisymmetric:
     return 2.0 * std::numbers::pi;
   case Geometry::three_d:
-    return 4.0;
+    return symmetry_.factor();
   default:
     return 1.0;
   }

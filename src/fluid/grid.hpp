@@ -79,9 +79,11 @@ public:
   std::span<const double> source_weights() const { return source_; }
   /// Per-axis volume factors: volume(cell) = product over the axes of volume_factors(a)[s_a].
   std::span<const double> volume_factors(int axis) const { return volume_[axis]; }
-  /// Factor from the computed domain to the full body: 2 pi (axisymmetric), 4 (3D 90-degree
-  /// slice), 1 otherwise.
+  /// Factor from the computed domain to the full body: 2 pi (axisymmetric), 2 per symmetry plane
+  /// (3D: 4 for the 90-degree slice), 1 otherwise.
   double full_domain_factor() const;
+  /// The 3D symmetry planes (GridOptions::symmetry).
+  SymmetryPlanes symmetry() const { return symmetry_; }
   /// Whether loops over this grid are worth running on several threads (>= 32768 cells).
   bool parallel() const { return interior_cells() >= 32768; }
   /// Smallest interior cell width over the active axes (m).
@@ -89,6 +91,7 @@ public:
 
 private:
   Geometry geometry_;
+  SymmetryPlanes symmetry_{};
   int dims_ = 1;
   std::array<int, 3> n_{1, 1, 1}, g_{0, 0, 0};
   std::array<std::ptrdiff_t, 3> stride_{1, 1, 1};

@@ -176,9 +176,33 @@ fluid::GridOptions default_grid(Geometry g) {
   return grid;
 }
 
+// fluid.grid.symmetry: the 3D symmetry planes, a list of y and z (each at most once).
+SymmetryPlanes read_symmetry(MapReader& m, Geometry g) {
+  const auto names = m.texts("symmetry", {});
+  if (g != Geometry::three_d)
+    m.fail("symmetry", fmt::format("only the 3d geometry has symmetry planes to choose; {} has "
+                                   "its own (the axis)",
+                                   to_string(g)));
+  SymmetryPlanes s{false, false};
+  for (const auto& n : names) {
+    bool& plane = n == "y" ? s.y : s.z;
+    if ((n != "y" && n != "z") || plane)
+      m.fail("symmetry", fmt::format("got '{}', expected a list of the planes y and z, each at "
+                                     "most once: [y, z] (the 90-degree slice), [z] (the half "
+                                     "domain z >= 0) or [] (the full domain)",
+                                     n));
+    plane = true;
+  }
+  return s;
+}
+
 // The grid as given; fluid::validate_grid checks it.
 fluid::GridOptions read_grid(MapReader m, Geometry g) {
   fluid::GridOptions grid = default_grid(g);
+  if (m.has("symmetry")) grid.symmetry = read_symmetry(m, g);
+  for (int a = 1; g == Geometry::three_d && a < 3; ++a)
+    if (!lower_side_is_symmetry(g, grid.symmetry, a)) // the default box across the axis
+      grid.min[a] = -grid.max[a], grid.refine_min[a] = -grid.refine_max[a];
   const bool custom = m.has("min") || m.has("max");
   grid.min = m.quantities("min", dim::length, grid.min);
   grid.max = m.quantities("max", dim::length, grid.max);
@@ -242,6 +266,8 @@ fluid::FluidOptions read_fluid(MapReader m, Geometry g, bool has_shock) {
                         fluid::SideCondition::non_reflecting);
     f.boundary.sides[3] = lateral;
     if (g == Geometry::three_d) f.boundary.sides[5] = lateral;
+    for (int a = 1; g == Geometry::three_d && a < 3; ++a)
+      if (!lower_side_is_symmetry(g, f.grid.symmetry, a)) f.boundary.sides[2 * a] = lateral;
   }
   boundary.refuse_unknown_keys();
   MapReader initial = m.map("initial");
@@ -269,6 +295,21 @@ solid::SolidOptions read_solid(MapReader m, Geometry g, const std::filesystem::p
   s.body.length = body.quantity("length", dim::length, s.body.length);
   s.body.diameter = body.quantity("diameter", dim::length, s.body.diameter);
   s.body.file = body.text("file", "");
+  const auto offset = body.quantities("offset", dim::length, {0.0, 0.0, 0.0});
+  if (offset.size() != 3)
+    body.fail("offset",
+              fmt::format("got {} values, expected three lengths [dx, dy, dz]", offset.size()));
+  std::copy(offset.begin(), offset.end(), s.body.offset.begin());
+  if (body.has("rotate")) {
+    MapReader rotate = body.map("rotate");
+    const auto axis = rotate.quantities("axis", dim::none, {});
+    if (axis.size() != 3)
+      rotate.fail("axis",
+                  fmt::format("got {} values, expected a direction [ax, ay, az]", axis.size()));
+    std::copy(axis.begin(), axis.end(), s.body.rotate.axis.begin());
+    s.body.rotate.angle = rotate.number("angle", 0.0);
+    rotate.refuse_unknown_keys();
+  }
   if (s.body.shape == solid::BodyShape::gmsh && !s.body.file.empty() &&
       std::filesystem::path(s.body.file).is_relative() && !base_dir.empty())
     s.body.file = (base_dir / s.body.file).lexically_normal().string();
@@ -462,6 +503,7 @@ CaseOptions read_case(MapReader top, const std::filesystem::path& base_dir) {
     MapReader solid = top.map("solid");
     c.load = read_load(solid.map("load"), solid.has("load"), base_dir);
     c.solid = read_solid(solid, c.geometry, base_dir);
+    c.solid->body.symmetry = c.fluid.grid.symmetry; // the body is cut as the domain is
     checked(top, [&] { solid::validate(*c.solid); });
     if (!c.has_fluid && c.load.type == LoadType::none)
       top.fail("solid", "a solid-only case needs solid.load (a prescribed surface pressure)");

@@ -81,6 +81,13 @@ YAML::Node fluid_node(const fluid::FluidOptions& f) {
     n["grid"]["refine"]["max"] = list(f.grid.refine_max, dim::length);
   }
   n["grid"]["stretch"] = exact(f.grid.stretch);
+  if (f.geometry == Geometry::three_d) {
+    YAML::Node planes(YAML::NodeType::Sequence);
+    if (f.grid.symmetry.y) planes.push_back("y");
+    if (f.grid.symmetry.z) planes.push_back("z");
+    planes.SetStyle(YAML::EmitterStyle::Flow);
+    n["grid"]["symmetry"] = planes;
+  }
   n["scheme"]["flux"] = name(detail::flux_scheme_names, f.scheme.flux);
   n["scheme"]["limiter"] = name(detail::limiter_names, f.scheme.limiter);
   n["scheme"]["integrator"] = name(detail::integrator_names, f.scheme.integrator);
@@ -102,6 +109,13 @@ YAML::Node solid_node(const solid::SolidOptions& s, const LoadOptions& load) {
   n["body"]["length"] = with_unit(s.body.length, dim::length);
   n["body"]["diameter"] = with_unit(s.body.diameter, dim::length);
   if (s.body.shape == solid::BodyShape::gmsh) n["body"]["file"] = s.body.file;
+  if (s.body.placed()) {
+    const auto& o = s.body.offset;
+    n["body"]["offset"] = list({o[0], o[1], o[2]}, dim::length);
+    const auto& a = s.body.rotate.axis;
+    n["body"]["rotate"]["axis"] = list({a[0], a[1], a[2]}, dim::none);
+    n["body"]["rotate"]["angle"] = exact(s.body.rotate.angle);
+  }
   n["h"] = with_unit(s.h, dim::length);
   n["element"] = name(detail::element_names, s.element);
   n["material"]["E"] = with_unit(s.material.E, dim::pressure);

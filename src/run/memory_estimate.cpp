@@ -6,6 +6,7 @@
 
 #include "fluid/fluid_solver.hpp"
 #include "fluid/grid.hpp"
+#include "solid/gmsh_io.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -60,11 +61,30 @@ constexpr double tets_per_h3 = 4.7, tets_per_node = 5.0;
 // tetrahedra less the program and the arrays).
 constexpr double gmsh_working_bytes = 32 * MB;
 
+// A .geo body, before Gmsh meshes it at h: the ellipsoid (ellipse in (x, r)) inscribed in the
+// geometry's bounding box, filled as the cylinder is.
+SolidCount counted_in_geo(const solid::SolidOptions& s, bool three_d) {
+  const auto [lo, hi] = solid::file_bounding_box(s.body.file);
+  const double h = s.h, dx = hi[0] - lo[0], dy = hi[1] - lo[1], dz = hi[2] - lo[2];
+  SolidCount c;
+  c.nodes_per_element = three_d ? 4 : 3;
+  c.components = three_d ? 3 : 2;
+  if (three_d) {
+    c.elements = tets_per_h3 * (std::numbers::pi / 6 * dx * dy * dz) / (h * h * h);
+    c.nodes = c.elements / tets_per_node;
+  } else {
+    c.elements = (std::numbers::pi / 4 * dx * dy) / (h * h / 2);
+    c.nodes = c.elements / 2;
+  }
+  return c;
+}
+
 SolidCount counted(const solid::SolidOptions& s, Geometry g) {
   const bool three_d = g == Geometry::three_d;
   SolidCount c;
   if (s.body.shape == solid::BodyShape::gmsh) {
-    c = counted_in_msh(s.body.file, three_d);
+    c = solid::is_geometry_file(s.body.file) ? counted_in_geo(s, three_d)
+                                             : counted_in_msh(s.body.file, three_d);
   } else {
     const double L = s.body.length, R = 0.5 * s.body.diameter, h = s.h;
     auto cells = [h](double extent) { return std::max(1.0, std::round(extent / h)); };
@@ -74,7 +94,8 @@ SolidCount counted(const solid::SolidOptions& s, Geometry g) {
     } else if (g == Geometry::axisymmetric) {
       c.elements = 2 * cells(L) * cells(R), c.nodes = (cells(L) + 1) * (cells(R) + 1);
     } else {
-      c.elements = tets_per_h3 * (std::numbers::pi * R * R * L / 4) / (h * h * h);
+      const double part = std::numbers::pi * R * R * L / s.body.symmetry.factor();
+      c.elements = tets_per_h3 * part / (h * h * h);
       c.nodes = c.elements / tets_per_node;
       c.nodes_per_element = 4, c.components = 3;
     }

@@ -171,11 +171,26 @@ std::size_t reorient_elements(Mesh& m) {
 
 } // namespace
 
+std::array<Vec3, 2> file_bounding_box(const std::filesystem::path& path) {
+  detail::GmshSession session;
+  std::array<Vec3, 2> box{};
+  try {
+    gmsh::open(path.string());
+    auto& [lo, hi] = box;
+    gmsh::model::getBoundingBox(-1, -1, lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
+  } catch (...) {
+    throw InputError(
+        gmsh_message(fmt::format("solid.body.file: Gmsh cannot open '{}'", path.string())));
+  }
+  return box;
+}
+
 bool is_geometry_file(const std::filesystem::path& path) {
   return path.extension() == ".geo";
 }
 
-Mesh read_msh(const std::filesystem::path& path, Geometry geometry, double h) {
+Mesh read_msh(const std::filesystem::path& path, Geometry geometry, double h,
+              SymmetryPlanes symmetry) {
   const std::string src = path.string();
   if (geometry != Geometry::three_d && geometry != Geometry::axisymmetric)
     throw InputError(fmt::format("{}: Gmsh meshes are read for the 3d or axisymmetric geometry, "
@@ -193,6 +208,7 @@ Mesh read_msh(const std::filesystem::path& path, Geometry geometry, double h) {
   Mesh m;
   m.geometry = geometry;
   m.type = three_d ? ElementType::tet4 : ElementType::tri3;
+  m.symmetry = symmetry;
   std::map<Key, FaceTag> tagged;
   std::set<FaceTag> present;
   RawMesh raw;
@@ -225,6 +241,12 @@ Mesh read_msh(const std::filesystem::path& path, Geometry geometry, double h) {
             "{}: physical group '{}' (dimension {}) is not a boundary name; expected wetted, "
             "proximal, distal, lateral and {}",
             src, name, gdim, three_d ? "symmetry_y, symmetry_z" : "axis"));
+      if ((*tag == FaceTag::symmetry_y && !symmetry.y) ||
+          (*tag == FaceTag::symmetry_z && !symmetry.z))
+        throw InputError(fmt::format("{}: physical group '{}' names a symmetry plane that the "
+                                     "domain does not have (fluid.grid.symmetry: {}); mesh the "
+                                     "whole body across it or add the plane",
+                                     src, name, to_string(symmetry)));
       present.insert(*tag);
       std::vector<int> entities;
       gmsh::model::getEntitiesForPhysicalGroup(gdim, gtag, entities);
@@ -269,13 +291,18 @@ Mesh read_msh(const std::filesystem::path& path, Geometry geometry, double h) {
     throw InputError(fmt::format("{}: no physical group names the wetted boundary (wetted, "
                                  "proximal, distal or lateral)",
                                  src));
-  for (auto need :
-       three_d ? std::vector{FaceTag::symmetry_y, FaceTag::symmetry_z} : std::vector{FaceTag::axis})
+  std::vector<FaceTag> needed;
+  if (!three_d) needed.push_back(FaceTag::axis);
+  if (three_d && symmetry.y) needed.push_back(FaceTag::symmetry_y);
+  if (three_d && symmetry.z) needed.push_back(FaceTag::symmetry_z);
+  for (auto need : needed)
     if (!present.count(need))
-      throw InputError(fmt::format("{}: the physical group '{}' is missing: the {} body needs its "
-                                   "{} tagged",
-                                   src, to_string(need), to_string(geometry),
-                                   three_d ? "symmetry planes y = 0 and z = 0" : "axis r = 0"));
+      throw InputError(fmt::format(
+          "{}: the physical group '{}' is missing: the {} body needs its {} tagged", src,
+          to_string(need), to_string(geometry),
+          !three_d
+              ? std::string("axis r = 0")
+              : fmt::format("symmetry planes (fluid.grid.symmetry: {})", to_string(symmetry))));
   m.nodes = std::move(raw.nodes);
   m.connectivity = std::move(raw.elements);
   m.reoriented = reorient_elements(m);

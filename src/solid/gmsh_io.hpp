@@ -11,10 +11,16 @@ namespace shockfrac::solid {
 
 /// Reads tet4 (3d) or tri3 (axisymmetric, (x, r) in the file's (x, y)) elements from a .msh, or
 /// meshes a .geo at element size h (m; the file's own sizes and mesh commands are overridden).
+/// A 3d body has a symmetry group for each plane of `symmetry` and none for the others.
 /// Negatively oriented elements are reoriented (counted in Mesh::reoriented). InputError when
 /// the file cannot be read or meshed, a required group is missing, a boundary face is in no
 /// group, a symmetry face is off its plane, or an element is degenerate.
-Mesh read_msh(const std::filesystem::path& path, Geometry geometry, double h = 0.0);
+Mesh read_msh(const std::filesystem::path& path, Geometry geometry, double h = 0.0,
+              SymmetryPlanes symmetry = {});
+
+/// The bounding box (m) of what a .msh or .geo file holds (Gmsh's, without meshing a .geo), in
+/// the body's own frame. InputError when Gmsh cannot open it.
+std::array<Vec3, 2> file_bounding_box(const std::filesystem::path& path);
 
 /// True for a Gmsh geometry script (.geo), which read_msh meshes itself.
 bool is_geometry_file(const std::filesystem::path& path);

@@ -66,6 +66,7 @@ struct Mesh {
   /// Per element and local face: the neighbour element (>= 0) or -(1 + index into `faces`).
   std::vector<std::int32_t> adjacency;
   std::size_t reoriented = 0; // elements read negatively oriented and reoriented (Gmsh files)
+  SymmetryPlanes symmetry{};  // 3d: the planes the body is cut on (its mirror images complete it)
 
   std::size_t elements() const { return connectivity.size() / nodes_per_element(type); }
   std::uint32_t node(std::size_t e, int a) const {

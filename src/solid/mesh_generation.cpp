@@ -1,7 +1,9 @@
-// Built-in cylinder meshes: structured axisymmetric triangles, 1D bars, Gmsh tetrahedra (3d).
+// Built-in cylinder meshes: structured axisymmetric triangles, 1D bars, Gmsh tetrahedra (3d: the
+// slice, mirrored across the planes that are not symmetry planes for the half or whole body).
 #include "solid/mesh_generation.hpp"
 
 #include "core/error.hpp"
+#include "solid/body_placement.hpp"
 #include "solid/gmsh_io.hpp"
 
 #include <algorithm>
@@ -60,16 +62,19 @@ void tag_cylinder_faces(Mesh& m, double length, double radius) {
       f.tag = FaceTag::distal;
     else if (m.geometry == Geometry::axisymmetric && all([&](const auto& x) { return x[1] < tol; }))
       f.tag = FaceTag::axis;
-    else if (m.geometry == Geometry::three_d && all([&](const auto& x) { return x[1] < tol; }))
+    else if (m.geometry == Geometry::three_d && m.symmetry.y &&
+             all([&](const auto& x) { return std::abs(x[1]) < tol; }))
       f.tag = FaceTag::symmetry_y;
-    else if (m.geometry == Geometry::three_d && all([&](const auto& x) { return x[2] < tol; }))
+    else if (m.geometry == Geometry::three_d && m.symmetry.z &&
+             all([&](const auto& x) { return std::abs(x[2]) < tol; }))
       f.tag = FaceTag::symmetry_z;
     else
       f.tag = FaceTag::lateral;
   }
 }
 
-Mesh cylinder_mesh(Geometry geometry, double length, double diameter, double h) {
+Mesh cylinder_mesh(Geometry geometry, double length, double diameter, double h,
+                   SymmetryPlanes symmetry) {
   if (!(length > 0.0) || !(diameter > 0.0) || !(h > 0.0))
     throw InputError(fmt::format("solid.body: length ({} m), diameter ({} m) and h ({} m) must be "
                                  "positive",
@@ -87,8 +92,19 @@ Mesh cylinder_mesh(Geometry geometry, double length, double diameter, double h) 
   case Geometry::axisymmetric:
     return axisymmetric_rectangle(length, 0.5 * diameter, cells(length, "length"),
                                   cells(0.5 * diameter, "radius"));
-  case Geometry::three_d:
-    return gmsh_cylinder_slice(length, 0.5 * diameter, h);
+  case Geometry::three_d: {
+    Mesh m = gmsh_cylinder_slice(length, 0.5 * diameter, h);
+    if (symmetry == SymmetryPlanes{}) return m;
+    for (int axis = 1; axis < 3; ++axis)
+      if (!lower_side_is_symmetry(geometry, symmetry, axis)) m = mirrored_across(m, axis);
+    m.symmetry = symmetry;
+    m.faces.clear();
+    m.adjacency.clear();
+    reorder_for_locality(m);
+    build_adjacency(m);
+    tag_cylinder_faces(m, length, 0.5 * diameter);
+    return m;
+  }
   case Geometry::two_d:
     break;
   }

@@ -9,8 +9,10 @@ namespace shockfrac::solid {
 
 /// 1d: bar2 elements (uniaxial strain, unit cross-section); axisymmetric: the (x, r) rectangle
 /// [0, L] x [0, d/2] in structured tri3 with alternating diagonals (union jack); 3d: the 90-degree
-/// slice y >= 0, z >= 0 in tet4 through the Gmsh C++ API. InputError for non-positive sizes.
-Mesh cylinder_mesh(Geometry geometry, double length, double diameter, double h);
+/// slice y >= 0, z >= 0 in tet4 through the Gmsh C++ API, mirrored across y = 0 and/or z = 0 where
+/// `symmetry` has no plane (the half z >= 0, or the whole body). InputError for non-positive sizes.
+Mesh cylinder_mesh(Geometry geometry, double length, double diameter, double h,
+                   SymmetryPlanes symmetry = {});
 
 /// The axisymmetric rectangle with nx by nr cells (2 triangles each).
 Mesh axisymmetric_rectangle(double length, double radius, int nx, int nr);
@@ -18,7 +20,8 @@ Mesh axisymmetric_rectangle(double length, double radius, int nx, int nr);
 /// The 1D bar with n elements on [0, length].
 Mesh bar_mesh(double length, int n);
 
-/// Retags every boundary face of a cylinder-shaped body from its coordinates (see above).
+/// Retags every boundary face of a cylinder-shaped body from its coordinates (see above; symmetry
+/// faces only on the planes of m.symmetry).
 void tag_cylinder_faces(Mesh& m, double length, double radius);
 
 } // namespace shockfrac::solid

@@ -3,6 +3,7 @@
 #include "solid/solid_model.hpp"
 
 #include "core/error.hpp"
+#include "solid/body_placement.hpp"
 #include "solid/gmsh_io.hpp"
 #include "solid/mesh_generation.hpp"
 #include "solid/solid_model_impl.hpp"
@@ -21,8 +22,13 @@ namespace {
 Mesh build_mesh(const SolidOptions& o, Geometry g) {
   if (g == Geometry::axisymmetric && o.element == AxisymmetricElement::quad4)
     throw InputError("solid.element: quad4 is not implemented; use tri3");
-  if (o.body.shape == BodyShape::gmsh) return read_msh(o.body.file, g, o.h);
-  return cylinder_mesh(g, o.body.length, o.body.diameter, o.h);
+  const SymmetryPlanes& planes = o.body.symmetry;
+  Mesh m = o.body.shape == BodyShape::gmsh
+               ? read_msh(o.body.file, g, o.h, planes)
+               : cylinder_mesh(g, o.body.length, o.body.diameter, o.h, planes);
+  place_body(m, o.body);
+  check_symmetry_planes(m, planes, "solid.body");
+  return m;
 }
 
 } // namespace
@@ -301,7 +307,7 @@ std::size_t SolidModel::eroded_count() const {
   return impl_->inherited_removed + impl_->events.size();
 }
 double SolidModel::body_factor() const {
-  return geometry() == Geometry::three_d ? 4.0 : 1.0;
+  return geometry() == Geometry::three_d ? impl_->mesh.symmetry.factor() : 1.0;
 }
 double SolidModel::element_volume(std::size_t e) const {
   return impl_->element_volume[e];

@@ -124,7 +124,8 @@ public:
   std::span<const double> strengths() const;
   std::size_t eroded_count() const; // removed elements, those inherited from earlier shots too
   const std::optional<CriticalZone>& first_critical_zone() const;
-  /// Factor from the modelled part to the full body: 4 for the 90-degree slice, else 1.
+  /// Factor from the modelled part to the full body: 3d 2 per symmetry plane (4 for the
+  /// 90-degree slice), else 1.
   double body_factor() const;
   double volume() const;                      // m^3, full body
   double element_volume(std::size_t e) const; // m^3 of the modelled part (axi: revolved)

@@ -24,6 +24,17 @@ void validate_body(const BodyOptions& b) {
   need(!(b.diameter <= 0.0), "body.diameter", "expected a positive diameter");
   need(b.shape != BodyShape::gmsh || !b.file.empty(), "body.file",
        "shape: gmsh needs a .msh or .geo file");
+  for (double x : b.offset)
+    need(std::isfinite(x), "body.offset",
+         fmt::format("expected finite lengths, got [{}, {}, {}] m", b.offset[0], b.offset[1],
+                     b.offset[2]));
+  const auto& a = b.rotate.axis;
+  need(std::isfinite(b.rotate.angle), "body.rotate.angle", "expected an angle in degrees",
+       b.rotate.angle);
+  need(std::isfinite(a[0] + a[1] + a[2]) && a[0] * a[0] + a[1] * a[1] + a[2] * a[2] > 0.0,
+       "body.rotate.axis",
+       fmt::format("expected a non-zero direction [ax, ay, az], got [{}, {}, {}]", a[0], a[1],
+                   a[2]));
 }
 
 // The Tuler-Butcher law (physics.md 1.4), its scatter (6.5), erosion and regularization (6.1).

@@ -1,6 +1,8 @@
 // Options of the solid model (case file `solid:` block); defaults from physics.md (BegoStone S3).
 #pragma once
 
+#include "core/geometry.hpp"
+#include "core/vec3.hpp"
 #include "solid/material.hpp"
 #include "solid/strength_field.hpp"
 
@@ -12,11 +14,24 @@ namespace shockfrac::solid {
 
 enum class BodyShape { cylinder, gmsh };
 
+/// A rotation of the body about an axis through the origin of its own frame (right-handed).
+struct BodyRotation {
+  Vec3 axis{1.0, 0.0, 0.0};
+  double angle = 0.0; // degrees
+};
+
+/// The body in its own frame (the cylinder: axis along x, proximal face centre at the origin),
+/// then placed: x' = R x + offset. `symmetry` is the domain's (fluid.grid.symmetry): the 3D body
+/// is meshed or read as the part on the positive side of each plane, which it must not cross.
 struct BodyOptions {
   BodyShape shape = BodyShape::cylinder;
   double length = 10.34e-3;  // m, along x, proximal face at x = 0
   double diameter = 9.43e-3; // m
   std::string file;          // Gmsh .msh (format 4.1) when shape = gmsh
+  Vec3 offset{};             // m
+  BodyRotation rotate{};
+  SymmetryPlanes symmetry{};
+  bool placed() const { return offset != Vec3{} || rotate.angle != 0.0; }
 };
 
 enum class DamageModel { none, tuler_butcher };

@@ -19,12 +19,13 @@ double SolidModel::sample(std::string_view field, Vec3 x) const {
                                  "sigma_xx, sigma_yy, sigma_zz, sigma_xy, sigma_tt, sigma1 or D",
                                  field));
   const auto& m = *impl_;
-  // Map to the mesh frame: reflections (3d slice) or the rotation to (x, r, 0) (axisymmetric).
+  // Map to the mesh frame: reflections across the symmetry planes (3d) or the rotation to
+  // (x, r, 0) (axisymmetric).
   double sy = 1.0, sz = 1.0, cs = 1.0, sn = 0.0;
   Vec3 p = x;
   if (m.mesh.geometry == Geometry::three_d) {
-    if (x[1] < 0) sy = -1.0, p[1] = -x[1];
-    if (x[2] < 0) sz = -1.0, p[2] = -x[2];
+    if (x[1] < 0 && m.mesh.symmetry.y) sy = -1.0, p[1] = -x[1];
+    if (x[2] < 0 && m.mesh.symmetry.z) sz = -1.0, p[2] = -x[2];
   } else if (m.mesh.geometry == Geometry::axisymmetric) {
     const double r = std::hypot(x[1], x[2]);
     if (r > 0) cs = x[1] / r, sn = x[2] / r;

@@ -1,5 +1,6 @@
 // Gmsh .geo scripts of a sphere of radius R touching x = 0 on the axis, without a mesh command:
-// the axisymmetric half disc (either curve-loop orientation) and the 3D 90-degree slice.
+// the axisymmetric half disc (either curve-loop orientation), the 3D 90-degree slice and the
+// whole 3D sphere (for the full domain, fluid.grid.symmetry: []).
 #pragma once
 
 #include <filesystem>
@@ -44,6 +45,15 @@ Physical Surface("symmetry_y") = {{sy()}};
 Physical Surface("symmetry_z") = {{sz()}};
 Physical Surface("wetted") = {{wet()}};
 Physical Volume("stone") = {{3}};
+)",
+                                     R);
+}
+
+inline void write_whole_sphere_geo(const std::filesystem::path& path, double R) {
+  std::ofstream(path) << fmt::format(R"(SetFactory("OpenCASCADE");
+Sphere(1) = {{{0}, 0, 0, {0}}};
+Physical Surface("wetted") = {{Surface{{:}}}};
+Physical Volume("stone") = {{1}};
 )",
                                      R);
 }
