@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Pictures of damage D and sigma_1 from a solid_NNNN.vtu snapshot. Axisymmetric: the (x, r)
-section of the stone, mirrored about the axis. 3D (the 90-degree slice): the faces of the elements
-on its two symmetry planes, y = 0 (the (x, z) section) and z = 0 (the (x, y) section), each
-mirrored about the axis. The snapshot is a solid_NNNN.vtu or a run folder (its last solid
+section of the stone, mirrored about the axis. 3D: the sections y = 0 (the (x, z) section) and
+z = 0 (the (x, y) section): the faces of the elements on the plane (a symmetry plane, or a plane
+the mirrored cylinder is built on), mirrored about the axis where the section is one-sided (the
+slice, the half domain); without such faces (a Gmsh body in the full domain), the elements whose
+centroid lies within half an element of the plane, as dots. The snapshot is a solid_NNNN.vtu or a run folder (its last solid
 snapshot). Usage: plot_damage.py SNAPSHOT.vtu|RUN_DIR OUT.png [TITLE]"""
 import os
 import sys
@@ -28,10 +30,10 @@ def colour_limits(name, values):
     return {"vmin": -top, "vmax": top or 1.0}
 
 
-def draw_section(ax, fig, x, r, tri, values, keep, name, label, cmap):
-    """tripcolor of triangles (x, r) and their mirror image (x, -r), eroded ones left out."""
+def draw_section(ax, fig, x, r, tri, values, keep, name, label, cmap, mirror=True):
+    """tripcolor of triangles (x, r) and (if mirror) their image (x, -r), eroded ones left out."""
     pc = None
-    for sign in (1, -1):
+    for sign in (1, -1) if mirror else (1,):
         t = mtri.Triangulation(x, sign * r, tri, mask=~keep)
         pc = ax.tripcolor(t, facecolors=values, cmap=cmap, **colour_limits(name, values))
     ax.set_aspect("equal")
@@ -69,17 +71,29 @@ def plot_slice(a, title):
     tol = 1e-9 * max(1.0, float(np.abs(pts).max()))
     fig, axes = plt.subplots(2, 2, figsize=(11, 8))
     # plane y = 0 shows (x, z); plane z = 0 shows (x, y)
+    centroids = pts[tets].mean(axis=1)
+    size = float(np.cbrt(np.abs(np.linalg.det(pts[tets[:, 1:]] - pts[tets[:, :1]])).mean() / 6 * 8.5))
     for col, (axis, other, plane, across) in enumerate([(1, 2, "y = 0", "z"), (2, 1, "z = 0", "y")]):
         tri, owner = plane_faces(pts, tets, axis, tol)
-        if len(tri) == 0:
-            raise SystemExit(f"plot_damage: no element faces on the symmetry plane {plane}")
-        keep = a["eroded"][owner] < 0.5
+        near = np.nonzero(np.abs(centroids[:, axis]) <= 0.5 * size)[0]
+        mirror = float(pts[:, other].min()) >= -tol
         for row, (name, scale, label, cmap) in enumerate(FIELDS):
             ax = axes[row, col]
-            values = a[name][owner] * scale
-            draw_section(ax, fig, pts[:, 0], pts[:, other], tri, values, keep, name, label, cmap)
+            if len(tri):
+                keep = a["eroded"][owner] < 0.5
+                values = a[name][owner] * scale
+                draw_section(ax, fig, pts[:, 0], pts[:, other], tri, values, keep, name, label,
+                             cmap, mirror)
+            else:
+                e = near[a["eroded"][near] < 0.5]
+                values = a[name][e] * scale
+                pc = ax.scatter(centroids[e, 0], centroids[e, other], c=values, s=4, cmap=cmap,
+                                **colour_limits(name, values))
+                ax.set_aspect("equal")
+                ax.set_xlabel("x (mm)")
+                fig.colorbar(pc, ax=ax, label=label, shrink=0.8)
             ax.set_ylabel(f"{across} (mm)")
-            ax.set_title(f"symmetry plane {plane}", fontsize=10)
+            ax.set_title(f"section {plane}", fontsize=10)
     return fig
 
 

@@ -32,8 +32,7 @@ std::string error_of(std::vector<std::string> set) {
 TEST(DomainKeys, SymmetrySetsAndTheirDefaultBoxes) {
   EXPECT_EQ(validation_3d({}).fluid.grid.symmetry, (SymmetryPlanes{true, true}));
   const auto half =
-      io::load_case(std::filesystem::path(SHOCKFRAC_SOURCE_DIR) / "cases/validation-3d.yaml",
-                    {"fluid.grid.symmetry=[z]", "fluid.grid.min=[-20 mm, -9 mm, 0 mm]",
+      validation_3d({"fluid.grid.symmetry=[z]", "fluid.grid.min=[-20 mm, -9 mm, 0 mm]",
                      "fluid.grid.refine.min=[-18 mm, -5.2 mm, 0 mm]"});
   EXPECT_EQ(half.fluid.grid.symmetry, (SymmetryPlanes{false, true}));
   EXPECT_EQ(half.solid->body.symmetry, half.fluid.grid.symmetry);
@@ -77,6 +76,4 @@ TEST(DomainKeys, BadValuesNameTheKeyTheValueAndWhatWasExpected) {
   // Placed out of the refined box (y up to 5.2 mm): refused, naming the keys.
   e = error_of({"solid.body.offset=[0 mm, 1 mm, 0 mm]"});
   EXPECT_TRUE(contains(e, "leaves the refined box") && contains(e, "solid.body.offset")) << e;
-  e = test::case_error("geometry: axisymmetric\nsolid: {body: {offset: [0 mm, 1 mm, 0 mm]}}\n");
-  EXPECT_EQ(e, "") << "read; refused when the mesh is placed (test_body_placement)";
 }

@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "solid/gmsh_io.hpp"
 #include "solid/mesh_generation.hpp"
+#include "solid/solid_model.hpp"
 
 #include <filesystem>
 #include <gmock/gmock.h>
@@ -119,4 +120,31 @@ TEST(SolidGmsh, InvertedElementIsReorientedDegenerateAndMissingAreRefused) {
 // Issue 19: a mesh file that vanished before the run reads it is an I/O error (exit 3).
 TEST(SolidGmsh, VanishedFileIsAnIOError) {
   EXPECT_THROW(read_msh(temp_file("vanished.msh"), Geometry::three_d), IOError);
+}
+
+// Issue 18: the slice written with every tetrahedron inverted (as a mirrored drawing gives) reads
+// back reoriented and steps exactly as the file written as it is.
+TEST(SolidGmsh, AnInvertedMeshStepsAsTheOriginal) {
+  Mesh m = cylinder_mesh(Geometry::three_d, 2e-3, 2e-3, 0.5e-3);
+  const auto straight = temp_file("straight.msh"), inverted = temp_file("all_inverted.msh");
+  write_msh(m, straight);
+  for (std::size_t e = 0; e < m.elements(); ++e)
+    std::swap(m.connectivity[4 * e + 2], m.connectivity[4 * e + 3]);
+  write_msh(m, inverted);
+  const Mesh a = read_msh(straight, Geometry::three_d), b = read_msh(inverted, Geometry::three_d);
+  EXPECT_EQ(a.reoriented, 0u);
+  EXPECT_EQ(b.reoriented, b.elements());
+  SolidOptions o;
+  o.damage.regularization.type = Regularization::local;
+  SolidModel sa(a, o), sb(b, o);
+  sa.set_uniform_pressure("proximal", 30e6);
+  sb.set_uniform_pressure("proximal", 30e6);
+  for (int i = 0; i < 20; ++i) {
+    sa.step(sa.stable_dt());
+    sb.step(sb.stable_dt());
+  }
+  EXPECT_EQ(sa.positions(), sb.positions());
+  EXPECT_EQ(sa.peak_sigma1().value, sb.peak_sigma1().value);
+  fs::remove(straight);
+  fs::remove(inverted);
 }
