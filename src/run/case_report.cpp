@@ -7,6 +7,7 @@
 #include "fluid/grid.hpp"
 #include "run/memory_preflight.hpp"
 #include "run/trace_report.hpp"
+#include "solid/body_placement.hpp"
 #include "solid/gmsh_io.hpp"
 #include "solid/solid_model.hpp"
 #include "waveform/acoustic_energy.hpp"
@@ -53,7 +54,8 @@ std::string case_report(const io::CaseOptions& c) {
                          p_abs < cav.p_min ? "BELOW the incident wave's tension, which will be "
                                              "clipped in the free field"
                                            : "the free incident wave stays above it");
-      if (c.solid && c.solid->body.shape == solid::BodyShape::cylinder) {
+      if (c.solid && c.solid->body.shape == solid::BodyShape::cylinder &&
+          solid::on_axis(c.solid->body)) {
         const waveform::Water water = fluid::ambient_water(c.fluid);
         const auto e =
             waveform::acoustic_energy(w, c.solid->body.diameter, c.shock->radial_profile, water);
@@ -94,7 +96,8 @@ std::string case_report(const io::CaseOptions& c) {
     if (model.mesh().reoriented > 0)
       r += fmt::format("solid mesh: {} negatively oriented elements reoriented\n",
                        model.mesh().reoriented);
-    if (c.has_fluid && c.shock && c.solid->body.shape == solid::BodyShape::gmsh) {
+    if (c.has_fluid && c.shock &&
+        (c.solid->body.shape == solid::BodyShape::gmsh || !solid::on_axis(c.solid->body))) {
       const double area = diagnostics::shadow_weighted_area(model.mesh(), c.shock->radial_profile);
       const auto e =
           diagnostics::energy_budget_over(waveform::make_waveform(c.shock->waveform), area,

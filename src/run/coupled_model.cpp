@@ -8,6 +8,7 @@
 #include "run/fluid_model.hpp"
 #include "run/incident_waveform.hpp"
 #include "run/solid_run.hpp"
+#include "solid/body_placement.hpp"
 #include "waveform/features.hpp"
 
 #include <algorithm>
@@ -107,7 +108,7 @@ void CoupledModel::summarize(nlohmann::json& s) const {
     // Eq. 20 over the body's own shadow: the closed form for the cylinder, the mesh's otherwise.
     const auto& body = options_.solid->body;
     const double area =
-        body.shape == solid::BodyShape::cylinder
+        body.shape == solid::BodyShape::cylinder && solid::on_axis(body)
             ? waveform::weighted_area(body.diameter, options_.shock->radial_profile)
             : diagnostics::shadow_weighted_area(solid_.mesh(), options_.shock->radial_profile);
     const auto b =

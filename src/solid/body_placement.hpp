@@ -19,6 +19,12 @@ struct Box3 {
 /// the axis or rotated (only an offset along x keeps it axisymmetric).
 void place_body(Mesh& m, const BodyOptions& body);
 
+/// Whether the body's axis stays the lithotripter's (moved along x only, not rotated): the
+/// cylinder's closed forms (its shadow a centred disc) hold.
+inline bool on_axis(const BodyOptions& b) {
+  return b.offset[1] == 0.0 && b.offset[2] == 0.0 && b.rotate.angle == 0.0;
+}
+
 /// InputError naming `source` when the 3D body crosses a declared symmetry plane (a node on its
 /// negative side) or a face of a symmetry group leaves its plane.
 void check_symmetry_planes(const Mesh& m, SymmetryPlanes planes, std::string_view source);

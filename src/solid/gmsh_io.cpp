@@ -175,6 +175,7 @@ std::array<Vec3, 2> file_bounding_box(const std::filesystem::path& path) {
   detail::GmshSession session;
   std::array<Vec3, 2> box{};
   try {
+    gmsh::option::setNumber("Geometry.OCCBoundsUseStl", 1); // not the loose B-spline poles
     gmsh::open(path.string());
     auto& [lo, hi] = box;
     gmsh::model::getBoundingBox(-1, -1, lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
