@@ -175,14 +175,31 @@ std::array<Vec3, 2> file_bounding_box(const std::filesystem::path& path) {
   detail::GmshSession session;
   std::array<Vec3, 2> box{};
   try {
-    gmsh::option::setNumber("Geometry.OCCBoundsUseStl", 1); // not the loose B-spline poles
     gmsh::open(path.string());
-    auto& [lo, hi] = box;
-    gmsh::model::getBoundingBox(-1, -1, lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
+    std::vector<std::size_t> tags;
+    std::vector<double> xyz, uvw;
+    gmsh::model::mesh::getNodes(tags, xyz, uvw);
+    if (xyz.empty()) { // a .geo: its surfaces meshed coarsely (OCC's own bounds are loose)
+      double lo[3], hi[3];
+      gmsh::model::getBoundingBox(-1, -1, lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
+      const double size = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]) / 40.0;
+      gmsh::option::setNumber("Mesh.MeshSizeMax", size);
+      gmsh::option::setNumber("Mesh.MeshSizeMin", 0.5 * size);
+      gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
+      gmsh::model::mesh::generate(2);
+      gmsh::model::mesh::getNodes(tags, xyz, uvw);
+    }
+    box = {Vec3{HUGE_VAL, HUGE_VAL, HUGE_VAL}, Vec3{-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}};
+    for (std::size_t i = 0; i + 2 < xyz.size(); i += 3)
+      for (int k = 0; k < 3; ++k)
+        box[0][k] = std::min(box[0][k], xyz[i + k]), box[1][k] = std::max(box[1][k], xyz[i + k]);
   } catch (...) {
     throw InputError(
         gmsh_message(fmt::format("solid.body.file: Gmsh cannot open '{}'", path.string())));
   }
+  if (!(box[0][0] <= box[1][0]))
+    throw InputError(
+        fmt::format("solid.body.file: '{}' holds no nodes or surfaces", path.string()));
   return box;
 }
 

@@ -18,8 +18,8 @@ namespace shockfrac::solid {
 Mesh read_msh(const std::filesystem::path& path, Geometry geometry, double h = 0.0,
               SymmetryPlanes symmetry = {});
 
-/// The bounding box (m) of what a .msh or .geo file holds (Gmsh's, without meshing a .geo), in
-/// the body's own frame. InputError when Gmsh cannot open it.
+/// The bounding box (m) of what a .msh or .geo file holds (a .geo: of its surfaces meshed at 1/40
+/// of its size, not its volume), in the body's own frame. InputError when Gmsh cannot open it.
 std::array<Vec3, 2> file_bounding_box(const std::filesystem::path& path);
 
 /// True for a Gmsh geometry script (.geo), which read_msh meshes itself.
