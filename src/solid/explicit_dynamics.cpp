@@ -1,6 +1,7 @@
 // Explicit central difference (physics.md 3.4): M a = f_ext - f_int, v(n+1/2) = v(n-1/2) + dt a,
 // u(n+1) = u(n) + dt v(n+1/2); then Tuler-Butcher damage and erosion (physics.md 1.4). The hot
-// loops are OpenMP-parallel over contiguous element ranges with per-thread force buffers.
+// loops are OpenMP-parallel over contiguous element ranges, the nodal force assembled by its
+// owners (force_assembly.hpp): the same bits on any number of threads.
 //
 // Energy budget (physics.md 6.2) at integer levels n; F^n = f_ext^n - f_int^n, the nodal force:
 //   W_in += f_ext^n . (u^(n+1) - u^(n-1)) / 2, i.e. the trapezoid dt/2 v^(n+1/2) . (f^n + f^(n+1));
@@ -112,8 +113,6 @@ struct Kernel<ElementType::bar2> {
   static double sigma1(const Sym6& s) { return std::max(s[0], s[1]); }
 };
 
-constexpr std::ptrdiff_t parallel_min_elements = 16384;
-
 template <ElementType T>
 void element_loop(SolidModel::Impl& m, double dt) {
   using K = Kernel<T>;
@@ -127,86 +126,99 @@ void element_loop(SolidModel::Impl& m, double dt) {
   const bool viscous = bv.enabled();
   const bool track_stiffness = !m.stiffness_k.empty(); // physics.md 6.2: E_d
   const double rho = m.material.rho, C = m.material.C_L();
-  const auto ne = static_cast<std::ptrdiff_t>(m.mesh.elements());
-  // Small meshes run on one thread: a fork/join costs more than their work.
-  const int nt = ne >= parallel_min_elements ? static_cast<int>(m.fint.size()) : 1;
+  ForceAssembly& plan = m.assembly;
+  const int nt = plan.threads; // small meshes: one
+  double* f = m.fint[0].data();
   const std::uint32_t* conn = m.mesh.connectivity.data();
   const NonlocalAverage* nonlocal = m.nonlocal.get();
   const double pending_dt = damage ? m.pending_dt : 0.0;
 #pragma omp parallel num_threads(nt)
   {
-    const int t = omp_get_thread_num();
-    double* f = m.fint[t].data();
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
     auto& sc = m.scratch[t];
     double energy = 0.0, s1max = -std::numeric_limits<double>::infinity(), xi = 0.0;
     double released = 0.0, qwork = 0.0; // physics.md 6.2: E_d, E_q
     std::uint32_t s1e = 0;
     std::array<double, 12> fe{};
-#pragma omp for schedule(static)
-    for (std::ptrdiff_t e = 0; e < ne; ++e) {
-      auto& st = m.states[e];
-      if (st.eroded) continue;
-      const auto erode = [&] {
-        st.eroded = true;
-        st.eroded_time = m.time;
-        sc.eroded.push_back(static_cast<std::uint32_t>(e));
-      };
-      if (m.material.failed(st) && dt > 0.0) { // releasing its stress before it is removed
-        st.release =
-            m.release_rate.empty() ? 0.0 : std::max(0.0, st.release - dt * m.release_rate[e]);
-        if (st.release == 0.0) {
+    for (int r = t; r < nt; r += team) // the ranges of this thread (all of them if alone)
+      for (std::size_t e = plan.range[r]; e < plan.range[r + 1]; ++e) {
+        const std::int32_t slot = plan.slot[e];
+        double* deferred = slot < 0 ? nullptr : &plan.deferred[std::size_t(slot) * K::npe * K::nc];
+        if (deferred) std::fill_n(deferred, K::npe * K::nc, 0.0); // none from an element skipped
+        auto& st = m.states[e];
+        if (st.eroded) continue;
+        const auto erode = [&] {
+          st.eroded = true;
+          st.eroded_time = m.time;
+          sc.eroded.push_back(static_cast<std::uint32_t>(e));
+        };
+        if (m.material.failed(st) && dt > 0.0) { // releasing its stress before it is removed
+          st.release =
+              m.release_rate.empty() ? 0.0 : std::max(0.0, st.release - dt * m.release_rate[e]);
+          if (st.release == 0.0) {
+            erode();
+            continue;
+          }
+        }
+        const std::uint32_t* n = conn + e * K::npe;
+        const double k = m.material.stiffness_factor(st);
+        double q = 0.0, q_power = 0.0; // bulk viscosity, Pa, in a compressing element; q V div v
+        if (viscous) {
+          const double h = m.element_size[e], rate = K::volumetric_rate(m, e, n);
+          const double d = std::min(rate, 0.0);
+          const double speed = bv.linear * C - bv.quadratic * h * d;
+          q = rho * h * speed * (-d);
+          xi = std::max(xi, m.viscous_xi_per_speed[e] * speed);
+          // E_q: dt/2 v^(n-1/2) . (f_q^(n-1) + f_q^n), f_q = -q V grad(div).
+          q_power = q * m.element_volume[e] * rate;
+          qwork -= 0.5 * dt * m.element_volume[e] * (m.viscous_q[e] * rate + q * d);
+          m.viscous_q[e] = q;
+        }
+        double ee = 0.0; // J, this element's strain energy
+        const Sym6 s = K::stress(m, e, n, k * lam0, k * mu0, q, ee, fe);
+        energy += ee;
+        if (track_stiffness && k < 1.0 && k != m.stiffness_k[e]) {
+          // E_d: the stiffness factor fell since the last pass (whatever drives it): -dk (1/2)
+          // eps^(n-1) : C0 : eps^n, eps^(n-1) = eps^n - dt eps(v^(n-1/2)), V s : eps(v) = v . f_e +
+          // q V div v.
+          double vf = q_power;
+          for (int a = 0; a < K::npe; ++a)
+            for (int c = 0; c < K::nc; ++c) vf += m.v[n[a] * K::nc + c] * fe[a * K::nc + c];
+          released += (m.stiffness_k[e] - k) * (ee - 0.5 * dt * vf) / k;
+          m.stiffness_k[e] = k;
+        }
+        bool fails = false;
+        if (nonlocal) { // physics.md 6.1: the last window's average drives its damage
+          const double s1 = K::sigma1(s);
+          if (dt > 0.0) m.sigma1_sum[e] += s1;
+          m.nonlocal->note(t, e, s1);
+          if (s1 > s1max) s1max = s1, s1e = static_cast<std::uint32_t>(e);
+          const double own = scattered ? m.strength[e] : threshold;
+          fails = pending_dt > 0.0 && m.sigma_bar[e] > own &&
+                  m.material.advance_damage(st, m.sigma_bar[e], pending_dt, own);
+        } else if (max_principal_may_exceed(s, std::min(threshold, s1max))) {
+          const double s1 = K::sigma1(s);
+          if (s1 > s1max) s1max = s1, s1e = static_cast<std::uint32_t>(e);
+          fails = damage && (scattered ? m.material.advance_damage(st, s1, dt, m.strength[e])
+                                       : m.material.advance_damage(st, s1, dt));
+        }
+        if (fails && m.release_rate.empty()) { // the paper's erosion: removed at once
           erode();
           continue;
         }
+        if (!deferred) {
+          for (int a = 0; a < K::npe; ++a)
+            for (int c = 0; c < K::nc; ++c) f[n[a] * K::nc + c] += fe[a * K::nc + c];
+        } else {
+          for (int a = 0; a < K::npe; ++a)
+            for (int c = 0; c < K::nc; ++c)
+              (plan.shared[n[a]] ? deferred[a * K::nc + c] : f[n[a] * K::nc + c]) +=
+                  fe[a * K::nc + c];
+        }
       }
-      const std::uint32_t* n = conn + e * K::npe;
-      const double k = m.material.stiffness_factor(st);
-      double q = 0.0, q_power = 0.0; // bulk viscosity, Pa, in a compressing element; q V div v
-      if (viscous) {
-        const double h = m.element_size[e], rate = K::volumetric_rate(m, e, n);
-        const double d = std::min(rate, 0.0);
-        const double speed = bv.linear * C - bv.quadratic * h * d;
-        q = rho * h * speed * (-d);
-        xi = std::max(xi, m.viscous_xi_per_speed[e] * speed);
-        // E_q: dt/2 v^(n-1/2) . (f_q^(n-1) + f_q^n), f_q = -q V grad(div).
-        q_power = q * m.element_volume[e] * rate;
-        qwork -= 0.5 * dt * m.element_volume[e] * (m.viscous_q[e] * rate + q * d);
-        m.viscous_q[e] = q;
-      }
-      double ee = 0.0; // J, this element's strain energy
-      const Sym6 s = K::stress(m, e, n, k * lam0, k * mu0, q, ee, fe);
-      energy += ee;
-      if (track_stiffness && k < 1.0 && k != m.stiffness_k[e]) {
-        // E_d: the stiffness factor fell since the last pass (whatever drives it): -dk (1/2)
-        // eps^(n-1) : C0 : eps^n, eps^(n-1) = eps^n - dt eps(v^(n-1/2)), V s : eps(v) = v . f_e +
-        // q V div v.
-        double vf = q_power;
-        for (int a = 0; a < K::npe; ++a)
-          for (int c = 0; c < K::nc; ++c) vf += m.v[n[a] * K::nc + c] * fe[a * K::nc + c];
-        released += (m.stiffness_k[e] - k) * (ee - 0.5 * dt * vf) / k;
-        m.stiffness_k[e] = k;
-      }
-      bool fails = false;
-      if (nonlocal) { // physics.md 6.1: the last window's average drives its damage
-        const double s1 = K::sigma1(s);
-        if (dt > 0.0) m.sigma1_sum[e] += s1;
-        m.nonlocal->note(t, e, s1);
-        if (s1 > s1max) s1max = s1, s1e = static_cast<std::uint32_t>(e);
-        const double own = scattered ? m.strength[e] : threshold;
-        fails = pending_dt > 0.0 && m.sigma_bar[e] > own &&
-                m.material.advance_damage(st, m.sigma_bar[e], pending_dt, own);
-      } else if (max_principal_may_exceed(s, std::min(threshold, s1max))) {
-        const double s1 = K::sigma1(s);
-        if (s1 > s1max) s1max = s1, s1e = static_cast<std::uint32_t>(e);
-        fails = damage && (scattered ? m.material.advance_damage(st, s1, dt, m.strength[e])
-                                     : m.material.advance_damage(st, s1, dt));
-      }
-      if (fails && m.release_rate.empty()) { // the paper's erosion: removed at once
-        erode();
-        continue;
-      }
-      for (int a = 0; a < K::npe; ++a)
-        for (int c = 0; c < K::nc; ++c) f[n[a] * K::nc + c] += fe[a * K::nc + c];
+    if (nt > 1) {
+#pragma omp barrier
+      add_deferred_forces(plan, K::nc, f, t, team);
     }
     sc.energy = energy;
     sc.released = released;
@@ -264,43 +276,24 @@ void SolidModel::Impl::element_pass(double dt) {
 
 void SolidModel::Impl::node_pass(double dt, double dt_mid) {
   const auto ndof = static_cast<std::ptrdiff_t>(u.size());
-  const bool small = static_cast<std::ptrdiff_t>(mesh.elements()) < parallel_min_elements;
-  const int nt = static_cast<int>(fint.size());
+  const int nt = assembly.threads; // small meshes: one
   double* pu = u.data();
   double* pv = v.data();
+  double* f = fint[0].data();
   const double* pm = inv_mass.data();
   const double* pe = fext.data();
   // physics.md 6.2: f_ext . v^(n-1/2), f_ext . v^(n+1/2), v M v and F . v at v^(n+1/2).
   double ev0 = 0.0, ev1 = 0.0, mvv = 0.0, fv = 0.0;
-  if (nt == 1 || small) { // small meshes: only buffer 0 is ever written
-    double* f = fint[0].data();
-#pragma omp simd reduction(+ : ev0, ev1, mvv, fv)
-    for (std::ptrdiff_t d = 0; d < ndof; ++d) {
-      const double F = pe[d] - f[d];
-      ev0 += pe[d] * pv[d];
-      pv[d] += dt_mid * F * pm[d];
-      pu[d] += dt * pv[d];
-      f[d] = 0.0;
-      ev1 += pe[d] * pv[d];
-      fv += F * pv[d];
-      mvv += pm[d] > 0.0 ? pv[d] * pv[d] / pm[d] : 0.0;
-    }
-  } else {
-#pragma omp parallel for num_threads(nt) schedule(static) reduction(+ : ev0, ev1, mvv, fv)
-    for (std::ptrdiff_t d = 0; d < ndof; ++d) {
-      double f = 0.0;
-      for (int t = 0; t < nt; ++t) {
-        f += fint[t][d];
-        fint[t][d] = 0.0;
-      }
-      const double F = pe[d] - f;
-      ev0 += pe[d] * pv[d];
-      pv[d] += dt_mid * F * pm[d];
-      pu[d] += dt * pv[d];
-      ev1 += pe[d] * pv[d];
-      fv += F * pv[d];
-      mvv += pm[d] > 0.0 ? pv[d] * pv[d] / pm[d] : 0.0;
-    }
+#pragma omp parallel for simd num_threads(nt) schedule(static) reduction(+ : ev0, ev1, mvv, fv)
+  for (std::ptrdiff_t d = 0; d < ndof; ++d) {
+    const double F = pe[d] - f[d];
+    ev0 += pe[d] * pv[d];
+    pv[d] += dt_mid * F * pm[d];
+    pu[d] += dt * pv[d];
+    f[d] = 0.0;
+    ev1 += pe[d] * pv[d];
+    fv += F * pv[d];
+    mvv += pm[d] > 0.0 ? pv[d] * pv[d] / pm[d] : 0.0;
   }
   ledger.work += ledger.work_ahead + 0.5 * dt_prev * ev0; // dt_prev: the step before this one
   ledger.work_ahead = 0.5 * dt * ev1;
@@ -315,7 +308,7 @@ void SolidModel::Impl::finish_nonlocal_pass(double dt) {
   const double threshold = strength.empty() ? material.damage.sigma_star : strength_min;
   const double inv_n = 1.0 / window_passes;
   const auto ne = static_cast<std::ptrdiff_t>(states.size());
-  const int nt = ne >= parallel_min_elements ? static_cast<int>(fint.size()) : 1;
+  const int nt = assembly.threads;
 #pragma omp parallel for num_threads(nt) schedule(static)
   for (std::ptrdiff_t e = 0; e < ne; ++e)
     sigma_bar[e] = !states[e].eroded && nonlocal->may_exceed(e, threshold)
@@ -428,7 +421,7 @@ StepReport SolidModel::step(double dt) {
                                  "C_L = {:.1f} m/s)",
                                  dt, stable_dt(), m.options.dt_safety, m.critical_dt, m.h_min,
                                  m.material.C_L()));
-  if (static_cast<int>(m.fint.size()) != omp_get_max_threads())
+  if (static_cast<int>(m.scratch.size()) != omp_get_max_threads())
     m.set_threads(omp_get_max_threads());
   m.node_pass(dt, 0.5 * (m.dt_prev + dt));
   m.dt_prev = m.dt_last = dt;

@@ -80,10 +80,10 @@ void SolidModel::Impl::set_threads(int n) {
   std::vector<double> total(u.size(), 0.0);
   for (const auto& f : fint)
     for (std::size_t d = 0; d < total.size(); ++d) total[d] += f[d];
-  fint.assign(n, std::vector<double>(u.size(), 0.0));
+  fint.assign(1, std::move(total));
   if (nonlocal) nonlocal->reserve_threads(n);
-  fint[0] = std::move(total);
   scratch.resize(n);
+  assembly = plan_force_assembly(mesh, mesh.elements() >= parallel_min_elements ? n : 1);
 }
 
 double SolidModel::Impl::internal_force(std::size_t d) const {

@@ -1,6 +1,7 @@
 // Internal: the data behind SolidModel (precomputed element operators, nodal arrays, surface).
 #pragma once
 
+#include "solid/force_assembly.hpp"
 #include "solid/nonlocal_average.hpp"
 #include "solid/solid_model.hpp"
 
@@ -11,6 +12,9 @@ namespace shockfrac::solid {
 /// Largest h |d| / C_L (volumetric strain per element transit) the bulk viscosity's quadratic
 /// term may reach under the constant stable step; 0.01 is far beyond elastic strain rates.
 constexpr double viscous_rate_allowance = 0.01;
+
+/// Smaller meshes run on one thread: a fork/join costs more than their work.
+constexpr std::size_t parallel_min_elements = 16384;
 
 /// Per element, from set_up_elements: the squared highest angular frequency (1/s^2) and the
 /// size (m).
@@ -53,7 +57,8 @@ struct SolidModel::Impl {
   std::vector<double> inv_mass;          // 1/kg per dof, 0 on constrained or frozen dofs
   std::vector<std::uint32_t> intact;     // intact elements holding each node
   std::vector<double> u, v, fext;        // per dof
-  std::vector<std::vector<double>> fint; // internal force per thread (summed on use)
+  std::vector<std::vector<double>> fint; // internal force, one buffer (checkpoints: several)
+  ForceAssembly assembly;                // its owner-computes plan for the threads in use
 
   // Wetted surface and its load.
   std::vector<SurfaceFace> surface;

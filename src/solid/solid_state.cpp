@@ -3,6 +3,7 @@
 #include "solid/solid_model_impl.hpp"
 
 #include <fmt/format.h>
+#include <omp.h>
 
 namespace shockfrac::solid {
 
@@ -84,7 +85,8 @@ void SolidModel::restore_state(const core::StateArchive& a, const std::string& p
     throw InputError(fmt::format("checkpoint: the solid state has {} elements and {} dofs, the "
                                  "mesh {} and {}",
                                  m.states.size(), m.u.size(), elements, dofs));
-  m.scratch.assign(m.fint.size(), Impl::ThreadScratch{});
+  m.scratch.clear(); // a checkpoint may hold one force buffer per thread: summed into one
+  m.set_threads(omp_get_max_threads());
 }
 
 } // namespace shockfrac::solid
