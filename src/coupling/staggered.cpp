@@ -11,23 +11,29 @@
 namespace shockfrac::coupling {
 
 namespace {
-// Normal velocity (along each face's outward normal) at every Gauss point, from nodal velocities.
-std::vector<double> gauss_normal_velocity(std::span<const solid::SurfaceFace> faces,
-                                          std::span<const double> v, int nc) {
+// Normal velocity (along each face's outward normal) at every Gauss point into `out`, from nodal
+// velocities v extrapolated by c (v + c (v - v_before); c = 0: v itself, v_before unread). Only
+// the wetted faces' nodes are read.
+void gauss_normal_velocity(std::span<const solid::SurfaceFace> faces, std::span<const double> v,
+                           std::span<const double> v_before, double c_extrapolate, int nc,
+                           std::vector<double>& out) {
   std::size_t total = 0;
   for (const auto& f : faces) total = std::max<std::size_t>(total, f.first_gauss + f.n_gauss);
-  std::vector<double> out(total, 0.0);
+  out.assign(total, 0.0);
   for (const auto& f : faces) {
     std::array<double, 3> vn{};
     for (int a = 0; a < f.n_nodes; ++a)
-      for (int c = 0; c < nc; ++c) vn[a] += v[std::size_t(f.nodes[a]) * nc + c] * f.normal[c];
+      for (int c = 0; c < nc; ++c) {
+        const std::size_t d = std::size_t(f.nodes[a]) * nc + c;
+        const double vd = c_extrapolate != 0.0 ? v[d] + c_extrapolate * (v[d] - v_before[d]) : v[d];
+        vn[a] += vd * f.normal[c];
+      }
     for (int g = 0; g < f.n_gauss; ++g) {
       double s = 0.0;
       for (int a = 0; a < f.n_nodes; ++a) s += f.gauss[g].shape[a] * vn[a];
       out[f.first_gauss + g] = s;
     }
   }
-  return out;
 }
 
 double now() {
@@ -53,7 +59,8 @@ void StaggeredIntegrator::transfer_loads(const Surface& motion, std::span<const 
   const double t0 = now();
   const auto stars = interface_stars(*x_, fluid_, motion);
   GaussLoads g = gauss_loads(solid_.wetted_faces(), stars, bin_, fluid_.options().ambient.p);
-  const auto w = gauss_normal_velocity(solid_.wetted_faces(), v, solid_.components());
+  std::vector<double> w;
+  gauss_normal_velocity(solid_.wetted_faces(), v, {}, 0.0, solid_.components(), w);
   p_now_ = std::move(g.p);
   z_now_ = std::move(g.impedance);
   q_now_.resize(p_now_.size());
@@ -78,15 +85,14 @@ void StaggeredIntegrator::step(double dt) {
       const double a = extrapolate ? std::min(k * ds / dt_prev_, 1.0) : 0.0;
       // The wall velocity at the sub-step's displacement level: the last half-step velocity,
       // extrapolated from the one before (second order; the lag alone is first order).
-      std::vector<double> v(solid_.velocities().begin(), solid_.velocities().end());
-      if (options_.predict_wall_velocity && v_half_prev_.size() == v.size() && ds_before_ > 0.0) {
-        const double c = ds_last_ / (ds_last_ + ds_before_);
-        for (std::size_t i = 0; i < v.size(); ++i) v[i] += c * (v[i] - v_half_prev_[i]);
-      }
-      const auto w = gauss_normal_velocity(solid_.wetted_faces(), v, solid_.components());
+      const auto v = solid_.velocities();
+      const bool predict =
+          options_.predict_wall_velocity && v_half_prev_.size() == v.size() && ds_before_ > 0.0;
+      const double c = predict ? ds_last_ / (ds_last_ + ds_before_) : 0.0;
+      gauss_normal_velocity(solid_.wetted_faces(), v, v_half_prev_, c, solid_.components(), w_sub_);
       for (std::size_t g = 0; g < p.size(); ++g) {
         const double q = extrapolate ? q_now_[g] + a * (q_now_[g] - q_prev_[g]) : q_now_[g];
-        p[g] = q + z_now_[g] * w[g];
+        p[g] = q + z_now_[g] * w_sub_[g];
       }
       solid_.set_face_pressure(p);
     }

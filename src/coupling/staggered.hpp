@@ -70,6 +70,7 @@ private:
   std::vector<double> p_now_, v_mid_prev_, v_half_prev_;
   double ds_last_ = 0.0, ds_before_ = 0.0;     // the last two solid step sizes
   std::vector<double> z_now_, q_now_, q_prev_; // impedance and incoming part per Gauss point
+  std::vector<double> w_sub_;                  // a sub-step's wall normal velocity, reused
   double dt_prev_ = 0.0, bin_ = 0.0;
   bool have_prev_ = false;
   int substeps_ = 0;
