@@ -18,6 +18,9 @@ SolidModel& model(Geometry g) {
   static auto make = [](Geometry geo, double h) {
     SolidOptions o;
     o.body.length = 4e-3, o.body.diameter = 4e-3, o.h = h;
+    // The element kernel alone (issue 16's figures): local damage, no exact sigma_1 per element;
+    // the nonlocal cost is measured by the validation-body benchmarks below.
+    o.damage.regularization = {Regularization::local, 0.1e-3};
     SolidModel m(o, geo);
     m.set_uniform_pressure("proximal", 20e6);
     return m;
