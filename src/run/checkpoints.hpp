@@ -13,7 +13,7 @@
 
 namespace shockfrac::run {
 
-inline constexpr int checkpoint_format_version = 1;
+inline constexpr int checkpoint_format_version = 2; // 2: one internal-force buffer
 
 /// FNV-1a hash of the resolved case without time.end and output (what a restart may change).
 std::string checkpoint_case_hash(const io::CaseOptions& options);

@@ -128,7 +128,7 @@ void element_loop(SolidModel::Impl& m, double dt) {
   const double rho = m.material.rho, C = m.material.C_L();
   ForceAssembly& plan = m.assembly;
   const int nt = plan.threads; // small meshes: one
-  double* f = m.fint[0].data();
+  double* f = m.fint.data();
   const std::uint32_t* conn = m.mesh.connectivity.data();
   const NonlocalAverage* nonlocal = m.nonlocal.get();
   const double pending_dt = damage ? m.pending_dt : 0.0;
@@ -279,7 +279,7 @@ void SolidModel::Impl::node_pass(double dt, double dt_mid) {
   const int nt = assembly.threads; // small meshes: one
   double* pu = u.data();
   double* pv = v.data();
-  double* f = fint[0].data();
+  double* f = fint.data();
   const double* pm = inv_mass.data();
   const double* pe = fext.data();
   // physics.md 6.2: f_ext . v^(n-1/2), f_ext . v^(n+1/2), v M v and F . v at v^(n+1/2).

@@ -83,19 +83,14 @@ SolidModel& SolidModel::operator=(SolidModel&&) noexcept = default;
 
 void SolidModel::Impl::set_threads(int n) {
   n = std::max(1, n);
-  std::vector<double> total(u.size(), 0.0);
-  for (const auto& f : fint)
-    for (std::size_t d = 0; d < total.size(); ++d) total[d] += f[d];
-  fint.assign(1, std::move(total));
+  fint.resize(u.size(), 0.0);
   if (nonlocal) nonlocal->reserve_threads(n);
   scratch.resize(n);
   assembly = plan_force_assembly(mesh, mesh.elements() >= parallel_min_elements ? n : 1);
 }
 
 double SolidModel::Impl::internal_force(std::size_t d) const {
-  double f = 0.0;
-  for (const auto& b : fint) f += b[d];
-  return f;
+  return fint[d];
 }
 
 Vec3 SolidModel::Impl::centroid(std::size_t e) const {
@@ -382,7 +377,7 @@ void SolidModel::set_displacement(std::span<const double> u) {
     throw InputError(
         fmt::format("solid: {} displacements given for {} dofs", u.size(), m.u.size()));
   std::copy(u.begin(), u.end(), m.u.begin());
-  for (auto& f : m.fint) std::fill(f.begin(), f.end(), 0.0);
+  std::fill(m.fint.begin(), m.fint.end(), 0.0);
   m.element_pass(0.0);
 }
 

@@ -57,7 +57,7 @@ struct SolidModel::Impl {
   std::vector<double> inv_mass;          // 1/kg per dof, 0 on constrained or frozen dofs
   std::vector<std::uint32_t> intact;     // intact elements holding each node
   std::vector<double> u, v, fext;        // per dof
-  std::vector<std::vector<double>> fint; // internal force, one buffer (checkpoints: several)
+  std::vector<double> fint; // internal force, assembled by its owners (force_assembly.hpp)
   ForceAssembly assembly;                // its owner-computes plan for the threads in use
 
   // Wetted surface and its load.
