@@ -118,6 +118,14 @@ inline FaceState<T> per_field(const FaceFrame& q, F&& f) {
   return {f(q.rho), f(q.un), f(q.ut1), f(q.ut2), f(q.p)};
 }
 
+// Per face (lane): a where m is set, else b.
+template <class T, class M>
+inline FaceState<T> selected(M m, const FaceState<T>& a, const FaceState<T>& b) {
+  using simd::select_;
+  return {select_(m, a.rho, b.rho), select_(m, a.u, b.u), select_(m, a.v, b.v),
+          select_(m, a.w, b.w), select_(m, a.p, b.p)};
+}
+
 // `rec` where `use` (1 or 0) allows it and it is admissible (rho > 0, p >= p_lo), else `alt`.
 // p_lo: the cut-off's p_min (physics.md 6.3: a face state below it falls back to the cell
 // average), or the first double above -p_inf (then p >= p_lo exactly when p + p_inf > 0).
@@ -125,9 +133,7 @@ template <class T>
 [[gnu::always_inline]] inline FaceState<T>
 admissible_or(const FaceState<T>& rec, const FaceState<T>& alt, T use, double p_lo) {
   using namespace simd;
-  const auto ok = and_(and_(rec.rho > 0.0, rec.p >= p_lo), use > 0.5);
-  return {select_(ok, rec.rho, alt.rho), select_(ok, rec.u, alt.u), select_(ok, rec.v, alt.v),
-          select_(ok, rec.w, alt.w), select_(ok, rec.p, alt.p)};
+  return selected(and_(and_(rec.rho > 0.0, rec.p >= p_lo), use > 0.5), rec, alt);
 }
 
 template <Limiter L, class T, class A>
@@ -162,6 +168,11 @@ inline void face_states(const FaceFrame& q, A act, Index c, Index off, int m, do
       r = cell_state<T>(q, c);
     } else {
       muscl_fallback_states<T>(q, act, c, off, m, p_lo, l, r);
+      // Faces whose stencils are whole keep the cell values, as they would without neighbours
+      // in the vector that need the fallback.
+      const auto whole = full_l * full_r > 0.5;
+      l = selected(whole, cell_state<T>(q, cm), l);
+      r = selected(whole, cell_state<T>(q, c), r);
     }
     const FaceState<T> l5 = per_field<T>(q, [&](const double* a) {
       return mp5_face<T>(ld<T>(a + cm3), ld<T>(a + cmm), ld<T>(a + cm), ld<T>(a + c),
@@ -225,13 +236,18 @@ void cell_slopes(const Fields& w, Index c0, Index stride, int n, std::array<doub
   for (int f = 0; f < 5; ++f) {
     const double* a = w[f].data() + c0;
     double* __restrict s = out[f];
-    int k = 0;
-    for (; k + simd::lanes <= n; k += simd::lanes) {
+    auto lanes_at = [&](int k) {
       const simd::vd x = simd::load(a + k);
       simd::store(s + k, limited_slope<L, simd::vd>(x - simd::load(a + k - stride),
                                                     simd::load(a + k + stride) - x));
-    }
-    for (; k < n; ++k) s[k] = limited_slope<L, double>(a[k] - a[k - stride], a[k + stride] - a[k]);
+    };
+    int k = 0;
+    for (; k + simd::lanes <= n; k += simd::lanes) lanes_at(k);
+    if (k < n && n >= simd::lanes) // the tail as the last whole vector (see face_kernel)
+      lanes_at(n - simd::lanes);
+    else
+      for (; k < n; ++k)
+        s[k] = limited_slope<L, double>(a[k] - a[k - stride], a[k + stride] - a[k]);
   }
 }
 
@@ -255,7 +271,15 @@ void face_kernel(const Fields& w, A act, Index c0, Index off, int n, int axis,
     int m = 0;
     for (; m + simd::lanes <= n; m += simd::lanes)
       hllc_faces<L, simd::vd, A>(q, act, c0 + m, off, eos.gamma, eos.p_inf, p_lo, m);
-    for (; m < n; ++m) hllc_faces<L, double, A>(q, act, c0 + m, off, eos.gamma, eos.p_inf, p_lo, m);
+    // The tail as the last whole vector again (its faces are recomputed to the same bits): a
+    // face then takes the vector arithmetic wherever a span ends, and the spans follow the
+    // thread count in 3D.
+    if (m < n && n >= simd::lanes)
+      hllc_faces<L, simd::vd, A>(q, act, c0 + n - simd::lanes, off, eos.gamma, eos.p_inf, p_lo,
+                                 n - simd::lanes);
+    else
+      for (; m < n; ++m)
+        hllc_faces<L, double, A>(q, act, c0 + m, off, eos.gamma, eos.p_inf, p_lo, m);
   } else {
     for (int m = 0; m < n; ++m) {
       const Index c = c0 + m;
