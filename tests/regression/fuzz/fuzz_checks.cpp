@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <fmt/format.h>
 #include <regex>
 #include <sstream>
@@ -23,7 +24,7 @@ bool names_key_or_line(const std::string& message) {
 FuzzOutcome fuzz_outcome(const std::function<void()>& load,
                          const std::function<bool(const std::string&)>& located) {
   FuzzOutcome out;
-  const auto start = std::chrono::steady_clock::now();
+  const std::clock_t start = std::clock(); // CPU time: a loaded machine does not trip the limit
   try {
     load();
   } catch (const InputError& e) {
@@ -38,11 +39,11 @@ FuzzOutcome fuzz_outcome(const std::function<void()>& load,
     out.kind = FuzzOutcome::Kind::broken;
     out.message = "an exception that is not a std::exception";
   }
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.seconds = double(std::clock() - start) / CLOCKS_PER_SEC;
   if (out.seconds > fuzz_time_limit && out.kind != FuzzOutcome::Kind::broken) {
     out.kind = FuzzOutcome::Kind::broken;
-    out.message =
-        fmt::format("took {:.3g} s (limit {} s); {}", out.seconds, fuzz_time_limit, out.message);
+    out.message = fmt::format("took {:.3g} s of CPU (limit {} s); {}", out.seconds, fuzz_time_limit,
+                              out.message);
   }
   return out;
 }

@@ -1,14 +1,13 @@
 // What every fuzzed input must satisfy: refused with an InputError that names a key or a line, or
-// loaded with finite values only; never another exception, never longer than 5 s.
+// loaded with finite values only; never another exception, never longer than 5 s of CPU time.
 #pragma once
 
-#include <chrono>
 #include <functional>
 #include <string>
 
 namespace shockfrac::test {
 
-/// Seconds an input may take to load or be refused.
+/// CPU seconds an input may take to load or be refused.
 constexpr double fuzz_time_limit = 5.0;
 
 /// How one input ended: loaded, refused (with the message) or broken (why the test fails).
