@@ -66,28 +66,45 @@ Key sorted_key(std::array<std::uint32_t, 3> k, int n) {
 
 /// Nodes and elements of type `etype` (all entities of dimension dim), node tags -> indices.
 struct RawMesh {
+  static constexpr std::uint32_t none = UINT32_MAX;
   std::vector<std::array<double, 3>> nodes;
-  std::map<std::size_t, std::uint32_t> index; // gmsh node tag -> index
+  std::vector<std::uint32_t> of_tag; // Gmsh node tag -> node index, or none
   std::vector<std::uint32_t> elements;
+  std::uint32_t index(std::size_t tag) const { return tag < of_tag.size() ? of_tag[tag] : none; }
 };
 
+// The elements of type `etype` and their nodes, numbered in order of first use. The tag tables
+// are dense vectors (a tree of 10^6 tags cost minutes at 4 million tetrahedra); sparse tags are
+// renumbered by Gmsh first.
 RawMesh raw_mesh(int etype) {
   RawMesh raw;
   std::vector<std::size_t> tags;
   std::vector<double> coords, params;
   gmsh::model::mesh::getNodes(tags, coords, params, -1, -1, false, false);
+  const auto max_tag = [&] {
+    return tags.empty() ? 0 : *std::max_element(tags.begin(), tags.end());
+  };
+  if (max_tag() > 2 * tags.size() + 1024) {
+    gmsh::model::mesh::renumberNodes();
+    gmsh::model::mesh::getNodes(tags, coords, params, -1, -1, false, false);
+  }
+  std::vector<std::size_t> position(max_tag() + 1, SIZE_MAX);
+  for (std::size_t i = 0; i < tags.size(); ++i) position[tags[i]] = i;
   std::vector<std::size_t> etags, enodes;
   gmsh::model::mesh::getElementsByType(etype, etags, enodes, -1);
-  std::map<std::size_t, std::size_t> position;
-  for (std::size_t i = 0; i < tags.size(); ++i) position[tags[i]] = i;
-  for (std::size_t i = 0; i < enodes.size(); ++i) {
-    auto [it, inserted] =
-        raw.index.try_emplace(enodes[i], static_cast<std::uint32_t>(raw.nodes.size()));
-    if (inserted) {
-      const auto p = position.at(enodes[i]);
+  raw.of_tag.assign(position.size(), RawMesh::none);
+  raw.elements.reserve(enodes.size());
+  for (const std::size_t tag : enodes) {
+    if (tag >= position.size() || position[tag] == SIZE_MAX)
+      throw InputError(
+          fmt::format("Gmsh: an element names node {}, which the mesh does not have", tag));
+    std::uint32_t& k = raw.of_tag[tag];
+    if (k == RawMesh::none) {
+      k = static_cast<std::uint32_t>(raw.nodes.size());
+      const std::size_t p = position[tag];
       raw.nodes.push_back({coords[3 * p], coords[3 * p + 1], coords[3 * p + 2]});
     }
-    raw.elements.push_back(it->second);
+    raw.elements.push_back(k);
   }
   return raw;
 }
@@ -275,12 +292,11 @@ Mesh read_msh(const std::filesystem::path& path, Geometry geometry, double h,
         for (std::size_t i = 0; i + npf <= fnodes.size(); i += npf) {
           Key k{UINT32_MAX, UINT32_MAX, UINT32_MAX};
           for (int a = 0; a < npf; ++a) {
-            const auto it = raw.index.find(fnodes[i + a]);
-            if (it == raw.index.end())
+            k[a] = raw.index(fnodes[i + a]);
+            if (k[a] == RawMesh::none)
               throw InputError(fmt::format("{}: a face of group '{}' has a node that belongs to "
                                            "no {} element",
                                            src, name, three_d ? "tetrahedral" : "triangular"));
-            k[a] = it->second;
           }
           k = sorted_key(k, npf);
           auto [pos, inserted] = tagged.try_emplace(k, *tag);
