@@ -106,6 +106,17 @@ shockfrac_module(run coupling fluid solid waveform diagnostics io par)
 shockfrac_module(study run io)
 target_include_directories(shockfrac_solid SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})
 target_link_libraries(shockfrac_solid PRIVATE ${GMSH_LIBRARY})
+# The solid's element partition over ranks (src/solid/partition.cpp): METIS when found, else
+# recursive coordinate bisection.
+find_path(METIS_INCLUDE_DIR metis.h)
+find_library(METIS_LIBRARY metis)
+if(METIS_INCLUDE_DIR AND METIS_LIBRARY)
+  target_include_directories(shockfrac_solid SYSTEM PRIVATE ${METIS_INCLUDE_DIR})
+  target_link_libraries(shockfrac_solid PRIVATE ${METIS_LIBRARY})
+  target_compile_definitions(shockfrac_solid PRIVATE SHOCKFRAC_METIS=1)
+else()
+  target_compile_definitions(shockfrac_solid PRIVATE SHOCKFRAC_METIS=0)
+endif()
 target_link_libraries(shockfrac_io PRIVATE yaml-cpp)
 
 # Provenance (src/run/provenance.cpp): commit, dirty tree and build configuration, refreshed at

@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libfmt-dev libspdlog-dev
   libgmsh-dev libhdf5-dev
   libopenmpi-dev openmpi-bin  # distributed runs (src/par, mpirun in the tests)
+  libmetis-dev  # the solid's element partition (src/solid/partition.cpp)
   python3 python3-numpy python3-matplotlib python3-yaml python3-pandas python3-pytest python3-vtk9
   chromium  # the report test loads report.html in headless Chromium (skipped without it)
 )

@@ -1,0 +1,32 @@
+// One rank's piece of a partitioned solid mesh (partition.hpp): its owned and ghost elements and
+// their nodes, numbered in ascending global order (so that every sum over a node's elements or a
+// list's neighbours runs in the serial order), and what it exchanges with each other rank.
+#pragma once
+
+#include "solid/partition.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace shockfrac::solid {
+
+struct LocalPart {
+  int rank = 0;
+  Mesh mesh; // boundary faces tagged as in the global mesh; cut faces (a ghost's face toward an
+             // element the part lacks) tagged axis: neither loaded nor seeding the exterior
+  std::vector<std::uint32_t> element_global, node_global; // ascending
+  std::vector<std::uint8_t> owned_element;                // per local element
+  std::vector<std::uint8_t> owned_node;                   // per local node: its owner is rank
+  /// With one other rank, local indices in ascending global order: the owned nodes and elements
+  /// it holds as halo nodes and ghosts (sent), and ours that it owns (received).
+  struct Link {
+    int rank = 0;
+    std::vector<std::uint32_t> send_nodes, receive_nodes, send_elements, receive_elements;
+  };
+  std::vector<Link> links; // ascending rank
+};
+
+/// Rank `rank`'s piece of `global` under `p`. Every rank computes every link from p alone.
+LocalPart make_local_part(const Mesh& global, const ElementPartition& p, int rank);
+
+} // namespace shockfrac::solid
