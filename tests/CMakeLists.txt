@@ -82,6 +82,19 @@ if(SHOCKFRAC_MPI)
                            ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
     endforeach()
   endforeach()
+  # The partitioned solid (solid-only runs): the serial fields to the bit on 1 to 4 ranks.
+  foreach(solid_case spall_axi pulse_3d)
+    foreach(ranks 1 2 3 4)
+      set(name mpi_solid_${solid_case}_ranks_${ranks})
+      add_test(NAME ${name}
+               COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_solid_ranks.py
+                       $<TARGET_FILE:shockfrac_cli> ${SHOCKFRAC_MPI_CASES}/solid_${solid_case}.yaml
+                       ${ranks} ${CMAKE_CURRENT_BINARY_DIR}/${name}
+                       $<$<STREQUAL:${solid_case},spall_axi>:--erodes>)
+      set_tests_properties(${name} PROPERTIES LABELS regression TIMEOUT 180
+                           ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
+    endforeach()
+  endforeach()
   add_test(NAME mpi_faults
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_ranks.py faults
                    $<TARGET_FILE:shockfrac_cli> ${SHOCKFRAC_MPI_CASES}/fails_on_one_rank.yaml

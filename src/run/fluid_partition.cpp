@@ -38,9 +38,12 @@ void refuse_on_several_ranks(const io::CaseOptions& options, bool restart, int r
                                  "on one rank: without mpirun, or mpirun -n 1)",
                                  ranks, what));
   };
-  if (options.solid)
-    refuse("a case with a solid (solid-only or coupled: the solid is not yet distributed)");
-  if (!options.has_fluid) refuse("a case without a fluid");
+  if (options.solid && options.has_fluid)
+    refuse(
+        "a coupled case (the solid is not yet distributed in coupled runs; solid-only runs are)");
+  if (options.solid && !options.has_fluid && options.load.faces == "wetted")
+    refuse("solid.load.faces = wetted (faces opened by erosion are not yet found across ranks)");
+  if (!options.has_fluid && !options.solid) refuse("a case without a fluid");
   if (options.shots.count > 1)
     refuse(fmt::format("shots.count = {} (a shot sequence)", options.shots.count));
   if (options.output.checkpoint.every > 0)

@@ -161,6 +161,7 @@ void element_loop(SolidModel::Impl& m, double dt) {
           }
         }
         const std::uint32_t* n = conn + e * K::npe;
+        const bool counted = m.counts(e); // a partitioned run's energies: owned elements only
         const double k = m.material.stiffness_factor(st);
         double q = 0.0, q_power = 0.0; // bulk viscosity, Pa, in a compressing element; q V div v
         if (viscous) {
@@ -171,12 +172,12 @@ void element_loop(SolidModel::Impl& m, double dt) {
           xi = std::max(xi, m.viscous_xi_per_speed[e] * speed);
           // E_q: dt/2 v^(n-1/2) . (f_q^(n-1) + f_q^n), f_q = -q V grad(div).
           q_power = q * m.element_volume[e] * rate;
-          qwork -= 0.5 * dt * m.element_volume[e] * (m.viscous_q[e] * rate + q * d);
+          if (counted) qwork -= 0.5 * dt * m.element_volume[e] * (m.viscous_q[e] * rate + q * d);
           m.viscous_q[e] = q;
         }
         double ee = 0.0; // J, this element's strain energy
         const Sym6 s = K::stress(m, e, n, k * lam0, k * mu0, q, ee, fe);
-        energy += ee;
+        if (counted) energy += ee;
         if (track_stiffness && k < 1.0 && k != m.stiffness_k[e]) {
           // E_d: the stiffness factor fell since the last pass (whatever drives it): -dk (1/2)
           // eps^(n-1) : C0 : eps^n, eps^(n-1) = eps^n - dt eps(v^(n-1/2)), V s : eps(v) = v . f_e +
@@ -184,7 +185,7 @@ void element_loop(SolidModel::Impl& m, double dt) {
           double vf = q_power;
           for (int a = 0; a < K::npe; ++a)
             for (int c = 0; c < K::nc; ++c) vf += m.v[n[a] * K::nc + c] * fe[a * K::nc + c];
-          released += (m.stiffness_k[e] - k) * (ee - 0.5 * dt * vf) / k;
+          if (counted) released += (m.stiffness_k[e] - k) * (ee - 0.5 * dt * vf) / k;
           m.stiffness_k[e] = k;
         }
         bool fails = false;
@@ -382,14 +383,16 @@ void SolidModel::Impl::remove_elements(std::vector<std::uint32_t> eroded) {
     // v M v / 2 of the mass taken off the nodes.
     // An element removed at the end of its release was not part of this pass's E_s.
     const double k = stiffness_k.empty() ? 1.0 : stiffness_k[e];
-    if (states[e].release > 0.0) strain_energy -= k * undamaged_energy(e, 0.0);
-    ledger.eroded_new += k * undamaged_energy(e, dt_last);
+    const bool own = counts(e); // a partitioned run's energies: owned elements only
+    if (own && states[e].release > 0.0) strain_energy -= k * undamaged_energy(e, 0.0);
+    if (own) ledger.eroded_new += k * undamaged_energy(e, dt_last);
     for (int a = 0; a < npe; ++a) {
       const auto n = mesh.node(e, a);
       const double dm = element_mass[e * npe + a];
       ev.mass_removed += dm;
       for (int c = 0; c < nc; ++c) ev.momentum_removed[c] += dm * v[n * nc + c];
-      for (int c = 0; c < nc; ++c) ledger.eroded_new += 0.5 * dm * v[n * nc + c] * v[n * nc + c];
+      if (own)
+        for (int c = 0; c < nc; ++c) ledger.eroded_new += 0.5 * dm * v[n * nc + c] * v[n * nc + c];
     }
     detach(e);
     events.push_back(ev);

@@ -171,6 +171,7 @@ public:
   struct Impl; // implementation detail (solid_model_impl.hpp)
 
 private:
+  friend struct PartitionAccess; // the partitioned solid's layer (partitioned_solid.hpp)
   std::unique_ptr<Impl> impl_;
 };
 

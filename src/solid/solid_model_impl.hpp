@@ -53,12 +53,12 @@ struct SolidModel::Impl {
   void finish_nonlocal_pass(double dt);
 
   // Per node / dof.
-  std::vector<double> mass;              // kg per node
-  std::vector<double> inv_mass;          // 1/kg per dof, 0 on constrained or frozen dofs
-  std::vector<std::uint32_t> intact;     // intact elements holding each node
-  std::vector<double> u, v, fext;        // per dof
-  std::vector<double> fint; // internal force, assembled by its owners (force_assembly.hpp)
-  ForceAssembly assembly;                // its owner-computes plan for the threads in use
+  std::vector<double> mass;          // kg per node
+  std::vector<double> inv_mass;      // 1/kg per dof, 0 on constrained or frozen dofs
+  std::vector<std::uint32_t> intact; // intact elements holding each node
+  std::vector<double> u, v, fext;    // per dof
+  std::vector<double> fint;          // internal force, assembled by its owners (force_assembly.hpp)
+  ForceAssembly assembly;            // its owner-computes plan for the threads in use
 
   // Wetted surface and its load.
   std::vector<SurfaceFace> surface;
@@ -95,6 +95,10 @@ struct SolidModel::Impl {
     double damage_new = 0.0, eroded_new = 0.0, viscous_new = 0.0;
     double initial = 0.0, work_max = 0.0, residual_max = 0.0;
   } ledger;
+  // A rank's piece of a partitioned solid (partitioned_solid.hpp): 1 per element it owns, the
+  // only ones its energy sums count (E_s, E_d, E_q, E_er); empty: every element (one rank).
+  std::vector<std::uint8_t> counted;
+  bool counts(std::size_t e) const { return counted.empty() || counted[e]; }
   std::vector<double> stiffness_k; // stiffness factor of each element's last pass (damage on)
   std::vector<double> viscous_q;   // Pa, bulk-viscosity pressure of each element's last pass
   std::unique_ptr<PointLocator> locator;
@@ -129,6 +133,12 @@ struct SolidModel::Impl {
   bool dangling(std::size_t e) const;
   void fail_dangling_neighbours(std::uint32_t eroded);
   CriticalZone near_critical_zone() const;
+};
+
+/// The partitioned solid's access to a model's data (partitioned_solid.cpp, partition_output.cpp).
+struct PartitionAccess {
+  static SolidModel::Impl& of(SolidModel& s) { return *s.impl_; }
+  static const SolidModel::Impl& of(const SolidModel& s) { return *s.impl_; }
 };
 
 } // namespace shockfrac::solid

@@ -1,0 +1,56 @@
+// Solid-only runs on several ranks (design.md 6): the solid's elements partitioned over the
+// ranks (solid/partitioned_solid.hpp), halo nodes and ghost states exchanged every step, the
+// diagnostics reduced, and rank 0 writing the outputs from the gathered state.
+#pragma once
+
+#include "io/case_options.hpp"
+#include "par/communicator.hpp"
+#include "run/physics_model.hpp"
+#include "solid/partition_output.hpp"
+#include "waveform/waveform.hpp"
+
+#include <memory>
+
+namespace shockfrac::run {
+
+/// The partition radius of a case's solid: the nonlocal length when nonlocal damage is on, else
+/// 0 (physics.md 6.1).
+double ghost_radius(const solid::SolidOptions& options);
+
+class PartitionedSolidRun : public PhysicsModel {
+public:
+  explicit PartitionedSolidRun(const io::CaseOptions& options);
+  ~PartitionedSolidRun() override;
+
+  double time() const override { return piece_->model().time(); }
+  double stable_dt() const override { return piece_->model().stable_dt(); }
+  void advance(double dt) override;
+  std::vector<std::string> history_columns() const override;
+  std::vector<double> history_values() const override;
+  double probe(std::string_view field, const std::array<double, 3>& x) const override;
+  std::vector<WrittenField> write_fields(const std::filesystem::path& dir,
+                                         int index) const override;
+  void summarize(nlohmann::json& summary) const override;
+  double solid_element_steps() const override { return element_steps_; }
+  TimeShares time_shares() const override { return {0, solid_seconds_, 0, 0}; }
+
+private:
+  void exchange_nodes();
+  void exchange_elements();
+  void reduce_step();
+  void gather() const; // rank 0's whole-body model takes the ranks' state (once per step)
+
+  const par::Communicator& comm_;
+  std::unique_ptr<solid::SolidModel> whole_; // rank 0: the whole body, for the outputs
+  std::unique_ptr<solid::PartitionedSolid> piece_;
+  solid::PartitionMethod method_{};
+  solid::ReducedDiagnostics reduced_;
+  std::size_t elements_ = 0, eroded_ = 0; // the whole body's
+  waveform::Waveform load_;
+  std::string faces_;
+  std::vector<std::string> vtk_fields_;
+  double element_steps_ = 0, solid_seconds_ = 0, exchange_seconds_ = 0;
+  mutable std::size_t gathered_steps_ = std::size_t(-1);
+};
+
+} // namespace shockfrac::run

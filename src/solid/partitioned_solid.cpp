@@ -1,0 +1,164 @@
+// PartitionedSolid: the serial model on a rank's piece, stepped in halves (partitioned_solid.hpp).
+#include "solid/partitioned_solid.hpp"
+
+#include "core/error.hpp"
+#include "solid/solid_model_impl.hpp"
+
+#include <fmt/format.h>
+#include <limits>
+#include <omp.h>
+
+namespace shockfrac::solid {
+
+PartitionedSolid::PartitionedSolid(const SolidModel& global, const ElementPartition& p, int rank)
+    : part_(make_local_part(global.mesh(), p, rank)), model_(part_.mesh, global.options()) {
+  auto& m = PartitionAccess::of(model_);
+  const auto& g = PartitionAccess::of(global);
+  // The whole body's stable step, bulk-viscosity bound, nonlocal window and strengths.
+  m.critical_dt = g.critical_dt;
+  m.h_min = g.h_min;
+  m.viscous_xi = g.viscous_xi;
+  m.window_length = g.window_length;
+  if (!g.strength.empty()) {
+    for (std::size_t e = 0; e < part_.element_global.size(); ++e)
+      m.strength[e] = g.strength[part_.element_global[e]];
+    m.strength_min = g.strength_min;
+  }
+  m.counted = part_.owned_element;
+  m.element_pass(0.0); // the initial level again, its energies over the owned elements
+  m.peak = m.current;
+  for (std::size_t n = 0; n < part_.node_global.size(); ++n)
+    if (part_.owned_node[n])
+      for (int c = 0; c < m.nc; ++c) owned_dofs_.push_back(std::uint32_t(n * m.nc + c));
+  force_.resize(owned_dofs_.size());
+}
+
+void PartitionedSolid::advance_nodes(double dt) {
+  auto& m = PartitionAccess::of(model_);
+  if (!(dt > 0.0) || dt > model_.stable_dt() * (1.0 + 1e-12))
+    throw InputError(fmt::format("solid: time step {:.6g} s refused: the stable step is {:.6g} s",
+                                 dt, model_.stable_dt()));
+  if (static_cast<int>(m.scratch.size()) != omp_get_max_threads())
+    m.set_threads(omp_get_max_threads());
+  // physics.md 6.2 over the owned dofs: f_ext . v^(n-1/2), then f_ext . v^(n+1/2), v M v, F . v.
+  double ev0 = 0.0, ev1 = 0.0, mvv = 0.0, fv = 0.0;
+  for (std::size_t i = 0; i < owned_dofs_.size(); ++i) {
+    const auto d = owned_dofs_[i];
+    force_[i] = m.fext[d] - m.fint[d];
+    ev0 += m.fext[d] * m.v[d];
+  }
+  const auto ledger = m.ledger;
+  m.node_pass(dt, 0.5 * (m.dt_prev + dt));
+  for (std::size_t i = 0; i < owned_dofs_.size(); ++i) {
+    const auto d = owned_dofs_[i];
+    ev1 += m.fext[d] * m.v[d];
+    fv += force_[i] * m.v[d];
+    mvv += m.inv_mass[d] > 0.0 ? m.v[d] * m.v[d] / m.inv_mass[d] : 0.0;
+  }
+  m.ledger.work = ledger.work + ledger.work_ahead + 0.5 * m.dt_prev * ev0;
+  m.ledger.work_ahead = 0.5 * dt * ev1;
+  m.ledger.kinetic = 0.5 * mvv - 0.5 * dt * fv;
+}
+
+StepReport PartitionedSolid::advance_elements(double dt) {
+  auto& m = PartitionAccess::of(model_);
+  m.dt_prev = m.dt_last = dt;
+  m.time += dt;
+  events_before_ = m.events.size();
+  m.element_pass(dt);
+  ++m.steps;
+  StepReport report;
+  for (const auto& sc : m.scratch) report.eroded += sc.eroded.size();
+  if (report.eroded > 0) {
+    m.process_erosions();
+    report.topology_changed = true;
+  }
+  m.close_ledger(); // the initial level of this rank's share; the maxima are the caller's
+  eroded_step_ = 0;
+  for (std::size_t i = events_before_; i < m.events.size(); ++i)
+    eroded_step_ += part_.owned_element[m.events[i].element];
+  return report;
+}
+
+std::vector<double> PartitionedSolid::pack_nodes(std::span<const std::uint32_t> nodes) const {
+  const auto& m = PartitionAccess::of(model_);
+  std::vector<double> out;
+  out.reserve(nodes.size() * 2 * m.nc);
+  for (const auto n : nodes)
+    for (int c = 0; c < m.nc; ++c)
+      out.push_back(m.u[n * m.nc + c]), out.push_back(m.v[n * m.nc + c]);
+  return out;
+}
+
+void PartitionedSolid::unpack_nodes(std::span<const std::uint32_t> nodes,
+                                    std::span<const double> values) {
+  auto& m = PartitionAccess::of(model_);
+  std::size_t k = 0;
+  for (const auto n : nodes)
+    for (int c = 0; c < m.nc; ++c) m.u[n * m.nc + c] = values[k++], m.v[n * m.nc + c] = values[k++];
+}
+
+namespace {
+constexpr int element_values = 5; // D, eroded, eroded_time, release, sigma_bar
+}
+
+std::vector<double> PartitionedSolid::pack_elements(std::span<const std::uint32_t> elements) const {
+  const auto& m = PartitionAccess::of(model_);
+  std::vector<double> out;
+  out.reserve(elements.size() * element_values);
+  for (const auto e : elements) {
+    const auto& st = m.states[e];
+    out.insert(out.end(), {st.D, st.eroded ? 1.0 : 0.0, st.eroded_time, st.release,
+                           m.sigma_bar.empty() ? 0.0 : m.sigma_bar[e]});
+  }
+  return out;
+}
+
+void PartitionedSolid::unpack_elements(std::span<const std::uint32_t> elements,
+                                       std::span<const double> values) {
+  auto& m = PartitionAccess::of(model_);
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    const auto e = elements[i];
+    const double* x = values.data() + i * element_values;
+    auto& st = m.states[e];
+    if (st.eroded != (x[1] != 0.0))
+      throw NumericalError(fmt::format("solid partition: ghost element {} is {} on its owner but "
+                                       "not on rank {} at t = {:.6g} s",
+                                       part_.element_global[e], st.eroded ? "intact" : "eroded",
+                                       part_.rank, m.time));
+    st.D = x[0];
+    st.eroded_time = x[2];
+    st.release = x[3];
+    if (!m.sigma_bar.empty()) m.sigma_bar[e] = x[4];
+  }
+}
+
+PartitionShares PartitionedSolid::shares() const {
+  const auto& m = PartitionAccess::of(model_);
+  const auto& L = m.ledger;
+  PartitionShares s;
+  s.sums = {L.work,    L.work_ahead,    L.kinetic,           L.strain,     L.damage,
+            L.eroded,  L.viscous,       L.damage_new,        L.eroded_new, L.viscous_new,
+            L.initial, m.strain_energy, double(eroded_step_)};
+  s.sigma1_max = m.current.value;
+  s.sigma1_element = part_.element_global[m.current.element];
+  return s;
+}
+
+CriticalZone PartitionedSolid::critical_zone_share() const {
+  const auto& m = PartitionAccess::of(model_);
+  CriticalZone z;
+  const double d_near = CriticalZone::fraction * m.options.damage.D_c;
+  for (std::size_t e = 0; e < m.states.size(); ++e) {
+    if (!part_.owned_element[e] || m.states[e].D < d_near) continue;
+    const Vec3 c = m.centroid(e);
+    for (int k = 0; k < 3; ++k) {
+      z.min[k] = z.elements ? std::min(z.min[k], c[k]) : c[k];
+      z.max[k] = z.elements ? std::max(z.max[k], c[k]) : c[k];
+    }
+    ++z.elements;
+  }
+  return z;
+}
+
+} // namespace shockfrac::solid

@@ -1,0 +1,109 @@
+#!/usr/bin/env python3
+"""Solid-only runs on several ranks (design.md 6, the partitioned solid) against the serial run.
+
+compare_solid_ranks.py BINARY CASE RANKS WORKDIR [--erodes]: `shockfrac run` on one process and
+under `mpirun -n RANKS`. Every snapshot's point and cell fields (.vtu, VTK's reader) and the
+probes are equal to the bit; the history and the summary's energies agree to 1e-12 relative of
+each column's largest value (the ranks' energy shares are summed in another order); the eroded
+count, first fracture and peak stress are equal. --erodes: the run must erode elements.
+"""
+import csv
+import json
+import os
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+import numpy as np
+
+
+def run(args, timeout=240):
+    env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1",
+               OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1",
+               OMPI_MCA_mpi_yield_when_idle="1")
+    p = subprocess.run(args, capture_output=True, text=True, timeout=timeout, env=env)
+    if p.returncode != 0:
+        sys.exit(f"FAILED ({p.returncode}): {' '.join(args)}\n{p.stdout}\n{p.stderr}")
+    return p
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    return rows[0], np.array([[float(x) for x in r] for r in rows[1:]])
+
+
+def read_vtu(path):
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(path)
+    reader.Update()
+    grid = reader.GetOutput()
+    out = {"points": vtk_to_numpy(grid.GetPoints().GetData()).astype(float)}
+    for kind, data in (("point", grid.GetPointData()), ("cell", grid.GetCellData())):
+        for i in range(data.GetNumberOfArrays()):
+            out[f"{kind}:{data.GetArrayName(i)}"] = vtk_to_numpy(data.GetArray(i)).astype(float)
+    return out
+
+
+def relative(a, b):
+    scale = max(np.nanmax(np.abs(b)) if b.size else 0.0, 1e-300)
+    return (np.nanmax(np.abs(a - b)) if a.size else 0.0) / scale
+
+
+def main(binary, case, ranks, work, erodes):
+    serial, parallel = os.path.join(work, "serial"), os.path.join(work, f"ranks{ranks}")
+    run([binary, "run", case, "--out", serial, "--overwrite", "--quiet"])
+    run(["mpirun", "-n", str(ranks), "--oversubscribe", binary, "run", case, "--out", parallel,
+         "--overwrite", "--quiet"])
+    snapshots = [d.get("file") for d in
+                 ET.parse(os.path.join(serial, "fields", "solid.pvd")).getroot().iter("DataSet")]
+    assert len(snapshots) >= 2, snapshots
+    for name in snapshots:
+        a = read_vtu(os.path.join(serial, "fields", name))
+        b = read_vtu(os.path.join(parallel, "fields", name))
+        assert sorted(a) == sorted(b), (sorted(a), sorted(b))
+        for key in a:
+            if not np.array_equal(a[key], b[key], equal_nan=True):
+                sys.exit(f"FAILED: {name} {key}: largest relative difference "
+                         f"{relative(b[key], a[key]):.3g} (expected the same bits)")
+    for name in sorted(os.listdir(os.path.join(serial, "probes"))):
+        ha, a = read_csv(os.path.join(serial, "probes", name))
+        hb, b = read_csv(os.path.join(parallel, "probes", name))
+        assert ha == hb and np.array_equal(a, b, equal_nan=True), f"probe {name} differs"
+    ha, a = read_csv(os.path.join(serial, "history.csv"))
+    hb, b = read_csv(os.path.join(parallel, "history.csv"))
+    assert ha == hb and a.shape == b.shape, (ha, hb, a.shape, b.shape)
+    worst = 0.0
+    for c, column in enumerate(ha):
+        d = relative(b[:, c], a[:, c])
+        if d > 1e-12:
+            sys.exit(f"FAILED: history {column}: relative difference {d:.3g} > 1e-12")
+        worst = max(worst, d)
+    ss = json.load(open(os.path.join(serial, "summary.json")))
+    sp = json.load(open(os.path.join(parallel, "summary.json")))
+    assert ss["time"]["steps"] == sp["time"]["steps"]
+    for block, key in (("fracture", "eroded"), ("fracture", "first_time"),
+                       ("fracture", "first_position"), ("fracture", "area"),
+                       ("damage", "D_avg"), ("damage", "D_max"), ("stress", "sigma_max")):
+        assert ss[block][key] == sp[block][key], (block, key, ss[block][key], sp[block][key])
+    for key in ("W_in", "E_k", "E_s", "E_d", "E_er", "E_q"):
+        x, y = ss["energy"][key], sp["energy"][key]
+        if x is None or y is None:  # not finite (summary.json writes null)
+            assert x is None and y is None, (key, x, y)
+            continue
+        scale = max(abs(ss["energy"]["W_in_max"]), 1e-300)
+        assert abs(x - y) <= 1e-12 * scale, (key, x, y)
+        worst = max(worst, abs(x - y) / scale)
+    if erodes:
+        assert ss["fracture"]["eroded"] > 0, "the case did not erode"
+    if ranks > 1:
+        assert sp["solid"]["partition"]["ranks"] == ranks, sp["solid"]
+    print(f"compare_solid_ranks: {ranks} ranks equal the serial run ({len(snapshots)} snapshots, "
+          f"{sp['time']['steps']} steps, {ss['fracture']['eroded']} eroded; fields and probes "
+          f"to the bit, energies and history within {worst:.3g} relative)")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4], "--erodes" in sys.argv[5:])
