@@ -5,6 +5,7 @@
 #include "run/case_report.hpp"
 #include "run/case_warnings.hpp"
 #include "run/fluid_partition.hpp"
+#include "run/partitioned_solid_run.hpp"
 
 #include <cstdio>
 #include <fmt/format.h>
@@ -20,8 +21,8 @@ void add_check_command(CLI::App& app) {
   cmd->add_option("--set", *set, "Override a case key: key.path=value (repeatable)");
   auto ranks = std::make_shared<int>(0);
   cmd->add_option("--ranks", *ranks,
-                  "Print the fluid's decomposition over this many MPI ranks (default: the ranks "
-                  "check runs on)")
+                  "Print the fluid's decomposition (or a solid-only case's partition) over this "
+                  "many MPI ranks (default: the ranks check runs on)")
       ->check(CLI::PositiveNumber);
   cmd->callback([case_file, set, ranks] {
     const io::CaseOptions options = io::load_case(*case_file, *set);
@@ -29,7 +30,9 @@ void add_check_command(CLI::App& app) {
     const int count = *ranks > 0 ? *ranks : par::Communicator::world().size();
     if (count > 1) run::refuse_on_several_ranks(options, false, count);
     const std::string decomposition =
-        options.has_fluid ? run::partition_report(options, count) : std::string();
+        options.has_fluid ? run::partition_report(options, count)
+        : count > 1       ? run::solid_partition_report(options, count) // a solid-only case
+                          : std::string();
     if (!par::Communicator::world().root()) return;
     std::printf("%s\n%s%s", io::resolved_case_yaml(options).c_str(),
                 run::case_report(options).c_str(), decomposition.c_str());

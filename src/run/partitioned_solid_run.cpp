@@ -3,6 +3,7 @@
 
 #include "run/solid_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
@@ -24,6 +25,23 @@ double ghost_radius(const solid::SolidOptions& o) {
   const bool nonlocal = o.damage.model == solid::DamageModel::tuler_butcher &&
                         o.damage.regularization.type == solid::Regularization::nonlocal;
   return nonlocal ? o.damage.regularization.length : 0.0;
+}
+
+std::string solid_partition_report(const io::CaseOptions& options, int ranks) {
+  const solid::SolidModel whole = make_solid(options, nullptr);
+  const auto method = solid::default_partition_method();
+  const solid::ElementPartition p =
+      solid::make_partition(whole.mesh(), ranks, method, ghost_radius(*options.solid));
+  std::vector<std::size_t> owned(std::size_t(ranks), 0);
+  for (const auto o : p.owner) ++owned[std::size_t(o)];
+  std::size_t least_ghosts = whole.elements(), most_ghosts = 0;
+  for (const auto& g : p.ghosts)
+    least_ghosts = std::min(least_ghosts, g.size()), most_ghosts = std::max(most_ghosts, g.size());
+  return fmt::format("solid partition: {} ranks by {}, {} elements: {} to {} owned and {} to {} "
+                     "ghosts per rank\n",
+                     ranks, method == solid::PartitionMethod::metis ? "METIS" : "bisection",
+                     whole.elements(), *std::min_element(owned.begin(), owned.end()),
+                     *std::max_element(owned.begin(), owned.end()), least_ghosts, most_ghosts);
 }
 
 PartitionedSolidRun::PartitionedSolidRun(const io::CaseOptions& options)

@@ -17,6 +17,10 @@ namespace shockfrac::run {
 /// 0 (physics.md 6.1).
 double ghost_radius(const solid::SolidOptions& options);
 
+/// `check --ranks`: the solid's partition over `ranks` (method, owned elements and ghosts per
+/// rank).
+std::string solid_partition_report(const io::CaseOptions& options, int ranks);
+
 class PartitionedSolidRun : public PhysicsModel {
 public:
   explicit PartitionedSolidRun(const io::CaseOptions& options);

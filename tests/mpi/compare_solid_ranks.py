@@ -17,12 +17,12 @@ import xml.etree.ElementTree as ET
 import numpy as np
 
 
-def run(args, timeout=240):
+def run(args, timeout=240, check=True):
     env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1",
                OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1",
                OMPI_MCA_mpi_yield_when_idle="1")
     p = subprocess.run(args, capture_output=True, text=True, timeout=timeout, env=env)
-    if p.returncode != 0:
+    if check and p.returncode != 0:
         sys.exit(f"FAILED ({p.returncode}): {' '.join(args)}\n{p.stdout}\n{p.stderr}")
     return p
 
@@ -100,6 +100,12 @@ def main(binary, case, ranks, work, erodes):
         assert ss["fracture"]["eroded"] > 0, "the case did not erode"
     if ranks > 1:
         assert sp["solid"]["partition"]["ranks"] == ranks, sp["solid"]
+        p = run(["mpirun", "-n", str(ranks), "--oversubscribe", binary, "run", case, "--out",
+                 os.path.join(work, "wetted"), "--overwrite", "--quiet", "--set",
+                 "solid.load.faces=wetted"], timeout=60, check=False)
+        assert p.returncode != 0 and "solid.load.faces = wetted" in p.stderr, p.stderr
+        p = run([binary, "check", case, "--ranks", str(ranks)])
+        assert f"solid partition: {ranks} ranks by" in p.stdout, p.stdout
     print(f"compare_solid_ranks: {ranks} ranks equal the serial run ({len(snapshots)} snapshots, "
           f"{sp['time']['steps']} steps, {ss['fracture']['eroded']} eroded; fields and probes "
           f"to the bit, energies and history within {worst:.3g} relative)")
