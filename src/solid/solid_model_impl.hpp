@@ -53,12 +53,12 @@ struct SolidModel::Impl {
   void finish_nonlocal_pass(double dt);
 
   // Per node / dof.
-  std::vector<double> mass;          // kg per node
-  std::vector<double> inv_mass;      // 1/kg per dof, 0 on constrained or frozen dofs
-  std::vector<std::uint32_t> intact; // intact elements holding each node
-  std::vector<double> u, v, fext;    // per dof
-  std::vector<double> fint;          // internal force, assembled by its owners (force_assembly.hpp)
-  ForceAssembly assembly;            // its owner-computes plan for the threads in use
+  std::vector<double> mass;              // kg per node
+  std::vector<double> inv_mass;          // 1/kg per dof, 0 on constrained or frozen dofs
+  std::vector<std::uint32_t> intact;     // intact elements holding each node
+  std::vector<double> u, v, fext;        // per dof
+  std::vector<double> fint; // internal force, assembled by its owners (force_assembly.hpp)
+  ForceAssembly assembly;                // its owner-computes plan for the threads in use
 
   // Wetted surface and its load.
   std::vector<SurfaceFace> surface;
