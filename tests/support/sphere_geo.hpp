@@ -1,6 +1,6 @@
 // Gmsh .geo scripts of a sphere of radius R touching x = 0 on the axis, without a mesh command:
-// the axisymmetric half disc (either curve-loop orientation), the 3D 90-degree slice and the
-// whole 3D sphere (for the full domain, fluid.grid.symmetry: []).
+// the axisymmetric half disc (either curve-loop orientation), the 3D 90-degree slice, the half
+// sphere z >= 0 (fluid.grid.symmetry: [z]) and the whole 3D sphere (fluid.grid.symmetry: []).
 #pragma once
 
 #include <filesystem>
@@ -42,6 +42,23 @@ wet() = Surface{{:}};
 wet() -= sy();
 wet() -= sz();
 Physical Surface("symmetry_y") = {{sy()}};
+Physical Surface("symmetry_z") = {{sz()}};
+Physical Surface("wetted") = {{wet()}};
+Physical Volume("stone") = {{3}};
+)",
+                                     R);
+}
+
+inline void write_half_sphere_geo(const std::filesystem::path& path, double R) {
+  std::ofstream(path) << fmt::format(R"(SetFactory("OpenCASCADE");
+R = {};
+Sphere(1) = {{R, 0, 0, R}};
+Box(2) = {{0, -R, 0, 2 * R, 2 * R, R}};
+BooleanIntersection(3) = {{ Volume{{1}}; Delete; }}{{ Volume{{2}}; Delete; }};
+e = 1e-3 * R;
+sz() = Surface In BoundingBox{{-e, -R - e, -e, 2 * R + e, R + e, e}};
+wet() = Surface{{:}};
+wet() -= sz();
 Physical Surface("symmetry_z") = {{sz()}};
 Physical Surface("wetted") = {{wet()}};
 Physical Volume("stone") = {{3}};
