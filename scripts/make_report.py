@@ -8,6 +8,7 @@ import shutil
 import sys
 
 import convergence_table  # scripts/: the mesh-convergence table
+import domains_report  # scripts/: the 3D domains and placed stones (issue 18)
 import shockfrac_path  # noqa: F401 (puts the shockfrac package on sys.path)
 import shockfrac
 
@@ -381,6 +382,7 @@ def main(out, docs):
         md += shots_figure(shots, figs)
     md += ensemble_section(out, figs)
     md += two_target_section(out, figs)
+    md += domains_report.section(out, figs)
 
     md += ["## Calibration (model.md 6.6)", ""]
     cal_txt = os.path.join(out, "calibration.txt")

@@ -38,6 +38,15 @@ if [ "${FINEST:-0}" = 1 ]; then  # about 40 min on 2 cores
 fi
 [ "${SKIP_3D:-0}" = 1 ] || run_once validation-3d cases/validation-3d.yaml
 run_once validation-coarse cases/validation-coarse.yaml  # axisymmetric at the 3D slice's h
+# Issue 18: the slice, the off-axis and tilted S3 (half domain) and the irregular stone (full
+# domain) at one h (DOMAINS_H; about 15 min each at 0.25 mm on 1 loaded core), for the report's
+# 3D section and pictures (scripts/domains_report.py).
+if [ "${SKIP_3D:-0}" != 1 ]; then
+  for c in validation-3d offaxis-3d tilted-3d irregular-3d; do
+    run_once "domains-$c" "cases/$c.yaml" --set "solid.h=${DOMAINS_H:-0.25mm}" \
+      --set "fluid.grid.h=${DOMAINS_H:-0.25mm}" --set output.probes=[]
+  done
+fi
 # Five identical shots with the damage carried over (docs/model.md 5.6): about 5 min on 2 cores.
 run_once validation-shots cases/validation.yaml --set "shots={count: 5}" --set output.every=0us \
   --set output.at=[]
