@@ -2,6 +2,8 @@
 #include "coupling/staggered.hpp"
 
 #include "coupling/load_transfer.hpp"
+#include "coupling/star_index.hpp"
+#include "coupling/star_mirrors.hpp"
 
 #include <algorithm>
 #include <array>
@@ -57,7 +59,9 @@ StaggeredIntegrator::StaggeredIntegrator(fluid::FluidSolver& fluid, solid::Solid
 
 void StaggeredIntegrator::transfer_loads(const Surface& motion, std::span<const double> v) {
   const double t0 = now();
-  const auto stars = interface_stars(*x_, fluid_, motion, options_.order);
+  auto stars = interface_stars(*x_, fluid_, motion, options_.order);
+  if (fluid_.grid().geometry() == Geometry::three_d) // the far side of y = 0, z = 0
+    add_mirror_images(stars, fluid_.grid().symmetry(), StarIndex::max_ring * bin_);
   GaussLoads g = gauss_loads(solid_.wetted_faces(), stars, bin_, fluid_.options().ambient.p);
   std::vector<double> w;
   gauss_normal_velocity(solid_.wetted_faces(), v, {}, 0.0, solid_.components(), w);

@@ -1,7 +1,10 @@
 // 3D domains with a chosen set of symmetry planes (fluid.grid.symmetry): the centred cylinder of
 // cases/validation-3d.yaml at h = 0.5 mm in the slice [y, z], the half [z] and the full []
 // domains (whose grids and meshes are the slice's mirror images) gives the same fracture and
-// fields; a cylinder offset in y in the half domain loads the water unsymmetrically.
+// fields; a cylinder offset in y in the half domain loads the water unsymmetrically. Cheap: the
+// grid's sides at 7 mm (the body's radius is 4.7 mm; the refined box's 5.5 mm are 11 cells, so
+// the cells of the half and full grids mirror the slice's), one slice run for both comparisons, the
+// end just past the first erosion.
 #include "coupling/staggered.hpp"
 #include "diagnostics/solid_diagnostics.hpp"
 #include "io/case.hpp"
@@ -27,7 +30,7 @@ struct DomainRun {
 };
 
 std::vector<std::string> coarse(std::vector<std::string> more) {
-  std::vector<std::string> o{"solid.h=0.5 mm", "fluid.grid.h=0.5 mm", "time.end=7.4 us",
+  std::vector<std::string> o{"solid.h=0.5 mm", "fluid.grid.h=0.5 mm", "time.end=7 us",
                              "output.every=8 us", "output.probes=[]"};
   o.insert(o.end(), more.begin(), more.end());
   return o;
@@ -36,9 +39,10 @@ std::vector<std::string> coarse(std::vector<std::string> more) {
 // The grid box of validation-3d across y = 0 and/or z = 0 where `planes` has no plane there.
 std::vector<std::string> grid_for(const std::string& planes) {
   const bool y = planes.find('y') != std::string::npos, z = planes.find('z') != std::string::npos;
-  const std::string ylo = y ? "0 mm" : "-9 mm", zlo = z ? "0 mm" : "-9 mm";
+  const std::string ylo = y ? "0 mm" : "-7 mm", zlo = z ? "0 mm" : "-7 mm";
   const std::string ry = y ? "0 mm" : "-5.5 mm", rz = z ? "0 mm" : "-5.5 mm";
   return {"fluid.grid.symmetry=" + planes, "fluid.grid.min=[-20 mm, " + ylo + ", " + zlo + "]",
+          "fluid.grid.max=[14 mm, 7 mm, 7 mm]",
           "fluid.grid.refine.min=[-18 mm, " + ry + ", " + rz + "]",
           "fluid.grid.refine.max=[11 mm, 5.5 mm, 5.5 mm]"};
 }
@@ -89,17 +93,20 @@ Vec3 folded(Vec3 x) {
 }
 
 // The whole body and domain from the slice's mirror images: the same fields until the first
-// erosion (measured: the peak sigma_1 before it within 2e-5 (half) and 3.5e-5 (full) of the
-// slice's, fluid energy within 1.1e-9), which comes in the same solid step at the mirror image of
-// an element the slice erodes in that step (elements that reach D_c in one step erode in mesh
-// order).
+// erosion (measured: the peak sigma_1 before it within 1e-14 of the slice's; the fluid's energy at
+// the end, after the erosions, within 7e-11), which comes in the same solid step at the mirror
+// image of an element the slice erodes in that step (elements that reach D_c in one step erode in
+// mesh order, and after that the order of the sums differs). Until session 9 the peaks differed by
+// 2e-5 (half) and 3.5e-5 (full): the slice's Gauss points near y = 0 and z = 0 averaged the
+// interface stars of their own side only; the stars' mirror images (coupling/star_mirrors.hpp)
+// closed the gap.
 void expect_same_fracture(const DomainRun& slice, const DomainRun& r, int copies) {
-  ASSERT_GT(slice.eroded, 0u) << "the coarse slice fractures before 7.4 us";
+  ASSERT_GT(slice.eroded, 0u) << "the coarse slice fractures before 7 us";
   EXPECT_EQ(r.elements, std::size_t(copies) * slice.elements);
   // Volumes and energies are of the whole body and domain (x 2 per symmetry plane).
   EXPECT_NEAR(r.volume, slice.volume, 1e-12 * slice.volume);
-  EXPECT_NEAR(r.fluid_energy, slice.fluid_energy, 1e-8 * std::abs(slice.fluid_energy));
-  EXPECT_NEAR(r.peak_before, slice.peak_before, 1e-4 * slice.peak_before);
+  EXPECT_NEAR(r.fluid_energy, slice.fluid_energy, 1e-9 * std::abs(slice.fluid_energy));
+  EXPECT_NEAR(r.peak_before, slice.peak_before, 1e-11 * slice.peak_before);
   EXPECT_NEAR(r.D_avg, slice.D_avg, 0.05 * slice.D_avg);
   ASSERT_GE(r.first_time, 0.0);
   EXPECT_NEAR(r.first_time, slice.first_time, slice.solid_dt) << "within one solid step";
@@ -115,21 +122,18 @@ void expect_same_fracture(const DomainRun& slice, const DomainRun& r, int copies
 
 } // namespace
 
-TEST(SymmetryDomains, TheHalfDomainGivesTheSlicesFracture) {
+TEST(SymmetryDomains, TheHalfAndFullDomainsGiveTheSlicesFracture) {
   const DomainRun slice = run(coarse(grid_for("[y, z]")));
   const DomainRun half = run(coarse(grid_for("[z]")));
   expect_same_fracture(slice, half, 2);
   EXPECT_LT(half.asymmetry, 1e-9) << "the centred body's half domain is symmetric about y = 0";
-}
-
-TEST(SymmetryDomains, TheFullDomainGivesTheSlicesFracture) {
-  expect_same_fracture(run(coarse(grid_for("[y, z]"))), run(coarse(grid_for("[]"))), 4);
+  expect_same_fracture(slice, run(coarse(grid_for("[]"))), 4);
 }
 
 TEST(SymmetryDomains, AnOffAxisCylinderLoadsTheWaterUnsymmetrically) {
   // 2 mm off the axis in y in the half domain: the wave's g(r) and the body break the mirror.
   auto o = coarse(grid_for("[z]"));
-  o.push_back("time.end=5 us");
+  o.push_back("time.end=4 us");
   o.push_back("solid.body.offset=[0 mm, 2 mm, 0 mm]");
   o.push_back("solid.body.diameter=7 mm");
   const DomainRun off = run(o);
