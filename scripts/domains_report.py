@@ -40,6 +40,15 @@ def num(x, scale=1.0, digits=4):
         return "-"
 
 
+def to_256_colours(png):
+    """The picture in a 256-colour palette (a third of the size); as it is without PIL."""
+    try:
+        from PIL import Image
+    except ImportError:
+        return
+    Image.open(png).convert("RGB").quantize(256).save(png)
+
+
 def first_erosion(s):
     if not get(s, "fracture.occurred"):
         return "none"
@@ -65,7 +74,6 @@ def section(out, figs):
     md = ["## Off-axis, tilted and irregular stones (issue 18)", ""]
     if not any(found.values()):
         return md + ["(no result: `make validate` runs them unless SKIP_3D=1)", ""]
-    h = get(next(s for s in found.values() if s), "solid.min_element_size")
     slice_wall = get(found["validation-3d"], "performance.wall_s")
     md += ["The S3 cylinder in the slice, off the axis and tilted in the half domain, and an irregular "
            "stone in the full domain, at one solid and fluid h (`DOMAINS_H`, default 0.25 mm), to 10 us "
@@ -82,11 +90,11 @@ def section(out, figs):
         surface, sections = f"damage3d_{name}.png", f"damage_{name}.png"
         plot_damage_3d.main(runs[name], os.path.join(figs, surface), label)
         plot_damage.main(runs[name], os.path.join(figs, sections), label)
+        for png in (surface, sections):
+            to_256_colours(os.path.join(figs, png))
         md += [f"![{label}: D on the intact elements' surface and on the section z = 0]"
                f"(figures/{surface})", "",
                f"![{label}: D and sigma_1 on the sections y = 0 and z = 0](figures/{sections})", ""]
-    if h:
-        md += [f"(smallest tetrahedron of the first run: {num(h, 1e3, 3)} mm)", ""]
     return md
 
 
