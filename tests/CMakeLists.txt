@@ -82,6 +82,25 @@ if(SHOCKFRAC_MPI)
                            ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
     endforeach()
   endforeach()
+  # Coupled runs (the solid on every rank, the fluid in boxes): the serial first fracture on 1 to
+  # 3 ranks, axisymmetric (validation-coarse at h = 0.2 mm) and the 3D slice (h = 0.5 mm).
+  set(SHOCKFRAC_MPI_AXI_SET "solid.h=0.2 mm" "fluid.grid.h=0.2 mm" "time.end=7 us"
+      "output.every=7 us" "output.at=[]" "output.probes=[]")
+  set(SHOCKFRAC_MPI_3D_SET "solid.h=0.5 mm" "fluid.grid.h=0.5 mm" "time.end=7.4 us"
+      "output.every=8 us" "output.probes=[]")
+  foreach(geometry axi 3d)
+    set(case_file ${PROJECT_SOURCE_DIR}/cases/validation-coarse.yaml)
+    if(geometry STREQUAL "3d")
+      set(case_file ${PROJECT_SOURCE_DIR}/cases/validation-3d.yaml)
+    endif()
+    string(TOUPPER ${geometry} upper)
+    add_test(NAME mpi_coupled_${geometry}
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_ranks.py coupled
+                     $<TARGET_FILE:shockfrac_cli> ${case_file} 1,2,3
+                     ${CMAKE_CURRENT_BINARY_DIR}/mpi_coupled_${geometry} ${SHOCKFRAC_MPI_${upper}_SET})
+    set_tests_properties(mpi_coupled_${geometry} PROPERTIES LABELS regression TIMEOUT 900
+                         ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
+  endforeach()
   add_test(NAME mpi_faults
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_ranks.py faults
                    $<TARGET_FILE:shockfrac_cli> ${SHOCKFRAC_MPI_CASES}/fails_on_one_rank.yaml

@@ -58,20 +58,23 @@ std::pair<int, int> index_range(const std::vector<double>& c, double lo, double 
 
 } // namespace
 
-Intersector::Intersector(Lattice lattice, double research_fraction, int min_gap_cells)
+Intersector::Intersector(Lattice lattice, double research_fraction, int min_gap_cells,
+                         const RankExchange* ranks)
     : lattice_(std::move(lattice)), research_fraction_(research_fraction),
-      min_gap_cells_(min_gap_cells) {
+      min_gap_cells_(min_gap_cells), ranks_(ranks) {
   min_width_ = std::numeric_limits<double>::infinity();
-  for (int a = 0; a < 3; ++a) {
-    const auto& c = lattice_.centre[a];
+  for (int a = 0; a < 3; ++a) { // the whole grid's: every rank re-searches at the same step
+    const auto& c =
+        lattice_.global_centre[a].empty() ? lattice_.centre[a] : lattice_.global_centre[a];
     for (std::size_t i = 1; i < c.size(); ++i) min_width_ = std::min(min_width_, c[i] - c[i - 1]);
   }
   active_.assign(lattice_.storage, 1);
 }
 
-void Intersector::cast_rays(const Surface& s, int a, bool classify, std::vector<EdgeHits>& edges) {
+void Intersector::cast_rays(const Lattice& lattice, const Surface& s, int a,
+                            std::vector<std::uint8_t>* classify, std::vector<EdgeHits>* edges) {
   const int b = (a + 1) % 3, c = (a + 2) % 3;
-  const auto n = lattice_.cells();
+  const auto n = lattice.cells();
   const bool tri = s.nodes_per_face() == 3;
   const std::size_t rows = std::size_t(n[b]) * n[c];
   // Exact bins: every face is listed in the rows whose ray line can meet its bounding box.
@@ -87,7 +90,7 @@ void Intersector::cast_rays(const Surface& s, int a, bool classify, std::vector<
         lo = std::min(lo, s.x[s.faces[f][k]][ax]);
         hi = std::max(hi, s.x[s.faces[f][k]][ax]);
       }
-      const auto [i0, i1] = index_range(lattice_.centre[ax], lo, hi);
+      const auto [i0, i1] = index_range(lattice.centre[ax], lo, hi);
       r[2 * t] = i0;
       r[2 * t + 1] = i1;
     }
@@ -106,7 +109,7 @@ void Intersector::cast_rays(const Surface& s, int a, bool classify, std::vector<
           list[fill[std::size_t(jc) * n[b] + jb]++] = std::uint32_t(f);
     }
   }
-  const auto& xa = lattice_.centre[a];
+  const auto& xa = lattice.centre[a];
   std::vector<std::vector<EdgeHits>> row_edges(rows);
 #pragma omp parallel
   {
@@ -114,7 +117,7 @@ void Intersector::cast_rays(const Surface& s, int a, bool classify, std::vector<
 #pragma omp for schedule(dynamic, 16)
     for (std::ptrdiff_t row = 0; row < std::ptrdiff_t(rows); ++row) {
       const int jb = int(row % n[b]), jc = int(row / n[b]);
-      const double qb = lattice_.centre[b][jb], qc = lattice_.centre[c][jc];
+      const double qb = lattice.centre[b][jb], qc = lattice.centre[c][jc];
       hits.clear();
       for (std::uint32_t l = start[row]; l < start[row + 1]; ++l) {
         const std::uint32_t f = list[l];
@@ -149,7 +152,7 @@ void Intersector::cast_rays(const Surface& s, int a, bool classify, std::vector<
       ijk[c] = jc;
       auto cell = [&](int i) {
         ijk[a] = i;
-        return lattice_.index(ijk[0], ijk[1], ijk[2]);
+        return lattice.index(ijk[0], ijk[1], ijk[2]);
       };
       auto to_hit = [&](const RayHit& h) {
         return SurfaceHit{h.face, h.bary, face_point(s, h.face, h.bary), face_normal(s, h.face),
@@ -158,8 +161,8 @@ void Intersector::cast_rays(const Surface& s, int a, bool classify, std::vector<
       std::size_t k = 0;
       for (int i = 0; i < n[a]; ++i) {
         while (k < hits.size() && hits[k].coord < xa[i]) ++k;
-        if (classify) active_[cell(i)] = (k % 2 == 0) ? 1 : 0;
-        if (i + 1 < n[a] && k < hits.size() && hits[k].coord < xa[i + 1]) {
+        if (classify) (*classify)[cell(i)] = (k % 2 == 0) ? 1 : 0;
+        if (edges && i + 1 < n[a] && k < hits.size() && hits[k].coord < xa[i + 1]) {
           std::size_t last = k;
           while (last + 1 < hits.size() && hits[last + 1].coord < xa[i + 1]) ++last;
           row_edges[row].push_back({cell(i), cell(i + 1), a, to_hit(hits[k]), to_hit(hits[last])});
@@ -167,7 +170,8 @@ void Intersector::cast_rays(const Surface& s, int a, bool classify, std::vector<
       }
     }
   }
-  for (auto& r : row_edges) edges.insert(edges.end(), r.begin(), r.end());
+  if (edges)
+    for (auto& r : row_edges) edges->insert(edges->end(), r.begin(), r.end());
 }
 
 void Intersector::search(const Surface& s) {
@@ -176,8 +180,10 @@ void Intersector::search(const Surface& s) {
   if (!first) old = active_;
   std::fill(active_.begin(), active_.end(), std::uint8_t(1));
   edges_.clear();
-  for (int a = 0; a < dimensions(lattice_.geometry); ++a) cast_rays(s, a, a == 0, edges_);
-  closed_ = close_unreachable_fluid(lattice_, min_gap_cells_, active_);
+  for (int a = 0; a < dimensions(lattice_.geometry); ++a)
+    cast_rays(lattice_, s, a, a == 0 ? &active_ : nullptr, &edges_);
+  closed_ =
+      ranks_ ? close_across_ranks(s) : close_unreachable_fluid(lattice_, min_gap_cells_, active_);
   build_interface();
   swept_.clear();
   if (!first)
@@ -206,6 +212,7 @@ void Intersector::build_interface() {
     faces_.push_back(f);
     matched.insert(e.lower * 3 + std::size_t(e.axis));
   }
+  const std::size_t edge_faces = faces_.size();
   // Active/inactive pairs without a crossing (only in degenerate geometry): the face midpoint.
   unmatched_ = 0;
   borrowed_ = 0;
@@ -266,6 +273,7 @@ void Intersector::build_interface() {
     const double xi = f.side > 0 ? x_lo : x_hi;
     f.theta = std::clamp(std::abs(f.hit.point[f.axis] - xi) / (x_hi - x_lo), 0.0, 1.0);
   }
+  if (ranks_) keep_own_faces(edge_faces);
 }
 
 void Intersector::refresh(const Surface& s) {

@@ -8,6 +8,7 @@
 
 #include "core/state_archive.hpp"
 #include "coupling/moving_surface.hpp"
+#include "coupling/rank_exchange.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -26,6 +27,11 @@ struct Lattice {
   std::size_t offset = 0;
   std::array<std::ptrdiff_t, 3> stride{1, 1, 1};
   std::size_t storage = 0; // number of storage cells (flags array size)
+  // A distributed run's box (design.md 6; global_centre empty on one rank): the global index of
+  // centre[a][0], the whole grid's centres, and the lattice indices [own_lo, own_hi) of the
+  // rank's own cells (the rest is the margin of ghost layers on the cut sides).
+  std::array<int, 3> first{0, 0, 0}, own_lo{0, 0, 0}, own_hi{0, 0, 0};
+  std::array<std::vector<double>, 3> global_centre;
 
   std::array<int, 3> cells() const {
     return {int(centre[0].size()), int(centre[1].size()), int(centre[2].size())};
@@ -69,7 +75,11 @@ struct InterfaceCrossing {
 class Intersector {
 public:
   /// min_gap_cells: fluid gaps narrower than this many cells stay inactive (fluid_reach.hpp).
-  explicit Intersector(Lattice lattice, double research_fraction = 0.25, int min_gap_cells = 4);
+  /// `ranks` (with a lattice of a box, Lattice::global_centre set): a distributed run, where the
+  /// classification is the whole grid's (intersector_ranks.cpp) and interface_faces() keeps the
+  /// faces whose fluid cell the rank owns.
+  explicit Intersector(Lattice lattice, double research_fraction = 0.25, int min_gap_cells = 4,
+                       const RankExchange* ranks = nullptr);
 
   /// Full search and classification: ray parity, then the fluid cells the grid cannot fill from
   /// the far field are closed (fluid_reach.hpp). Cells inactive before and active now are listed
@@ -84,6 +94,9 @@ public:
   /// 1 fluid, 0 inside the body; storage-indexed (ghosts: 1).
   std::span<const std::uint8_t> active() const { return active_; }
   std::span<const InterfaceCrossing> interface_faces() const { return faces_; }
+  /// A distributed run: each interface face's place in the one-rank order of interface_faces()
+  /// (a sort key, unique over the ranks), parallel to interface_faces().
+  std::span<const double> global_order() const { return order_; }
   std::span<const std::size_t> swept() const { return swept_; }
   /// Interior cells classified inactive, and their total volume weight (sum of dx dy dz; in
   /// axisymmetry per radian, r dx dr).
@@ -109,8 +122,16 @@ private:
     int axis = 0;
     SurfaceHit near_lower, near_upper;
   };
-  void cast_rays(const Surface& s, int axis, bool classify, std::vector<EdgeHits>& edges);
+  /// Rays along `axis` over `lattice`: parity flags into `classify` and the crossed edges into
+  /// `edges` (each skipped when null).
+  static void cast_rays(const Lattice& lattice, const Surface& s, int axis,
+                        std::vector<std::uint8_t>* classify, std::vector<EdgeHits>* edges);
   void build_interface();
+  /// A distributed run: the whole grid's closing (fluid_reach.hpp) over the inactive cells' box
+  /// of every rank, applied to this lattice; returns the cells it closed (the whole grid's).
+  std::size_t close_across_ranks(const Surface& s);
+  /// A distributed run: keeps the faces whose fluid cell the rank owns, with their global order.
+  void keep_own_faces(std::size_t edge_faces);
   void refresh(const Surface& s);
 
   Lattice lattice_;
@@ -120,6 +141,8 @@ private:
   std::vector<std::uint8_t> active_;
   std::vector<EdgeHits> edges_;
   std::vector<InterfaceCrossing> faces_;
+  std::vector<double> order_; // distributed runs: global_order()
+  const RankExchange* ranks_ = nullptr;
   std::vector<std::size_t> swept_;
   std::vector<Vec3> x_search_;
   std::size_t faces_at_search_ = 0, inactive_ = 0, closed_ = 0, unmatched_ = 0, borrowed_ = 0;

@@ -5,8 +5,32 @@
 
 namespace shockfrac::coupling {
 
-Lattice make_lattice(const fluid::Grid& grid) {
+Lattice make_lattice(const fluid::Grid& grid, bool box) {
   Lattice l;
+  if (box) {
+    l.geometry = grid.geometry();
+    l.symmetry = grid.symmetry();
+    const fluid::IndexBox held = grid.held(), inner = grid.interior();
+    for (int a = 0; a < 3; ++a) {
+      const auto global = grid.global_centres(a);
+      l.global_centre[a].assign(global.begin(), global.end());
+      if (a >= grid.dimensions()) {
+        l.centre[a] = {0.0};
+        l.global_centre[a] = {0.0};
+        l.own_hi[a] = 1;
+        continue;
+      }
+      l.first[a] = grid.offset()[a] - (inner.lo[a] - held.lo[a]);
+      l.own_lo[a] = inner.lo[a] - held.lo[a];
+      l.own_hi[a] = l.own_lo[a] + (inner.hi[a] - inner.lo[a]);
+      l.centre[a].assign(global.begin() + l.first[a],
+                         global.begin() + l.first[a] + (held.hi[a] - held.lo[a]));
+    }
+    l.offset = grid.index(held.lo[0], held.lo[1], held.lo[2]);
+    l.stride = grid.strides();
+    l.storage = grid.storage_cells();
+    return l;
+  }
   l.geometry = grid.geometry();
   l.symmetry = grid.symmetry();
   const auto n = grid.cells_per_axis();

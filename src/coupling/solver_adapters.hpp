@@ -14,8 +14,10 @@
 
 namespace shockfrac::coupling {
 
-/// Interior cell centres of the grid, storage-indexed like the fluid's fields.
-Lattice make_lattice(const fluid::Grid& grid);
+/// Interior cell centres of the grid, storage-indexed like the fluid's fields. A distributed
+/// run's box (`box`): the box's cells plus the ghost layers on its cut sides (the stencil's
+/// margin), placed in the whole grid (Lattice::first, global_centre, own_lo, own_hi).
+Lattice make_lattice(const fluid::Grid& grid, bool box = false);
 
 /// The wetted surface at displacements u and velocities v (components() per solid node).
 /// Surface node k is solid node node_of[k].
@@ -28,16 +30,17 @@ SolidSurface make_surface(const solid::SolidModel& solid, std::span<const double
 
 /// The states of cells k = i - side e_axis and k2 = i - 2 side e_axis behind an interface face's
 /// fluid cell i on its edge line, into `face` (fluid_solid_riemann.hpp), where they are interior
-/// fluid cells (k2 only with k). `state_of(cell)` gives a cell's primitive state.
+/// fluid cells of the whole grid (a box's ghosts on a cut side too; k2 only with k).
+/// `state_of(cell)` gives a cell's primitive state.
 template <class StateOf>
 void add_cells_behind(const fluid::Grid& grid, std::span<const std::uint8_t> active,
                       const InterfaceCrossing& f, StateOf state_of, CrossedFace& face) {
   const std::ptrdiff_t step = -std::ptrdiff_t(f.side) * grid.strides()[f.axis];
   const std::size_t k = std::size_t(std::ptrdiff_t(f.fluid_cell) + step);
-  if (!grid.is_interior(k) || !active[k]) return;
+  if (!grid.is_global_interior(k) || !active[k]) return;
   face.behind = state_of(k);
   const std::size_t k2 = std::size_t(std::ptrdiff_t(k) + step);
-  if (grid.is_interior(k2) && active[k2]) face.two_behind = state_of(k2);
+  if (grid.is_global_interior(k2) && active[k2]) face.two_behind = state_of(k2);
 }
 
 /// The FIVER fluxes (physics.md 3.2) of the intersector's interface faces, added every RK stage.

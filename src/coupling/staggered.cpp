@@ -2,6 +2,7 @@
 #include "coupling/staggered.hpp"
 
 #include "coupling/load_transfer.hpp"
+#include "coupling/star_exchange.hpp"
 
 #include <algorithm>
 #include <array>
@@ -42,12 +43,14 @@ double now() {
 } // namespace
 
 StaggeredIntegrator::StaggeredIntegrator(fluid::FluidSolver& fluid, solid::SolidModel& solid,
-                                         StaggeredOptions o)
-    : fluid_(fluid), solid_(solid), options_(o) {
-  x_ = std::make_unique<Intersector>(make_lattice(fluid_.grid()), options_.research_fraction,
-                                     options_.min_gap_cells);
+                                         StaggeredOptions o, const RankExchange* ranks)
+    : fluid_(fluid), solid_(solid), options_(o), ranks_(ranks) {
+  x_ = std::make_unique<Intersector>(make_lattice(fluid_.grid(), ranks_ != nullptr),
+                                     options_.research_fraction, options_.min_gap_cells, ranks_);
   fluxes_ = std::make_unique<FiverFluxes>(*x_, options_.order);
-  bin_ = 1.5 * fluid_.grid().min_width();
+  double h = fluid_.grid().min_width();
+  if (ranks_) ranks_->min(std::span<double>(&h, 1)); // the whole grid's
+  bin_ = 1.5 * h;
   const SolidSurface s = make_surface(solid_, solid_.displacements(), solid_.velocities());
   x_->search(s.surface);
   fluid_.set_active(x_->active());
@@ -57,7 +60,8 @@ StaggeredIntegrator::StaggeredIntegrator(fluid::FluidSolver& fluid, solid::Solid
 
 void StaggeredIntegrator::transfer_loads(const Surface& motion, std::span<const double> v) {
   const double t0 = now();
-  const auto stars = interface_stars(*x_, fluid_, motion, options_.order);
+  auto stars = interface_stars(*x_, fluid_, motion, options_.order);
+  if (ranks_) stars = gather_stars(*x_, stars, *ranks_);
   GaussLoads g = gauss_loads(solid_.wetted_faces(), stars, bin_, fluid_.options().ambient.p);
   std::vector<double> w;
   gauss_normal_velocity(solid_.wetted_faces(), v, {}, 0.0, solid_.components(), w);

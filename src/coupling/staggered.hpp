@@ -37,7 +37,11 @@ struct CouplingTimes {
 class StaggeredIntegrator {
 public:
   /// Classifies the cells, marks the inactive ones in the fluid and computes the loads at t = 0.
-  StaggeredIntegrator(fluid::FluidSolver& fluid, solid::SolidModel& solid, StaggeredOptions o);
+  /// `ranks`: a distributed run (design.md 6), the fluid a box of the grid and the solid the
+  /// same on every rank; the intersector works on the box and the loads come from every rank's
+  /// stars (star_exchange.hpp). Collective then: every rank makes the same calls.
+  StaggeredIntegrator(fluid::FluidSolver& fluid, solid::SolidModel& solid, StaggeredOptions o,
+                      const RankExchange* ranks = nullptr);
 
   double time() const { return fluid_.time(); }
   /// The fluid's CFL step (the solid is sub-cycled inside it).
@@ -65,6 +69,7 @@ private:
   fluid::FluidSolver& fluid_;
   solid::SolidModel& solid_;
   StaggeredOptions options_;
+  const RankExchange* ranks_ = nullptr;
   std::unique_ptr<Intersector> x_;
   std::unique_ptr<FiverFluxes> fluxes_;
   std::vector<double> p_now_, v_mid_prev_, v_half_prev_;

@@ -46,6 +46,9 @@ FluidEnergy far_field_outflow(const fluid::FluidSolver& solver) {
   for (int side = 0; side < 2 * grid.dimensions(); ++side) {
     if (sides[std::size_t(side)] == fluid::SideCondition::slip_wall) continue;
     const int axis = side / 2, dir = side % 2 ? 1 : -1;
+    // A distributed run's box (design.md 6): a side cut between boxes is no boundary.
+    const int first = grid.offset()[axis], n = grid.cells_per_axis()[axis];
+    if (dir < 0 ? first > 0 : first + n < grid.global_cells_per_axis()[axis]) continue;
     fluid::IndexBox b = grid.interior();
     if (dir < 0)
       b.hi[axis] = b.lo[axis] + 1;

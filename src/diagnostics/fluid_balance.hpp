@@ -16,7 +16,8 @@ struct FluidEnergy {
   double acoustic = 0.0; // J
 };
 
-/// Energies of the active cells (J, full domain).
+/// Energies of the active cells (J, full domain); on a distributed run's box, the box's share
+/// (summed over the ranks by the caller), as is the outflow.
 FluidEnergy fluid_energy(const fluid::FluidSolver& solver);
 /// Outflow rates through the far-field and outflow sides (W, full domain; inflow negative).
 FluidEnergy far_field_outflow(const fluid::FluidSolver& solver);

@@ -44,7 +44,8 @@ FluidSolver::FluidSolver(const FluidOptions& options,
       acc_(make_fields(options.scheme.integrator == Integrator::rk4 ? grid_.storage_cells() : 0)),
       active_(grid_.storage_cells(), 1),
       incident_(options.initial.type == InitialType::incident_shock ? std::move(incident)
-                                                                    : std::nullopt) {
+                                                                    : std::nullopt),
+      halo_(halo) {
   op_.set_halo(halo);
   set_state([&](const std::array<double, 3>&) { return ambient_; });
   set_state(make_initial_state(options, incident_));
@@ -197,6 +198,7 @@ void FluidSolver::advance(double dt, InterfaceFluxes* hooks) {
   }
   time_ = t + dt;
   prepared_ = true; // the operator holds the primitives of u0_ for the next step
+  if (share_conserved_) halo_->exchange(grid_, u0_);
 }
 
 void FluidSolver::tally_clips(double weight, double t_stage) {
@@ -345,7 +347,11 @@ std::vector<std::size_t> FluidSolver::set_active(std::span<const std::uint8_t> a
   if (active.size() != grid_.storage_cells())
     throw InputError(fmt::format("fluid: set_active needs {} flags (storage cells), got {}",
                                  grid_.storage_cells(), active.size()));
-  const IndexBox b = grid_.interior();
+  if (halo_) { // the neighbours' cells next to the cuts, for the new cells' means
+    share_conserved_ = true;
+    halo_->exchange(grid_, u0_);
+  }
+  const IndexBox b = grid_.held(); // the interior, and on a distributed run the cut ghosts
   const auto st = grid_.strides();
   std::vector<std::size_t> swept;
   std::vector<std::uint8_t> next(active_);
@@ -354,7 +360,7 @@ std::vector<std::size_t> FluidSolver::set_active(std::span<const std::uint8_t> a
       for (int i = b.lo[0]; i < b.hi[0]; ++i) {
         const std::size_t c = grid_.index(i, j, k);
         next[c] = active[c] ? 1 : 0;
-        if (next[c] && !active_[c]) swept.push_back(c);
+        if (next[c] && !active_[c] && grid_.is_interior(c)) swept.push_back(c);
       }
   for (const std::size_t c : swept) {
     Conserved sum{};
@@ -362,7 +368,7 @@ std::vector<std::size_t> FluidSolver::set_active(std::span<const std::uint8_t> a
     for (int a = 0; a < grid_.dimensions(); ++a)
       for (const int side : {-1, 1}) {
         const std::size_t nb = std::size_t(std::ptrdiff_t(c) + side * st[a]);
-        if (!grid_.is_interior(nb) || !active_[nb] || !next[nb]) continue;
+        if (!grid_.is_global_interior(nb) || !active_[nb] || !next[nb]) continue;
         sum = {sum.rho + u0_[0][nb], sum.mx + u0_[1][nb], sum.my + u0_[2][nb], sum.mz + u0_[3][nb],
                sum.E + u0_[4][nb]};
         ++count;
@@ -379,6 +385,7 @@ std::vector<std::size_t> FluidSolver::set_active(std::span<const std::uint8_t> a
   active_ = std::move(next);
   op_.set_active(active_);
   prepared_ = false;
+  if (halo_) halo_->exchange(grid_, u0_); // the new cells of the neighbours
   return swept;
 }
 

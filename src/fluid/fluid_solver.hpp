@@ -100,6 +100,9 @@ public:
   /// Embedded boundary: active flags per storage cell (interior ones are used; ghosts stay
   /// active). Cells that turn active are initialised from the mean of their previously active
   /// face neighbours (ambient if none); their storage indices are returned.
+  /// A distributed run's box (design.md 6) also takes the flags of the ghosts on its cut sides
+  /// (the neighbours' cells), and from then on keeps those ghosts' conserved state (cell_state())
+  /// the neighbours' after every call and every step: collective, every rank calls it.
   std::vector<std::size_t> set_active(std::span<const std::uint8_t> active);
   std::span<const std::uint8_t> active() const { return active_; }
   /// Faces between an active interior cell and an inactive interior neighbour.
@@ -128,6 +131,8 @@ private:
   Fields u0_, stage_, acc_, residual_;
   std::vector<std::uint8_t> active_;
   std::optional<waveform::IncidentShock> incident_; // the far field's exterior, if any
+  HaloExchange* halo_ = nullptr;                    // a distributed run's, or null
+  bool share_conserved_ = false; // exchange u0_'s ghosts on cut sides (after set_active)
   CavitationTally cavitation_;
   double time_ = 0.0;
   bool prepared_ = false; // the operator's primitives match u0_

@@ -173,6 +173,23 @@ bool Grid::is_interior(std::size_t cell) const {
   return true;
 }
 
+IndexBox Grid::held() const {
+  IndexBox b = interior();
+  for (int a = 0; a < dims_; ++a) {
+    if (offset_[a] > 0) b.lo[a] -= g_[a];
+    if (offset_[a] + n_[a] < global_n_[a]) b.hi[a] += g_[a];
+  }
+  return b;
+}
+
+bool Grid::is_global_interior(std::size_t cell) const {
+  const auto ijk = coordinates(cell);
+  const IndexBox b = held();
+  for (int a = 0; a < 3; ++a)
+    if (ijk[a] < b.lo[a] || ijk[a] >= b.hi[a]) return false;
+  return true;
+}
+
 std::array<double, 3> Grid::centre(std::size_t cell) const {
   const auto ijk = coordinates(cell);
   return {centre_[0][ijk[0]], centre_[1][ijk[1]], centre_[2][ijk[2]]};

@@ -64,6 +64,12 @@ public:
   }
   std::array<int, 3> coordinates(std::size_t cell) const;
   bool is_interior(std::size_t cell) const;
+  /// A distributed run's box (design.md 6): whether a storage cell is a cell of the whole grid's
+  /// interior (this box's, or a ghost on a side cut between boxes, which holds the neighbour's
+  /// cell), and the box of those cells (the interior plus the ghost layers on the cut sides).
+  /// On the whole grid the same as is_interior() and interior().
+  bool is_global_interior(std::size_t cell) const;
+  IndexBox held() const;
 
   /// Interior node coordinates of one axis (m): n + 1 values; a single 0 on an inactive axis.
   std::span<const double> nodes(int axis) const { return nodes_[axis]; }

@@ -76,9 +76,13 @@ public:
   /// Element-wise sums, in place (every rank gets the same result).
   void sum(std::span<double> values) const;
   void sum(std::span<std::int64_t> values) const;
+  /// Element-wise minima, in place (every rank gets the same result).
+  void min(std::span<double> values) const;
   /// Rank 0 receives every rank's values, concatenated in rank order (others get an empty
   /// vector); sizes may differ between ranks.
   std::vector<double> gather(std::span<const double> values) const;
+  /// Every rank receives every rank's values, concatenated in rank order.
+  std::vector<double> all_gather(std::span<const double> values) const;
   void barrier() const;
   /// Stops every rank of the run with exit `code`, after printing `message` on stderr.
   [[noreturn]] void abort(int code, std::string_view message) const;

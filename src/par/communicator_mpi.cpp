@@ -135,6 +135,26 @@ void Communicator::sum(std::span<std::int64_t> values) const {
                   handle_->comm);
 }
 
+void Communicator::min(std::span<double> values) const {
+  if (handle_ && !values.empty())
+    MPI_Allreduce(MPI_IN_PLACE, values.data(), int(values.size()), MPI_DOUBLE, MPI_MIN,
+                  handle_->comm);
+}
+
+std::vector<double> Communicator::all_gather(std::span<const double> values) const {
+  if (!handle_) return {values.begin(), values.end()};
+  const int count = int(values.size());
+  const auto ranks = static_cast<std::size_t>(size_);
+  std::vector<int> counts(ranks, 0), offsets(ranks, 0);
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, handle_->comm);
+  int total = 0;
+  for (int r = 0; r < size_; ++r) offsets[std::size_t(r)] = total, total += counts[std::size_t(r)];
+  std::vector<double> all(static_cast<std::size_t>(total));
+  MPI_Allgatherv(values.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+                 MPI_DOUBLE, handle_->comm);
+  return all;
+}
+
 std::vector<double> Communicator::gather(std::span<const double> values) const {
   if (!handle_) return {values.begin(), values.end()};
   const int count = int(values.size());

@@ -45,7 +45,11 @@ double Communicator::sum(double x) const {
 }
 void Communicator::sum(std::span<double>) const {}
 void Communicator::sum(std::span<std::int64_t>) const {}
+void Communicator::min(std::span<double>) const {}
 std::vector<double> Communicator::gather(std::span<const double> values) const {
+  return {values.begin(), values.end()};
+}
+std::vector<double> Communicator::all_gather(std::span<const double> values) const {
   return {values.begin(), values.end()};
 }
 void Communicator::barrier() const {}

@@ -1,6 +1,7 @@
 // CoupledModel: construction from a case, stepping, and the combined outputs and summary.
 #include "run/coupled_model.hpp"
 
+#include "core/error_exit.hpp"
 #include "diagnostics/body_shadow.hpp"
 #include "diagnostics/energy_budget.hpp"
 #include "diagnostics/fluid_balance.hpp"
@@ -19,8 +20,12 @@ namespace shockfrac::run {
 CoupledModel::CoupledModel(const io::CaseOptions& options, const solid::DamageHistory* carried)
     : options_(options), incident_(incident_waveform(options)),
       features_(incident_ ? std::optional(waveform::features(*incident_)) : std::nullopt),
-      fluid_(options.fluid, fluid::incident_wave(options.fluid, options.shock, incident_)),
-      solid_(make_solid(options, carried)), integrator_(fluid_, solid_, options.coupling),
+      ranks_(distribute_fluid(options)),
+      exchange_(ranks_.halo ? std::make_unique<CouplingRanks>(ranks_.halo->comm()) : nullptr),
+      fluid_(options.fluid, fluid::incident_wave(options.fluid, options.shock, incident_),
+             ranks_.box, ranks_.halo.get()),
+      solid_(make_solid(options, carried)),
+      integrator_(fluid_, solid_, options.coupling, exchange_.get()),
       fluid_initial_(diagnostics::fluid_energy(fluid_)),
       outflow_rate_(diagnostics::far_field_outflow(fluid_)) {
   const auto& f = options.fluid;
@@ -34,18 +39,23 @@ CoupledModel::CoupledModel(const io::CaseOptions& options, const solid::DamageHi
 // physics.md 6.3: the first clip is logged, saying whether it came in the free field before the
 // stone was hit (the incident wave's own tension reaches p_min) or after.
 void CoupledModel::watch_cavitation(bool hit_before) {
-  if (!clip_noticed_ && fluid_.cavitation().clipped_cell_stages > 0) {
+  if (!clip_noticed_ && options_.fluid.cavitation.model != fluid::CavitationModel::none &&
+      cavitation_tally(fluid_, halo()).clipped_cell_stages > 0) {
     clip_noticed_ = true;
     if (hit_before)
-      notices_.push_back({false, first_clip_text(fluid_, fmt::format("after the stone was hit "
-                                                                     "(t = {:.4g} us)",
-                                                                     hit_time_ * 1e6))});
+      notices_.push_back({false, first_clip_text(fluid_,
+                                                 fmt::format("after the stone was hit "
+                                                             "(t = {:.4g} us)",
+                                                             hit_time_ * 1e6),
+                                                 halo())});
     else
       notices_.push_back(
-          {true, first_clip_text(fluid_, fmt::format("in the free field before the stone is hit "
-                                                     "(no load on the body above {:.3g} MPa "
-                                                     "yet): the free incident wave reaches p_min",
-                                                     hit_load_ * 1e-6))});
+          {true, first_clip_text(fluid_,
+                                 fmt::format("in the free field before the stone is hit "
+                                             "(no load on the body above {:.3g} MPa "
+                                             "yet): the free incident wave reaches p_min",
+                                             hit_load_ * 1e-6),
+                                 halo())});
   }
   if (hit_time_ < 0) {
     double load = 0;
@@ -54,12 +64,38 @@ void CoupledModel::watch_cavitation(bool hit_before) {
   }
 }
 
+void CoupledModel::stop_every_rank() const {
+  // design.md 6: a failure on one rank stops every rank, with this rank's message.
+  const par::Communicator& comm = halo()->comm();
+  const core::ErrorReport r = core::describe_error(std::current_exception());
+  comm.abort(r.code, fmt::format("shockfrac: rank {} of {}: {}: {} (every rank stopped)",
+                                 comm.rank(), comm.size(), r.kind, r.message));
+}
+
+double CoupledModel::stable_dt() const {
+  if (!halo()) return integrator_.stable_dt();
+  double dt = 0;
+  try {
+    dt = integrator_.stable_dt();
+  } catch (...) {
+    stop_every_rank();
+  }
+  return halo()->comm().min(dt); // the solid is sub-cycled inside the global step
+}
+
 void CoupledModel::advance(double dt) {
   const std::size_t solid_steps = integrator_.solid_steps();
   const bool hit_before = hit_time_ >= 0;
-  integrator_.step(dt);
+  try {
+    integrator_.step(dt);
+  } catch (...) {
+    if (!halo()) throw;
+    stop_every_rank();
+  }
+  ++steps_;
   watch_cavitation(hit_before);
-  const auto rate = diagnostics::far_field_outflow(fluid_); // trapezoid in time
+  // Trapezoid in time; on several ranks each box's share, summed in summarize().
+  const auto rate = diagnostics::far_field_outflow(fluid_);
   outflow_.total += 0.5 * dt * (outflow_rate_.total + rate.total);
   outflow_.acoustic += 0.5 * dt * (outflow_rate_.acoustic + rate.acoustic);
   outflow_rate_ = rate;
@@ -76,32 +112,38 @@ std::vector<std::string> CoupledModel::history_columns() const {
 }
 
 std::vector<double> CoupledModel::history_values() const {
-  auto values = fluid_history_values(fluid_);
+  auto values = fluid_history_values(fluid_, halo());
   for (double v : solid_history_values(solid_)) values.push_back(v);
-  values.push_back(static_cast<double>(integrator_.intersector().interface_faces().size()));
+  values.push_back(
+      rank_sum(static_cast<double>(integrator_.intersector().interface_faces().size())));
   return values;
 }
 
 double CoupledModel::probe(std::string_view field, const std::array<double, 3>& x) const {
-  const double s = solid_probe(solid_, field, x);
-  return std::isnan(s) ? fluid_probe(fluid_, field, x) : s;
+  const double s = solid_probe(solid_, field, x); // the same on every rank
+  return std::isnan(s) ? fluid_probe(fluid_, field, x, halo()) : s;
 }
 
 std::vector<WrittenField> CoupledModel::write_fields(const std::filesystem::path& dir,
                                                      int index) const {
-  return {write_fluid_fields(fluid_, dir, index, options_.output.fields),
-          write_solid_fields(solid_, dir, index, options_.output.fields)};
+  WrittenField fluid = write_fluid_fields(fluid_, dir, index, options_.output.fields, halo());
+  if (halo() && !halo()->comm().root()) // the solid is the same on every rank: rank 0 writes it
+    return {fluid, {"solid", fmt::format("solid_{:04d}.vtu", index)}};
+  return {fluid, write_solid_fields(solid_, dir, index, options_.output.fields)};
 }
 
 void CoupledModel::summarize(nlohmann::json& s) const {
-  s["fluid"] = fluid_summary(fluid_);
-  s["time"]["dt_fluid"] = fluid_.stable_dt();
+  s["fluid"] = fluid_summary(fluid_, halo());
+  s["time"]["dt_fluid"] = stable_dt();
   if (options_.fluid.cavitation.model == fluid::CavitationModel::cutoff)
-    s["fluid"]["cavitation"]["wall_star_clips"] = integrator_.fluxes().star_clips();
+    s["fluid"]["cavitation"]["wall_star_clips"] =
+        std::size_t(rank_sum(double(integrator_.fluxes().star_clips())));
   const diagnostics::SolidSummary solid = summarize_solid(solid_, s);
-  s["coupling"] = {{"interface_faces", integrator_.intersector().interface_faces().size()},
-                   {"solid_substeps", integrator_.last_substeps()},
-                   {"solid_steps", integrator_.solid_steps()}};
+  s["coupling"] = {
+      {"interface_faces",
+       std::size_t(rank_sum(double(integrator_.intersector().interface_faces().size())))},
+      {"solid_substeps", integrator_.last_substeps()},
+      {"solid_steps", integrator_.solid_steps()}};
   if (incident_) {
     const waveform::Water water = fluid::ambient_water(options_.fluid);
     const solid::ElasticMaterial& m = options_.solid->material;
@@ -123,7 +165,14 @@ void CoupledModel::summarize(nlohmann::json& s) const {
   }
   // The fluid's own balance (physics.md 6.2): reported, not asserted (module header of
   // diagnostics/fluid_balance.hpp).
-  const auto now = diagnostics::fluid_energy(fluid_);
+  diagnostics::FluidEnergy now = diagnostics::fluid_energy(fluid_), initial = fluid_initial_,
+                           outflow = outflow_;
+  if (halo()) { // the boxes' shares
+    std::array<double, 6> v{now.total,        now.acoustic,  initial.total,
+                            initial.acoustic, outflow.total, outflow.acoustic};
+    halo()->comm().sum(std::span<double>(v));
+    now = {v[0], v[1]}, initial = {v[2], v[3]}, outflow = {v[4], v[5]};
+  }
   const double W = solid_.energy_balance().W_in, W_max = solid_.energy_balance().W_in_max;
   auto balance = [&](double change, double out) {
     const double r = change + out + W;
@@ -134,9 +183,22 @@ void CoupledModel::summarize(nlohmann::json& s) const {
                           {"relative", W_max > 0 ? r / W_max : 0.0}};
   };
   s["energy"]["fluid_balance"] = {
-      {"total", balance(now.total - fluid_initial_.total, outflow_.total)},
-      {"acoustic", balance(now.acoustic - fluid_initial_.acoustic, outflow_.acoustic)}};
-  s["energy"]["fluid_balance"]["acoustic"]["initial"] = fluid_initial_.acoustic;
+      {"total", balance(now.total - initial.total, outflow.total)},
+      {"acoustic", balance(now.acoustic - initial.acoustic, outflow.acoustic)}};
+  s["energy"]["fluid_balance"]["acoustic"]["initial"] = initial.acoustic;
+  if (halo()) { // the driver adds these to its performance block
+    const FluidHalo& h = *halo();
+    const par::Communicator& comm = h.comm();
+    const double steps = std::max(1.0, double(steps_));
+    s["performance"] = {
+        {"ranks", comm.size()},
+        {"halo_s", comm.max(h.seconds())},
+        {"halo_wait_s", comm.max(h.wait_seconds())},
+        {"halo_bytes_per_rank_step", comm.max(h.bytes_sent()) / steps},
+        {"load_exchange_s", comm.max(exchange_->exchange_seconds())},
+        {"load_exchange_bytes_per_rank_step", comm.max(exchange_->bytes_sent()) / steps},
+        {"classify_exchange_s", comm.max(exchange_->min_seconds())}};
+  }
 }
 
 TimeShares CoupledModel::time_shares() const {

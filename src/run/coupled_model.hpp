@@ -6,6 +6,8 @@
 #include "diagnostics/fluid_balance.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "io/case_options.hpp"
+#include "run/coupling_ranks.hpp"
+#include "run/fluid_model.hpp"
 #include "run/physics_model.hpp"
 #include "solid/solid_model.hpp"
 #include "waveform/features.hpp"
@@ -23,7 +25,7 @@ public:
                         const solid::DamageHistory* carried = nullptr);
 
   double time() const override { return integrator_.time(); }
-  double stable_dt() const override { return integrator_.stable_dt(); }
+  double stable_dt() const override;
   void advance(double dt) override;
   std::vector<std::string> history_columns() const override;
   std::vector<double> history_values() const override;
@@ -43,14 +45,24 @@ public:
 
 private:
   void watch_cavitation(bool hit_before);
+  /// On several ranks, in a catch block: MPI_Abort with this rank's error.
+  [[noreturn]] void stop_every_rank() const;
+  /// A distributed run's halo (its communicator and boxes), or null on one rank.
+  const FluidHalo* halo() const { return ranks_.halo.get(); }
+  /// The sum over the ranks (the value itself on one rank).
+  double rank_sum(double x) const { return halo() ? halo()->comm().sum(x) : x; }
 
   io::CaseOptions options_;
   std::optional<waveform::Waveform> incident_;         // the shock block's pulse, if any
   std::optional<waveform::WaveformFeatures> features_; // its peak, trough and rise
+  // design.md 6: on several ranks, each holds a box of the fluid and the whole solid.
+  FluidRanks ranks_;
+  std::unique_ptr<CouplingRanks> exchange_; // the coupling's messages (null on one rank)
   fluid::FluidSolver fluid_;
   solid::SolidModel solid_;
   coupling::StaggeredIntegrator integrator_;
   double cell_stages_ = 0, element_steps_ = 0;
+  long steps_ = 0;
   // The stone counts as hit once a Gauss point's gauge load exceeds hit_load_ (Pa): 1 % of the
   // incident peak (without an incident wave: 1 % of p_ambient - p_min).
   double hit_load_ = 0, hit_time_ = -1;

@@ -419,6 +419,8 @@ void finish_summary(const io::CaseOptions& options, const RunControl& control,
                    {"load_transfer", shares.load_transfer / total},
                    {"output", out.output_seconds / total}};
   if (perf.contains("halo_s")) perf["share"]["halo"] = perf["halo_s"].get<double>() / total;
+  if (perf.contains("load_exchange_s"))
+    perf["share"]["load_exchange"] = perf["load_exchange_s"].get<double>() / total;
   s["performance"] = perf;
   s["provenance"] = provenance(out.start, io::resolved_case_yaml(options));
   if (writes_tables()) io::write_text_atomically(result.dir / "summary.json", s.dump(2) + "\n");

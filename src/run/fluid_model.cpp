@@ -113,10 +113,10 @@ std::vector<double> fluid_history_values(const fluid::FluidSolver& solver, const
 namespace {
 
 // physics.md 6.3: the cut-off's parameters and tally (energy in J, full domain like the totals).
-nlohmann::json cavitation_summary(const fluid::FluidSolver& solver) {
+nlohmann::json cavitation_summary(const fluid::FluidSolver& solver, const FluidHalo* ranks) {
   const fluid::CavitationOptions& o = solver.options().cavitation;
   if (o.model == fluid::CavitationModel::none) return {{"model", "none"}};
-  const fluid::CavitationTally& c = solver.cavitation();
+  const fluid::CavitationTally c = cavitation_tally(solver, ranks);
   const bool clipped = c.clipped_cell_stages > 0;
   nlohmann::json first_x = nullptr;
   if (clipped) first_x = c.first_clip_position;
@@ -130,12 +130,33 @@ nlohmann::json cavitation_summary(const fluid::FluidSolver& solver) {
 
 } // namespace
 
+fluid::CavitationTally cavitation_tally(const fluid::FluidSolver& solver, const FluidHalo* ranks) {
+  fluid::CavitationTally c = solver.cavitation();
+  if (!ranks) return c;
+  const par::Communicator& comm = ranks->comm();
+  std::array<double, 2> sums{double(c.clipped_cell_stages), c.energy_added};
+  comm.sum(std::span<double>(sums));
+  const double mine =
+      std::isnan(c.first_clip_time) ? std::numeric_limits<double>::infinity() : c.first_clip_time;
+  const double first = comm.min(mine);
+  // The position of the lowest rank that clipped first, as a sum with zeros elsewhere.
+  const double rank = comm.min(mine == first ? double(comm.rank()) : double(comm.size()));
+  std::array<double, 3> x{};
+  if (rank == comm.rank()) x = c.first_clip_position;
+  comm.sum(std::span<double>(x));
+  c.clipped_cell_stages = std::uint64_t(sums[0]);
+  c.energy_added = sums[1];
+  c.first_clip_time = std::isinf(first) ? std::numeric_limits<double>::quiet_NaN() : first;
+  c.first_clip_position = x;
+  return c;
+}
+
 nlohmann::json fluid_summary(const fluid::FluidSolver& solver, const FluidHalo* ranks) {
   nlohmann::json s = {{"cells", solver.cells()},
                       {"active_cells", solver.active_cells()},
                       {"memory_mb", solver.memory_bytes() / 1048576.0},
                       {"min_spacing", solver.grid().min_width()},
-                      {"cavitation", cavitation_summary(solver)}};
+                      {"cavitation", cavitation_summary(solver, ranks)}};
   if (!ranks) return s;
   // The whole grid's counts; memory summed over the ranks; the rank's boxes.
   const par::Communicator& comm = ranks->comm();
@@ -154,8 +175,9 @@ nlohmann::json fluid_summary(const fluid::FluidSolver& solver, const FluidHalo* 
   return s;
 }
 
-std::string first_clip_text(const fluid::FluidSolver& solver, std::string_view context) {
-  const fluid::CavitationTally& c = solver.cavitation();
+std::string first_clip_text(const fluid::FluidSolver& solver, std::string_view context,
+                            const FluidHalo* ranks) {
+  const fluid::CavitationTally c = cavitation_tally(solver, ranks);
   if (c.clipped_cell_stages == 0) return {};
   const auto& x = c.first_clip_position;
   return fmt::format("cavitation cut-off: first clip (p < p_min = {:.4g} MPa) at t = {:.4g} us "
@@ -203,10 +225,12 @@ void FluidModel::advance(double dt) {
   cell_stages_ += static_cast<double>(solver_.active_cells()) * solver_.stages_per_step();
   last_dt_ = dt;
   min_dt_ = min_dt_ > 0 ? std::min(min_dt_, dt) : dt;
-  if (!clip_noticed_ && solver_.cavitation().clipped_cell_stages > 0) {
+  if (!clip_noticed_ && solver_.options().cavitation.model != fluid::CavitationModel::none &&
+      cavitation_tally(solver_, ranks_.halo.get()).clipped_cell_stages > 0) {
     clip_noticed_ = true;
     notices_.push_back(
-        {true, first_clip_text(solver_, "in the free field (a fluid-only run has no body)")});
+        {true, first_clip_text(solver_, "in the free field (a fluid-only run has no body)",
+                               ranks_.halo.get())});
   }
 }
 

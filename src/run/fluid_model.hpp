@@ -43,9 +43,15 @@ struct FluidRanks {
 };
 FluidRanks distribute_fluid(const io::CaseOptions& options);
 
+/// The cavitation cut-off's tally over the whole grid (physics.md 6.3): counts and energy summed,
+/// the first clip the earliest rank's (the lowest rank among equals).
+fluid::CavitationTally cavitation_tally(const fluid::FluidSolver& solver,
+                                        const FluidHalo* ranks = nullptr);
+
 /// The log line of the run's first cavitation clip (physics.md 6.3) once it has happened, else
 /// empty; `context` says whether it was in the free field before a body was hit.
-std::string first_clip_text(const fluid::FluidSolver& solver, std::string_view context);
+std::string first_clip_text(const fluid::FluidSolver& solver, std::string_view context,
+                            const FluidHalo* ranks = nullptr);
 
 class FluidModel : public PhysicsModel {
 public:

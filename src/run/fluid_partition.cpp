@@ -38,9 +38,11 @@ void refuse_on_several_ranks(const io::CaseOptions& options, bool restart, int r
                                  "on one rank: without mpirun, or mpirun -n 1)",
                                  ranks, what));
   };
-  if (options.solid)
-    refuse("a case with a solid (solid-only or coupled: the solid is not yet distributed)");
-  if (!options.has_fluid) refuse("a case without a fluid");
+  // design.md 6: coupled cases run with the fluid cut into boxes and the whole solid on every
+  // rank; a solid-only case has nothing to distribute yet.
+  if (!options.has_fluid)
+    refuse(options.solid ? "a solid-only case (the solid is not yet distributed)"
+                         : "a case without a fluid");
   if (options.shots.count > 1)
     refuse(fmt::format("shots.count = {} (a shot sequence)", options.shots.count));
   if (options.output.checkpoint.every > 0)
