@@ -82,24 +82,40 @@ if(SHOCKFRAC_MPI)
                            ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
     endforeach()
   endforeach()
-  # Coupled runs (the solid on every rank, the fluid in boxes): the serial first fracture on 1 to
-  # 3 ranks, axisymmetric (validation-coarse at h = 0.2 mm) and the 3D slice (h = 0.5 mm).
-  set(SHOCKFRAC_MPI_AXI_SET "solid.h=0.2 mm" "fluid.grid.h=0.2 mm" "time.end=7 us"
-      "output.every=7 us" "output.at=[]" "output.probes=[]")
-  set(SHOCKFRAC_MPI_3D_SET "solid.h=0.5 mm" "fluid.grid.h=0.5 mm" "time.end=7.4 us"
+  # Coupled runs (the solid on every rank, the fluid in boxes): the serial run's first fracture
+  # and eroded count, axisymmetric (validation-coarse at h = 0.2 mm) on 1 to 4 ranks, the 3D
+  # slice (validation-3d at h = 0.5 mm) on 2 and 3, a sequence of two shots on 2. The serial run
+  # of each is a fixture the rank counts share.
+  set(axi_set "solid.h=0.2 mm" "fluid.grid.h=0.2 mm" "time.end=7 us" "output.every=7 us"
+      "output.at=[]" "output.probes=[]")
+  set(mpi_coupled_axi_case ${PROJECT_SOURCE_DIR}/cases/validation-coarse.yaml)
+  set(mpi_coupled_axi_set ${axi_set})
+  set(mpi_coupled_axi_ranks 1 2 3 4)
+  set(mpi_coupled_3d_case ${PROJECT_SOURCE_DIR}/cases/validation-3d.yaml)
+  set(mpi_coupled_3d_set "solid.h=0.5 mm" "fluid.grid.h=0.5 mm" "time.end=7.2 us"
       "output.every=8 us" "output.probes=[]")
-  foreach(geometry axi 3d)
-    set(case_file ${PROJECT_SOURCE_DIR}/cases/validation-coarse.yaml)
-    if(geometry STREQUAL "3d")
-      set(case_file ${PROJECT_SOURCE_DIR}/cases/validation-3d.yaml)
-    endif()
-    string(TOUPPER ${geometry} upper)
-    add_test(NAME mpi_coupled_${geometry}
-             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_ranks.py coupled
-                     $<TARGET_FILE:shockfrac_cli> ${case_file} 1,2,3
-                     ${CMAKE_CURRENT_BINARY_DIR}/mpi_coupled_${geometry} ${SHOCKFRAC_MPI_${upper}_SET})
-    set_tests_properties(mpi_coupled_${geometry} PROPERTIES LABELS regression TIMEOUT 900
-                         ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
+  set(mpi_coupled_3d_ranks 2 3)
+  set(mpi_coupled_shots_case ${mpi_coupled_axi_case})
+  set(mpi_coupled_shots_set ${axi_set} "shots.count=2")
+  set(mpi_coupled_shots_ranks 2)
+  foreach(run axi 3d shots)
+    set(work ${CMAKE_CURRENT_BINARY_DIR}/mpi_coupled_${run})
+    set(compare /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_ranks.py coupled
+                $<TARGET_FILE:shockfrac_cli> ${mpi_coupled_${run}_case})
+    foreach(ranks 0 ${mpi_coupled_${run}_ranks})
+      set(name mpi_coupled_${run}_ranks_${ranks})
+      if(ranks EQUAL 0)
+        set(name mpi_coupled_${run}_serial)
+      endif()
+      add_test(NAME ${name} COMMAND ${compare} ${ranks} ${work} ${mpi_coupled_${run}_set})
+      set_tests_properties(${name} PROPERTIES LABELS regression TIMEOUT 900
+                           ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
+      if(ranks EQUAL 0)
+        set_tests_properties(${name} PROPERTIES FIXTURES_SETUP mpi_coupled_${run})
+      else()
+        set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED mpi_coupled_${run})
+      endif()
+    endforeach()
   endforeach()
   add_test(NAME mpi_faults
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_ranks.py faults

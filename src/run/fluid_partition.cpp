@@ -43,8 +43,6 @@ void refuse_on_several_ranks(const io::CaseOptions& options, bool restart, int r
   if (!options.has_fluid)
     refuse(options.solid ? "a solid-only case (the solid is not yet distributed)"
                          : "a case without a fluid");
-  if (options.shots.count > 1)
-    refuse(fmt::format("shots.count = {} (a shot sequence)", options.shots.count));
   if (options.output.checkpoint.every > 0)
     refuse(fmt::format("output.checkpoint.every = {} s (checkpoints)",
                        options.output.checkpoint.every));

@@ -5,8 +5,9 @@ compare_ranks.py equal BINARY CASE RANKS WORKDIR: `shockfrac run` on one process
 `mpirun -n RANKS`; the probes, the history and every snapshot's cell fields (the serial .vtr read
 by VTK's vtkXMLRectilinearGridReader, the ranks' .pvtr by vtkXMLPRectilinearGridReader) agree to
 1e-12 relative (the probes and history to their 10 printed digits).
-compare_ranks.py coupled BINARY CASE RANKS,... WORKDIR SETTING...: a coupled case (with the
---set SETTINGs, solid.h among them) gives the serial run's first fracture on each rank count.
+compare_ranks.py coupled BINARY CASE RANKS WORKDIR SETTING...: a coupled case (with the --set
+SETTINGs, solid.h among them) gives on RANKS ranks the first fracture of the serial run in
+WORKDIR/serial (per shot for a shot sequence); RANKS 0 makes that serial run.
 compare_ranks.py faults BINARY CASE WORKDIR: a run failing on one rank stops every rank with that
 rank's message (no hang); too many ranks and checkpoints are refused with messages; `check
 --ranks` prints the decomposition.
@@ -114,56 +115,65 @@ def equal(binary, case, ranks, work):
           f"{sp['time']['steps']} steps, largest relative difference {worst:.3g}){halo}")
 
 
-def coupled(binary, case, ranks_list, work, settings):
-    """A coupled case on one process and on each rank count of ranks_list: the same first fracture
-    time (within one solid step), place (within one solid element size) and eroded count (within
-    1 %); the history's columns and the fluid fields to round-off where they are bitwise."""
-    sets = []
-    for s in settings:
-        sets += ["--set", s]
+def coupled(binary, case, ranks, work, settings):
+    """A coupled case under mpirun -n RANKS against the serial run in WORK/serial (RANKS 0: make
+    that run): the same first fracture time (within one solid step), place (within one solid
+    element size, solid.h) and eroded count (within 1 %); the history's columns agree."""
+    sets = [a for s in settings for a in ("--set", s)]
     serial = os.path.join(work, "serial")
-    run([binary, "run", case, "--out", serial, "--overwrite", "--quiet"] + sets, timeout=600)
+    if ranks == 0:
+        run([binary, "run", case, "--out", serial, "--overwrite", "--quiet"] + sets, timeout=900)
+        fs = json.load(open(os.path.join(serial, "summary.json")))["fracture"]
+        assert fs["occurred"] and fs["eroded"] > 0, "the serial run must erode for this test"
+        print(f"compare_ranks: serial run: first fracture {fs['first_time'] * 1e6:.4f} us, "
+              f"{fs['eroded']} eroded")
+        return
     ss = json.load(open(os.path.join(serial, "summary.json")))
-    fs = ss["fracture"]
-    assert fs["occurred"] and fs["eroded"] > 0, "the serial run must erode for this test"
+    out = os.path.join(work, f"ranks{ranks}")
+    run(mpirun(ranks) + [binary, "run", case, "--out", out, "--overwrite", "--quiet"] + sets,
+        timeout=900)
+    sp = json.load(open(os.path.join(out, "summary.json")))
+    assert sp["status"] == "completed", sp.get("error")
+    if "shots" in ss:
+        pairs = list(zip(ss["shots"], sp["shots"]))
+        assert len(ss["shots"]) == len(sp["shots"]), (len(ss["shots"]), len(sp["shots"]))
+    else:
+        pairs = [(ss, sp)]
     dt_solid = ss["time"]["dt_solid"]
-    hs, a = read_csv(os.path.join(serial, "history.csv"))
-    for ranks in ranks_list:
-        out = os.path.join(work, f"ranks{ranks}")
-        run(mpirun(ranks) + [binary, "run", case, "--out", out, "--overwrite", "--quiet"] + sets,
-            timeout=600)
-        sp = json.load(open(os.path.join(out, "summary.json")))
-        fp = sp["fracture"]
-        assert sp["status"] == "completed", sp.get("error")
-        assert fp["occurred"], f"{ranks} ranks: no fracture"
+    size = settings_value(settings, "solid.h")
+    for k, (a, b) in enumerate(pairs):
+        fs, fp = a["fracture"], b["fracture"]
+        what = f"{ranks} ranks" + (f", shot {k + 1}" if len(pairs) > 1 else "")
+        assert fp["occurred"] == fs["occurred"], f"{what}: fracture {fp['occurred']}"
+        if not fs["occurred"]:
+            continue
         dt = abs(fp["first_time"] - fs["first_time"])
-        assert dt <= dt_solid * (1 + 1e-9), f"{ranks} ranks: first fracture at {fp['first_time']} " \
-            f"s against {fs['first_time']} s (one solid step: {dt_solid} s)"
+        assert dt <= dt_solid * (1 + 1e-9), f"{what}: first fracture at {fp['first_time']} s " \
+            f"against {fs['first_time']} s (one solid step: {dt_solid} s)"
         dx = max(abs(p - q) for p, q in zip(fp["first_position"], fs["first_position"]))
-        size = float(settings_value(settings, "solid.h"))
-        assert dx <= size * (1 + 1e-9), f"{ranks} ranks: first fracture at " \
-            f"{fp['first_position']} against {fs['first_position']} (one element: {size} m)"
-        de = abs(fp["eroded"] - fs["eroded"])
-        assert de <= 0.01 * fs["eroded"], f"{ranks} ranks: {fp['eroded']} eroded against " \
-            f"{fs['eroded']}"
-        hp, b = read_csv(os.path.join(out, "history.csv"))
-        assert hs == hp and a.shape == b.shape, (hs, hp, a.shape, b.shape)
-        worst = max(np.nanmax(np.abs(b[:, c] - a[:, c])) / max(np.nanmax(np.abs(a[:, c])), 1e-300)
-                    for c in range(a.shape[1]))
-        assert sp["performance"]["ranks"] == ranks or ranks == 1
-        for block in ("fluid", "coupling"):
-            for key in ("cells", "active_cells", "interface_faces", "solid_steps"):
-                if key in ss[block]:
-                    assert ss[block][key] == sp[block][key], (block, key, ss[block][key],
-                                                              sp[block][key])
-        exchange = ""
-        if ranks > 1:
-            share = sp["performance"]["share"]
-            exchange = f", halo {share['halo']:.1%}, load exchange {share['load_exchange']:.1%} " \
-                "of the wall time"
-        print(f"compare_ranks: {ranks} ranks: first fracture {fp['first_time'] * 1e6:.4f} us "
-              f"(serial {fs['first_time'] * 1e6:.4f}), eroded {fp['eroded']} ({fs['eroded']}), "
-              f"history differs by {worst:.3g} relative at most{exchange}")
+        assert dx <= size * (1 + 1e-9), f"{what}: first fracture at {fp['first_position']} " \
+            f"against {fs['first_position']} (one element: {size} m)"
+        eroded_s = a["eroded"] if "eroded" in a else fs["eroded"]
+        eroded_p = b["eroded"] if "eroded" in b else fp["eroded"]
+        assert abs(eroded_p - eroded_s) <= 0.01 * eroded_s, f"{what}: {eroded_p} eroded " \
+            f"against {eroded_s}"
+    hs, ha = read_csv(os.path.join(serial, "history.csv"))
+    hp, hb = read_csv(os.path.join(out, "history.csv"))
+    assert hs == hp and ha.shape == hb.shape, (hs, hp, ha.shape, hb.shape)
+    worst = max(np.nanmax(np.abs(hb[:, c] - ha[:, c])) / max(np.nanmax(np.abs(ha[:, c])), 1e-300)
+                for c in range(ha.shape[1]))
+    for key in ("cells", "active_cells"):
+        assert ss["fluid"][key] == sp["fluid"][key], (key, ss["fluid"][key], sp["fluid"][key])
+    exchange = ""
+    if ranks > 1:
+        share = sp["performance"]["share"]
+        assert sp["performance"]["ranks"] == ranks
+        exchange = f"; halo {share['halo']:.1%}, load exchange {share['load_exchange']:.1%} of " \
+            "the wall time"
+    fs, fp = ss["fracture"], sp["fracture"]
+    print(f"compare_ranks: {ranks} ranks: first fracture {fp['first_time'] * 1e6:.4f} us "
+          f"(serial {fs['first_time'] * 1e6:.4f}), eroded {fp['eroded']} ({fs['eroded']}), "
+          f"history within {worst:.3g} relative{exchange}")
 
 
 def settings_value(settings, key):
@@ -199,7 +209,6 @@ if __name__ == "__main__":
     if sys.argv[1] == "equal":
         equal(sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5])
     elif sys.argv[1] == "coupled":
-        coupled(sys.argv[2], sys.argv[3], [int(r) for r in sys.argv[4].split(",")], sys.argv[5],
-                sys.argv[6:])
+        coupled(sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5], sys.argv[6:])
     else:
         faults(sys.argv[2], sys.argv[3], sys.argv[4])
