@@ -58,7 +58,7 @@ set_tests_properties(memory_growth_self_test PROPERTIES LABELS unit)
 
 # Distributed runs (src/par, design.md 6): programs and runs under mpirun, as root in CI.
 if(SHOCKFRAC_MPI)
-  set(SHOCKFRAC_MPI_TEST_ENV "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+  set(SHOCKFRAC_MPI_TEST_ENV "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1")
   add_executable(test_mpi_par_ranks ${CMAKE_CURRENT_SOURCE_DIR}/mpi/par_ranks.cpp)
   target_link_libraries(test_mpi_par_ranks PRIVATE shockfrac_par shockfrac_warnings)
   foreach(ranks 3 4)
