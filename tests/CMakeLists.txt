@@ -58,7 +58,7 @@ set_tests_properties(memory_growth_self_test PROPERTIES LABELS unit)
 
 # Distributed runs (src/par, design.md 6): programs and runs under mpirun, as root in CI.
 if(SHOCKFRAC_MPI)
-  set(SHOCKFRAC_MPI_TEST_ENV "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+  set(SHOCKFRAC_MPI_TEST_ENV "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_mpi_yield_when_idle=1")
   add_executable(test_mpi_par_ranks ${CMAKE_CURRENT_SOURCE_DIR}/mpi/par_ranks.cpp)
   target_link_libraries(test_mpi_par_ranks PRIVATE shockfrac_par shockfrac_warnings)
   foreach(ranks 3 4)
@@ -93,6 +93,41 @@ if(SHOCKFRAC_MPI)
                        $<$<STREQUAL:${solid_case},spall_axi>:--erodes>)
       set_tests_properties(${name} PROPERTIES LABELS regression TIMEOUT 180
                            ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
+    endforeach()
+  endforeach()
+  # Coupled runs (the solid on every rank, the fluid in boxes): the serial run's first fracture
+  # and eroded count, axisymmetric (validation-coarse at h = 0.2 mm) on 1 to 4 ranks, the 3D
+  # slice (validation-3d at h = 0.5 mm) on 2 and 3, a sequence of two shots on 2. The serial run
+  # of each is a fixture the rank counts share.
+  set(axi_set "solid.h=0.2 mm" "fluid.grid.h=0.2 mm" "time.end=7 us" "output.every=7 us"
+      "output.at=[]" "output.probes=[]")
+  set(mpi_coupled_axi_case ${PROJECT_SOURCE_DIR}/cases/validation-coarse.yaml)
+  set(mpi_coupled_axi_set ${axi_set})
+  set(mpi_coupled_axi_ranks 1 2 3 4)
+  set(mpi_coupled_3d_case ${PROJECT_SOURCE_DIR}/cases/validation-3d.yaml)
+  set(mpi_coupled_3d_set "solid.h=0.5 mm" "fluid.grid.h=0.5 mm" "time.end=7.2 us"
+      "output.every=8 us" "output.probes=[]")
+  set(mpi_coupled_3d_ranks 2 3)
+  set(mpi_coupled_shots_case ${mpi_coupled_axi_case})
+  set(mpi_coupled_shots_set ${axi_set} "shots.count=2")
+  set(mpi_coupled_shots_ranks 2)
+  foreach(run axi 3d shots)
+    set(work ${CMAKE_CURRENT_BINARY_DIR}/mpi_coupled_${run})
+    set(compare /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_ranks.py coupled
+                $<TARGET_FILE:shockfrac_cli> ${mpi_coupled_${run}_case})
+    foreach(ranks 0 ${mpi_coupled_${run}_ranks})
+      set(name mpi_coupled_${run}_ranks_${ranks})
+      if(ranks EQUAL 0)
+        set(name mpi_coupled_${run}_serial)
+      endif()
+      add_test(NAME ${name} COMMAND ${compare} ${ranks} ${work} ${mpi_coupled_${run}_set})
+      set_tests_properties(${name} PROPERTIES LABELS regression TIMEOUT 900
+                           ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
+      if(ranks EQUAL 0)
+        set_tests_properties(${name} PROPERTIES FIXTURES_SETUP mpi_coupled_${run})
+      else()
+        set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED mpi_coupled_${run})
+      endif()
     endforeach()
   endforeach()
   add_test(NAME mpi_faults

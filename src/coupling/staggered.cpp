@@ -4,6 +4,7 @@
 #include "coupling/load_transfer.hpp"
 #include "coupling/star_index.hpp"
 #include "coupling/star_mirrors.hpp"
+#include "coupling/star_exchange.hpp"
 
 #include <algorithm>
 #include <array>
@@ -44,12 +45,14 @@ double now() {
 } // namespace
 
 StaggeredIntegrator::StaggeredIntegrator(fluid::FluidSolver& fluid, solid::SolidModel& solid,
-                                         StaggeredOptions o)
-    : fluid_(fluid), solid_(solid), options_(o) {
-  x_ = std::make_unique<Intersector>(make_lattice(fluid_.grid()), options_.research_fraction,
-                                     options_.min_gap_cells);
+                                         StaggeredOptions o, const RankExchange* ranks)
+    : fluid_(fluid), solid_(solid), options_(o), ranks_(ranks) {
+  x_ = std::make_unique<Intersector>(make_lattice(fluid_.grid(), ranks_ != nullptr),
+                                     options_.research_fraction, options_.min_gap_cells, ranks_);
   fluxes_ = std::make_unique<FiverFluxes>(*x_, options_.order);
-  bin_ = 1.5 * fluid_.grid().min_width();
+  double h = fluid_.grid().min_width();
+  if (ranks_) ranks_->min(std::span<double>(&h, 1)); // the whole grid's
+  bin_ = 1.5 * h;
   const SolidSurface s = make_surface(solid_, solid_.displacements(), solid_.velocities());
   x_->search(s.surface);
   fluid_.set_active(x_->active());
@@ -60,6 +63,7 @@ StaggeredIntegrator::StaggeredIntegrator(fluid::FluidSolver& fluid, solid::Solid
 void StaggeredIntegrator::transfer_loads(const Surface& motion, std::span<const double> v) {
   const double t0 = now();
   auto stars = interface_stars(*x_, fluid_, motion, options_.order);
+  if (ranks_) stars = gather_stars(*x_, stars, *ranks_);
   if (fluid_.grid().geometry() == Geometry::three_d) // the far side of y = 0, z = 0
     add_mirror_images(stars, fluid_.grid().symmetry(), StarIndex::max_ring * bin_);
   GaussLoads g = gauss_loads(solid_.wetted_faces(), stars, bin_, fluid_.options().ambient.p);

@@ -38,14 +38,15 @@ void refuse_on_several_ranks(const io::CaseOptions& options, bool restart, int r
                                  "on one rank: without mpirun, or mpirun -n 1)",
                                  ranks, what));
   };
-  if (options.solid && options.has_fluid)
-    refuse(
-        "a coupled case (the solid is not yet distributed in coupled runs; solid-only runs are)");
+  // design.md 6: coupled cases run with the fluid cut into boxes and the whole solid on every
+  // rank; solid-only cases with the solid partitioned (solid/partition.hpp).
+  if (!options.has_fluid && !options.solid) refuse("a case without a fluid");
   if (options.solid && !options.has_fluid && options.load.faces == "wetted")
     refuse("solid.load.faces = wetted (faces opened by erosion are not yet found across ranks)");
-  if (!options.has_fluid && !options.solid) refuse("a case without a fluid");
-  if (options.shots.count > 1)
-    refuse(fmt::format("shots.count = {} (a shot sequence)", options.shots.count));
+  if (options.solid && !options.has_fluid && options.shots.count > 1)
+    refuse(fmt::format("shots.count = {} in a solid-only case (a shot sequence of the "
+                       "partitioned solid)",
+                       options.shots.count));
   if (options.output.checkpoint.every > 0)
     refuse(fmt::format("output.checkpoint.every = {} s (checkpoints)",
                        options.output.checkpoint.every));

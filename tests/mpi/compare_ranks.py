@@ -5,6 +5,9 @@ compare_ranks.py equal BINARY CASE RANKS WORKDIR: `shockfrac run` on one process
 `mpirun -n RANKS`; the probes, the history and every snapshot's cell fields (the serial .vtr read
 by VTK's vtkXMLRectilinearGridReader, the ranks' .pvtr by vtkXMLPRectilinearGridReader) agree to
 1e-12 relative (the probes and history to their 10 printed digits).
+compare_ranks.py coupled BINARY CASE RANKS WORKDIR SETTING...: a coupled case (with the --set
+SETTINGs, solid.h among them) gives on RANKS ranks the first fracture of the serial run in
+WORKDIR/serial (per shot for a shot sequence); RANKS 0 makes that serial run.
 compare_ranks.py faults BINARY CASE WORKDIR: a run failing on one rank stops every rank with that
 rank's message (no hang); too many ranks and checkpoints are refused with messages; `check
 --ranks` prints the decomposition.
@@ -112,6 +115,73 @@ def equal(binary, case, ranks, work):
           f"{sp['time']['steps']} steps, largest relative difference {worst:.3g}){halo}")
 
 
+def coupled(binary, case, ranks, work, settings):
+    """A coupled case under mpirun -n RANKS against the serial run in WORK/serial (RANKS 0: make
+    that run): the same first fracture time (within one solid step), place (within one solid
+    element size, solid.h) and eroded count (within 1 %); the history's columns agree."""
+    sets = [a for s in settings for a in ("--set", s)]
+    serial = os.path.join(work, "serial")
+    if ranks == 0:
+        run([binary, "run", case, "--out", serial, "--overwrite", "--quiet"] + sets, timeout=900)
+        fs = json.load(open(os.path.join(serial, "summary.json")))["fracture"]
+        assert fs["occurred"] and fs["eroded"] > 0, "the serial run must erode for this test"
+        print(f"compare_ranks: serial run: first fracture {fs['first_time'] * 1e6:.4f} us, "
+              f"{fs['eroded']} eroded")
+        return
+    ss = json.load(open(os.path.join(serial, "summary.json")))
+    out = os.path.join(work, f"ranks{ranks}")
+    run(mpirun(ranks) + [binary, "run", case, "--out", out, "--overwrite", "--quiet"] + sets,
+        timeout=900)
+    sp = json.load(open(os.path.join(out, "summary.json")))
+    assert sp["status"] == "completed", sp.get("error")
+    if "shots" in ss:
+        pairs = list(zip(ss["shots"], sp["shots"]))
+        assert len(ss["shots"]) == len(sp["shots"]), (len(ss["shots"]), len(sp["shots"]))
+    else:
+        pairs = [(ss, sp)]
+    dt_solid = ss["time"]["dt_solid"]
+    size = settings_value(settings, "solid.h")
+    for k, (a, b) in enumerate(pairs):
+        fs, fp = a["fracture"], b["fracture"]
+        what = f"{ranks} ranks" + (f", shot {k + 1}" if len(pairs) > 1 else "")
+        assert fp["occurred"] == fs["occurred"], f"{what}: fracture {fp['occurred']}"
+        if not fs["occurred"]:
+            continue
+        dt = abs(fp["first_time"] - fs["first_time"])
+        assert dt <= dt_solid * (1 + 1e-9), f"{what}: first fracture at {fp['first_time']} s " \
+            f"against {fs['first_time']} s (one solid step: {dt_solid} s)"
+        dx = max(abs(p - q) for p, q in zip(fp["first_position"], fs["first_position"]))
+        assert dx <= size * (1 + 1e-9), f"{what}: first fracture at {fp['first_position']} " \
+            f"against {fs['first_position']} (one element: {size} m)"
+        eroded_s = a["eroded"] if "eroded" in a else fs["eroded"]
+        eroded_p = b["eroded"] if "eroded" in b else fp["eroded"]
+        assert abs(eroded_p - eroded_s) <= 0.01 * eroded_s, f"{what}: {eroded_p} eroded " \
+            f"against {eroded_s}"
+    hs, ha = read_csv(os.path.join(serial, "history.csv"))
+    hp, hb = read_csv(os.path.join(out, "history.csv"))
+    assert hs == hp and ha.shape == hb.shape, (hs, hp, ha.shape, hb.shape)
+    worst = max(np.nanmax(np.abs(hb[:, c] - ha[:, c])) / max(np.nanmax(np.abs(ha[:, c])), 1e-300)
+                for c in range(ha.shape[1]))
+    for key in ("cells", "active_cells"):
+        assert ss["fluid"][key] == sp["fluid"][key], (key, ss["fluid"][key], sp["fluid"][key])
+    exchange = ""
+    if ranks > 1:
+        share = sp["performance"]["share"]
+        assert sp["performance"]["ranks"] == ranks
+        exchange = f"; halo {share['halo']:.1%}, load exchange {share['load_exchange']:.1%} of " \
+            "the wall time"
+    fs, fp = ss["fracture"], sp["fracture"]
+    print(f"compare_ranks: {ranks} ranks: first fracture {fp['first_time'] * 1e6:.4f} us "
+          f"(serial {fs['first_time'] * 1e6:.4f}), eroded {fp['eroded']} ({fs['eroded']}), "
+          f"history within {worst:.3g} relative{exchange}")
+
+
+def settings_value(settings, key):
+    value = next(s.split("=", 1)[1] for s in settings if s.startswith(key + "="))
+    number, unit = value.split()
+    return float(number) * {"mm": 1e-3, "m": 1.0, "um": 1e-6}[unit]
+
+
 def faults(binary, case, work):
     out = os.path.join(work, "fails")
     p = run(mpirun(2) + [binary, "run", case, "--out", out, "--overwrite", "--quiet"],
@@ -127,9 +197,9 @@ def faults(binary, case, work):
     assert p.returncode != 0 and "output.checkpoint.every" in p.stderr, p.stderr
     coupled = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases",
                            "validation-coarse.yaml")
-    p = run(mpirun(2) + [binary, "run", coupled, "--out", out, "--overwrite", "--quiet"],
-            timeout=60, check=False)
-    assert p.returncode != 0 and "the solid is not yet distributed" in p.stderr, p.stderr
+    p = run(mpirun(2) + [binary, "run", coupled, "--out", out, "--overwrite", "--quiet",
+                         "--set", "output.checkpoint.every=1 us"], timeout=60, check=False)
+    assert p.returncode != 0 and "output.checkpoint.every" in p.stderr, p.stderr
     p = run([binary, "check", case, "--ranks", "3"])
     assert "decomposition: 3 ranks, fluid boxes 3 x 1 x 1" in p.stdout, p.stdout
     print("compare_ranks: faults stop every rank; refusals name the count, axis and option")
@@ -138,5 +208,7 @@ def faults(binary, case, work):
 if __name__ == "__main__":
     if sys.argv[1] == "equal":
         equal(sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5])
+    elif sys.argv[1] == "coupled":
+        coupled(sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5], sys.argv[6:])
     else:
         faults(sys.argv[2], sys.argv[3], sys.argv[4])
