@@ -82,6 +82,23 @@ if(SHOCKFRAC_MPI)
                            ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
     endforeach()
   endforeach()
+  # Checkpoints per rank (design.md 6): stopped and restarted equals the uninterrupted run.
+  set(SHOCKFRAC_MPI_SHORT_axi "1 us")
+  set(SHOCKFRAC_MPI_END_axi "2 us")
+  set(SHOCKFRAC_MPI_SHORT_3d "0.5 us")
+  set(SHOCKFRAC_MPI_END_3d "1 us")
+  foreach(geometry axi 3d)
+    foreach(ranks 2 3)
+      set(name mpi_restart_${geometry}_ranks_${ranks})
+      add_test(NAME ${name}
+               COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_ranks.py restart
+                       $<TARGET_FILE:shockfrac_cli> ${SHOCKFRAC_MPI_CASES}/pulse_${geometry}.yaml
+                       ${ranks} ${SHOCKFRAC_MPI_SHORT_${geometry}} ${SHOCKFRAC_MPI_END_${geometry}}
+                       ${CMAKE_CURRENT_BINARY_DIR}/${name})
+      set_tests_properties(${name} PROPERTIES LABELS regression TIMEOUT 180
+                           ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
+    endforeach()
+  endforeach()
   add_test(NAME mpi_faults
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_ranks.py faults
                    $<TARGET_FILE:shockfrac_cli> ${SHOCKFRAC_MPI_CASES}/fails_on_one_rank.yaml

@@ -79,6 +79,9 @@ public:
   /// Rank 0 receives every rank's values, concatenated in rank order (others get an empty
   /// vector); sizes may differ between ranks.
   std::vector<double> gather(std::span<const double> values) const;
+  /// Every rank receives every rank's values, concatenated in rank order (one collective);
+  /// every rank must give the same count.
+  std::vector<double> all_gather(std::span<const double> values) const;
   void barrier() const;
   /// Stops every rank of the run with exit `code`, after printing `message` on stderr.
   [[noreturn]] void abort(int code, std::string_view message) const;

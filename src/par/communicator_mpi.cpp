@@ -153,6 +153,15 @@ std::vector<double> Communicator::gather(std::span<const double> values) const {
   return all;
 }
 
+std::vector<double> Communicator::all_gather(std::span<const double> values) const {
+  if (!handle_) return {values.begin(), values.end()};
+  std::vector<double> all(values.size() * std::size_t(size_));
+  check(MPI_Allgather(values.data(), int(values.size()), MPI_DOUBLE, all.data(), int(values.size()),
+                      MPI_DOUBLE, handle_->comm),
+        "MPI_Allgather");
+  return all;
+}
+
 void Communicator::barrier() const {
   if (handle_) MPI_Barrier(handle_->comm);
 }

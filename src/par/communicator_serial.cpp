@@ -48,6 +48,9 @@ void Communicator::sum(std::span<std::int64_t>) const {}
 std::vector<double> Communicator::gather(std::span<const double> values) const {
   return {values.begin(), values.end()};
 }
+std::vector<double> Communicator::all_gather(std::span<const double> values) const {
+  return {values.begin(), values.end()};
+}
 void Communicator::barrier() const {}
 
 void Communicator::abort(int code, std::string_view message) const {

@@ -6,9 +6,11 @@
 #include "io/case.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/run_inputs.hpp"
+#include "par/communicator.hpp"
 #include "run/provenance.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
@@ -29,9 +31,17 @@ fs::path manifest_path(const fs::path& dir, int index) {
   return dir / fmt::format("checkpoint_{:04d}.json", index);
 }
 
-/// The per-process file of checkpoint `index` (rank 0 until the code runs on several ranks).
+/// The file of checkpoint `index` that rank `rank` writes.
 std::string state_file_name(int index, int rank) {
   return fmt::format("checkpoint_{:04d}.rank{:04d}.h5", index, rank);
+}
+
+/// A 64-bit digest as two doubles that hold its halves exactly (par gathers doubles), and back.
+std::array<double, 2> halves(std::uint64_t h) {
+  return {double(h >> 32), double(h & 0xffffffffu)};
+}
+std::uint64_t joined(double high, double low) {
+  return (std::uint64_t(high) << 32) | std::uint64_t(low);
 }
 
 /// FNV-1a of a whole file, with its size; IOError naming it when it cannot be read.
@@ -50,12 +60,12 @@ std::pair<std::uint64_t, std::uintmax_t> file_digest(const fs::path& path) {
   return {h, size};
 }
 
-/// Checkpoint numbers that have a manifest in `dir`, ascending.
-std::vector<int> manifests(const fs::path& dir) {
+/// Checkpoint numbers of the files in `dir` named like `name` (the number its first group),
+/// ascending.
+std::vector<int> numbered_files(const fs::path& dir, const std::regex& name) {
   std::vector<int> found;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return found;
-  static const std::regex name(R"(checkpoint_(\d{4,})\.json)");
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     std::smatch m;
     const std::string file = e.path().filename().string();
@@ -63,6 +73,23 @@ std::vector<int> manifests(const fs::path& dir) {
   }
   std::sort(found.begin(), found.end());
   return found;
+}
+
+/// Checkpoint numbers that have a manifest in `dir`, ascending.
+std::vector<int> manifests(const fs::path& dir) {
+  static const std::regex name(R"(checkpoint_(\d{4,})\.json)");
+  return numbered_files(dir, name);
+}
+
+/// Checkpoint numbers that have a state file of `rank` in `dir`, ascending.
+std::vector<int> state_files(const fs::path& dir, int rank) {
+  return numbered_files(dir,
+                        std::regex(fmt::format(R"(checkpoint_(\d{{4,}})\.rank{:04d}\.h5)", rank)));
+}
+
+/// "1 rank" or "N ranks".
+std::string rank_count(int n) {
+  return fmt::format("{} rank{}", n, n == 1 ? "" : "s");
 }
 
 } // namespace
@@ -77,9 +104,9 @@ std::string checkpoint_case_hash(const io::CaseOptions& options) {
 }
 
 Checkpoints::Checkpoints(const io::CheckpointOptions& options, fs::path run_dir,
-                         std::string case_hash, int next_index)
+                         std::string case_hash, int next_index, nlohmann::json decomposition)
     : options_(options), dir_(std::move(run_dir) / "checkpoint"), case_hash_(std::move(case_hash)),
-      next_index_(next_index), next_time_(options.every),
+      decomposition_(std::move(decomposition)), next_index_(next_index), next_time_(options.every),
       last_write_(std::chrono::steady_clock::now()) {}
 
 bool Checkpoints::due(double t) const {
@@ -93,40 +120,65 @@ void Checkpoints::resume_after(double t) {
   if (options_.every > 0) next_time_ = options_.every * (std::floor(t / options_.every + 1e-9) + 1);
 }
 
-fs::path Checkpoints::write(const core::StateArchive& archive, double t, long step, int shot) {
+Checkpoints::Written Checkpoints::write(const core::StateArchive& archive, double t, long step,
+                                        int shot) {
+  const par::Communicator& world = par::Communicator::world();
+  const int rank = world.rank(), ranks = world.size();
   io::create_folder(dir_);
   const int index = next_index_++;
-  const fs::path file = dir_ / state_file_name(index, 0);
+  const fs::path file = dir_ / state_file_name(index, rank);
   io::write_state_file(file, archive);
   const auto [file_hash, bytes] = file_digest(file);
-  const nlohmann::json manifest = {{"format", "shockfrac checkpoint"},
-                                   {"format_version", checkpoint_format_version},
-                                   {"shockfrac_version", SHOCKFRAC_VERSION},
-                                   {"build", build_provenance()},
-                                   {"case_hash", case_hash_},
-                                   {"index", index},
-                                   {"time", t},
-                                   {"step", step},
-                                   {"shot", shot},
-                                   {"threads", omp_get_max_threads()},
-                                   {"ranks", 1},
-                                   {"files",
-                                    {{{"rank", 0},
-                                      {"file", file.filename().string()},
-                                      {"bytes", bytes},
-                                      {"file_checksum", hex(file_hash)},
-                                      {"data_checksum", hex(archive.digest())}}}}};
+  double archive_bytes = 0;
+  for (const auto& [name, entry] : archive.entries()) archive_bytes += double(entry.bytes.size());
+  // design.md 6: rank 0 receives every rank's digests once that rank's file is complete, then
+  // writes the manifest (last: the checkpoint is complete).
+  const auto [file_hi, file_lo] = halves(file_hash);
+  const auto [data_hi, data_lo] = halves(archive.digest());
+  const std::array<double, 6> mine{double(bytes), file_hi, file_lo,
+                                   data_hi,       data_lo, archive_bytes};
+  const std::vector<double> all = world.gather(mine);
   const fs::path path = manifest_path(dir_, index);
-  io::write_text_atomically(path, manifest.dump(2) + "\n"); // last: the checkpoint is complete
-  for (const int old : manifests(dir_))
+  Written written{path, 0};
+  if (world.root()) {
+    nlohmann::json files = nlohmann::json::array();
+    for (int r = 0; r < ranks; ++r) {
+      const double* d = all.data() + 6 * std::size_t(r);
+      files.push_back({{"rank", r},
+                       {"file", state_file_name(index, r)},
+                       {"bytes", std::uintmax_t(d[0])},
+                       {"file_checksum", hex(joined(d[1], d[2]))},
+                       {"data_checksum", hex(joined(d[3], d[4]))}});
+      written.bytes += d[5];
+    }
+    nlohmann::json manifest = {{"format", "shockfrac checkpoint"},
+                               {"format_version", checkpoint_format_version},
+                               {"shockfrac_version", SHOCKFRAC_VERSION},
+                               {"build", build_provenance()},
+                               {"case_hash", case_hash_},
+                               {"index", index},
+                               {"time", t},
+                               {"step", step},
+                               {"shot", shot},
+                               {"threads", omp_get_max_threads()},
+                               {"ranks", ranks},
+                               {"files", files}};
+    if (!decomposition_.is_null()) manifest["decomposition"] = decomposition_;
+    io::write_text_atomically(path, manifest.dump(2) + "\n");
+    for (const int old : manifests(dir_))
+      if (old < index - 1) {
+        std::error_code ec;
+        fs::remove(manifest_path(dir_, old), ec);
+      }
+  }
+  for (const int old : state_files(dir_, rank)) // each rank its own files
     if (old < index - 1) {
       std::error_code ec;
-      fs::remove(manifest_path(dir_, old), ec);
-      fs::remove(dir_ / state_file_name(old, 0), ec);
+      fs::remove(dir_ / state_file_name(old, rank), ec);
     }
   last_write_ = std::chrono::steady_clock::now();
   resume_after(t);
-  return path;
+  return written;
 }
 
 std::string build_difference(const nlohmann::json& manifest) {
@@ -143,7 +195,8 @@ std::string build_difference(const nlohmann::json& manifest) {
 }
 
 LoadedCheckpoint load_latest_checkpoint(const fs::path& run_dir, const std::string& case_hash,
-                                        int threads) {
+                                        int threads, int ranks, int rank,
+                                        const nlohmann::json& decomposition) {
   const fs::path dir = run_dir / "checkpoint";
   const std::vector<int> found = manifests(dir);
   if (found.empty())
@@ -175,7 +228,27 @@ LoadedCheckpoint load_latest_checkpoint(const fs::path& run_dir, const std::stri
                                  "set OMP_NUM_THREADS={} (a bit-for-bit restart needs the same "
                                  "thread count)",
                                  where, m.value("threads", -1), threads, m.value("threads", -1)));
-  const auto& entry = m["files"].at(0);
+  const int written_ranks = m.value("ranks", 1);
+  if (written_ranks != ranks)
+    throw InputError(fmt::format("checkpoint '{}' was written on {}, this run has {}: restart it "
+                                 "on {} ({}); a checkpoint is not reassembled over another rank "
+                                 "count",
+                                 where, rank_count(written_ranks), rank_count(ranks),
+                                 rank_count(written_ranks),
+                                 written_ranks == 1 ? "without mpirun, or mpirun -n 1"
+                                                    : fmt::format("mpirun -n {}", written_ranks)));
+  const nlohmann::json written_split = m.value("decomposition", nlohmann::json());
+  if (written_split != decomposition)
+    throw InputError(fmt::format("checkpoint '{}' splits the run as {}, this run splits it as {}: "
+                                 "a restart needs the same decomposition",
+                                 where, written_split.dump(), decomposition.dump()));
+  const nlohmann::json* mine = nullptr;
+  for (const auto& e : m["files"])
+    if (e.value("rank", -1) == rank) mine = &e;
+  if (!mine)
+    throw IOError(fmt::format("checkpoint manifest '{}' is damaged: it lists no file of rank {}",
+                              where, rank));
+  const auto& entry = *mine;
   c.file = dir / entry.value("file", "");
   const auto [file_hash, bytes] = file_digest(c.file);
   if (bytes != entry.value("bytes", std::uintmax_t(0)))

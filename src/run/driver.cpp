@@ -49,6 +49,13 @@ int ranks() {
   return par::Communicator::world().size();
 }
 
+/// How a run on several ranks is split (a checkpoint's manifest records it); null on one rank.
+nlohmann::json run_decomposition(const io::CaseOptions& options) {
+  if (ranks() == 1 || !options.has_fluid) return nullptr;
+  const FluidPartition p = partition_fluid(options, ranks());
+  return {{"fluid_cells", p.cells}, {"fluid_boxes", p.dims}};
+}
+
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -209,7 +216,9 @@ ShotOutcome run_shot(const io::CaseOptions& options, PhysicsModel& model, const 
   };
   auto do_outputs = [&] {
     const auto start = Clock::now();
-    for (auto& p : probes) p.record_if_due(model);
+    std::vector<ProbeRecorder*> recorders;
+    for (auto& p : probes) recorders.push_back(&p);
+    ProbeRecorder::record_due(recorders, model); // one collective for every probe due now
     if (options.output.history_every <= 0 || history_schedule.due(model.time()))
       history.add(model.time(), last_dt, model.history_values());
     if (snapshots.due(model.time())) {
@@ -239,12 +248,10 @@ ShotOutcome run_shot(const io::CaseOptions& options, PhysicsModel& model, const 
     model.save_state(a);
     save_loop(a);
     if (save_outer) save_outer(a);
-    const fs::path manifest = out.checkpoints->write(a, model.time(), shot.steps, shot_number);
-    double bytes = 0;
-    for (const auto& [name, entry] : a.entries()) bytes += double(entry.bytes.size());
+    const auto written = out.checkpoints->write(a, model.time(), shot.steps, shot_number);
     out.log->info("checkpoint {} at t = {} s, step {} ({}): {:.1f} MB in {:.3f} s",
-                  manifest.filename().string(), model.time(), shot.steps, why, bytes / 1048576.0,
-                  seconds_since(start));
+                  written.manifest.filename().string(), model.time(), shot.steps, why,
+                  written.bytes / 1048576.0, seconds_since(start));
   };
   if (resume) {
     const auto loop = nlohmann::json::parse(resume->text("run.shot_loop"));
@@ -299,11 +306,15 @@ ShotOutcome run_shot(const io::CaseOptions& options, PhysicsModel& model, const 
       do_outputs();
       progress.update(model.time(), shot.steps);
       int signal = core::pending_interrupt();
-      if (ranks() > 1) // every rank stops at the same step (no checkpoints yet on several ranks)
-        signal = int(par::Communicator::world().max(signal));
-      else if (signal)
+      bool due = out.checkpoints->due(model.time());
+      if (ranks() > 1) { // every rank stops and checkpoints at the same step: one reduction
+        const int agreed = int(par::Communicator::world().max(2.0 * signal + due));
+        signal = agreed / 2;
+        due = agreed % 2 != 0;
+      }
+      if (signal)
         checkpoint(core::signal_name(signal));
-      else if (out.checkpoints->due(model.time()))
+      else if (due)
         checkpoint("output.checkpoint");
       if (signal) throw Interrupted(fmt::format("{} received", core::signal_name(signal)), signal);
     }
@@ -336,10 +347,14 @@ RunOutputs open_outputs(const io::CaseOptions& options, const RunControl& contro
   RunOutputs out;
   out.start = run_start();
   out.dir = control.out_dir.empty() ? fs::path(options.output.dir) : control.out_dir;
-  if (!writes_tables()) { // rank 0 prepares the folder; the others write their field pieces
+  // Every rank writes its checkpoint file; rank 0 the manifest (design.md 6).
+  auto checkpoints = std::make_unique<Checkpoints>(
+      options.output.checkpoint, out.dir, checkpoint_case_hash(options),
+      restart ? restart->index + 1 : 0, run_decomposition(options));
+  if (!writes_tables()) { // rank 0 prepares the folder; the others write their pieces
     par::Communicator::world().barrier();
     out.log = make_logger(out.dir, false, false);
-    out.checkpoints = std::make_unique<Checkpoints>(io::CheckpointOptions{0, 0}, out.dir, "", 0);
+    out.checkpoints = std::move(checkpoints);
     return out;
   }
   if (restart) {
@@ -357,9 +372,7 @@ RunOutputs open_outputs(const io::CaseOptions& options, const RunControl& contro
   if (restart && !restart->build_difference.empty())
     out.log->warn("warning: {}; the restart continues, but need not be bit for bit",
                   restart->build_difference);
-  out.checkpoints = std::make_unique<Checkpoints>(options.output.checkpoint, out.dir,
-                                                  checkpoint_case_hash(options),
-                                                  restart ? restart->index + 1 : 0);
+  out.checkpoints = std::move(checkpoints);
   io::copy_run_inputs(options, out.dir); // traces and meshes, so the resolved case runs again
   io::write_text_atomically(out.dir / "case.resolved.yaml",
                             io::resolved_case_yaml(io::with_run_inputs(options)));
@@ -418,7 +431,10 @@ void finish_summary(const io::CaseOptions& options, const RunControl& control,
                    {"intersector", shares.intersector / total},
                    {"load_transfer", shares.load_transfer / total},
                    {"output", out.output_seconds / total}};
-  if (perf.contains("halo_s")) perf["share"]["halo"] = perf["halo_s"].get<double>() / total;
+  if (perf.contains("halo_s")) {
+    perf["share"]["halo"] = perf["halo_s"].get<double>() / total;
+    perf["share"]["halo_wait"] = perf["halo_wait_s"].get<double>() / total;
+  }
   s["performance"] = perf;
   s["provenance"] = provenance(out.start, io::resolved_case_yaml(options));
   if (writes_tables()) io::write_text_atomically(result.dir / "summary.json", s.dump(2) + "\n");
@@ -604,7 +620,8 @@ RunResult run_case(const io::CaseOptions& options, const RunControl& control) {
   std::optional<LoadedCheckpoint> restart;
   if (control.restart)
     restart = load_latest_checkpoint(control.out_dir, checkpoint_case_hash(options),
-                                     omp_get_max_threads());
+                                     omp_get_max_threads(), ranks(),
+                                     par::Communicator::world().rank(), run_decomposition(options));
   const LoadedCheckpoint* from = restart ? &*restart : nullptr;
   if (options.shots.count > 1) return run_shots(options, with_estimate, from);
   std::unique_ptr<PhysicsModel> model;

@@ -8,6 +8,7 @@
 #include "run/fluid_partition.hpp"
 #include "run/incident_waveform.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
@@ -27,22 +28,62 @@ FluidRanks distribute_fluid(const io::CaseOptions& options) {
   return ranks;
 }
 
-double fluid_probe(const fluid::FluidSolver& solver, std::string_view field,
-                   const std::array<double, 3>& x, const FluidHalo* ranks) {
-  fluid::SampleSum share = solver.sample_sum(x);
-  if (ranks) { // the shares of the boxes holding the corners, summed
-    auto& q = share.weighted;
-    std::array<double, 6> v{q.rho, q.u, q.v, q.w, q.p, share.weight};
-    ranks->comm().sum(std::span<double>(v));
-    share = {{v[0], v[1], v[2], v[3], v[4]}, v[5]};
-  }
-  const fluid::Primitive q = fluid::sample_value(share);
+namespace {
+
+// A probe field of a sampled state; NaN for a field the fluid does not have.
+double probe_field(const fluid::Primitive& q, std::string_view field) {
   if (field == "rho") return q.rho;
   if (field == "u") return q.u;
   if (field == "v") return q.v;
   if (field == "w") return q.w;
   if (field == "p") return q.p;
   return std::numeric_limits<double>::quiet_NaN();
+}
+
+constexpr std::size_t share_size = 6; // rho, u, v, w, p weighted, and the weight
+
+std::array<double, share_size> share_values(const fluid::SampleSum& s) {
+  const auto& q = s.weighted;
+  return {q.rho, q.u, q.v, q.w, q.p, s.weight};
+}
+
+fluid::SampleSum share_of(const double* v) {
+  return {{v[0], v[1], v[2], v[3], v[4]}, v[5]};
+}
+
+} // namespace
+
+double fluid_probe(const fluid::FluidSolver& solver, std::string_view field,
+                   const std::array<double, 3>& x, const FluidHalo* ranks) {
+  fluid::SampleSum share = solver.sample_sum(x);
+  if (ranks) { // the shares of the boxes holding the corners, summed
+    auto v = share_values(share);
+    ranks->comm().sum(std::span<double>(v));
+    share = share_of(v.data());
+  }
+  return probe_field(fluid::sample_value(share), field);
+}
+
+std::vector<double> fluid_probes(const fluid::FluidSolver& solver,
+                                 std::span<const ProbeSample> samples, const FluidHalo* ranks) {
+  const std::size_t n = samples.size();
+  std::vector<double> shares(share_size * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto v = share_values(solver.sample_sum(samples[i].x));
+    std::copy(v.begin(), v.end(), shares.begin() + std::ptrdiff_t(share_size * i));
+  }
+  if (ranks) { // every box's shares, summed in rank order (the same on every rank)
+    const std::vector<double> all = ranks->comm().all_gather(shares);
+    const std::size_t per_rank = shares.size();
+    std::copy(all.begin(), all.begin() + std::ptrdiff_t(per_rank), shares.begin());
+    for (std::size_t r = 1; r * per_rank < all.size(); ++r)
+      for (std::size_t k = 0; k < per_rank; ++k) shares[k] += all[r * per_rank + k];
+  }
+  std::vector<double> values(n);
+  for (std::size_t i = 0; i < n; ++i)
+    values[i] =
+        probe_field(fluid::sample_value(share_of(&shares[share_size * i])), samples[i].field);
+  return values;
 }
 
 WrittenField write_fluid_fields(const fluid::FluidSolver& solver, const std::filesystem::path& dir,

@@ -19,6 +19,12 @@ namespace shockfrac::run {
 double fluid_probe(const fluid::FluidSolver& solver, std::string_view field,
                    const std::array<double, 3>& x, const FluidHalo* ranks = nullptr);
 
+/// Many fluid probe values (as fluid_probe, in order); on several ranks the boxes' shares of
+/// every sample are gathered in one collective and summed in rank order.
+std::vector<double> fluid_probes(const fluid::FluidSolver& solver,
+                                 std::span<const ProbeSample> samples,
+                                 const FluidHalo* ranks = nullptr);
+
 /// Writes fields/fluid_NNNN.vtr (rho, p, velocity, active; only those in `only` unless it is
 /// empty: output.fields) for snapshot `index`; on several ranks each writes its piece
 /// fluid_NNNN_rR.vtr and rank 0 the fluid_NNNN.pvtr that joins them.
@@ -60,6 +66,9 @@ public:
   }
   double probe(std::string_view field, const std::array<double, 3>& x) const override {
     return fluid_probe(solver_, field, x, ranks_.halo.get());
+  }
+  std::vector<double> probes(std::span<const ProbeSample> samples) const override {
+    return fluid_probes(solver_, samples, ranks_.halo.get());
   }
   std::vector<WrittenField> write_fields(const std::filesystem::path& dir,
                                          int index) const override {

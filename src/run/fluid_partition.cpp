@@ -32,7 +32,8 @@ fluid::GridBox box_of(const FluidPartition& p, const std::array<int, 3>& coords)
   return box;
 }
 
-void refuse_on_several_ranks(const io::CaseOptions& options, bool restart, int ranks) {
+void refuse_on_several_ranks(const io::CaseOptions& options, [[maybe_unused]] bool restart,
+                             int ranks) {
   const auto refuse = [&](const std::string& what) {
     throw InputError(fmt::format("{} ranks: {} is not yet supported on more than one rank (run it "
                                  "on one rank: without mpirun, or mpirun -n 1)",
@@ -43,10 +44,6 @@ void refuse_on_several_ranks(const io::CaseOptions& options, bool restart, int r
   if (!options.has_fluid) refuse("a case without a fluid");
   if (options.shots.count > 1)
     refuse(fmt::format("shots.count = {} (a shot sequence)", options.shots.count));
-  if (options.output.checkpoint.every > 0)
-    refuse(fmt::format("output.checkpoint.every = {} s (checkpoints)",
-                       options.output.checkpoint.every));
-  if (restart) refuse("--restart (checkpoints)");
 }
 
 std::string partition_report(const io::CaseOptions& options, int ranks) {

@@ -24,7 +24,7 @@ fluid::GridBox box_of(const FluidPartition& partition, const std::array<int, 3>&
 std::array<int, 3> coords_of(const FluidPartition& partition, int rank);
 
 /// What several ranks cannot run yet (InputError naming the option and the rank count): a case
-/// with a solid, a shot sequence, checkpoints (output.checkpoint.every) and restarts.
+/// with a solid, a shot sequence. Checkpoints and restarts run (one file per rank).
 void refuse_on_several_ranks(const io::CaseOptions& options, bool restart, int ranks);
 
 /// `shockfrac check`'s lines: the boxes per axis, cells per rank (least, most) and the halo

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,6 +39,12 @@ struct TimeShares {
   }
 };
 
+/// One value a probe asks for: a field at a point (m).
+struct ProbeSample {
+  std::string_view field;
+  std::array<double, 3> x{};
+};
+
 class PhysicsModel {
 public:
   virtual ~PhysicsModel() = default;
@@ -54,6 +61,14 @@ public:
 
   /// A probe field at a point (m); NaN where the field does not exist (outside the body, ...).
   virtual double probe(std::string_view field, const std::array<double, 3>& x) const = 0;
+  /// Many probe values at once, in order (the driver asks once per output time; a distributed
+  /// model answers them with one collective). The default asks probe() for each.
+  virtual std::vector<double> probes(std::span<const ProbeSample> samples) const {
+    std::vector<double> values;
+    values.reserve(samples.size());
+    for (const ProbeSample& s : samples) values.push_back(probe(s.field, s.x));
+    return values;
+  }
 
   /// Writes the field files of snapshot `index` into `dir`.
   virtual std::vector<WrittenField> write_fields(const std::filesystem::path& dir,

@@ -19,13 +19,26 @@ ProbeRecorder::ProbeRecorder(const io::ProbeOptions& options, double end)
   }
 }
 
-void ProbeRecorder::record_if_due(const PhysicsModel& model) {
+void ProbeRecorder::record_due(std::span<ProbeRecorder* const> recorders,
+                               const PhysicsModel& model) {
   const double t = model.time();
-  if (!schedule_.due(t)) return;
-  for (const auto& x : points_) {
-    rows_.insert(rows_.end(), {t, x[0], x[1], x[2]});
-    for (const auto& field : options_.fields) rows_.push_back(model.probe(field, x));
+  std::vector<ProbeRecorder*> due;
+  std::vector<ProbeSample> samples;
+  for (ProbeRecorder* r : recorders) {
+    if (!r->schedule_.due(t)) continue;
+    due.push_back(r);
+    for (const auto& x : r->points_)
+      for (const auto& field : r->options_.fields) samples.push_back({field, x});
   }
+  if (due.empty()) return;
+  const std::vector<double> values = model.probes(samples);
+  std::size_t next = 0;
+  for (ProbeRecorder* r : due)
+    for (const auto& x : r->points_) {
+      r->rows_.insert(r->rows_.end(), {t, x[0], x[1], x[2]});
+      for (std::size_t f = 0; f < r->options_.fields.size(); ++f)
+        r->rows_.push_back(values[next++]);
+    }
 }
 
 void ProbeRecorder::write(const std::filesystem::path& probes_dir) const {

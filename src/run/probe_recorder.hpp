@@ -9,6 +9,7 @@
 
 #include <array>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,13 @@ public:
   /// Next time this probe wants a sample after t.
   double next_after(double t) const { return schedule_.next_after(t); }
   /// Samples `model` if a sample is due at its current time.
-  void record_if_due(const PhysicsModel& model);
+  void record_if_due(const PhysicsModel& model) {
+    std::vector<ProbeRecorder*> one{this};
+    record_due(one, model);
+  }
+  /// The recorders with a sample due at the model's time sample it together: one call of
+  /// PhysicsModel::probes (one collective on several ranks) for all of them.
+  static void record_due(std::span<ProbeRecorder* const> recorders, const PhysicsModel& model);
   /// Rewrites probes/NAME.csv (atomically) with everything recorded so far.
   void write(const std::filesystem::path& probes_dir) const;
   const std::vector<std::array<double, 3>>& points() const { return points_; }

@@ -5,9 +5,13 @@ compare_ranks.py equal BINARY CASE RANKS WORKDIR: `shockfrac run` on one process
 `mpirun -n RANKS`; the probes, the history and every snapshot's cell fields (the serial .vtr read
 by VTK's vtkXMLRectilinearGridReader, the ranks' .pvtr by vtkXMLPRectilinearGridReader) agree to
 1e-12 relative (the probes and history to their 10 printed digits).
+compare_ranks.py restart BINARY CASE RANKS SHORT END WORKDIR: a run on RANKS ranks checkpointed at
+SHORT and restarted to END writes the same files, byte for byte, as the uninterrupted run (one
+checkpoint file per rank, the manifest naming the ranks and the decomposition); a restart on
+another rank count, and (on 2 ranks) of a one-process checkpoint, is refused naming both counts.
 compare_ranks.py faults BINARY CASE WORKDIR: a run failing on one rank stops every rank with that
-rank's message (no hang); too many ranks and checkpoints are refused with messages; `check
---ranks` prints the decomposition.
+rank's message (no hang); too many ranks are refused with a message; `check --ranks` prints the
+decomposition.
 """
 import csv
 import json
@@ -112,6 +116,66 @@ def equal(binary, case, ranks, work):
           f"{sp['time']['steps']} steps, largest relative difference {worst:.3g}){halo}")
 
 
+def result_files(run_dir):
+    """What a run writes as results (not its log, checkpoints or summary), relative paths."""
+    found = []
+    for root, _, files in os.walk(run_dir):
+        for f in files:
+            rel = os.path.relpath(os.path.join(root, f), run_dir)
+            if rel.split(os.sep)[0] not in ("log.txt", "checkpoint", "summary.json"):
+                found.append(rel)
+    return sorted(found)
+
+
+def comparable_summary(run_dir):
+    s = json.load(open(os.path.join(run_dir, "summary.json")))
+    s.pop("performance", None)
+    s.pop("provenance", None)
+    return s
+
+
+def refused(args, *needles):
+    p = run(args, timeout=60, check=False)
+    assert p.returncode != 0, f"{' '.join(args)} ran"
+    for n in needles:
+        assert n in p.stderr, f"'{n}' not in: {p.stderr}"
+    return next(line for line in p.stderr.splitlines() if needles[0] in line)
+
+
+def restart(binary, case, ranks, short, end, work):
+    sets = ["--set", f"output.checkpoint.every={short}"]
+    ref, cut = os.path.join(work, "uninterrupted"), os.path.join(work, "restarted")
+    run(mpirun(ranks) + [binary, "run", case, "--out", ref, "--overwrite", "--quiet"] + sets +
+        ["--set", f"time.end={end}"])
+    run(mpirun(ranks) + [binary, "run", case, "--out", cut, "--overwrite", "--quiet"] + sets +
+        ["--set", f"time.end={short}"])
+    manifest = json.load(open(os.path.join(cut, "checkpoint", "checkpoint_0000.json")))
+    assert manifest["ranks"] == ranks and len(manifest["files"]) == ranks, manifest
+    assert len(manifest["decomposition"]["fluid_boxes"]) == 3, manifest
+    for r, entry in enumerate(manifest["files"]):
+        assert entry["rank"] == r and os.path.exists(os.path.join(cut, "checkpoint",
+                                                                  entry["file"])), entry
+    other = ranks + 1
+    message = refused(mpirun(other) + [binary, "run", "--restart", cut, "--quiet"],
+                      f"written on {ranks} ranks, this run has {other} ranks")
+    run(mpirun(ranks) + [binary, "run", "--restart", cut, "--quiet", "--set", f"time.end={end}"])
+    a, b = result_files(ref), result_files(cut)
+    assert a == b, (a, b)
+    for f in a:
+        with open(os.path.join(ref, f), "rb") as x, open(os.path.join(cut, f), "rb") as y:
+            assert x.read() == y.read(), f"{f} differs after the restart"
+    assert comparable_summary(ref) == comparable_summary(cut), "summary.json differs"
+    serial = ""
+    if ranks == 2:  # a one-process checkpoint on two ranks
+        one = os.path.join(work, "one_process")
+        run([binary, "run", case, "--out", one, "--overwrite", "--quiet"] + sets +
+            ["--set", f"time.end={short}"])
+        serial = "; " + refused(mpirun(2) + [binary, "run", "--restart", one, "--quiet"],
+                                "written on 1 rank, this run has 2 ranks", "mpirun -n 1")
+    print(f"compare_ranks: {ranks} ranks restarted at {short} equal the uninterrupted run "
+          f"({len(a)} files); {message}{serial}")
+
+
 def faults(binary, case, work):
     out = os.path.join(work, "fails")
     p = run(mpirun(2) + [binary, "run", case, "--out", out, "--overwrite", "--quiet"],
@@ -122,9 +186,6 @@ def faults(binary, case, work):
     p = run(mpirun(4) + [binary, "run", case, "--out", out, "--overwrite", "--quiet",
                          "--set", "fluid.grid.h=1 mm"], timeout=60, check=False)
     assert p.returncode != 0 and "4 ranks" in p.stderr and "along x" in p.stderr, p.stderr
-    p = run(mpirun(2) + [binary, "run", case, "--out", out, "--overwrite", "--quiet",
-                         "--set", "output.checkpoint.every=1 us"], timeout=60, check=False)
-    assert p.returncode != 0 and "output.checkpoint.every" in p.stderr, p.stderr
     coupled = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases",
                            "validation-coarse.yaml")
     p = run(mpirun(2) + [binary, "run", coupled, "--out", out, "--overwrite", "--quiet"],
@@ -138,5 +199,7 @@ def faults(binary, case, work):
 if __name__ == "__main__":
     if sys.argv[1] == "equal":
         equal(sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5])
+    elif sys.argv[1] == "restart":
+        restart(sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5], sys.argv[6], sys.argv[7])
     else:
         faults(sys.argv[2], sys.argv[3], sys.argv[4])
