@@ -1,5 +1,6 @@
 // shockfrac command line: parses arguments and dispatches to the subcommands (apps/command_*.cpp).
 #include "commands.hpp"
+#include "core/error.hpp"
 #include "core/error_exit.hpp"
 #include "core/exit_codes.hpp"
 #include "par/communicator.hpp"
@@ -29,6 +30,12 @@ int main(int argc, char** argv) {
     if (e.get_exit_code() == 0) return app.exit(e);
     std::fprintf(stderr, "shockfrac: error: %s (see shockfrac --help)\n", e.what());
     return shockfrac::exit_code::input_error;
+  } catch (const shockfrac::Interrupted&) {
+    // design.md 6: a signal stops every rank at the same step (after its checkpoint), so every
+    // rank returns 128 + signal and MPI ends as usual; rank 0 reports it.
+    const auto& world = shockfrac::par::Communicator::world();
+    if (world.root()) return shockfrac::core::report_error(std::current_exception());
+    return shockfrac::core::describe_error(std::current_exception()).code;
   } catch (...) {
     const auto& world = shockfrac::par::Communicator::world();
     if (world.size() == 1) return shockfrac::core::report_error(std::current_exception());

@@ -16,17 +16,23 @@ decomposition.
 import csv
 import json
 import os
+import shutil
+import signal
 import subprocess
 import sys
+import time
 import xml.etree.ElementTree as ET
 
 import numpy as np
 
 
+def environment():
+    return dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1",
+                OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
+
+
 def run(args, timeout=120, check=True):
-    env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1",
-               OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
-    p = subprocess.run(args, capture_output=True, text=True, timeout=timeout, env=env)
+    p = subprocess.run(args, capture_output=True, text=True, timeout=timeout, env=environment())
     if check and p.returncode != 0:
         sys.exit(f"FAILED ({p.returncode}): {' '.join(args)}\n{p.stdout}\n{p.stderr}")
     return p
@@ -166,11 +172,33 @@ def restart(binary, case, ranks, short, end, work):
             assert x.read() == y.read(), f"{f} differs after the restart"
     assert comparable_summary(ref) == comparable_summary(cut), "summary.json differs"
     serial = ""
-    if ranks == 2:  # a one-process checkpoint on two ranks
+    if ranks == 2:  # SIGTERM to mpirun: every rank checkpoints at the same step and stops
+        signalled = os.path.join(work, "sigterm")
+        shutil.rmtree(signalled, ignore_errors=True)
+        args = mpirun(ranks) + [binary, "run", case, "--out", signalled, "--quiet"] + sets + \
+            ["--set", f"time.end={end}"]
+        p = subprocess.Popen(args, env=environment(), stdout=subprocess.DEVNULL,
+                             stderr=subprocess.PIPE, text=True)
+        ready = os.path.join(signalled, "fields", "fluid_0001.pvtr")
+        for _ in range(1200):
+            if os.path.exists(ready) or p.poll() is not None:
+                break
+            time.sleep(0.05)
+        p.send_signal(signal.SIGTERM)
+        err = p.communicate(timeout=120)[1]
+        status = json.load(open(os.path.join(signalled, "summary.json")))["status"]
+        assert status == "interrupted", f"the run ended before the signal ({status}): {err}"
+        assert "MPI_ABORT" not in err, err
+        run(mpirun(ranks) + [binary, "run", "--restart", signalled, "--quiet"])
+        for f in a:
+            with open(os.path.join(ref, f), "rb") as x, \
+                    open(os.path.join(signalled, f), "rb") as y:
+                assert x.read() == y.read(), f"{f} differs after SIGTERM and the restart"
+        serial = "; stopped by SIGTERM and restarted: the same files"
         one = os.path.join(work, "one_process")
         run([binary, "run", case, "--out", one, "--overwrite", "--quiet"] + sets +
             ["--set", f"time.end={short}"])
-        serial = "; " + refused(mpirun(2) + [binary, "run", "--restart", one, "--quiet"],
+        serial += "; " + refused(mpirun(2) + [binary, "run", "--restart", one, "--quiet"],
                                 "written on 1 rank, this run has 2 ranks", "mpirun -n 1")
     print(f"compare_ranks: {ranks} ranks restarted at {short} equal the uninterrupted run "
           f"({len(a)} files); {message}{serial}")
