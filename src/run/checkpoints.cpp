@@ -87,6 +87,21 @@ std::vector<int> state_files(const fs::path& dir, int rank) {
                         std::regex(fmt::format(R"(checkpoint_(\d{{4,}})\.rank{:04d}\.h5)", rank)));
 }
 
+/// The manifest's entries of checkpoint `index` from every rank's six gathered values: file
+/// size, the file's and the data's checksums (halves), the archive's bytes.
+nlohmann::json file_entries(const std::vector<double>& gathered, int index) {
+  nlohmann::json files = nlohmann::json::array();
+  for (std::size_t r = 0; 6 * r < gathered.size(); ++r) {
+    const double* d = gathered.data() + 6 * r;
+    files.push_back({{"rank", r},
+                     {"file", state_file_name(index, int(r))},
+                     {"bytes", std::uintmax_t(d[0])},
+                     {"file_checksum", hex(joined(d[1], d[2]))},
+                     {"data_checksum", hex(joined(d[3], d[4]))}});
+  }
+  return files;
+}
+
 /// "1 rank" or "N ranks".
 std::string rank_count(int n) {
   return fmt::format("{} rank{}", n, n == 1 ? "" : "s");
@@ -141,16 +156,7 @@ Checkpoints::Written Checkpoints::write(const core::StateArchive& archive, doubl
   const fs::path path = manifest_path(dir_, index);
   Written written{path, 0};
   if (world.root()) {
-    nlohmann::json files = nlohmann::json::array();
-    for (int r = 0; r < ranks; ++r) {
-      const double* d = all.data() + 6 * std::size_t(r);
-      files.push_back({{"rank", r},
-                       {"file", state_file_name(index, r)},
-                       {"bytes", std::uintmax_t(d[0])},
-                       {"file_checksum", hex(joined(d[1], d[2]))},
-                       {"data_checksum", hex(joined(d[3], d[4]))}});
-      written.bytes += d[5];
-    }
+    for (int r = 0; r < ranks; ++r) written.bytes += all[6 * std::size_t(r) + 5];
     nlohmann::json manifest = {{"format", "shockfrac checkpoint"},
                                {"format_version", checkpoint_format_version},
                                {"shockfrac_version", SHOCKFRAC_VERSION},
@@ -162,7 +168,7 @@ Checkpoints::Written Checkpoints::write(const core::StateArchive& archive, doubl
                                {"shot", shot},
                                {"threads", omp_get_max_threads()},
                                {"ranks", ranks},
-                               {"files", files}};
+                               {"files", file_entries(all, index)}};
     if (!decomposition_.is_null()) manifest["decomposition"] = decomposition_;
     io::write_text_atomically(path, manifest.dump(2) + "\n");
     for (const int old : manifests(dir_))

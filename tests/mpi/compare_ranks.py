@@ -179,7 +179,7 @@ def restart(binary, case, ranks, short, end, work):
             ["--set", f"time.end={end}"]
         p = subprocess.Popen(args, env=environment(), stdout=subprocess.DEVNULL,
                              stderr=subprocess.PIPE, text=True)
-        ready = os.path.join(signalled, "fields", "fluid_0001.pvtr")
+        ready = os.path.join(signalled, "fields", "fluid_0000.pvtr")  # before the first step
         for _ in range(1200):
             if os.path.exists(ready) or p.poll() is not None:
                 break
