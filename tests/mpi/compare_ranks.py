@@ -140,6 +140,20 @@ def comparable_summary(run_dir):
     return s
 
 
+def children(pid):
+    """The processes whose parent is `pid` (mpirun's ranks on this machine)."""
+    found = []
+    for entry in os.listdir("/proc"):
+        if entry.isdigit():
+            try:
+                with open(f"/proc/{entry}/stat") as f:
+                    if int(f.read().rsplit(")", 1)[1].split()[1]) == pid:
+                        found.append(int(entry))
+            except (OSError, IndexError, ValueError):
+                pass
+    return found
+
+
 def refused(args, *needles):
     p = run(args, timeout=60, check=False)
     assert p.returncode != 0, f"{' '.join(args)} ran"
@@ -172,7 +186,7 @@ def restart(binary, case, ranks, short, end, work):
             assert x.read() == y.read(), f"{f} differs after the restart"
     assert comparable_summary(ref) == comparable_summary(cut), "summary.json differs"
     serial = ""
-    if ranks == 2:  # SIGTERM to mpirun: every rank checkpoints at the same step and stops
+    if ranks == 2:  # SIGTERM to the ranks: every rank checkpoints at the same step and stops
         signalled = os.path.join(work, "sigterm")
         shutil.rmtree(signalled, ignore_errors=True)
         args = mpirun(ranks) + [binary, "run", case, "--out", signalled, "--quiet"] + sets + \
@@ -184,7 +198,9 @@ def restart(binary, case, ranks, short, end, work):
             if os.path.exists(ready) or p.poll() is not None:
                 break
             time.sleep(0.05)
-        p.send_signal(signal.SIGTERM)
+        ranks_of_run = children(p.pid)  # as a scheduler signals every task (mpirun forwards late)
+        for pid in ranks_of_run or [p.pid]:
+            os.kill(pid, signal.SIGTERM)
         err = p.communicate(timeout=120)[1]
         status = json.load(open(os.path.join(signalled, "summary.json")))["status"]
         assert status == "interrupted", f"the run ended before the signal ({status}): {err}"
