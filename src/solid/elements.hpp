@@ -4,15 +4,12 @@
 #pragma once
 
 #include "core/vec3.hpp"
+#include "solid/principal_stress.hpp"
 
 #include <array>
 #include <cmath>
 
 namespace shockfrac::solid {
-
-/// Symmetric stress or strain in Voigt order (xx, yy, zz, xy, yz, xz); strains with tensor (not
-/// engineering) shear. Axisymmetric: (xx, rr, tt, xr, 0, 0); 1D: (xx, yy = zz lateral, 0...).
-using Sym6 = std::array<double, 6>;
 
 /// tet4: shape-function gradients (node a: g[3a..3a+2], 1/m) and volume (m^3).
 struct Tet4Geometry {
@@ -92,38 +89,6 @@ inline std::array<double, 6> axi_tri3_force(const AxiTri3Geometry& g, const Sym6
     f[2 * a + 1] = g.weight * (g.c[a] * s[1] + hoop + g.b[a] * s[3]);
   }
   return f;
-}
-
-/// Largest eigenvalue of a symmetric 3x3 tensor (closed form, trigonometric).
-inline double max_principal(const Sym6& s) {
-  const double m = (s[0] + s[1] + s[2]) / 3.0;
-  const double a = s[0] - m, b = s[1] - m, c = s[2] - m;
-  const double off = s[3] * s[3] + s[4] * s[4] + s[5] * s[5];
-  const double p = (a * a + b * b + c * c + 2.0 * off) / 6.0;
-  if (p <= 1e-30 * (m * m) || p == 0.0) return m;
-  const double det =
-      a * (b * c - s[4] * s[4]) - s[3] * (s[3] * c - s[4] * s[5]) + s[5] * (s[3] * s[4] - b * s[5]);
-  const double q = 0.5 * det / (p * std::sqrt(p));
-  const double phi = std::acos(q <= -1.0 ? -1.0 : (q >= 1.0 ? 1.0 : q)) / 3.0;
-  return m + 2.0 * std::sqrt(p) * std::cos(phi);
-}
-
-/// Axisymmetric sigma_1: max of the (x, r) block's eigenvalues and sigma_tt.
-inline double max_principal_axi(const Sym6& s) {
-  const double c = 0.5 * (s[0] + s[1]);
-  const double r = std::sqrt(0.25 * (s[0] - s[1]) * (s[0] - s[1]) + s[3] * s[3]);
-  return std::max(c + r, s[2]);
-}
-
-/// An upper bound of sigma_1 exceeds `threshold`? (sigma_1 <= mean + sqrt(2/3 |dev|^2)); cheap,
-/// no sqrt, used to skip the exact eigenvalue in the hot loop.
-inline bool max_principal_may_exceed(const Sym6& s, double threshold) {
-  const double m = (s[0] + s[1] + s[2]) / 3.0;
-  const double gap = threshold - m;
-  if (gap < 0.0) return true;
-  const double a = s[0] - m, b = s[1] - m, c = s[2] - m;
-  const double dev2 = a * a + b * b + c * c + 2.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
-  return (2.0 / 3.0) * dev2 > gap * gap;
 }
 
 /// Largest squared angular frequency (1/s^2) of one element with its lumped mass: element-wise

@@ -140,6 +140,17 @@ void element_loop(SolidModel::Impl& m, double dt) {
     double released = 0.0, qwork = 0.0; // physics.md 6.2: E_d, E_q
     std::uint32_t s1e = 0;
     std::array<double, 12> fe{};
+    // Nonlocal: sigma_1 into the window's sum, the bin maxima and the peak, in element order.
+    const auto note = [&](std::uint32_t e, double s1) {
+      if (dt > 0.0) m.sigma1_sum[e] += s1;
+      m.nonlocal->note(t, e, s1);
+      if (s1 > s1max) s1max = s1, s1e = e;
+    };
+    const auto note_sigma1 = [&] { // of the queued block (lanes past its size: earlier values)
+      max_principal(sc.block, sc.block_sigma1);
+      for (int i = 0; i < sc.block_size; ++i) note(sc.block_element[i], sc.block_sigma1[i]);
+      sc.block_size = 0;
+    };
     for (int r = t; r < nt; r += team) // the ranges of this thread (all of them if alone)
       for (std::size_t e = plan.range[r]; e < plan.range[r + 1]; ++e) {
         const std::int32_t slot = plan.slot[e];
@@ -189,10 +200,13 @@ void element_loop(SolidModel::Impl& m, double dt) {
         }
         bool fails = false;
         if (nonlocal) { // physics.md 6.1: the last window's average drives its damage
-          const double s1 = K::sigma1(s);
-          if (dt > 0.0) m.sigma1_sum[e] += s1;
-          m.nonlocal->note(t, e, s1);
-          if (s1 > s1max) s1max = s1, s1e = static_cast<std::uint32_t>(e);
+          if constexpr (T == ElementType::tet4) { // sigma_1 later, a block at a time
+            for (int c = 0; c < 6; ++c) sc.block[c][sc.block_size] = s[c];
+            sc.block_element[sc.block_size] = static_cast<std::uint32_t>(e);
+            if (++sc.block_size == max_principal_block) note_sigma1();
+          } else {
+            note(static_cast<std::uint32_t>(e), K::sigma1(s));
+          }
           const double own = scattered ? m.strength[e] : threshold;
           fails = pending_dt > 0.0 && m.sigma_bar[e] > own &&
                   m.material.advance_damage(st, m.sigma_bar[e], pending_dt, own);
@@ -216,6 +230,7 @@ void element_loop(SolidModel::Impl& m, double dt) {
                   fe[a * K::nc + c];
         }
       }
+    if (sc.block_size > 0) note_sigma1();
     if (nt > 1) {
 #pragma omp barrier
       add_deferred_forces(plan, K::nc, f, t, team);

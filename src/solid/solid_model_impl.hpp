@@ -53,16 +53,18 @@ struct SolidModel::Impl {
   void finish_nonlocal_pass(double dt);
 
   // Per node / dof.
-  std::vector<double> mass;              // kg per node
-  std::vector<double> inv_mass;          // 1/kg per dof, 0 on constrained or frozen dofs
-  std::vector<std::uint32_t> intact;     // intact elements holding each node
-  std::vector<double> u, v, fext;        // per dof
-  std::vector<double> fint; // internal force, assembled by its owners (force_assembly.hpp)
-  ForceAssembly assembly;                // its owner-computes plan for the threads in use
+  std::vector<double> mass;          // kg per node
+  std::vector<double> inv_mass;      // 1/kg per dof, 0 on constrained or frozen dofs
+  std::vector<std::uint32_t> intact; // intact elements holding each node
+  std::vector<double> u, v, fext;    // per dof
+  std::vector<double> fint;          // internal force, assembled by its owners (force_assembly.hpp)
+  ForceAssembly assembly;            // its owner-computes plan for the threads in use
 
   // Wetted surface and its load.
   std::vector<SurfaceFace> surface;
-  std::vector<double> pressure;                          // Pa per Gauss point
+  std::vector<double> pressure;            // Pa per Gauss point
+  std::uint64_t surface_version = 0;       // rebuilds of `surface`
+  std::vector<std::uint32_t> surface_dofs; // the dofs the surface's loads write in fext
   std::optional<std::pair<std::string, double>> uniform; // last set_uniform_pressure
 
   double time = 0.0, dt_prev = 0.0, dt_last = 0.0;
@@ -77,6 +79,11 @@ struct SolidModel::Impl {
     double s1max = 0.0;
     std::uint32_t s1element = 0;
     std::vector<std::uint32_t> eroded;
+    // Nonlocal tet4: stresses whose sigma_1 is computed a block at a time (principal_stress.hpp).
+    StressBlock block{};
+    std::array<std::uint32_t, max_principal_block> block_element{};
+    std::array<double, max_principal_block> block_sigma1{};
+    int block_size = 0;
   };
   std::vector<ThreadScratch> scratch;
   double strain_energy = 0.0; // modelled part, at `time`
@@ -115,6 +122,7 @@ struct SolidModel::Impl {
   std::array<double, 12> tet_gradients(std::size_t e) const;
   Vec3 centroid(std::size_t e) const;
   void rebuild_surface();
+  void index_surface(); // after `surface` changed: its version and surface_dofs
   void assemble_external_force();
   void apply_uniform(std::string_view tag, double p);
   void element_pass(double dt); // internal force, energy, sigma_1, damage at u(time)
