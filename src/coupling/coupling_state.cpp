@@ -60,6 +60,7 @@ void StaggeredIntegrator::save_state(core::StateArchive& a, const std::string& p
 void StaggeredIntegrator::restore_state(const core::StateArchive& a, const std::string& prefix) {
   core::StateLoader io(a, prefix);
   visit_state(io, *this);
+  surface_version_ = ~std::uint64_t(0); // rebuilt from the restored solid at its next use
 }
 
 } // namespace shockfrac::coupling

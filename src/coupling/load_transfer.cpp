@@ -64,11 +64,19 @@ struct InverseDistanceAverage {
 
 GaussLoads gauss_loads(std::span<const solid::SurfaceFace> faces,
                        std::span<const InterfaceStar> stars, double bin, double p_reference) {
+  std::unique_ptr<StarIndex> index;
+  return gauss_loads(faces, stars, bin, p_reference, index);
+}
+
+GaussLoads gauss_loads(std::span<const solid::SurfaceFace> faces,
+                       std::span<const InterfaceStar> stars, double bin, double p_reference,
+                       std::unique_ptr<StarIndex>& kept) {
   std::size_t total = 0;
   for (const auto& f : faces) total = std::max<std::size_t>(total, f.first_gauss + f.n_gauss);
   GaussLoads out{std::vector<double>(total, 0.0), std::vector<double>(total, 0.0)};
   if (stars.empty()) return out;
-  const StarIndex index(stars, bin);
+  if (!kept || !kept->indexes(stars, bin)) kept = std::make_unique<StarIndex>(stars, bin);
+  const StarIndex& index = *kept;
   const double eps2 = 1e-6 * bin * bin;
   std::vector<std::uint32_t> near; // the facing stars of the coarse cells around a point
   for (const auto& f : faces) {

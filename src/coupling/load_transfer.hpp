@@ -9,10 +9,13 @@
 #include "fluid/fluid_solver.hpp"
 #include "solid/surface.hpp"
 
+#include <memory>
 #include <span>
 #include <vector>
 
 namespace shockfrac::coupling {
+
+class StarIndex;
 
 /// Star pressure p* (Pa, absolute) at a crossing, with its point and outward normal, and the
 /// acoustic impedance rho* c* (kg/(m^2 s)) of the star state: dp*/du_wall to first order, the
@@ -39,5 +42,10 @@ struct GaussLoads {
 /// `bin` (m): the search radius step, about the fluid cell size.
 GaussLoads gauss_loads(std::span<const solid::SurfaceFace> faces,
                        std::span<const InterfaceStar> stars, double bin, double p_reference);
+/// The same, with the stars' index kept in `index` from the last call and rebuilt only when a
+/// star changed bin (star_index.hpp).
+GaussLoads gauss_loads(std::span<const solid::SurfaceFace> faces,
+                       std::span<const InterfaceStar> stars, double bin, double p_reference,
+                       std::unique_ptr<StarIndex>& index);
 
 } // namespace shockfrac::coupling

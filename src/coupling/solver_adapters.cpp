@@ -55,6 +55,22 @@ SolidSurface make_surface(const solid::SolidModel& solid, std::span<const double
   return out;
 }
 
+void move_surface(const solid::SolidModel& solid, std::span<const double> u,
+                  std::span<const double> v, SolidSurface& s) {
+  const int nc = solid.components();
+  const auto& nodes = solid.mesh().nodes;
+  for (std::size_t k = 0; k < s.node_of.size(); ++k) {
+    const std::size_t g = s.node_of[k];
+    Vec3 x = nodes[g], w{};
+    for (int c = 0; c < nc; ++c) {
+      x[c] += u[g * nc + c];
+      w[c] = v[g * nc + c];
+    }
+    s.surface.x[k] = x;
+    s.surface.v[k] = w;
+  }
+}
+
 void FiverFluxes::add_fluxes(const fluid::FluidState& state, double, fluid::Residual& residual) {
   for (const InterfaceCrossing& f : x_.interface_faces()) {
     const fluid::Primitive q = state.at(f.fluid_cell);

@@ -25,6 +25,10 @@ struct SolidSurface {
 };
 SolidSurface make_surface(const solid::SolidModel& solid, std::span<const double> u,
                           std::span<const double> v);
+/// Moves `s` (made by make_surface from the same wetted faces) to u and v: the values a new
+/// make_surface would give, without rebuilding the faces and the node numbering.
+void move_surface(const solid::SolidModel& solid, std::span<const double> u,
+                  std::span<const double> v, SolidSurface& s);
 
 /// The states of cells k = i - side e_axis and k2 = i - 2 side e_axis behind an interface face's
 /// fluid cell i on its edge line, into `face` (fluid_solid_riemann.hpp), where they are interior

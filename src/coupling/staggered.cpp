@@ -48,17 +48,29 @@ StaggeredIntegrator::StaggeredIntegrator(fluid::FluidSolver& fluid, solid::Solid
                                      options_.min_gap_cells);
   fluxes_ = std::make_unique<FiverFluxes>(*x_, options_.order);
   bin_ = 1.5 * fluid_.grid().min_width();
-  const SolidSurface s = make_surface(solid_, solid_.displacements(), solid_.velocities());
-  x_->search(s.surface);
+  const Surface& s = surface_at(solid_.displacements(), solid_.velocities());
+  x_->search(s);
   fluid_.set_active(x_->active());
-  transfer_loads(s.surface, solid_.velocities());
+  transfer_loads(s, solid_.velocities());
   v_mid_prev_.assign(solid_.velocities().begin(), solid_.velocities().end());
+}
+
+const Surface& StaggeredIntegrator::surface_at(std::span<const double> u,
+                                               std::span<const double> v) {
+  if (solid_.surface_version() != surface_version_) {
+    surface_ = make_surface(solid_, u, v);
+    surface_version_ = solid_.surface_version();
+  } else {
+    move_surface(solid_, u, v, surface_);
+  }
+  return surface_.surface;
 }
 
 void StaggeredIntegrator::transfer_loads(const Surface& motion, std::span<const double> v) {
   const double t0 = now();
   const auto stars = interface_stars(*x_, fluid_, motion, options_.order);
-  GaussLoads g = gauss_loads(solid_.wetted_faces(), stars, bin_, fluid_.options().ambient.p);
+  GaussLoads g =
+      gauss_loads(solid_.wetted_faces(), stars, bin_, fluid_.options().ambient.p, stars_);
   std::vector<double> w;
   gauss_normal_velocity(solid_.wetted_faces(), v, {}, 0.0, solid_.components(), w);
   p_now_ = std::move(g.p);
@@ -104,10 +116,9 @@ void StaggeredIntegrator::step(double dt) {
     if (r.topology_changed) {
       topology = true;
       // New wetted faces: re-intersect before the loads, whose crossings index the surface.
-      const SolidSurface now_surface =
-          make_surface(solid_, solid_.displacements(), solid_.velocities());
-      if (x_->update(now_surface.surface, true)) fluid_.set_active(x_->active());
-      transfer_loads(now_surface.surface, solid_.velocities());
+      const Surface& now_surface = surface_at(solid_.displacements(), solid_.velocities());
+      if (x_->update(now_surface, true)) fluid_.set_active(x_->active());
+      transfer_loads(now_surface, solid_.velocities());
       q_prev_.clear();
       extrapolate = false; // the wetted faces changed: no previous load to extrapolate from
       p.assign(p_now_.size(), 0.0);
@@ -124,8 +135,7 @@ void StaggeredIntegrator::step(double dt) {
     u_mid[i] = 0.5 * (u_n[i] + u1[i]);
     v_mid[i] = (u1[i] - u_n[i]) / dt;
   }
-  const SolidSurface mid = make_surface(solid_, u_mid, v_mid);
-  if (x_->update(mid.surface, topology)) fluid_.set_active(x_->active());
+  if (x_->update(surface_at(u_mid, v_mid), topology)) fluid_.set_active(x_->active());
   times_.intersector += now() - t0;
 
   // 3. Fluid t^n -> t^(n+1).
@@ -140,7 +150,7 @@ void StaggeredIntegrator::step(double dt) {
     for (std::size_t i = 0; i < v_pred.size(); ++i) v_pred[i] += c * (v_mid[i] - v_mid_prev_[i]);
   }
   q_prev_ = q_now_;
-  transfer_loads(make_surface(solid_, u1, v_pred).surface, v_pred);
+  transfer_loads(surface_at(u1, v_pred), v_pred);
   v_mid_prev_ = std::move(v_mid);
   dt_prev_ = dt;
   have_prev_ = true;

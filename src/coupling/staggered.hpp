@@ -20,6 +20,7 @@
 #include "coupling/coupling_options.hpp"
 #include "coupling/intersector.hpp"
 #include "coupling/solver_adapters.hpp"
+#include "coupling/star_index.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "solid/solid_model.hpp"
 
@@ -61,6 +62,8 @@ private:
   template <class Io, class Self>
   static void visit_state(Io& io, Self& self);
   void transfer_loads(const Surface& motion, std::span<const double> v);
+  /// The wetted surface at u and v, its faces rebuilt only when the solid's changed.
+  const Surface& surface_at(std::span<const double> u, std::span<const double> v);
 
   fluid::FluidSolver& fluid_;
   solid::SolidModel& solid_;
@@ -71,6 +74,9 @@ private:
   double ds_last_ = 0.0, ds_before_ = 0.0;     // the last two solid step sizes
   std::vector<double> z_now_, q_now_, q_prev_; // impedance and incoming part per Gauss point
   std::vector<double> w_sub_;                  // a sub-step's wall normal velocity, reused
+  SolidSurface surface_;                       // of the solid's surface_version_
+  std::unique_ptr<StarIndex> stars_;           // the last loads' star index
+  std::uint64_t surface_version_ = ~std::uint64_t(0);
   double dt_prev_ = 0.0, bin_ = 0.0;
   bool have_prev_ = false;
   int substeps_ = 0;

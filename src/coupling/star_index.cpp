@@ -31,10 +31,25 @@ StarCells::StarCells(const std::vector<Key>& keys) {
   for (std::size_t s = 0; s < keys.size(); ++s) items_[next[cell_of[s]]++] = std::uint32_t(s);
 }
 
+namespace {
+bool all_planar(std::span<const InterfaceStar> stars) {
+  return std::all_of(stars.begin(), stars.end(),
+                     [](const InterfaceStar& s) { return s.point[2] == 0.0; });
+}
+} // namespace
+
 StarIndex::StarIndex(std::span<const InterfaceStar> stars, double bin)
-    : bin_(bin), planar_(std::all_of(stars.begin(), stars.end(),
-                                     [](const InterfaceStar& s) { return s.point[2] == 0.0; })),
-      bins_(keys(stars, false)), coarse_(keys(stars, true)) {}
+    : bin_(bin), planar_(all_planar(stars)), bin_keys_(keys(stars, false)), bins_(bin_keys_),
+      coarse_(keys(stars, true)) {}
+
+bool StarIndex::indexes(std::span<const InterfaceStar> stars, double bin) const {
+  if (bin != bin_ || stars.size() != bin_keys_.size() || all_planar(stars) != planar_) return false;
+  for (std::size_t s = 0; s < stars.size(); ++s) { // the coarse cells follow from the bins
+    const auto b = bin_of(stars[s].point);
+    if (pack(b[0], b[1], b[2]) != bin_keys_[s]) return false;
+  }
+  return true;
+}
 
 std::vector<StarIndex::Key> StarIndex::keys(std::span<const InterfaceStar> stars,
                                             bool coarse) const {

@@ -47,6 +47,9 @@ public:
 
   /// `bin` (m): the bin size.
   StarIndex(std::span<const InterfaceStar> stars, double bin);
+  /// Whether StarIndex(stars, bin) would equal this one: the same bin size and every star in
+  /// the same bin as here (stars that moved within their bins), in the same order.
+  bool indexes(std::span<const InterfaceStar> stars, double bin) const;
 
   /// Whether a coarse cell around x holds a star; without one, no star is within max_ring bins.
   bool any_near(const Vec3& x) const {
@@ -106,7 +109,8 @@ private:
   std::vector<Key> keys(std::span<const InterfaceStar> stars, bool coarse) const;
 
   double bin_;
-  bool planar_ = true; // (x, r) or (x, y) problems: every star at z = 0
+  bool planar_ = true;        // (x, r) or (x, y) problems: every star at z = 0
+  std::vector<Key> bin_keys_; // the bin of every star
   StarCells bins_, coarse_;
 };
 

@@ -161,12 +161,24 @@ void SolidModel::Impl::rebuild_surface() {
   }
   surface = std::move(faces);
   pressure = std::move(p);
+  std::fill(fext.begin(), fext.end(), 0.0); // the old surface's dofs too
+  index_surface();
   if (uniform) apply_uniform(uniform->first, uniform->second);
   assemble_external_force();
 }
 
+void SolidModel::Impl::index_surface() {
+  ++surface_version;
+  surface_dofs.clear();
+  for (const auto& f : surface)
+    for (int a = 0; a < f.n_nodes; ++a)
+      for (int c = 0; c < nc; ++c) surface_dofs.push_back(f.nodes[a] * nc + c);
+  std::sort(surface_dofs.begin(), surface_dofs.end());
+  surface_dofs.erase(std::unique(surface_dofs.begin(), surface_dofs.end()), surface_dofs.end());
+}
+
 void SolidModel::Impl::assemble_external_force() {
-  std::fill(fext.begin(), fext.end(), 0.0);
+  for (const auto d : surface_dofs) fext[d] = 0.0; // the only dofs a surface load writes
   add_pressure_forces(surface, pressure, nc, fext);
 }
 
@@ -203,6 +215,9 @@ std::size_t SolidModel::steps() const {
 
 std::span<const SurfaceFace> SolidModel::wetted_faces() const {
   return impl_->surface;
+}
+std::uint64_t SolidModel::surface_version() const {
+  return impl_->surface_version;
 }
 std::size_t SolidModel::gauss_points() const {
   return impl_->pressure.size();

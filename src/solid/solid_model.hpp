@@ -95,7 +95,8 @@ public:
   // Loads on the wetted surface (rebuilt after erosion; pressures of surviving faces are kept,
   // newly exposed faces start at 0 unless the last call was set_uniform_pressure).
   std::span<const SurfaceFace> wetted_faces() const;
-  std::size_t gauss_points() const; // size of the span set_face_pressure takes
+  std::size_t gauss_points() const;      // size of the span set_face_pressure takes
+  std::uint64_t surface_version() const; // changes whenever wetted_faces() is rebuilt
   /// Pa at every Gauss point (face.first_gauss + g). InputError on a size mismatch.
   void set_face_pressure(std::span<const double> p_at_gauss_points);
   /// Pa on the faces tagged `face_tag` (proximal | distal | lateral | wetted = all), 0 elsewhere.

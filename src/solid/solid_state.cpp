@@ -85,6 +85,7 @@ void SolidModel::restore_state(const core::StateArchive& a, const std::string& p
     throw InputError(fmt::format("checkpoint: the solid state has {} elements and {} dofs, the "
                                  "mesh {} and {}",
                                  m.states.size(), m.u.size(), elements, dofs));
+  m.index_surface(); // the restored surface
   m.scratch.clear(); // a checkpoint may hold one force buffer per thread: summed into one
   m.set_threads(omp_get_max_threads());
 }
