@@ -14,26 +14,31 @@ using namespace shockfrac::solid;
 
 namespace {
 
-SolidModel& model(Geometry g) {
-  static auto make = [](Geometry geo, double h) {
+SolidModel& model(Geometry g, Regularization r = Regularization::local) {
+  static auto make = [](Geometry geo, double h, Regularization reg) {
     SolidOptions o;
     o.body.length = 4e-3, o.body.diameter = 4e-3, o.h = h;
     // The element kernel alone (issue 16's figures): local damage, no exact sigma_1 per element;
-    // the nonlocal cost is measured by the validation-body benchmarks below.
-    o.damage.regularization = {Regularization::local, 0.1e-3};
+    // the nonlocal cost (sigma_1 of every element, every step) by BM_SolidStepTet4Nonlocal and
+    // the validation-body benchmarks below.
+    o.damage.regularization = {reg, 0.1e-3};
     SolidModel m(o, geo);
     m.set_uniform_pressure("proximal", 20e6);
     return m;
   };
-  static SolidModel tet = make(Geometry::three_d, 0.08e-3);
-  static SolidModel tri = make(Geometry::axisymmetric, 0.008e-3);
+  if (r == Regularization::nonlocal) {
+    static SolidModel tet_nonlocal = make(Geometry::three_d, 0.08e-3, r);
+    return tet_nonlocal;
+  }
+  static SolidModel tet = make(Geometry::three_d, 0.08e-3, r);
+  static SolidModel tri = make(Geometry::axisymmetric, 0.008e-3, r);
   return g == Geometry::three_d ? tet : tri;
 }
 
-void step(benchmark::State& state, Geometry g) {
+void step(benchmark::State& state, Geometry g, Regularization r = Regularization::local) {
   const int threads = static_cast<int>(state.range(0));
   omp_set_num_threads(threads);
-  auto& m = model(g);
+  auto& m = model(g, r);
   const double dt = m.stable_dt();
   m.step(dt); // buffers for this thread count
   const auto t0 = std::chrono::steady_clock::now();
@@ -111,6 +116,9 @@ void BM_SolidStepAxiLoadedNonlocal(benchmark::State& s) {
 void BM_SolidStepTet4(benchmark::State& s) {
   step(s, Geometry::three_d);
 }
+void BM_SolidStepTet4Nonlocal(benchmark::State& s) {
+  step(s, Geometry::three_d, Regularization::nonlocal);
+}
 void BM_SolidStepAxiTri3(benchmark::State& s) {
   step(s, Geometry::axisymmetric);
 }
@@ -118,6 +126,11 @@ void BM_SolidStepAxiTri3(benchmark::State& s) {
 } // namespace
 
 BENCHMARK(BM_SolidStepTet4)->Arg(1)->Arg(2)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SolidStepTet4Nonlocal)
+    ->Arg(1)
+    ->Arg(2)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SolidStepAxiTri3)
     ->Arg(1)
     ->Arg(2)
