@@ -9,6 +9,7 @@ import sys
 
 import plot_damage
 import plot_damage_3d
+from report_values import get, num
 import shockfrac_path  # noqa: F401 (puts the shockfrac package on sys.path)
 import shockfrac
 
@@ -23,21 +24,6 @@ def summary(folder):
         return shockfrac.read_run(folder).summary or None
     except (OSError, ValueError):
         return None
-
-
-def get(d, path):
-    for k in path.split("."):
-        if not isinstance(d, dict) or k not in d:
-            return None
-        d = d[k]
-    return d
-
-
-def num(x, scale=1.0, digits=4):
-    try:
-        return f"{float(x) * scale:.{digits}g}"
-    except (TypeError, ValueError):
-        return "-"
 
 
 def to_256_colours(png):

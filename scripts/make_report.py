@@ -9,6 +9,7 @@ import sys
 
 import convergence_table  # scripts/: the mesh-convergence table
 import domains_report  # scripts/: the 3D domains and placed stones (issue 18)
+from report_values import get, num
 import shockfrac_path  # noqa: F401 (puts the shockfrac package on sys.path)
 import shockfrac
 
@@ -44,21 +45,6 @@ def read_csv(path):
             return list(csv.DictReader(f))
     except OSError:
         return None
-
-
-def num(x, scale=1.0, digits=4):
-    try:
-        return f"{float(x) * scale:.{digits}g}"
-    except (TypeError, ValueError):
-        return "-"
-
-
-def get(d, path):
-    for k in path.split("."):
-        if not isinstance(d, dict) or k not in d:
-            return None
-        d = d[k]
-    return d
 
 
 def axis_profiles(run_dir, probe, times, fields, png, title):
