@@ -442,17 +442,22 @@ StepReport SolidModel::step(double dt) {
   if (static_cast<int>(m.scratch.size()) != omp_get_max_threads())
     m.set_threads(omp_get_max_threads());
   m.node_pass(dt, 0.5 * (m.dt_prev + dt));
-  m.dt_prev = m.dt_last = dt;
-  m.time += dt;
-  m.element_pass(dt);
-  ++m.steps;
+  const StepReport report = m.advance_elements(dt);
+  m.close_ledger();
+  return report;
+}
+
+StepReport SolidModel::Impl::advance_elements(double dt) {
+  dt_prev = dt_last = dt;
+  time += dt;
+  element_pass(dt);
+  ++steps;
   StepReport report;
-  for (const auto& sc : m.scratch) report.eroded += sc.eroded.size();
+  for (const auto& sc : scratch) report.eroded += sc.eroded.size();
   if (report.eroded > 0) {
-    m.process_erosions();
+    process_erosions();
     report.topology_changed = true;
   }
-  m.close_ledger();
   return report;
 }
 

@@ -62,17 +62,8 @@ void PartitionedSolid::advance_nodes(double dt) {
 
 StepReport PartitionedSolid::advance_elements(double dt) {
   auto& m = PartitionAccess::of(model_);
-  m.dt_prev = m.dt_last = dt;
-  m.time += dt;
   events_before_ = m.events.size();
-  m.element_pass(dt);
-  ++m.steps;
-  StepReport report;
-  for (const auto& sc : m.scratch) report.eroded += sc.eroded.size();
-  if (report.eroded > 0) {
-    m.process_erosions();
-    report.topology_changed = true;
-  }
+  const StepReport report = m.advance_elements(dt);
   m.close_ledger(); // the initial level of this rank's share; the maxima are the caller's
   eroded_step_ = 0;
   for (std::size_t i = events_before_; i < m.events.size(); ++i)

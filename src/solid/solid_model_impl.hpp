@@ -131,6 +131,7 @@ struct SolidModel::Impl {
   void apply_uniform(std::string_view tag, double p);
   void element_pass(double dt); // internal force, energy, sigma_1, damage at u(time)
   void node_pass(double dt, double dt_mid);
+  StepReport advance_elements(double dt); // after node_pass: time, element_pass, erosions
   void process_erosions();
   void remove_elements(std::vector<std::uint32_t> elements); // mass, events, lists, surface
   void detach(std::uint32_t e); // its mass off its nodes (frozen when none is left), nonlocal lists
