@@ -196,7 +196,10 @@ void element_loop(SolidModel::Impl& m, double dt) {
           double vf = q_power;
           for (int a = 0; a < K::npe; ++a)
             for (int c = 0; c < K::nc; ++c) vf += m.v[n[a] * K::nc + c] * fe[a * K::nc + c];
-          if (counted) released += (m.stiffness_k[e] - k) * (ee - 0.5 * dt * vf) / k;
+          // At k = 0 (D = 1) ee and f_e vanish: the undamaged energy from the strains instead.
+          if (counted)
+            released += (m.stiffness_k[e] - k) *
+                        (k > 0.0 ? (ee - 0.5 * dt * vf) / k : m.undamaged_energy(e, dt));
           m.stiffness_k[e] = k;
         }
         bool fails = false;

@@ -90,9 +90,9 @@ def main(binary, case, ranks, work, erodes):
         assert ss[block][key] == sp[block][key], (block, key, ss[block][key], sp[block][key])
     for key in ("W_in", "E_k", "E_s", "E_d", "E_er", "E_q"):
         x, y = ss["energy"][key], sp["energy"][key]
-        if x is None or y is None:  # not finite (summary.json writes null)
-            assert x is None and y is None, (key, x, y)
-            continue
+        # Finite (summary.json writes null otherwise): E_d of an element released to k = 0 was
+        # 0 / 0 before explicit_dynamics took its undamaged energy from the strains.
+        assert x is not None and y is not None, (key, x, y)
         scale = max(abs(ss["energy"]["W_in_max"]), 1e-300)
         assert abs(x - y) <= 1e-12 * scale, (key, x, y)
         worst = max(worst, abs(x - y) / scale)
