@@ -16,6 +16,11 @@ Ambient ambient(const fluid::FluidSolver& solver) {
 }
 } // namespace
 
+double ambient_enthalpy(const fluid::FluidSolver& solver) {
+  const auto& a = solver.options().ambient;
+  return (solver.eos().internal_energy(a.p) + a.p) / a.rho;
+}
+
 FluidEnergy fluid_energy(const fluid::FluidSolver& solver) {
   const auto& grid = solver.grid();
   const Ambient a = ambient(solver);
@@ -32,7 +37,8 @@ FluidEnergy fluid_energy(const fluid::FluidSolver& solver) {
         acoustic += grid.volume(c) * (0.5 * dp * dp * a.inv_rho_c2 +
                                       0.5 * q.rho * (q.u * q.u + q.v * q.v + q.w * q.w));
       }
-  return {solver.totals().energy, grid.full_domain_factor() * acoustic};
+  const fluid::Totals totals = solver.totals();
+  return {totals.energy, grid.full_domain_factor() * acoustic, totals.mass};
 }
 
 FluidEnergy far_field_outflow(const fluid::FluidSolver& solver) {
@@ -65,10 +71,11 @@ FluidEnergy far_field_outflow(const fluid::FluidSolver& solver) {
           const double kinetic = 0.5 * q.rho * (q.u * q.u + q.v * q.v + q.w * q.w);
           out.total += area * (eos.internal_energy(q.p) + kinetic + q.p) * un;
           out.acoustic += area * (q.p - a.p) * un;
+          out.mass += area * q.rho * un;
         }
   }
   const double f = grid.full_domain_factor();
-  return {f * out.total, f * out.acoustic};
+  return {f * out.total, f * out.acoustic, f * out.mass};
 }
 
 } // namespace shockfrac::diagnostics

@@ -98,6 +98,7 @@ void CoupledModel::advance(double dt) {
   const auto rate = diagnostics::far_field_outflow(fluid_);
   outflow_.total += 0.5 * dt * (outflow_rate_.total + rate.total);
   outflow_.acoustic += 0.5 * dt * (outflow_rate_.acoustic + rate.acoustic);
+  outflow_.mass += 0.5 * dt * (outflow_rate_.mass + rate.mass);
   outflow_rate_ = rate;
   cell_stages_ += static_cast<double>(fluid_.active_cells()) * fluid_.stages_per_step();
   element_steps_ += static_cast<double>(integrator_.solid_steps() - solid_steps) *
@@ -167,25 +168,37 @@ void CoupledModel::summarize(nlohmann::json& s) const {
   // diagnostics/fluid_balance.hpp).
   diagnostics::FluidEnergy now = diagnostics::fluid_energy(fluid_), initial = fluid_initial_,
                            outflow = outflow_;
+  double cutoff_added = fluid_.cavitation().energy_added;
   if (halo()) { // the boxes' shares
-    std::array<double, 6> v{now.total,        now.acoustic,  initial.total,
-                            initial.acoustic, outflow.total, outflow.acoustic};
+    std::array<double, 10> v{now.total,        now.acoustic, now.mass,      initial.total,
+                             initial.acoustic, initial.mass, outflow.total, outflow.acoustic,
+                             outflow.mass,     cutoff_added};
     halo()->comm().sum(std::span<double>(v));
-    now = {v[0], v[1]}, initial = {v[2], v[3]}, outflow = {v[4], v[5]};
+    now = {v[0], v[1], v[2]}, initial = {v[3], v[4], v[5]}, outflow = {v[6], v[7], v[8]};
+    cutoff_added = v[9];
   }
   const double W = solid_.energy_balance().W_in, W_max = solid_.energy_balance().W_in_max;
-  auto balance = [&](double change, double out) {
-    const double r = change + out + W;
-    return nlohmann::json{{"change", change},
-                          {"far_field_out", out},
-                          {"W_in", W},
-                          {"residual", r},
-                          {"relative", W_max > 0 ? r / W_max : 0.0}};
+  // The scale of the fluid's energy flows: the initial disturbance, what crossed the far field,
+  // the work on the solid (the largest).
+  const double scale = std::max({initial.acoustic, std::abs(outflow.acoustic), W_max});
+  auto balance = [&](double change, double out, double source) {
+    const double r = change + out + W - source;
+    return nlohmann::json{{"change", change}, {"far_field_out", out},
+                          {"W_in", W},        {"source", source},
+                          {"residual", r},    {"relative", scale > 0 ? r / scale : 0.0}};
   };
-  s["energy"]["fluid_balance"] = {
-      {"total", balance(now.total - initial.total, outflow.total)},
-      {"acoustic", balance(now.acoustic - initial.acoustic, outflow.acoustic)}};
-  s["energy"]["fluid_balance"]["acoustic"]["initial"] = initial.acoustic;
+  const double h0 = diagnostics::ambient_enthalpy(fluid_);
+  const double mass_change = now.mass - initial.mass;
+  nlohmann::json& fb = s["energy"]["fluid_balance"];
+  fb = {{"total", balance(now.total - initial.total - h0 * mass_change,
+                          outflow.total - h0 * outflow.mass, cutoff_added)},
+        {"acoustic", balance(now.acoustic - initial.acoustic, outflow.acoustic, 0.0)},
+        {"scale", scale}};
+  fb["acoustic"]["initial"] = initial.acoustic;
+  fb["mass"] = {{"change", mass_change},
+                {"far_field_out", outflow.mass},
+                {"residual", mass_change + outflow.mass},
+                {"relative", initial.mass > 0 ? (mass_change + outflow.mass) / initial.mass : 0.0}};
   if (halo()) { // the driver adds these to its performance block
     const FluidHalo& h = *halo();
     const par::Communicator& comm = h.comm();

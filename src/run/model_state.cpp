@@ -42,7 +42,8 @@ void CoupledModel::save_state(core::StateArchive& a) const {
   integrator_.save_state(a, "model.coupling");
   const double s[] = {cell_stages_,           element_steps_,          hit_time_,
                       fluid_initial_.total,   fluid_initial_.acoustic, outflow_rate_.total,
-                      outflow_rate_.acoustic, outflow_.total,          outflow_.acoustic};
+                      outflow_rate_.acoustic, outflow_.total,          outflow_.acoustic,
+                      fluid_initial_.mass,    outflow_rate_.mass,      outflow_.mass};
   a.put("model.counters", std::span<const double>(s));
   a.put_value<std::uint8_t>("model.clip_noticed", clip_noticed_);
 }
@@ -53,11 +54,11 @@ void CoupledModel::restore_state(const core::StateArchive& a) {
   integrator_.restore_state(a, "model.coupling");
   std::vector<double> s;
   a.get("model.counters", s);
-  if (s.size() != 9) throw InputError("checkpoint: the coupled model's counters are incomplete");
+  if (s.size() != 12) throw InputError("checkpoint: the coupled model's counters are incomplete");
   cell_stages_ = s[0], element_steps_ = s[1], hit_time_ = s[2];
-  fluid_initial_ = {s[3], s[4]};
-  outflow_rate_ = {s[5], s[6]};
-  outflow_ = {s[7], s[8]};
+  fluid_initial_ = {s[3], s[4], s[9]};
+  outflow_rate_ = {s[5], s[6], s[10]};
+  outflow_ = {s[7], s[8], s[11]};
   clip_noticed_ = a.value<std::uint8_t>("model.clip_noticed") != 0;
 }
 

@@ -1,8 +1,11 @@
 // The solid's energy budget in a coupled run that erodes (physics.md 6.2): cases/validation-coarse
 // at solid and fluid h = 0.2 mm to 10 us (first erosion near 6.2 us, about 150 elements by the
 // end). W_in = E_k + E_s + E_d + E_er + E_q within 1 % of max W_in at every step of the history;
-// E_T is the measured W_in, the acoustic estimate stays as E_T_estimate; the fluid's own balance
-// is reported.
+// E_T is the measured W_in, the acoustic estimate stays as E_T_estimate. The fluid's own balance
+// (diagnostics/fluid_balance.hpp): its total form (h0 times the mass balance subtracted) closes
+// within 3 % of the fluid's energy scale (0.5 % measured; the embedded boundary is not exactly
+// conservative), the acoustic form loses energy (the scheme's and the shock's dissipation), mass
+// within 1 % of the fluid's.
 #include "io/case.hpp"
 #include "run/driver.hpp"
 #include "support/csv_columns.hpp"
@@ -86,6 +89,13 @@ TEST(CoupledEnergy, ErodingRunClosesTheSolidBudgetWithinOnePercent) {
   const double E_p = e["E_p"].get<double>();
   EXPECT_NEAR(e["E_T_estimate"].get<double>(), E_p * 4 * Z1 * Z2 / ((Z1 + Z2) * (Z1 + Z2)),
               1e-3 * E_p);
+  const double scale = fb["scale"].get<double>();
+  EXPECT_GE(scale, W_max);
+  EXPECT_GT(scale, fb["acoustic"]["initial"].get<double>() * (1 - 1e-12));
+  EXPECT_LT(std::abs(fb["total"]["relative"].get<double>()), 0.03);
+  EXPECT_LT(fb["acoustic"]["residual"].get<double>(), 0.0);
+  EXPECT_GT(fb["acoustic"]["relative"].get<double>(), -0.5);
+  EXPECT_LT(std::abs(fb["mass"]["relative"].get<double>()), 0.01);
   EXPECT_GT(e["E_fr"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(e["efficiency"].get<double>(), e["E_fr"].get<double>() / e["E_T"].get<double>());
 
