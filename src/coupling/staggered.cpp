@@ -75,8 +75,12 @@ void StaggeredIntegrator::transfer_loads(const Surface& motion, std::span<const 
   const double t0 = now();
   auto stars = interface_stars(*x_, fluid_, motion, options_.order);
   if (ranks_) stars = gather_stars(*x_, stars, *ranks_);
-  if (fluid_.grid().geometry() == Geometry::three_d) // the far side of y = 0, z = 0
-    add_mirror_images(stars, fluid_.grid().symmetry(), StarIndex::max_ring * bin_);
+  // The far side of y = 0, z = 0 in 3D, of the axis r = 0 (the second coordinate) axisymmetric.
+  const double reach = StarIndex::max_ring * bin_;
+  if (fluid_.grid().geometry() == Geometry::three_d)
+    add_mirror_images(stars, fluid_.grid().symmetry(), reach);
+  else if (fluid_.grid().geometry() == Geometry::axisymmetric)
+    add_mirror_images(stars, {.y = true, .z = false}, reach);
   GaussLoads g =
       gauss_loads(solid_.wetted_faces(), stars, bin_, fluid_.options().ambient.p, stars_);
   std::vector<double> w;
