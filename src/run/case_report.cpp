@@ -107,6 +107,9 @@ std::string case_report(const io::CaseOptions& c) {
                        area * 1e6, e.E_p * 1e3, e.E_p_tensile * 1e3);
     }
   }
+  if (need.solid_elements > 0) // issue 16: the memory per element beside the fluid's per cell
+    r += fmt::format("solid memory: {:.1f} MB ({:.0f} bytes per element, estimated)\n",
+                     need.solid / 1048576.0, need.solid / double(need.solid_elements));
   r += memory_line(need) + "\n";
   if (const auto free = available_memory())
     r += fmt::format("memory available to this process: {:.0f} MB ({}){}\n",

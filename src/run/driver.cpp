@@ -380,8 +380,9 @@ RunOutputs open_outputs(const io::CaseOptions& options, const RunControl& contro
                 to_string(options.geometry), out.dir.string());
   out.log->info("{}", provenance_line(out.start));
   if (control.memory_estimate > 0)
-    out.log->info("memory: the preflight estimated a peak of {:.0f} MB",
-                  control.memory_estimate / 1048576.0);
+    out.log->info("memory: the preflight estimated a peak of {:.0f} MB, up to {:.0f} MB while a "
+                  "checkpoint is written",
+                  control.memory_estimate / 1048576.0, control.memory_with_checkpoint / 1048576.0);
   for (const auto& line : trace_report(options)) out.log->info("{}", line);
   for (const auto& w : case_warnings(options)) out.log->warn("warning: {}", w);
   return out;
@@ -422,7 +423,10 @@ void finish_summary(const io::CaseOptions& options, const RunControl& control,
   nlohmann::json perf = {
       {"wall_s", wall}, {"threads", threads}, {"peak_rss_mb", peak_rss_mb()}, {"steps", steps}};
   if (s.contains("performance")) perf.update(s["performance"]); // the model's (ranks, halo)
-  if (control.memory_estimate > 0) perf["memory_estimate_mb"] = control.memory_estimate / 1048576.0;
+  if (control.memory_estimate > 0) {
+    perf["memory_estimate_mb"] = control.memory_estimate / 1048576.0;
+    perf["memory_estimate_checkpoint_mb"] = control.memory_with_checkpoint / 1048576.0;
+  }
   if (cell_stages > 0) perf["ns_per_cell_stage"] = shares.fluid * threads * 1e9 / cell_stages;
   if (element_steps > 0) perf["ns_per_element_step"] = shares.solid * threads * 1e9 / element_steps;
   const double total = std::max(wall, 1e-300);
@@ -619,6 +623,7 @@ RunResult run_case(const io::CaseOptions& options, const RunControl& control) {
   if (!control.force) refuse_if_too_large(need, available_memory());
   RunControl with_estimate = control;
   with_estimate.memory_estimate = need.total();
+  with_estimate.memory_with_checkpoint = need.with_checkpoint();
   std::optional<LoadedCheckpoint> restart;
   if (control.restart)
     restart = load_latest_checkpoint(control.out_dir, checkpoint_case_hash(options),

@@ -20,6 +20,7 @@ struct RunControl {
   bool echo_log = true;       // log lines also on stderr
   bool force = false;         // run even when the memory preflight says the case does not fit
   double memory_estimate = 0; // bytes, the preflight's peak estimate (summary.json), 0: none
+  double memory_with_checkpoint = 0; // bytes, the same while a checkpoint is written
   /// Continue the run in out_dir from its latest checkpoint (physics.md 6.6; shockfrac run
   /// --restart): the outputs end equal to those of the run never interrupted.
   bool restart = false;

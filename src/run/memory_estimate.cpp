@@ -170,14 +170,19 @@ MemoryEstimate estimate_memory(const io::CaseOptions& c) {
   if (c.output.history_every > 0 && c.time.end > 0)
     steps = std::min(steps, c.time.end / c.output.history_every);
   m.output += steps * 20 * 8;
+  // A checkpoint (scheduled, or on SIGTERM / SIGINT) copies the evolving state into an archive
+  // before it writes the file: at most the fluid's, the solid's and the coupling's arrays
+  // (measured: 4.5 GB against 6.0 GB for the 3D slice at fluid h 0.05 mm, solid h 0.06 mm).
+  m.checkpoint = m.fluid + m.solid + m.coupling;
   return m;
 }
 
 std::string memory_line(const MemoryEstimate& m) {
   return fmt::format("peak memory estimate: {:.0f} MB (fluid {:.0f} MB, solid {:.0f} MB, coupling "
-                     "{:.0f} MB, output buffers {:.0f} MB, program {:.0f} MB)",
+                     "{:.0f} MB, output buffers {:.0f} MB, program {:.0f} MB); up to {:.0f} MB "
+                     "while a checkpoint is written",
                      m.total() / MB, m.fluid / MB, m.solid / MB, m.coupling / MB, m.output / MB,
-                     m.program / MB);
+                     m.program / MB, m.with_checkpoint() / MB);
 }
 
 } // namespace shockfrac::run

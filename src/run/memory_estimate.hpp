@@ -4,6 +4,7 @@
 
 #include "io/case_options.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <string>
 
@@ -15,9 +16,12 @@ struct MemoryEstimate {
   double solid = 0;               // mesh, element and nodal arrays, nonlocal neighbour lists
   double coupling = 0;            // embedded-boundary masks and interface lists
   double output = 0;              // the VTK snapshot buffers and the history table
+  double checkpoint = 0;          // a checkpoint's archive while it is written (at most)
   std::size_t fluid_cells = 0;    // interior cells
   std::size_t solid_elements = 0; // estimated for Gmsh meshes
   double total() const { return program + fluid + solid + coupling + output; }
+  /// The peak while a checkpoint is written (the archive instead of the snapshot buffers).
+  double with_checkpoint() const { return total() - output + std::max(output, checkpoint); }
   double case_bytes() const { return total() - program; } // what the case adds to the program
 };
 

@@ -4,6 +4,8 @@
 #include "run/fluid_model.hpp"
 #include "run/solid_run.hpp"
 
+#include <limits>
+
 namespace shockfrac::run {
 
 void FluidModel::save_state(core::StateArchive& a) const {
@@ -54,6 +56,8 @@ void CoupledModel::restore_state(const core::StateArchive& a) {
   integrator_.restore_state(a, "model.coupling");
   std::vector<double> s;
   a.get("model.counters", s);
+  // 9 counters: a checkpoint of before the fluid balance's mass terms (their sums stay unknown).
+  if (s.size() == 9) s.resize(12, std::numeric_limits<double>::quiet_NaN());
   if (s.size() != 12) throw InputError("checkpoint: the coupled model's counters are incomplete");
   cell_stages_ = s[0], element_steps_ = s[1], hit_time_ = s[2];
   fluid_initial_ = {s[3], s[4], s[9]};
