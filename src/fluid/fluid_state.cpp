@@ -4,23 +4,25 @@
 #include "fluid/fv_operator.hpp"
 
 #include <fmt/format.h>
+#include <string>
 
 namespace shockfrac::fluid {
 
 template <class Io, class Self>
 void FvOperator::visit_state(Io& io, Self& self) {
-  io.field("w0", self.w_[0]);
-  io.field("w1", self.w_[1]);
+  // Between steps only the current primitives are alive (the other buffer is the next stage's
+  // output); checkpoints of before 2026-12-18 hold both and load the same way.
   io.field("current", self.cur_);
+  io.field("w" + std::to_string(self.cur_), self.w_[std::size_t(self.cur_)]);
   io.field("find_first", self.find_first_);
 }
 
 template <class Io, class Self>
 void FluidSolver::visit_state(Io& io, Self& self) {
   const std::size_t cells = self.grid_.storage_cells();
+  // The Runge-Kutta stage and accumulator arrays are rewritten by every step's first stage before
+  // they are read: not saved (they keep the sizes the constructor gave them).
   io.field("u0", self.u0_);
-  io.field("stage", self.stage_);
-  io.field("acc", self.acc_);
   io.field("active", self.active_);
   if constexpr (Io::loading) {
     if (self.u0_[0].size() != cells || self.active_.size() != cells)
