@@ -75,8 +75,8 @@ struct RawMesh {
 
 // The elements of type `etype` and their nodes, numbered in order of first use. The tag tables
 // are dense vectors (a tree of 10^6 tags cost minutes at 4 million tetrahedra); sparse tags are
-// renumbered by Gmsh first.
-RawMesh raw_mesh(int etype) {
+// renumbered by Gmsh first. `source` names the mesh in errors.
+RawMesh raw_mesh(int etype, const std::string& source) {
   RawMesh raw;
   std::vector<std::size_t> tags;
   std::vector<double> coords, params;
@@ -97,7 +97,7 @@ RawMesh raw_mesh(int etype) {
   for (const std::size_t tag : enodes) {
     if (tag >= position.size() || position[tag] == SIZE_MAX)
       throw InputError(
-          fmt::format("Gmsh: an element names node {}, which the mesh does not have", tag));
+          fmt::format("{}: an element names node {}, which the mesh does not have", source, tag));
     std::uint32_t& k = raw.of_tag[tag];
     if (k == RawMesh::none) {
       k = static_cast<std::uint32_t>(raw.nodes.size());
@@ -134,7 +134,7 @@ Mesh gmsh_cylinder_slice(double length, double radius, double h) {
     gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
     gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
     gmsh::model::mesh::generate(3);
-    auto raw = raw_mesh(gmsh_tet);
+    auto raw = raw_mesh(gmsh_tet, "the generated cylinder slice");
     m.nodes = std::move(raw.nodes);
     m.connectivity = std::move(raw.elements);
   } catch (const std::exception& e) {
@@ -250,7 +250,7 @@ Mesh read_msh(const std::filesystem::path& path, Geometry geometry, double h,
   try {
     gmsh::open(src);
     if (is_geometry_file(path)) mesh_geometry_file(src, dim, h);
-    raw = raw_mesh(three_d ? gmsh_tet : gmsh_triangle);
+    raw = raw_mesh(three_d ? gmsh_tet : gmsh_triangle, src);
     std::vector<int> types;
     gmsh::model::mesh::getElementTypes(types, dim, -1);
     for (int t : types)
