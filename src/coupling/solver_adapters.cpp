@@ -48,34 +48,31 @@ Lattice make_lattice(const fluid::Grid& grid, bool box) {
   return l;
 }
 
-SolidSurface make_surface(const solid::SolidModel& solid, std::span<const double> u,
-                          std::span<const double> v) {
+SolidSurface surface_of(std::span<const solid::SurfaceFace> faces, Geometry solid_geometry) {
   SolidSurface out;
   Surface& s = out.surface;
-  s.geometry = solid.geometry() == Geometry::two_d ? Geometry::axisymmetric : solid.geometry();
-  const int nc = solid.components();
-  const auto& mesh = solid.mesh();
+  s.geometry = solid_geometry == Geometry::two_d ? Geometry::axisymmetric : solid_geometry;
   std::unordered_map<std::uint32_t, std::uint32_t> local;
-  for (const auto& f : solid.wetted_faces()) {
+  for (const auto& f : faces) {
     std::array<std::uint32_t, 3> nodes{};
     for (int k = 0; k < f.n_nodes; ++k) {
       const std::uint32_t g = f.nodes[k];
-      auto [it, fresh] = local.try_emplace(g, std::uint32_t(s.x.size()));
-      if (fresh) {
-        Vec3 x = mesh.nodes[g], w{};
-        for (int c = 0; c < nc; ++c) {
-          x[c] += u[std::size_t(g) * nc + c];
-          w[c] = v[std::size_t(g) * nc + c];
-        }
-        s.x.push_back(x);
-        s.v.push_back(w);
-        out.node_of.push_back(g);
-      }
+      auto [it, fresh] = local.try_emplace(g, std::uint32_t(out.node_of.size()));
+      if (fresh) out.node_of.push_back(g);
       nodes[k] = it->second;
     }
     s.faces.push_back(nodes);
     if (f.n_nodes == 1) s.normals.push_back(f.normal);
   }
+  s.x.assign(out.node_of.size(), Vec3{});
+  s.v.assign(out.node_of.size(), Vec3{});
+  return out;
+}
+
+SolidSurface make_surface(const solid::SolidModel& solid, std::span<const double> u,
+                          std::span<const double> v) {
+  SolidSurface out = surface_of(solid.wetted_faces(), solid.geometry());
+  move_surface(solid, u, v, out);
   return out;
 }
 

@@ -27,6 +27,9 @@ struct SolidSurface {
 };
 SolidSurface make_surface(const solid::SolidModel& solid, std::span<const double> u,
                           std::span<const double> v);
+/// The faces and node numbering (first appearance) of make_surface for wetted faces `faces` of
+/// a solid of geometry `solid_geometry`, node positions and velocities zero.
+SolidSurface surface_of(std::span<const solid::SurfaceFace> faces, Geometry solid_geometry);
 /// Moves `s` (made by make_surface from the same wetted faces) to u and v: the values a new
 /// make_surface would give, without rebuilding the faces and the node numbering.
 void move_surface(const solid::SolidModel& solid, std::span<const double> u,

@@ -2,9 +2,9 @@
 #include "coupling/staggered.hpp"
 
 #include "coupling/load_transfer.hpp"
+#include "coupling/star_exchange.hpp"
 #include "coupling/star_index.hpp"
 #include "coupling/star_mirrors.hpp"
-#include "coupling/star_exchange.hpp"
 
 #include <algorithm>
 #include <array>
@@ -45,8 +45,9 @@ double now() {
 } // namespace
 
 StaggeredIntegrator::StaggeredIntegrator(fluid::FluidSolver& fluid, solid::SolidModel& solid,
-                                         StaggeredOptions o, const RankExchange* ranks)
-    : fluid_(fluid), solid_(solid), options_(o), ranks_(ranks) {
+                                         StaggeredOptions o, const RankExchange* ranks,
+                                         SolidRanks* solid_ranks)
+    : fluid_(fluid), solid_(solid), options_(o), ranks_(ranks), solid_ranks_(solid_ranks) {
   x_ = std::make_unique<Intersector>(make_lattice(fluid_.grid(), ranks_ != nullptr),
                                      options_.research_fraction, options_.min_gap_cells, ranks_);
   fluxes_ = std::make_unique<FiverFluxes>(*x_, options_.order);
@@ -62,6 +63,7 @@ StaggeredIntegrator::StaggeredIntegrator(fluid::FluidSolver& fluid, solid::Solid
 
 const Surface& StaggeredIntegrator::surface_at(std::span<const double> u,
                                                std::span<const double> v) {
+  if (solid_ranks_) return solid_ranks_->surface_at(u, v);
   if (solid_.surface_version() != surface_version_) {
     surface_ = make_surface(solid_, u, v);
     surface_version_ = solid_.surface_version();
@@ -117,7 +119,7 @@ void StaggeredIntegrator::step(double dt) {
       solid_.set_face_pressure(p);
     }
     v_half_prev_.assign(solid_.velocities().begin(), solid_.velocities().end());
-    const solid::StepReport r = solid_.step(ds);
+    const solid::StepReport r = solid_ranks_ ? solid_ranks_->step(ds) : solid_.step(ds);
     ds_before_ = ds_last_;
     ds_last_ = ds;
     ++solid_steps_;

@@ -19,6 +19,7 @@
 
 #include "coupling/coupling_options.hpp"
 #include "coupling/intersector.hpp"
+#include "coupling/solid_ranks.hpp"
 #include "coupling/solver_adapters.hpp"
 #include "coupling/star_index.hpp"
 #include "fluid/fluid_solver.hpp"
@@ -41,8 +42,10 @@ public:
   /// `ranks`: a distributed run (design.md 6), the fluid a box of the grid and the solid the
   /// same on every rank; the intersector works on the box and the loads come from every rank's
   /// stars (star_exchange.hpp). Collective then: every rank makes the same calls.
+  /// `solid_ranks`: the solid partitioned over the ranks, `solid` this rank's piece (null: the
+  /// whole solid on every rank).
   StaggeredIntegrator(fluid::FluidSolver& fluid, solid::SolidModel& solid, StaggeredOptions o,
-                      const RankExchange* ranks = nullptr);
+                      const RankExchange* ranks = nullptr, SolidRanks* solid_ranks = nullptr);
 
   double time() const { return fluid_.time(); }
   /// The fluid's CFL step (the solid is sub-cycled inside it).
@@ -73,6 +76,7 @@ private:
   solid::SolidModel& solid_;
   StaggeredOptions options_;
   const RankExchange* ranks_ = nullptr;
+  SolidRanks* solid_ranks_ = nullptr;
   std::unique_ptr<Intersector> x_;
   std::unique_ptr<FiverFluxes> fluxes_;
   std::vector<double> p_now_, v_mid_prev_, v_half_prev_;

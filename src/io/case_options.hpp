@@ -7,6 +7,7 @@
 #include "solid/solid_options.hpp"
 #include "waveform/waveform_spec.hpp"
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -69,6 +70,16 @@ struct ShotOptions {
   bool stop_at_fracture = false; // end the sequence after the first shot that erodes an element
 };
 
+/// How a coupled run on several ranks holds its solid (design.md 6): each rank a METIS piece
+/// (partitioned) or the whole body on every rank (replicated: shot sequences, checkpoints).
+enum class SolidRanks : std::uint8_t { partitioned, replicated };
+
+/// parallel: the distribution of a run on several ranks. solid: unset, partitioned for one shot
+/// and replicated for a shot sequence.
+struct ParallelOptions {
+  std::optional<SolidRanks> solid;
+};
+
 struct CaseOptions {
   std::string name = "case";
   Geometry geometry = Geometry::axisymmetric;
@@ -81,6 +92,12 @@ struct CaseOptions {
   coupling::StaggeredOptions coupling{};
   ShotOptions shots{};
   OutputOptions output{};
+  ParallelOptions parallel{};
+  /// parallel.solid with its default resolved.
+  SolidRanks solid_ranks() const {
+    return parallel.solid.value_or(shots.count > 1 ? SolidRanks::replicated
+                                                   : SolidRanks::partitioned);
+  }
 };
 
 } // namespace shockfrac::io

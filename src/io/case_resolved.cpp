@@ -210,6 +210,7 @@ std::string resolved_case_yaml(const CaseOptions& c) {
     root["coupling"]["flux"] = name(detail::interface_order_names, c.coupling.order);
     root["coupling"]["research_fraction"] = exact(c.coupling.research_fraction);
     root["coupling"]["min_gap_cells"] = c.coupling.min_gap_cells;
+    root["parallel"]["solid"] = name(detail::solid_ranks_names, c.solid_ranks());
   }
   root["shots"]["count"] = c.shots.count;
   root["shots"]["stop_at_fracture"] = c.shots.stop_at_fracture;

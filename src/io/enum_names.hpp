@@ -25,6 +25,9 @@ const char* name_of(NameTable<E> table, E value) {
   return "?";
 }
 
+inline constexpr std::pair<const char*, SolidRanks> solid_ranks_names[] = {
+    {"partitioned", SolidRanks::partitioned}, {"replicated", SolidRanks::replicated}};
+
 inline constexpr std::pair<const char*, Geometry> geometry_names[] = {
     {"1d", Geometry::one_d},
     {"2d", Geometry::two_d},

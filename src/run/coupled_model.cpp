@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <limits>
 
 namespace shockfrac::run {
 CoupledModel::CoupledModel(const io::CaseOptions& options, const solid::DamageHistory* carried)
@@ -24,16 +25,17 @@ CoupledModel::CoupledModel(const io::CaseOptions& options, const solid::DamageHi
       exchange_(ranks_.halo ? std::make_unique<CouplingRanks>(ranks_.halo->comm()) : nullptr),
       fluid_(options.fluid, fluid::incident_wave(options.fluid, options.shock, incident_),
              ranks_.box, ranks_.halo.get()),
-      solid_(make_solid(options, carried)),
-      integrator_(fluid_, solid_, options.coupling, exchange_.get()),
+      solid_(make_coupled_solid(
+          options, carried, ranks_.halo && options.solid_ranks() == io::SolidRanks::partitioned)),
+      integrator_(fluid_, solid_.stepped(), options.coupling, exchange_.get(), solid_.ranks.get()),
       fluid_initial_(diagnostics::fluid_energy(fluid_)),
       outflow_rate_(diagnostics::far_field_outflow(fluid_)) {
   const auto& f = options.fluid;
   hit_load_ = features_ ? 0.01 * features_->p_peak : 0.01 * (f.ambient.p - f.cavitation.p_min);
-  if (const std::size_t n = solid_.mesh().reoriented; n > 0)
+  if (const std::size_t n = solid_.whole_mesh().reoriented; n > 0)
     notices_.push_back({false, fmt::format("solid.body.file: {} of {} elements were negatively "
                                            "oriented and have been reoriented",
-                                           n, solid_.mesh().elements())});
+                                           n, solid_.whole_mesh().elements())});
 }
 
 // physics.md 6.3: the first clip is logged, saying whether it came in the free field before the
@@ -60,6 +62,7 @@ void CoupledModel::watch_cavitation(bool hit_before) {
   if (hit_time_ < 0) {
     double load = 0;
     for (const double p : integrator_.loads()) load = std::max(load, std::abs(p));
+    if (partitioned()) load = halo()->comm().max(load); // each rank loads its piece's faces
     if (load > hit_load_) hit_time_ = integrator_.time();
   }
 }
@@ -101,7 +104,7 @@ void CoupledModel::advance(double dt) {
   outflow_rate_ = rate;
   cell_stages_ += static_cast<double>(fluid_.active_cells()) * fluid_.stages_per_step();
   element_steps_ += static_cast<double>(integrator_.solid_steps() - solid_steps) *
-                    static_cast<double>(solid_.elements() - solid_.eroded_count());
+                    static_cast<double>(solid_.elements() - solid_.eroded());
 }
 
 std::vector<std::string> CoupledModel::history_columns() const {
@@ -113,23 +116,34 @@ std::vector<std::string> CoupledModel::history_columns() const {
 
 std::vector<double> CoupledModel::history_values() const {
   auto values = fluid_history_values(fluid_, halo());
-  for (double v : solid_history_values(solid_)) values.push_back(v);
+  const solid::SolidModel* solid = solid_.current(); // partitioned: rank 0's gathered body
+  for (double v : solid ? solid_history_values(*solid)
+                        : std::vector<double>(solid_history_columns().size(), 0.0))
+    values.push_back(v);
   values.push_back(
       rank_sum(static_cast<double>(integrator_.intersector().interface_faces().size())));
   return values;
 }
 
 double CoupledModel::probe(std::string_view field, const std::array<double, 3>& x) const {
-  const double s = solid_probe(solid_, field, x); // the same on every rank
+  const solid::SolidModel* solid = solid_.current();
+  double s = solid ? solid_probe(*solid, field, x) : 0.0; // replicated: the same on every rank
+  if (partitioned()) { // rank 0's answer on every rank: the fluid probe is collective
+    std::array<double, 2> answer{solid && std::isnan(s) ? 1.0 : 0.0,
+                                 solid && !std::isnan(s) ? s : 0.0};
+    halo()->comm().sum(std::span<double>(answer));
+    s = answer[0] != 0.0 ? std::numeric_limits<double>::quiet_NaN() : answer[1];
+  }
   return std::isnan(s) ? fluid_probe(fluid_, field, x, halo()) : s;
 }
 
 std::vector<WrittenField> CoupledModel::write_fields(const std::filesystem::path& dir,
                                                      int index) const {
   WrittenField fluid = write_fluid_fields(fluid_, dir, index, options_.output.fields, halo());
-  if (halo() && !halo()->comm().root()) // the solid is the same on every rank: rank 0 writes it
+  const solid::SolidModel* solid = solid_.current(); // partitioned: gathered on rank 0
+  if (halo() && !halo()->comm().root())              // rank 0 writes the whole solid
     return {fluid, {"solid", fmt::format("solid_{:04d}.vtu", index)}};
-  return {fluid, write_solid_fields(solid_, dir, index, options_.output.fields)};
+  return {fluid, write_solid_fields(*solid, dir, index, options_.output.fields)};
 }
 
 void CoupledModel::summarize(nlohmann::json& s) const {
@@ -138,7 +152,11 @@ void CoupledModel::summarize(nlohmann::json& s) const {
   if (options_.fluid.cavitation.model == fluid::CavitationModel::cutoff)
     s["fluid"]["cavitation"]["wall_star_clips"] =
         std::size_t(rank_sum(double(integrator_.fluxes().star_clips())));
-  const diagnostics::SolidSummary solid = summarize_solid(solid_, s);
+  // Partitioned: rank 0 holds the gathered body and writes the summary; the other ranks take
+  // part in the reductions below only.
+  const solid::SolidModel* whole = solid_.current();
+  const diagnostics::SolidSummary solid =
+      whole ? summarize_solid(*whole, s) : diagnostics::SolidSummary{};
   s["coupling"] = {
       {"interface_faces",
        std::size_t(rank_sum(double(integrator_.intersector().interface_faces().size())))},
@@ -149,10 +167,10 @@ void CoupledModel::summarize(nlohmann::json& s) const {
     const solid::ElasticMaterial& m = options_.solid->material;
     // Eq. 20 over the body's own shadow: the closed form for the cylinder, the mesh's otherwise.
     const auto& body = options_.solid->body;
-    const double area =
-        body.shape == solid::BodyShape::cylinder && solid::on_axis(body)
-            ? waveform::weighted_area(body.diameter, options_.shock->radial_profile)
-            : diagnostics::shadow_weighted_area(solid_.mesh(), options_.shock->radial_profile);
+    const double area = body.shape == solid::BodyShape::cylinder && solid::on_axis(body)
+                            ? waveform::weighted_area(body.diameter, options_.shock->radial_profile)
+                            : diagnostics::shadow_weighted_area(solid_.whole_mesh(),
+                                                                options_.shock->radial_profile);
     const auto b =
         diagnostics::energy_budget_over(*incident_, area, water, m.rho * m.C_L(),
                                         solid.fracture.area, options_.solid->surface_energy);
@@ -173,7 +191,8 @@ void CoupledModel::summarize(nlohmann::json& s) const {
     halo()->comm().sum(std::span<double>(v));
     now = {v[0], v[1]}, initial = {v[2], v[3]}, outflow = {v[4], v[5]};
   }
-  const double W = solid_.energy_balance().W_in, W_max = solid_.energy_balance().W_in_max;
+  const solid::EnergyBalance energy = whole ? whole->energy_balance() : solid::EnergyBalance{};
+  const double W = energy.W_in, W_max = energy.W_in_max;
   auto balance = [&](double change, double out) {
     const double r = change + out + W;
     return nlohmann::json{{"change", change},
@@ -198,7 +217,20 @@ void CoupledModel::summarize(nlohmann::json& s) const {
         {"load_exchange_s", comm.max(exchange_->exchange_seconds())},
         {"load_exchange_bytes_per_rank_step", comm.max(exchange_->bytes_sent()) / steps},
         {"classify_exchange_s", comm.max(exchange_->min_seconds())}};
+    if (partitioned()) {
+      const CoupledSolidRanks& r = *solid_.ranks;
+      s["performance"]["solid_exchange_s"] = comm.max(solid_.distributed->exchange_seconds());
+      s["performance"]["surface_gather_s"] = comm.max(r.gather_seconds());
+      s["performance"]["surface_gather_bytes_per_rank_step"] = comm.max(r.bytes_sent()) / steps;
+      if (whole) s["solid"]["partition"] = solid_.distributed->partition_summary();
+    }
   }
+}
+
+std::optional<solid::DamageHistory> CoupledModel::damage_history() const {
+  const solid::SolidModel* whole = solid_.current();
+  if (!whole) return std::nullopt; // partitioned (single shots only): not rank 0
+  return whole->damage_history();
 }
 
 TimeShares CoupledModel::time_shares() const {

@@ -6,6 +6,7 @@
 #include "diagnostics/fluid_balance.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "io/case_options.hpp"
+#include "run/coupled_solid_ranks.hpp"
 #include "run/coupling_ranks.hpp"
 #include "run/fluid_model.hpp"
 #include "run/physics_model.hpp"
@@ -39,9 +40,7 @@ public:
   double solid_element_steps() const override { return element_steps_; }
   TimeShares time_shares() const override;
   std::vector<Notice> take_notices() override { return std::exchange(notices_, {}); }
-  std::optional<solid::DamageHistory> damage_history() const override {
-    return solid_.damage_history();
-  }
+  std::optional<solid::DamageHistory> damage_history() const override;
 
 private:
   void watch_cavitation(bool hit_before);
@@ -51,15 +50,18 @@ private:
   const FluidHalo* halo() const { return ranks_.halo.get(); }
   /// The sum over the ranks (the value itself on one rank).
   double rank_sum(double x) const { return halo() ? halo()->comm().sum(x) : x; }
+  /// Whether the solid is partitioned over the ranks (design.md 6; else whole on every rank).
+  bool partitioned() const { return solid_.distributed != nullptr; }
 
   io::CaseOptions options_;
   std::optional<waveform::Waveform> incident_;         // the shock block's pulse, if any
   std::optional<waveform::WaveformFeatures> features_; // its peak, trough and rise
-  // design.md 6: on several ranks, each holds a box of the fluid and the whole solid.
+  // design.md 6: on several ranks, each holds a box of the fluid and a piece of the solid
+  // (parallel.solid: partitioned) or the whole solid (replicated).
   FluidRanks ranks_;
   std::unique_ptr<CouplingRanks> exchange_; // the coupling's messages (null on one rank)
   fluid::FluidSolver fluid_;
-  solid::SolidModel solid_;
+  CoupledSolid solid_;
   coupling::StaggeredIntegrator integrator_;
   double cell_stages_ = 0, element_steps_ = 0;
   long steps_ = 0;

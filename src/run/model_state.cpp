@@ -37,8 +37,11 @@ void SolidRun::restore_state(const core::StateArchive& a) {
 }
 
 void CoupledModel::save_state(core::StateArchive& a) const {
+  if (partitioned())
+    throw InputError("output.checkpoint: parallel.solid = partitioned: the pieces of the solid "
+                     "cannot be checkpointed yet; expected parallel.solid: replicated");
   fluid_.save_state(a, "model.fluid");
-  solid_.save_state(a, "model.solid");
+  solid_.whole->save_state(a, "model.solid");
   integrator_.save_state(a, "model.coupling");
   const double s[] = {cell_stages_,           element_steps_,          hit_time_,
                       fluid_initial_.total,   fluid_initial_.acoustic, outflow_rate_.total,
@@ -48,8 +51,11 @@ void CoupledModel::save_state(core::StateArchive& a) const {
 }
 
 void CoupledModel::restore_state(const core::StateArchive& a) {
+  if (partitioned())
+    throw InputError("--restart: parallel.solid = partitioned: the pieces of the solid cannot be "
+                     "restored yet; expected parallel.solid: replicated");
   fluid_.restore_state(a, "model.fluid");
-  solid_.restore_state(a, "model.solid");
+  solid_.whole->restore_state(a, "model.solid");
   integrator_.restore_state(a, "model.coupling");
   std::vector<double> s;
   a.get("model.counters", s);

@@ -1,12 +1,11 @@
-// Solid-only runs on several ranks (design.md 6): the solid's elements partitioned over the
-// ranks (solid/partitioned_solid.hpp), halo nodes and ghost states exchanged every step, the
-// diagnostics reduced, and rank 0 writing the outputs from the gathered state.
+// Solid-only runs on several ranks (design.md 6): the partitioned solid (distributed_solid.hpp)
+// loaded by the case's prescribed pressure, and rank 0 writing the outputs from the gathered
+// state.
 #pragma once
 
 #include "io/case_options.hpp"
-#include "par/communicator.hpp"
 #include "run/physics_model.hpp"
-#include "solid/partition_output.hpp"
+#include "solid/solid_options.hpp"
 #include "waveform/waveform.hpp"
 
 #include <memory>
@@ -21,13 +20,15 @@ double ghost_radius(const solid::SolidOptions& options);
 /// rank).
 std::string solid_partition_report(const io::CaseOptions& options, int ranks);
 
+class DistributedSolid;
+
 class PartitionedSolidRun : public PhysicsModel {
 public:
   explicit PartitionedSolidRun(const io::CaseOptions& options);
   ~PartitionedSolidRun() override;
 
-  double time() const override { return piece_->model().time(); }
-  double stable_dt() const override { return piece_->model().stable_dt(); }
+  double time() const override;
+  double stable_dt() const override;
   void advance(double dt) override;
   std::vector<std::string> history_columns() const override;
   std::vector<double> history_values() const override;
@@ -39,22 +40,11 @@ public:
   TimeShares time_shares() const override { return {0, solid_seconds_, 0, 0}; }
 
 private:
-  void exchange_nodes();
-  void exchange_elements();
-  void reduce_step();
-  void gather() const; // rank 0's whole-body model takes the ranks' state (once per step)
-
-  const par::Communicator& comm_;
-  std::unique_ptr<solid::SolidModel> whole_; // rank 0: the whole body, for the outputs
-  std::unique_ptr<solid::PartitionedSolid> piece_;
-  solid::PartitionMethod method_{};
-  solid::ReducedDiagnostics reduced_;
-  std::size_t elements_ = 0, eroded_ = 0; // the whole body's
+  std::unique_ptr<DistributedSolid> solid_;
   waveform::Waveform load_;
   std::string faces_;
   std::vector<std::string> vtk_fields_;
-  double element_steps_ = 0, solid_seconds_ = 0, exchange_seconds_ = 0;
-  mutable std::size_t gathered_steps_ = std::size_t(-1);
+  double element_steps_ = 0, solid_seconds_ = 0;
 };
 
 } // namespace shockfrac::run

@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 #include "solid/solid_model_impl.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 #include <limits>
 #include <omp.h>
@@ -122,6 +123,21 @@ void PartitionedSolid::unpack_elements(std::span<const std::uint32_t> elements,
     st.release = x[3];
     if (!m.sigma_bar.empty()) m.sigma_bar[e] = x[4];
   }
+}
+
+void PartitionedSolid::assign_wetted_surface(std::span<const SurfaceFace> whole) {
+  auto& m = PartitionAccess::of(model_);
+  const auto& held = part_.element_global;
+  std::vector<SurfaceFace> faces;
+  std::uint32_t next_gauss = 0;
+  for (const SurfaceFace& f : whole) {
+    const auto it = std::lower_bound(held.begin(), held.end(), f.element);
+    if (it == held.end() || *it != f.element) continue;
+    faces.push_back(make_face(m.mesh, std::uint32_t(it - held.begin()), f.local, f.tag));
+    faces.back().first_gauss = next_gauss;
+    next_gauss += faces.back().n_gauss;
+  }
+  m.set_surface(std::move(faces));
 }
 
 PartitionShares PartitionedSolid::shares() const {

@@ -50,6 +50,12 @@ public:
   std::vector<double> pack_elements(std::span<const std::uint32_t> elements) const;
   void unpack_elements(std::span<const std::uint32_t> elements, std::span<const double> values);
 
+  /// Coupled runs (design.md 6): the piece's wetted faces become those of `whole` (the whole
+  /// body's wetted surface, global element ids, in the serial order) that bound its elements,
+  /// so that faces opened by erosion elsewhere are found as on one rank. Pressures of surviving
+  /// faces are kept.
+  void assign_wetted_surface(std::span<const SurfaceFace> whole);
+
   PartitionShares shares() const;
   /// The owned elements' share of the first crack's critical zone (near_critical_zone).
   CriticalZone critical_zone_share() const;

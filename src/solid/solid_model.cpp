@@ -148,7 +148,10 @@ double SolidModel::Impl::undamaged_energy(std::size_t e, double dt) const {
 void SolidModel::Impl::rebuild_surface() {
   std::vector<std::uint8_t> eroded(states.size());
   for (std::size_t e = 0; e < states.size(); ++e) eroded[e] = states[e].eroded;
-  auto faces = wetted_surface(mesh, eroded);
+  set_surface(wetted_surface(mesh, eroded));
+}
+
+void SolidModel::Impl::set_surface(std::vector<SurfaceFace> faces) {
   std::vector<double> p(faces.empty() ? 0 : faces.back().first_gauss + faces.back().n_gauss, 0.0);
   if (!surface.empty()) {
     std::map<std::pair<std::uint32_t, std::uint8_t>, std::size_t> old;

@@ -126,6 +126,7 @@ struct SolidModel::Impl {
   std::array<double, 12> tet_gradients(std::size_t e) const;
   Vec3 centroid(std::size_t e) const;
   void rebuild_surface();
+  void set_surface(std::vector<SurfaceFace> faces); // keeps the surviving faces' pressures
   void index_surface(); // after `surface` changed: its version and surface_dofs
   void assemble_external_force();
   void apply_uniform(std::string_view tag, double p);

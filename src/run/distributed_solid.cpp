@@ -1,0 +1,156 @@
+// DistributedSolid (distributed_solid.hpp).
+#include "run/distributed_solid.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace shockfrac::run {
+namespace {
+
+constexpr int node_tag = 701, element_tag = 702;
+constexpr double infinity = std::numeric_limits<double>::infinity();
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+} // namespace
+
+DistributedSolid::DistributedSolid(solid::SolidModel whole, double ghost_radius,
+                                   const par::Communicator& comm)
+    : comm_(comm), whole_(std::make_unique<solid::SolidModel>(std::move(whole))),
+      method_(solid::default_partition_method()) {
+  // Every rank holds the whole body here (the mesh is deterministic) and makes the same partition.
+  solid::ElementPartition partition =
+      solid::make_partition(whole_->mesh(), comm_.size(), method_, ghost_radius);
+  piece_ = std::make_unique<solid::PartitionedSolid>(*whole_, partition, comm_.rank());
+  node_owner_ = std::move(partition.node_owner);
+  elements_ = whole_->elements();
+  reduce_step();
+  reduced_.peak = reduced_.current;
+  if (!comm_.root()) whole_.reset();
+}
+
+DistributedSolid::~DistributedSolid() = default;
+
+void DistributedSolid::exchange_nodes() {
+  const auto& links = piece_->part().links;
+  const int nc = piece_->model().components();
+  std::vector<std::vector<double>> sent(links.size()), received(links.size());
+  {
+    par::MessageBatch batch(comm_);
+    for (std::size_t i = 0; i < links.size(); ++i) {
+      sent[i] = piece_->pack_nodes(links[i].send_nodes);
+      received[i].resize(links[i].receive_nodes.size() * 2 * nc);
+      batch.send(std::span<const double>(sent[i]), links[i].rank, node_tag);
+      batch.receive(std::span<double>(received[i]), links[i].rank, node_tag);
+    }
+    batch.wait();
+  }
+  for (std::size_t i = 0; i < links.size(); ++i)
+    piece_->unpack_nodes(links[i].receive_nodes, received[i]);
+}
+
+void DistributedSolid::exchange_elements() {
+  const auto& links = piece_->part().links;
+  std::vector<std::vector<double>> sent(links.size()), received(links.size());
+  {
+    par::MessageBatch batch(comm_);
+    for (std::size_t i = 0; i < links.size(); ++i) {
+      sent[i] = piece_->pack_elements(links[i].send_elements);
+      received[i].resize(links[i].receive_elements.size() * 5);
+      batch.send(std::span<const double>(sent[i]), links[i].rank, element_tag);
+      batch.receive(std::span<double>(received[i]), links[i].rank, element_tag);
+    }
+    batch.wait();
+  }
+  for (std::size_t i = 0; i < links.size(); ++i)
+    piece_->unpack_elements(links[i].receive_elements, received[i]);
+}
+
+// The whole body's diagnostics of the step: summed shares, the ledger's running maxima
+// (close_ledger), sigma_1 with the lowest element holding it, and the first erosion's peak and
+// critical zone.
+void DistributedSolid::reduce_step() {
+  const solid::PartitionShares s = piece_->shares();
+  std::array<double, solid::PartitionShares::count> sums = s.sums;
+  comm_.sum(std::span<double>(sums));
+  auto& r = reduced_;
+  r.sums = sums;
+  const double work = sums[0], kinetic = sums[2], strain = sums[3], damage = sums[4];
+  const double eroded = sums[5], viscous = sums[6], initial = sums[10];
+  if (piece_->model().steps() > 0) {
+    r.work_max = std::max(r.work_max, work);
+    r.residual_max = std::max(
+        r.residual_max, std::abs(work + initial - (kinetic + strain + damage + eroded + viscous)));
+  }
+  const double value = comm_.max(s.sigma1_max);
+  const double lowest = -comm_.max(s.sigma1_max == value ? -double(s.sigma1_element) : -infinity);
+  r.current = {value, {}, piece_->model().time(), std::uint32_t(lowest)};
+  if (whole_) r.current.position = whole_->centroid(r.current.element);
+  if (r.current.value > r.peak.value) r.peak = r.current;
+  const auto eroded_step = std::size_t(sums[12]);
+  if (eroded_ == 0 && eroded_step > 0) {
+    r.peak_before_fracture = r.peak;
+    const solid::CriticalZone z = piece_->critical_zone_share();
+    solid::CriticalZone all;
+    all.elements = std::size_t(comm_.sum(double(z.elements)));
+    for (int k = 0; k < 3; ++k) {
+      all.min[k] = comm_.min(z.elements ? z.min[k] : infinity);
+      all.max[k] = comm_.max(z.elements ? z.max[k] : -infinity);
+    }
+    r.critical_zone = all;
+  }
+  eroded_ += eroded_step;
+  eroded_last_.clear();
+  const auto events = piece_->model().erosion_events();
+  const std::size_t first_new = std::exchange(events_seen_, events.size());
+  if (eroded_step == 0) return; // the same sum on every rank: all skip the gather, or none
+  // The owned elements this step eroded, on every rank (the wetted surface of coupled runs).
+  const auto& part = piece_->part();
+  std::vector<double> own;
+  for (std::size_t i = first_new; i < events.size(); ++i)
+    if (part.owned_element[events[i].element])
+      own.push_back(double(part.element_global[events[i].element]));
+  for (const double e : comm_.all_gather(own)) eroded_last_.push_back(std::uint32_t(e));
+  std::sort(eroded_last_.begin(), eroded_last_.end());
+}
+
+solid::StepReport DistributedSolid::step(double dt) {
+  piece_->advance_nodes(dt);
+  const auto halo = std::chrono::steady_clock::now();
+  exchange_nodes();
+  exchange_seconds_ += seconds_since(halo);
+  solid::StepReport report = piece_->advance_elements(dt);
+  const auto ghosts = std::chrono::steady_clock::now();
+  exchange_elements();
+  const std::size_t before = eroded_;
+  reduce_step();
+  exchange_seconds_ += seconds_since(ghosts);
+  report.eroded = eroded_ - before;
+  report.topology_changed = report.eroded > 0;
+  return report;
+}
+
+const solid::SolidModel* DistributedSolid::gathered() const {
+  if (gathered_steps_ != piece_->model().steps()) {
+    const std::vector<double> pieces = comm_.gather(solid::pack_owned_state(*piece_));
+    if (whole_) solid::assign_gathered_state(*whole_, pieces, reduced_, *piece_);
+    gathered_steps_ = piece_->model().steps();
+  }
+  return whole_.get();
+}
+
+nlohmann::json DistributedSolid::partition_summary() const {
+  std::size_t ghosts = 0;
+  for (const auto o : piece_->part().owned_element) ghosts += !o;
+  return {{"ranks", comm_.size()},
+          {"method", method_ == solid::PartitionMethod::metis ? "metis" : "bisection"},
+          {"rank0_elements", piece_->part().element_global.size() - ghosts},
+          {"rank0_ghosts", ghosts}};
+}
+
+} // namespace shockfrac::run

@@ -1,0 +1,65 @@
+// A partitioned solid on the run's ranks (design.md 6): this rank's piece
+// (solid/partitioned_solid.hpp) stepped with the halo-node and ghost exchanges between its
+// halves, the whole body's diagnostics reduced every step, the elements eroded anywhere known
+// on every rank, and rank 0 holding the whole body that the gathered state fills for outputs.
+// Solid-only and coupled runs on several ranks share it.
+#pragma once
+
+#include "par/communicator.hpp"
+#include "solid/partition_output.hpp"
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+namespace shockfrac::run {
+
+class DistributedSolid {
+public:
+  /// `whole`: the whole body built from the case (every rank builds the same one); rank 0 keeps
+  /// it for the outputs. `ghost_radius`: partitioned_solid_run.hpp's ghost_radius().
+  DistributedSolid(solid::SolidModel whole, double ghost_radius, const par::Communicator& comm);
+  ~DistributedSolid();
+
+  const par::Communicator& comm() const { return comm_; }
+  solid::PartitionedSolid& piece() { return *piece_; }
+  const solid::PartitionedSolid& piece() const { return *piece_; }
+  solid::PartitionMethod method() const { return method_; }
+  /// Per node of the whole body: its owning rank.
+  const std::vector<std::int32_t>& node_owner() const { return node_owner_; }
+
+  /// One step of every piece (collective): nodes, halo nodes from their owners, elements, ghost
+  /// states from theirs, the reductions. The report's `eroded` counts the whole body's.
+  solid::StepReport step(double dt);
+  /// Global ids of the elements the last step eroded, on every rank, ascending.
+  const std::vector<std::uint32_t>& eroded_by_last_step() const { return eroded_last_; }
+
+  std::size_t elements() const { return elements_; } // the whole body's
+  std::size_t eroded() const { return eroded_; }     // the whole body's, so far
+  double exchange_seconds() const { return exchange_seconds_; }
+
+  /// Rank 0's whole body with the ranks' current state (gathered at most once per step:
+  /// collective); null on the other ranks.
+  const solid::SolidModel* gathered() const;
+  /// The summary's solid.partition block (rank 0's share and the method).
+  nlohmann::json partition_summary() const;
+
+private:
+  void exchange_nodes();
+  void exchange_elements();
+  void reduce_step();
+
+  const par::Communicator& comm_;
+  std::unique_ptr<solid::SolidModel> whole_; // rank 0 only
+  std::unique_ptr<solid::PartitionedSolid> piece_;
+  solid::PartitionMethod method_{};
+  std::vector<std::int32_t> node_owner_;
+  solid::ReducedDiagnostics reduced_;
+  std::size_t elements_ = 0, eroded_ = 0;
+  std::vector<std::uint32_t> eroded_last_;
+  std::size_t events_seen_ = 0; // the piece's erosion events reduced so far
+  double exchange_seconds_ = 0;
+  mutable std::size_t gathered_steps_ = std::size_t(-1);
+};
+
+} // namespace shockfrac::run
