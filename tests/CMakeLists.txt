@@ -112,10 +112,11 @@ if(SHOCKFRAC_MPI)
                            ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
     endforeach()
   endforeach()
-  # Coupled runs (the solid on every rank, the fluid in boxes): the serial run's first fracture
-  # and eroded count, axisymmetric (validation-coarse at h = 0.2 mm) on 1 to 4 ranks, the 3D
-  # slice (validation-3d at h = 0.5 mm) on 2 and 3, a sequence of two shots on 2. The serial run
-  # of each is a fixture the rank counts share.
+  # Coupled runs (the fluid in boxes; one shot: the solid partitioned, a shot sequence: the solid
+  # on every rank): the serial run's first fracture, eroded count and history, axisymmetric
+  # (validation-coarse at h = 0.2 mm) on 1 to 4 ranks, the 3D slice (validation-3d at h = 0.5 mm)
+  # on 2 and 3, a sequence of two shots on 2. The serial run of each is a fixture the rank counts
+  # share.
   set(axi_set "solid.h=0.2 mm" "fluid.grid.h=0.2 mm" "time.end=7 us" "output.every=7 us"
       "output.at=[]" "output.probes=[]")
   set(mpi_coupled_axi_case ${PROJECT_SOURCE_DIR}/cases/validation-coarse.yaml)

@@ -7,7 +7,8 @@ by VTK's vtkXMLRectilinearGridReader, the ranks' .pvtr by vtkXMLPRectilinearGrid
 1e-12 relative (the probes and history to their 10 printed digits).
 compare_ranks.py coupled BINARY CASE RANKS WORKDIR SETTING...: a coupled case (with the --set
 SETTINGs, solid.h among them) gives on RANKS ranks the first fracture of the serial run in
-WORKDIR/serial (per shot for a shot sequence); RANKS 0 makes that serial run.
+WORKDIR/serial (per shot for a shot sequence) and its history within 1e-12 relative (one shot:
+with the solid partitioned, parallel.solid's default); RANKS 0 makes that serial run.
 compare_ranks.py restart BINARY CASE RANKS SHORT END WORKDIR: a run on RANKS ranks checkpointed at
 SHORT and restarted to END writes the same files, byte for byte, as the uninterrupted run (one
 checkpoint file per rank, the manifest naming the ranks and the decomposition); a restart on
@@ -174,12 +175,21 @@ def coupled(binary, case, ranks, work, settings):
                 for c in range(ha.shape[1]))
     for key in ("cells", "active_cells"):
         assert ss["fluid"][key] == sp["fluid"][key], (key, ss["fluid"][key], sp["fluid"][key])
+    # One shot: the solid partitioned (parallel.solid's default), every history value the
+    # serial one (energies are sums of the ranks' shares: round-off allowed).
+    assert worst <= 1e-12, f"{ranks} ranks: history differs by {worst:.3g} relative"
     exchange = ""
     if ranks > 1:
         share = sp["performance"]["share"]
         assert sp["performance"]["ranks"] == ranks
         exchange = f"; halo {share['halo']:.1%}, load exchange {share['load_exchange']:.1%} of " \
             "the wall time"
+        if "shots" not in ss:
+            part = sp["solid"]["partition"]
+            assert part["ranks"] == ranks, part
+            exchange += f"; solid partitioned ({part['rank0_elements']} + {part['rank0_ghosts']} " \
+                f"elements on rank 0), surface gather " \
+                f"{sp['performance']['surface_gather_bytes_per_rank_step']:.0f} B per rank and step"
     fs, fp = ss["fracture"], sp["fracture"]
     print(f"compare_ranks: {ranks} ranks: first fracture {fp['first_time'] * 1e6:.4f} us "
           f"(serial {fs['first_time'] * 1e6:.4f}), eroded {fp['eroded']} ({fs['eroded']}), "

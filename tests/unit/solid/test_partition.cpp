@@ -1,7 +1,8 @@
 // The solid's partition (partition.hpp, local_part.hpp) and the partitioned step
 // (partitioned_solid.hpp) emulated on one process: every element owned once, node owners and
 // ghost sets as defined, the links' two sides matching, and pieces stepped with their exchanges
-// keeping the serial run's bits (tri3 with nonlocal damage and erosion, tet4 with local damage).
+// keeping the serial run's bits (tri3 with nonlocal damage and erosion, tet4 with local damage;
+// tri3 loaded on its wetted faces, those opened by erosion included, as coupled runs load it).
 #include "solid/mesh_generation.hpp"
 #include "solid/partition.hpp"
 #include "solid/partition_bisection.hpp"
@@ -10,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <memory>
 #include <omp.h>
+#include <span>
 
 using namespace shockfrac;
 using namespace shockfrac::solid;
@@ -163,8 +165,20 @@ struct Emulation {
   }
 };
 
+// A pressure (Pa) at every Gauss point of `faces` varying along x (the coupled runs' loads).
+std::vector<double> pressures_along_x(std::span<const SurfaceFace> faces, double amplitude,
+                                      double length) {
+  std::vector<double> p;
+  for (const auto& f : faces)
+    for (int g = 0; g < f.n_gauss; ++g) p.push_back(amplitude * (1.0 + f.gauss[g].x[0] / length));
+  return p;
+}
+
+// wetted: the load of a coupled run, on every wetted face (faces opened by erosion too), each
+// piece's faces those of the whole body's surface rebuilt from every piece's erosions
+// (run/coupled_solid_ranks.hpp); else a uniform pressure on the proximal face.
 void expect_partitioned_bits(Geometry g, const SolidOptions& o, int parts, int steps,
-                             bool expect_erosion) {
+                             bool expect_erosion, bool wetted = false) {
   SolidModel serial(o, g);
   const SolidModel whole(o, g);
   const double radius = o.damage.regularization.type == Regularization::nonlocal
@@ -190,17 +204,36 @@ void expect_partitioned_bits(Geometry g, const SolidOptions& o, int parts, int s
   }
   std::size_t eroded = 0;
   const double dt = serial.stable_dt();
+  std::vector<std::uint8_t> whole_eroded(whole.elements(), 0);
   for (int n = 0; n < steps; ++n) {
     const double load = 30e6 * std::sin(0.2 * n);
-    serial.set_uniform_pressure("proximal", load);
+    if (wetted)
+      serial.set_face_pressure(pressures_along_x(serial.wetted_faces(), load, o.body.length));
+    else
+      serial.set_uniform_pressure("proximal", load);
     eroded += serial.step(dt).eroded;
     for (auto& piece : run.pieces) {
-      piece->model().set_uniform_pressure("proximal", load);
+      if (wetted)
+        piece->model().set_face_pressure(
+            pressures_along_x(piece->model().wetted_faces(), load, o.body.length));
+      else
+        piece->model().set_uniform_pressure("proximal", load);
       piece->advance_nodes(dt);
     }
     run.exchange(true);
-    for (auto& piece : run.pieces) piece->advance_elements(dt);
+    bool changed = false;
+    for (auto& piece : run.pieces) {
+      const std::size_t before = piece->model().erosion_events().size();
+      piece->advance_elements(dt);
+      const auto events = piece->model().erosion_events();
+      for (std::size_t i = before; i < events.size(); ++i)
+        if (piece->part().owned_element[events[i].element])
+          whole_eroded[piece->part().element_global[events[i].element]] = 1, changed = true;
+    }
     run.exchange(false);
+    if (wetted && changed)
+      for (auto& piece : run.pieces)
+        piece->assign_wetted_surface(wetted_surface(whole.mesh(), whole_eroded));
   }
   EXPECT_EQ(eroded > 0, expect_erosion);
   const auto su = serial.displacements(), sv = serial.velocities();
@@ -223,6 +256,11 @@ void expect_partitioned_bits(Geometry g, const SolidOptions& o, int parts, int s
     EXPECT_EQ(differ, 0u) << "rank " << part.rank << " of " << parts;
   }
   EXPECT_EQ(owned_eroded, serial.eroded_count());
+  if (wetted) { // the erosion opened faces to the exterior: the case the whole surface is for
+    std::size_t exposed = 0;
+    for (const auto& f : serial.wetted_faces()) exposed += f.tag == FaceTag::exposed;
+    EXPECT_GT(exposed, 0u);
+  }
 }
 
 } // namespace
@@ -246,6 +284,17 @@ TEST(PartitionedSolid, Tri3LocalErodingRunKeepsTheSerialBits) {
   o.damage.regularization.type = Regularization::local;
   o.damage.alpha = 1e-5;
   expect_partitioned_bits(Geometry::axisymmetric, o, 3, 60, true);
+}
+
+TEST(PartitionedSolid, Tri3WettedLoadWithTheWholeSurfaceKeepsTheSerialBits) {
+  omp_set_num_threads(1);
+  SolidOptions o;
+  o.body.length = 2e-3, o.body.diameter = 2e-3;
+  o.h = 0.04e-3;
+  o.damage.alpha = 1e-5;
+  o.damage.regularization.length = 0.1e-3;
+  for (const int parts : {2, 3})
+    expect_partitioned_bits(Geometry::axisymmetric, o, parts, 150, true, true);
 }
 
 TEST(PartitionedSolid, Tet4NonlocalRunKeepsTheSerialBits) {
