@@ -29,10 +29,12 @@ void add_check_command(CLI::App& app) {
     run::refuse_impossible_case(options);
     const int count = *ranks > 0 ? *ranks : par::Communicator::world().size();
     if (count > 1) run::refuse_on_several_ranks(options, false, count);
+    const bool solid_pieces =
+        count > 1 && options.solid &&
+        (!options.has_fluid || options.solid_ranks() == io::SolidRanks::partitioned);
     const std::string decomposition =
-        options.has_fluid ? run::partition_report(options, count)
-        : count > 1       ? run::solid_partition_report(options, count) // a solid-only case
-                          : std::string();
+        (options.has_fluid ? run::partition_report(options, count) : std::string()) +
+        (solid_pieces ? run::solid_partition_report(options, count) : std::string());
     if (!par::Communicator::world().root()) return;
     std::printf("%s\n%s%s", io::resolved_case_yaml(options).c_str(),
                 run::case_report(options).c_str(), decomposition.c_str());

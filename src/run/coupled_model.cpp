@@ -222,7 +222,8 @@ void CoupledModel::summarize(nlohmann::json& s) const {
       s["performance"]["solid_exchange_s"] = comm.max(solid_.distributed->exchange_seconds());
       s["performance"]["surface_gather_s"] = comm.max(r.gather_seconds());
       s["performance"]["surface_gather_bytes_per_rank_step"] = comm.max(r.bytes_sent()) / steps;
-      if (whole) s["solid"]["partition"] = solid_.distributed->partition_summary();
+      const nlohmann::json partition = solid_.distributed->partition_summary();
+      if (whole) s["solid"]["partition"] = partition;
     }
   }
 }

@@ -145,12 +145,20 @@ const solid::SolidModel* DistributedSolid::gathered() const {
 }
 
 nlohmann::json DistributedSolid::partition_summary() const {
+  const solid::LocalPart& part = piece_->part();
   std::size_t ghosts = 0;
-  for (const auto o : piece_->part().owned_element) ghosts += !o;
+  for (const auto o : part.owned_element) ghosts += !o;
+  const double held[] = {double(part.element_global.size()), double(part.node_global.size())};
+  const std::vector<double> all = comm_.all_gather(held);
+  std::vector<std::size_t> elements, nodes;
+  for (std::size_t r = 0; r + 1 < all.size(); r += 2)
+    elements.push_back(std::size_t(all[r])), nodes.push_back(std::size_t(all[r + 1]));
   return {{"ranks", comm_.size()},
           {"method", method_ == solid::PartitionMethod::metis ? "metis" : "bisection"},
-          {"rank0_elements", piece_->part().element_global.size() - ghosts},
-          {"rank0_ghosts", ghosts}};
+          {"rank0_elements", part.element_global.size() - ghosts},
+          {"rank0_ghosts", ghosts},
+          {"elements_held_per_rank", elements},
+          {"nodes_held_per_rank", nodes}};
 }
 
 } // namespace shockfrac::run

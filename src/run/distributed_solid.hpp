@@ -41,7 +41,8 @@ public:
   /// Rank 0's whole body with the ranks' current state (gathered at most once per step:
   /// collective); null on the other ranks.
   const solid::SolidModel* gathered() const;
-  /// The summary's solid.partition block (rank 0's share and the method).
+  /// The summary's solid.partition block: the method, rank 0's owned and ghost elements, and
+  /// the elements and nodes each rank holds (collective).
   nlohmann::json partition_summary() const;
 
 private:

@@ -2,6 +2,7 @@
 #include "run/partitioned_solid_run.hpp"
 
 #include "run/distributed_solid.hpp"
+#include "run/memory_estimate.hpp"
 #include "run/solid_run.hpp"
 
 #include <algorithm>
@@ -25,14 +26,22 @@ std::string solid_partition_report(const io::CaseOptions& options, int ranks) {
       solid::make_partition(whole.mesh(), ranks, method, ghost_radius(*options.solid));
   std::vector<std::size_t> owned(std::size_t(ranks), 0);
   for (const auto o : p.owner) ++owned[std::size_t(o)];
-  std::size_t least_ghosts = whole.elements(), most_ghosts = 0;
-  for (const auto& g : p.ghosts)
-    least_ghosts = std::min(least_ghosts, g.size()), most_ghosts = std::max(most_ghosts, g.size());
+  std::size_t least_ghosts = whole.elements(), most_ghosts = 0, most_held = 0;
+  for (std::size_t q = 0; q < p.ghosts.size(); ++q) {
+    const std::size_t g = p.ghosts[q].size();
+    least_ghosts = std::min(least_ghosts, g), most_ghosts = std::max(most_ghosts, g);
+    most_held = std::max(most_held, owned[q] + g);
+  }
+  // The solid's arrays scale with the elements a rank holds; before taking its piece every rank
+  // builds the whole body (distributed_solid.hpp).
+  const double whole_mb = estimate_memory(options).solid / 1048576.0;
   return fmt::format("solid partition: {} ranks by {}, {} elements: {} to {} owned and {} to {} "
-                     "ghosts per rank\n",
+                     "ghosts per rank; solid memory per rank about {:.0f} MB for its piece "
+                     "(the whole body's {:.0f} MB while it is built)\n",
                      ranks, method == solid::PartitionMethod::metis ? "METIS" : "bisection",
                      whole.elements(), *std::min_element(owned.begin(), owned.end()),
-                     *std::max_element(owned.begin(), owned.end()), least_ghosts, most_ghosts);
+                     *std::max_element(owned.begin(), owned.end()), least_ghosts, most_ghosts,
+                     whole_mb * double(most_held) / double(whole.elements()), whole_mb);
 }
 
 PartitionedSolidRun::PartitionedSolidRun(const io::CaseOptions& options)
@@ -83,9 +92,10 @@ std::vector<WrittenField> PartitionedSolidRun::write_fields(const std::filesyste
 
 void PartitionedSolidRun::summarize(nlohmann::json& summary) const {
   const auto* whole = solid_->gathered();
+  const nlohmann::json partition = solid_->partition_summary();
   if (!whole) return;
   summarize_solid(*whole, summary);
-  summary["solid"]["partition"] = solid_->partition_summary();
+  summary["solid"]["partition"] = partition;
   summary["performance"]["ranks"] = solid_->comm().size();
   summary["performance"]["solid_exchange_s"] = solid_->exchange_seconds();
 }

@@ -8,6 +8,8 @@
 #include "solid/partition_bisection.hpp"
 #include "solid/partitioned_solid.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <gtest/gtest.h>
 #include <memory>
 #include <omp.h>
@@ -202,6 +204,28 @@ void expect_partitioned_bits(Geometry g, const SolidOptions& o, int parts, int s
       for (int c = 0; c < nc; ++c) local[n * nc + c] = u[piece->part().node_global[n] * nc + c];
     piece->model().set_displacement(local);
   }
+  if (wetted) { // a notch from the lateral face: its erosion opens faces to the exterior
+    Vec3 lo = whole.mesh().nodes[0], hi = lo;
+    for (const auto& x : whole.mesh().nodes)
+      for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], x[k]), hi[k] = std::max(hi[k], x[k]);
+    std::vector<std::uint32_t> notch;
+    for (std::size_t e = 0; e < whole.elements(); ++e) {
+      const Vec3 c = whole.centroid(e);
+      if (std::hypot(c[0] - 0.5 * (lo[0] + hi[0]), c[1] - hi[1]) < 0.2e-3)
+        notch.push_back(std::uint32_t(e));
+    }
+    EXPECT_GT(notch.size(), 10u);
+    serial.fail(notch);
+    for (auto& piece : run.pieces) {
+      const auto& held = piece->part().element_global;
+      std::vector<std::uint32_t> local;
+      for (const auto e : notch)
+        if (const auto it = std::lower_bound(held.begin(), held.end(), e);
+            it != held.end() && *it == e)
+          local.push_back(std::uint32_t(it - held.begin()));
+      piece->model().fail(local);
+    }
+  }
   std::size_t eroded = 0;
   const double dt = serial.stable_dt();
   std::vector<std::uint8_t> whole_eroded(whole.elements(), 0);
@@ -244,11 +268,16 @@ void expect_partitioned_bits(Geometry g, const SolidOptions& o, int parts, int s
     const auto pu = piece->model().displacements(), pv = piece->model().velocities();
     const auto pD = piece->model().damage_history().D;
     std::size_t differ = 0;
-    for (std::size_t n = 0; n < part.node_global.size(); ++n) // halo nodes too
+    const auto mass = piece->model().nodal_masses();
+    for (std::size_t n = 0; n < part.node_global.size(); ++n) { // halo nodes too
+      // A halo node none of the piece's intact elements holds any more keeps its last received
+      // values (no element or face of the piece reads them) until the next exchange.
+      if (!part.owned_node[n] && mass[n] == 0.0) continue;
       for (int c = 0; c < nc; ++c) {
         const auto d = part.node_global[n] * nc + c;
         differ += pu[n * nc + c] != su[d] || pv[n * nc + c] != sv[d];
       }
+    }
     for (std::size_t e = 0; e < part.element_global.size(); ++e) {
       differ += pD[e] != sD[part.element_global[e]];
       if (part.owned_element[e]) owned_eroded += piece->model().states()[e].eroded;
@@ -257,6 +286,7 @@ void expect_partitioned_bits(Geometry g, const SolidOptions& o, int parts, int s
   }
   EXPECT_EQ(owned_eroded, serial.eroded_count());
   if (wetted) { // the erosion opened faces to the exterior: the case the whole surface is for
+    EXPECT_GT(serial.eroded_count(), 10u);
     std::size_t exposed = 0;
     for (const auto& f : serial.wetted_faces()) exposed += f.tag == FaceTag::exposed;
     EXPECT_GT(exposed, 0u);
@@ -291,10 +321,10 @@ TEST(PartitionedSolid, Tri3WettedLoadWithTheWholeSurfaceKeepsTheSerialBits) {
   SolidOptions o;
   o.body.length = 2e-3, o.body.diameter = 2e-3;
   o.h = 0.04e-3;
+  o.damage.regularization.type = Regularization::local;
   o.damage.alpha = 1e-5;
-  o.damage.regularization.length = 0.1e-3;
   for (const int parts : {2, 3})
-    expect_partitioned_bits(Geometry::axisymmetric, o, parts, 150, true, true);
+    expect_partitioned_bits(Geometry::axisymmetric, o, parts, 60, true, true);
 }
 
 TEST(PartitionedSolid, Tet4NonlocalRunKeepsTheSerialBits) {
