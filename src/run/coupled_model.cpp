@@ -103,8 +103,10 @@ void CoupledModel::advance(double dt) {
   outflow_.acoustic += 0.5 * dt * (outflow_rate_.acoustic + rate.acoustic);
   outflow_rate_ = rate;
   cell_stages_ += static_cast<double>(fluid_.active_cells()) * fluid_.stages_per_step();
+  // The elements this rank steps (partitioned: its piece, ghosts included): the per-core cost.
+  const solid::SolidModel& stepped = solid_.stepped();
   element_steps_ += static_cast<double>(integrator_.solid_steps() - solid_steps) *
-                    static_cast<double>(solid_.elements() - solid_.eroded());
+                    static_cast<double>(stepped.elements() - stepped.eroded_count());
 }
 
 std::vector<std::string> CoupledModel::history_columns() const {

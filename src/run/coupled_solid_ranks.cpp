@@ -73,20 +73,16 @@ solid::SolidModel& CoupledSolid::stepped() {
   return whole ? *whole : distributed->piece().model();
 }
 
+const solid::SolidModel& CoupledSolid::stepped() const {
+  return whole ? *whole : distributed->piece().model();
+}
+
 const solid::SolidModel* CoupledSolid::current() const {
   return whole ? whole.get() : distributed->gathered();
 }
 
 const solid::Mesh& CoupledSolid::whole_mesh() const {
   return whole ? whole->mesh() : ranks->whole_mesh();
-}
-
-std::size_t CoupledSolid::elements() const {
-  return whole ? whole->elements() : distributed->elements();
-}
-
-std::size_t CoupledSolid::eroded() const {
-  return whole ? whole->eroded_count() : distributed->eroded();
 }
 
 CoupledSolid make_coupled_solid(const io::CaseOptions& options, const solid::DamageHistory* carried,

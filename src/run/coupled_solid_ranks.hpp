@@ -46,12 +46,11 @@ struct CoupledSolid {
 
   /// The model the integrator steps: the whole body, or this rank's piece.
   solid::SolidModel& stepped();
+  const solid::SolidModel& stepped() const;
   /// The whole body at the current state: this rank's, or (partitioned) rank 0's gathered copy
   /// and null elsewhere; collective when partitioned.
   const solid::SolidModel* current() const;
   const solid::Mesh& whole_mesh() const;
-  std::size_t elements() const; // the whole body's
-  std::size_t eroded() const;   // the whole body's removed elements
 };
 
 /// `partitioned`: on the world communicator's ranks (several); else the whole body here, with
