@@ -28,7 +28,7 @@ void add_check_command(CLI::App& app) {
     const io::CaseOptions options = io::load_case(*case_file, *set);
     run::refuse_impossible_case(options);
     const int count = *ranks > 0 ? *ranks : par::Communicator::world().size();
-    if (count > 1) run::refuse_on_several_ranks(options, false, count);
+    if (count > 1) run::refuse_on_several_ranks(options, count);
     const std::string decomposition =
         options.has_fluid ? run::partition_report(options, count)
         : count > 1       ? run::solid_partition_report(options, count) // a solid-only case

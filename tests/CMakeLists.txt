@@ -112,6 +112,38 @@ if(SHOCKFRAC_MPI)
                            ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
     endforeach()
   endforeach()
+  # Checkpoints of cases with a solid (run/checkpoints.hpp): coupled, the solid replicated (rank
+  # 0's file holds it), axisymmetric (validation-coarse at h = 0.3 mm, stopped after its first
+  # erosion) and the 3D slice (h = 0.5 mm, stopped once the wave has reached the stone); the
+  # partitioned solid of a solid-only case; on 2 ranks.
+  set(restart_coupled_axi_case ${PROJECT_SOURCE_DIR}/cases/validation-coarse.yaml)
+  set(restart_coupled_axi_times "6.5 us" "7 us")
+  set(restart_coupled_axi_set "solid.h=0.3 mm" "fluid.grid.h=0.3 mm" "output.every=1 us"
+      "output.at=[6.5 us]")
+  set(restart_coupled_3d_case ${PROJECT_SOURCE_DIR}/cases/validation-3d.yaml)
+  set(restart_coupled_3d_times "3 us" "3.5 us")
+  set(restart_coupled_3d_set "solid.h=0.5 mm" "fluid.grid.h=0.5 mm" "output.every=1 us")
+  set(restart_solid_axi_case ${SHOCKFRAC_MPI_CASES}/solid_spall_axi.yaml)
+  set(restart_solid_axi_times "2 us" "4 us")
+  set(restart_solid_axi_set)
+  foreach(run coupled_axi coupled_3d solid_axi)
+    set(name mpi_restart_${run}_ranks_2)
+    add_test(NAME ${name}
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_ranks.py restart
+                     $<TARGET_FILE:shockfrac_cli> ${restart_${run}_case} 2 ${restart_${run}_times}
+                     ${CMAKE_CURRENT_BINARY_DIR}/${name} ${restart_${run}_set})
+    set_tests_properties(${name} PROPERTIES LABELS regression TIMEOUT 900
+                         ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
+  endforeach()
+  # A coupled sequence of two shots, a checkpoint every 2 us of each: restarted in shot 2.
+  add_test(NAME mpi_restart_coupled_shots_ranks_2
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_ranks.py shots
+                   $<TARGET_FILE:shockfrac_cli> ${restart_coupled_axi_case} 2 "2 us"
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart_coupled_shots_ranks_2
+                   "solid.h=0.3 mm" "fluid.grid.h=0.3 mm" "output.every=1 us" "output.at=[]"
+                   "time.end=4 us" "shots.count=2")
+  set_tests_properties(mpi_restart_coupled_shots_ranks_2 PROPERTIES LABELS regression TIMEOUT 900
+                       ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
   # Coupled runs (the solid on every rank, the fluid in boxes): the serial run's first fracture
   # and eroded count, axisymmetric (validation-coarse at h = 0.2 mm) on 1 to 4 ranks, the 3D
   # slice (validation-3d at h = 0.5 mm) on 2 and 3, a sequence of two shots on 2. The serial run

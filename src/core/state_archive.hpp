@@ -60,6 +60,12 @@ public:
     if (value) put_value(name, *value);
   }
   void put_entry(const std::string& name, Entry entry) { entries_[name] = std::move(entry); }
+  /// Removes every entry whose name starts with `prefix`.
+  void erase_prefix(const std::string& prefix) {
+    for (auto it = entries_.lower_bound(prefix);
+         it != entries_.end() && it->first.compare(0, prefix.size(), prefix) == 0;)
+      it = entries_.erase(it);
+  }
 
   /// Replaces `out` with the entry's elements. InputError when it is missing or of another size.
   template <class T, class A>

@@ -1,6 +1,7 @@
 // HDF5 (C API) writing and reading of a checkpoint's per-process file.
 #include "io/checkpoint_file.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 #include <hdf5.h>
 #include <memory>
@@ -89,7 +90,7 @@ void write_state_file(const fs::path& path, const core::StateArchive& archive) {
                               ec.message()));
 }
 
-core::StateArchive read_state_file(const fs::path& path) {
+core::StateArchive read_state_file(const fs::path& path, const std::vector<std::string>& prefixes) {
   silence_hdf5();
   std::error_code ec;
   if (!fs::is_regular_file(path, ec))
@@ -112,7 +113,11 @@ core::StateArchive read_state_file(const fs::path& path) {
     std::string name(std::size_t(size), '\0');
     H5Lget_name_by_idx(file.id, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size() + 1,
                        H5P_DEFAULT);
-    archive.put_entry(name, read_entry(file.id, name, path));
+    const bool wanted = prefixes.empty() ||
+                        std::any_of(prefixes.begin(), prefixes.end(), [&](const std::string& p) {
+                          return name.compare(0, p.size(), p) == 0;
+                        });
+    if (wanted) archive.put_entry(name, read_entry(file.id, name, path));
   }
   return archive;
 }

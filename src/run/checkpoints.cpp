@@ -102,6 +102,46 @@ nlohmann::json file_entries(const std::vector<double>& gathered, int index) {
   return files;
 }
 
+/// The manifest's "solid" block (design.md 6): how the ranks' files hold the solid.
+nlohmann::json solid_block(const SolidLayout& solid) {
+  nlohmann::json block = {{"layout", solid.kind}};
+  if (!solid.shared.empty()) block["shared"] = {{"entries", solid.shared}, {"file_of_rank", 0}};
+  if (!solid.partition.empty()) block["partition"] = solid.partition;
+  return block;
+}
+
+/// A layout as a phrase for messages.
+std::string layout_text(const std::string& kind, const std::string& partition) {
+  if (kind == "replicated") return "replicated (every rank steps the whole solid)";
+  if (kind == "partitioned") return fmt::format("partitioned (partition {})", partition);
+  if (kind == "whole") return "whole (one rank)";
+  return kind.empty() ? "absent" : kind;
+}
+
+/// The state file of a manifest entry in `dir`, its size and checksum checked: IOError naming it
+/// when it is truncated or damaged.
+fs::path checked_state_file(const fs::path& dir, const nlohmann::json& entry) {
+  const fs::path file = dir / entry.value("file", "");
+  const auto [file_hash, bytes] = file_digest(file);
+  if (bytes != entry.value("bytes", std::uintmax_t(0)))
+    throw IOError(fmt::format("checkpoint file '{}' is truncated or damaged: {} bytes, its "
+                              "manifest says {}",
+                              file.string(), bytes, entry.value("bytes", std::uintmax_t(0))));
+  if (hex(file_hash) != entry.value("file_checksum", ""))
+    throw IOError(fmt::format("checkpoint file '{}' is damaged: checksum {}, its manifest says {}",
+                              file.string(), hex(file_hash), entry.value("file_checksum", "")));
+  return file;
+}
+
+/// The manifest's entry of rank `rank`'s file: IOError when it lists none.
+const nlohmann::json& file_entry(const nlohmann::json& manifest, int rank,
+                                 const std::string& where) {
+  for (const auto& e : manifest["files"])
+    if (e.value("rank", -1) == rank) return e;
+  throw IOError(
+      fmt::format("checkpoint manifest '{}' is damaged: it lists no file of rank {}", where, rank));
+}
+
 /// "1 rank" or "N ranks".
 std::string rank_count(int n) {
   return fmt::format("{} rank{}", n, n == 1 ? "" : "s");
@@ -135,10 +175,12 @@ void Checkpoints::resume_after(double t) {
   if (options_.every > 0) next_time_ = options_.every * (std::floor(t / options_.every + 1e-9) + 1);
 }
 
-Checkpoints::Written Checkpoints::write(const core::StateArchive& archive, double t, long step,
-                                        int shot) {
+Checkpoints::Written Checkpoints::write(core::StateArchive archive, double t, long step, int shot,
+                                        const SolidLayout& solid) {
   const par::Communicator& world = par::Communicator::world();
   const int rank = world.rank(), ranks = world.size();
+  if (rank != 0) // design.md 6: rank 0's file holds the replicated solid for every rank
+    for (const std::string& prefix : solid.shared) archive.erase_prefix(prefix);
   io::create_folder(dir_);
   const int index = next_index_++;
   const fs::path file = dir_ / state_file_name(index, rank);
@@ -170,6 +212,7 @@ Checkpoints::Written Checkpoints::write(const core::StateArchive& archive, doubl
                                {"ranks", ranks},
                                {"files", file_entries(all, index)}};
     if (!decomposition_.is_null()) manifest["decomposition"] = decomposition_;
+    if (!solid.kind.empty()) manifest["solid"] = solid_block(solid);
     io::write_text_atomically(path, manifest.dump(2) + "\n");
     for (const int old : manifests(dir_))
       if (old < index - 1) {
@@ -248,29 +291,35 @@ LoadedCheckpoint load_latest_checkpoint(const fs::path& run_dir, const std::stri
     throw InputError(fmt::format("checkpoint '{}' splits the run as {}, this run splits it as {}: "
                                  "a restart needs the same decomposition",
                                  where, written_split.dump(), decomposition.dump()));
-  const nlohmann::json* mine = nullptr;
-  for (const auto& e : m["files"])
-    if (e.value("rank", -1) == rank) mine = &e;
-  if (!mine)
-    throw IOError(fmt::format("checkpoint manifest '{}' is damaged: it lists no file of rank {}",
-                              where, rank));
-  const auto& entry = *mine;
-  c.file = dir / entry.value("file", "");
-  const auto [file_hash, bytes] = file_digest(c.file);
-  if (bytes != entry.value("bytes", std::uintmax_t(0)))
-    throw IOError(fmt::format("checkpoint file '{}' is truncated or damaged: {} bytes, its "
-                              "manifest says {}",
-                              c.file.string(), bytes, entry.value("bytes", std::uintmax_t(0))));
-  if (hex(file_hash) != entry.value("file_checksum", ""))
-    throw IOError(fmt::format("checkpoint file '{}' is damaged: checksum {}, its manifest says {}",
-                              c.file.string(), hex(file_hash), entry.value("file_checksum", "")));
+  c.file = checked_state_file(dir, file_entry(m, rank, where));
   c.build_difference = build_difference(m);
   c.archive = io::read_state_file(c.file);
-  if (hex(c.archive.digest()) != entry.value("data_checksum", ""))
+  if (hex(c.archive.digest()) != file_entry(m, rank, where).value("data_checksum", ""))
     throw IOError(fmt::format("checkpoint file '{}' is damaged: its data do not match the "
                               "manifest's checksum",
                               c.file.string()));
+  // A replicated solid: its entries from rank 0's file (checked as a whole above by its owner,
+  // here by its size and checksum).
+  const auto shared = m.value("solid", nlohmann::json::object())
+                          .value("shared", nlohmann::json::object())
+                          .value("entries", std::vector<std::string>{});
+  if (rank != 0 && !shared.empty()) {
+    const fs::path first = checked_state_file(dir, file_entry(m, 0, where));
+    core::StateArchive from_first = io::read_state_file(first, shared);
+    for (auto& [name, entry] : from_first.entries()) c.archive.put_entry(name, entry);
+  }
   return c;
+}
+
+void check_solid_layout(const LoadedCheckpoint& c, const SolidLayout& model) {
+  if (!c.manifest.contains("solid")) return;
+  const nlohmann::json& block = c.manifest["solid"];
+  const std::string kind = block.value("layout", ""), partition = block.value("partition", "");
+  if (kind != model.kind || partition != model.partition)
+    throw InputError(fmt::format("checkpoint '{}' holds the solid {}, this run steps it {}: a "
+                                 "restart needs the solid laid out as when it was written",
+                                 c.manifest_path.string(), layout_text(kind, partition),
+                                 layout_text(model.kind, model.partition)));
 }
 
 } // namespace shockfrac::run

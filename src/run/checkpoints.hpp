@@ -1,11 +1,13 @@
 // Checkpoints of a run (physics.md 6.6, design.md 6): when to write one (simulated time, wall
 // time, a signal), its files (checkpoint/checkpoint_NNNN.rankRRRR.h5, one per rank with what that
-// rank holds, and the manifest checkpoint_NNNN.json that rank 0 writes once every rank's file is
-// complete), and the latest one found and checked on restart.
+// rank steps: its fluid box, and the solid it steps unless rank 0's file holds the replicated
+// solid for every rank; the manifest checkpoint_NNNN.json that rank 0 writes once every rank's
+// file is complete), and the latest one found and checked on restart.
 #pragma once
 
 #include "core/state_archive.hpp"
 #include "io/case_options.hpp"
+#include "run/solid_layout.hpp"
 
 #include <chrono>
 #include <filesystem>
@@ -31,13 +33,15 @@ public:
   /// several ranks the caller agrees on it (the wall clocks differ).
   bool due(double t) const;
   /// Writes the next checkpoint at simulated time t (step `step` of shot `shot`); collective on
-  /// several ranks: each rank's state file, then rank 0's manifest; removes all but the last
+  /// several ranks: each rank's state file (without the entries `solid.shared` on ranks other
+  /// than 0), then rank 0's manifest with `solid` in its "solid" block; removes all but the last
   /// two. Returns the manifest's path and the bytes of every rank's archive.
   struct Written {
     std::filesystem::path manifest;
     double bytes = 0;
   };
-  Written write(const core::StateArchive& archive, double t, long step, int shot);
+  Written write(core::StateArchive archive, double t, long step, int shot,
+                const SolidLayout& solid = {});
   /// The periodic checkpoints continue after simulated time t (a restart).
   void resume_after(double t);
 
@@ -65,12 +69,17 @@ std::string build_difference(const nlohmann::json& manifest);
 
 /// The latest complete checkpoint of `run_dir`, checked against the case, the thread count, the
 /// rank count and the decomposition (`decomposition` as given to Checkpoints), with this rank's
-/// file read: InputError for none or a foreign one (format version, case hash, threads, ranks;
-/// a checkpoint is not reassembled over another rank count), IOError for a truncated or damaged
-/// one; every message names the file.
+/// file read (and the shared entries of a replicated solid from rank 0's): InputError for none or
+/// a foreign one (format version, case hash, threads, ranks; a checkpoint is not reassembled over
+/// another rank count), IOError for a truncated or damaged one; every message names the file.
 LoadedCheckpoint load_latest_checkpoint(const std::filesystem::path& run_dir,
                                         const std::string& case_hash, int threads, int ranks = 1,
                                         int rank = 0,
                                         const nlohmann::json& decomposition = nlohmann::json());
+
+/// InputError naming both when `checkpoint` holds the solid otherwise than `model` steps it
+/// (replicated against partitioned, another partition); a manifest without a "solid" block (an
+/// older one) is not checked.
+void check_solid_layout(const LoadedCheckpoint& checkpoint, const SolidLayout& model);
 
 } // namespace shockfrac::run

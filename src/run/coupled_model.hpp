@@ -35,6 +35,10 @@ public:
   void summarize(nlohmann::json& summary) const override;
   void save_state(core::StateArchive& archive) const override;
   void restore_state(const core::StateArchive& archive) override;
+  /// design.md 6: on several ranks every rank steps the whole solid (rank 0's file holds it).
+  SolidLayout solid_layout() const override {
+    return halo() ? SolidLayout{"replicated", {"model.solid."}, {}} : SolidLayout{"whole", {}, {}};
+  }
   double fluid_cell_stages() const override { return cell_stages_; }
   double solid_element_steps() const override { return element_steps_; }
   TimeShares time_shares() const override;

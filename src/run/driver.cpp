@@ -248,7 +248,10 @@ ShotOutcome run_shot(const io::CaseOptions& options, PhysicsModel& model, const 
     model.save_state(a);
     save_loop(a);
     if (save_outer) save_outer(a);
-    const auto written = out.checkpoints->write(a, model.time(), shot.steps, shot_number);
+    SolidLayout solid = model.solid_layout();
+    if (solid.kind == "replicated") solid.shared.push_back("run.carried."); // the whole body's
+    const auto written =
+        out.checkpoints->write(std::move(a), model.time(), shot.steps, shot_number, solid);
     out.log->info("checkpoint {} at t = {} s, step {} ({}): {:.1f} MB in {:.3f} s",
                   written.manifest.filename().string(), model.time(), shot.steps, why,
                   written.bytes / 1048576.0, seconds_since(start));
@@ -272,8 +275,8 @@ ShotOutcome run_shot(const io::CaseOptions& options, PhysicsModel& model, const 
     }
     snapshots.skip_through(model.time());
     history_schedule.skip_through(model.time());
-    out.checkpoints->resume_after(model.time());
   }
+  out.checkpoints->resume_after(model.time()); // each shot of a sequence from its own t = 0
 
   core::Progress progress(end, writes_tables() ? control.progress : core::Progress::Mode::quiet,
                           stderr, label);
@@ -533,7 +536,10 @@ RunResult run_shots(const io::CaseOptions& options, const RunControl& control,
       model.reset(); // one shot's memory at a time
       model = make_model(options, &*carried);
     }
-    if (resumed) model->restore_state(restart->archive);
+    if (resumed) {
+      check_solid_layout(*restart, model->solid_layout());
+      model->restore_state(restart->archive);
+    }
     out.log->info("shot {} of {}{}", k, count, resumed ? " (continued)" : "");
     history.set_shot(k);
     const std::string tag = fmt::format("shot_{:02d}", k);
@@ -593,7 +599,10 @@ RunResult run_single(const io::CaseOptions& options, PhysicsModel& model, const 
   RunOutputs out = open_outputs(options, control, restart);
   result.dir = out.dir;
   History history(model.history_columns(), false, options.output.history_memory);
-  if (restart) model.restore_state(restart->archive);
+  if (restart) {
+    check_solid_layout(*restart, model.solid_layout());
+    model.restore_state(restart->archive);
+  }
   const ShotOutcome shot =
       run_shot(options, model, control, out, out.dir / "fields", out.dir / "probes", history, "", 1,
                restart ? &restart->archive : nullptr, nullptr);
@@ -614,7 +623,7 @@ RunResult run_model(const io::CaseOptions& options, PhysicsModel& model,
 
 RunResult run_case(const io::CaseOptions& options, const RunControl& control) {
   // Issue 19: refuse before any large allocation a case the memory cannot hold.
-  if (ranks() > 1) refuse_on_several_ranks(options, control.restart, ranks());
+  if (ranks() > 1) refuse_on_several_ranks(options, ranks());
   const MemoryEstimate need = estimate_memory(options);
   if (!control.force) refuse_if_too_large(need, available_memory());
   RunControl with_estimate = control;

@@ -32,8 +32,7 @@ fluid::GridBox box_of(const FluidPartition& p, const std::array<int, 3>& coords)
   return box;
 }
 
-void refuse_on_several_ranks(const io::CaseOptions& options, bool restart,
-                             int ranks) {
+void refuse_on_several_ranks(const io::CaseOptions& options, int ranks) {
   const auto refuse = [&](const std::string& what) {
     throw InputError(fmt::format("{} ranks: {} is not yet supported on more than one rank (run it "
                                  "on one rank: without mpirun, or mpirun -n 1)",
@@ -48,11 +47,6 @@ void refuse_on_several_ranks(const io::CaseOptions& options, bool restart,
     refuse(fmt::format("shots.count = {} in a solid-only case (a shot sequence of the "
                        "partitioned solid)",
                        options.shots.count));
-  if (options.solid && options.output.checkpoint.every > 0)
-    refuse(fmt::format("output.checkpoint.every = {} s in a case with a solid (checkpoints of "
-                       "the solid on several ranks)",
-                       options.output.checkpoint.every));
-  if (options.solid && restart) refuse("--restart of a case with a solid");
 }
 
 std::string partition_report(const io::CaseOptions& options, int ranks) {

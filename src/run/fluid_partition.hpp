@@ -24,9 +24,9 @@ fluid::GridBox box_of(const FluidPartition& partition, const std::array<int, 3>&
 std::array<int, 3> coords_of(const FluidPartition& partition, int rank);
 
 /// What several ranks cannot run yet (InputError naming the option and the rank count): a case
-/// without a fluid or a solid, solid-only loads on wetted faces and shot sequences, and
-/// checkpoints and restarts of a case with a solid. Fluid-only checkpoints run (one file per rank).
-void refuse_on_several_ranks(const io::CaseOptions& options, bool restart, int ranks);
+/// without a fluid or a solid, solid-only loads on wetted faces and shot sequences. Checkpoints
+/// and restarts run (one file per rank; run/checkpoints.hpp).
+void refuse_on_several_ranks(const io::CaseOptions& options, int ranks);
 
 /// `shockfrac check`'s lines: the boxes per axis, cells per rank (least, most) and the halo
 /// cells a rank sends per exchange (most).

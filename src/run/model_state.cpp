@@ -2,9 +2,25 @@
 // counters under "model.".
 #include "run/coupled_model.hpp"
 #include "run/fluid_model.hpp"
+#include "run/partitioned_solid_run.hpp"
 #include "run/solid_run.hpp"
 
 namespace shockfrac::run {
+namespace {
+
+/// The partitioned solid's reduced diagnostics, listed once for both directions.
+template <class Io, class Reduced>
+void visit_reduced(Io& io, Reduced& r) {
+  io.field("sums", r.sums);
+  io.field("work_max", r.work_max);
+  io.field("residual_max", r.residual_max);
+  io.field("current", r.current);
+  io.field("peak", r.peak);
+  io.field("peak_before_fracture", r.peak_before_fracture);
+  io.field("critical_zone", r.critical_zone);
+}
+
+} // namespace
 
 void FluidModel::save_state(core::StateArchive& a) const {
   solver_.save_state(a, "model.fluid");
@@ -34,6 +50,27 @@ void SolidRun::restore_state(const core::StateArchive& a) {
   a.get("model.counters", s);
   if (s.size() != 2) throw InputError("checkpoint: the solid model's counters are incomplete");
   element_steps_ = s[0], solid_seconds_ = s[1];
+}
+
+void PartitionedSolidRun::save_state(core::StateArchive& a) const {
+  piece_->model().save_state(a, "model.solid"); // this rank's piece, ghosts included
+  const double s[] = {element_steps_, solid_seconds_, exchange_seconds_, double(eroded_)};
+  a.put("model.counters", std::span<const double>(s));
+  core::StateSaver io(a, "model.reduced");
+  visit_reduced(io, reduced_);
+}
+
+void PartitionedSolidRun::restore_state(const core::StateArchive& a) {
+  piece_->model().restore_state(a, "model.solid");
+  std::vector<double> s;
+  a.get("model.counters", s);
+  if (s.size() != 4)
+    throw InputError("checkpoint: the partitioned solid's counters are incomplete");
+  element_steps_ = s[0], solid_seconds_ = s[1], exchange_seconds_ = s[2];
+  eroded_ = std::size_t(s[3]);
+  core::StateLoader io(a, "model.reduced");
+  visit_reduced(io, reduced_);
+  gathered_steps_ = std::size_t(-1); // rank 0's whole body from the restored pieces
 }
 
 void CoupledModel::save_state(core::StateArchive& a) const {

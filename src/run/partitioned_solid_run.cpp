@@ -53,6 +53,10 @@ PartitionedSolidRun::PartitionedSolidRun(const io::CaseOptions& options)
   const solid::ElementPartition partition =
       solid::make_partition(whole_->mesh(), comm_.size(), method_, ghost_radius(*options.solid));
   piece_ = std::make_unique<solid::PartitionedSolid>(*whole_, partition, comm_.rank());
+  partition_digest_ =
+      fmt::format("fnv1a64:{:016x}",
+                  core::fnv1a_64({reinterpret_cast<const std::uint8_t*>(partition.owner.data()),
+                                  partition.owner.size() * sizeof(partition.owner[0])}));
   elements_ = whole_->elements();
   reduce_step();
   reduced_.peak = reduced_.current;

@@ -35,6 +35,10 @@ public:
   std::vector<WrittenField> write_fields(const std::filesystem::path& dir,
                                          int index) const override;
   void summarize(nlohmann::json& summary) const override;
+  /// Checkpoint (physics.md 6.6): this rank's piece and the reduced diagnostics (model_state.cpp).
+  void save_state(core::StateArchive& archive) const override;
+  void restore_state(const core::StateArchive& archive) override;
+  SolidLayout solid_layout() const override { return {"partitioned", {}, partition_digest_}; }
   double solid_element_steps() const override { return element_steps_; }
   TimeShares time_shares() const override { return {0, solid_seconds_, 0, 0}; }
 
@@ -55,6 +59,7 @@ private:
   std::vector<std::string> vtk_fields_;
   double element_steps_ = 0, solid_seconds_ = 0, exchange_seconds_ = 0;
   mutable std::size_t gathered_steps_ = std::size_t(-1);
+  std::string partition_digest_; // of the element owners: a restart needs the same partition
 };
 
 } // namespace shockfrac::run

@@ -4,6 +4,7 @@
 
 #include "core/error.hpp"
 #include "core/state_archive.hpp"
+#include "run/solid_layout.hpp"
 #include "solid/solid_model.hpp"
 
 #include <array>
@@ -95,6 +96,8 @@ public:
   virtual void restore_state(const core::StateArchive&) {
     throw InputError("--restart: this model cannot be restored from a checkpoint");
   }
+  /// What of the solid this rank's checkpoint holds (run/checkpoints.hpp writes it so).
+  virtual SolidLayout solid_layout() const { return {}; }
 };
 
 } // namespace shockfrac::run

@@ -50,6 +50,7 @@ public:
   void summarize(nlohmann::json& summary) const override;
   void save_state(core::StateArchive& archive) const override;
   void restore_state(const core::StateArchive& archive) override;
+  SolidLayout solid_layout() const override { return {"whole", {}, {}}; }
   double solid_element_steps() const override { return element_steps_; }
   TimeShares time_shares() const override { return {0, solid_seconds_, 0, 0}; }
   std::optional<solid::DamageHistory> damage_history() const override {

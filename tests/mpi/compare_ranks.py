@@ -8,13 +8,19 @@ by VTK's vtkXMLRectilinearGridReader, the ranks' .pvtr by vtkXMLPRectilinearGrid
 compare_ranks.py coupled BINARY CASE RANKS WORKDIR SETTING...: a coupled case (with the --set
 SETTINGs, solid.h among them) gives on RANKS ranks the first fracture of the serial run in
 WORKDIR/serial (per shot for a shot sequence); RANKS 0 makes that serial run.
-compare_ranks.py restart BINARY CASE RANKS SHORT END WORKDIR: a run on RANKS ranks checkpointed at
-SHORT and restarted to END writes the same files, byte for byte, as the uninterrupted run (one
-checkpoint file per rank, the manifest naming the ranks and the decomposition); a restart on
-another rank count, and (on 2 ranks) of a one-process checkpoint, is refused naming both counts.
+compare_ranks.py restart BINARY CASE RANKS SHORT END WORKDIR [SETTING...]: a run on RANKS ranks
+checkpointed at SHORT and restarted to END writes the same files, byte for byte, as the
+uninterrupted run (one checkpoint file per rank, the manifest naming the ranks, the decomposition
+and how the files hold the solid); a restart on another rank count is refused naming both
+counts; on 2 ranks, SIGTERM once the first snapshot exists and a restart give the same files,
+and (fluid-only) a one-process checkpoint is refused.
+compare_ranks.py shots BINARY CASE RANKS EVERY WORKDIR SETTING...: a shot sequence on RANKS ranks
+with a checkpoint every EVERY of each shot: its newest checkpoint is in the last shot; with that
+one removed and what the run wrote after the one before it deleted (a crash in the last shot),
+--restart from the latter writes the same files as the uninterrupted run.
 compare_ranks.py faults BINARY CASE WORKDIR: a run failing on one rank stops every rank with that
-rank's message (no hang); too many ranks and checkpoints of a coupled case are refused with
-messages; `check --ranks` prints the decomposition.
+rank's message (no hang); too many ranks are refused with a message; `check --ranks` prints the
+decomposition.
 """
 import csv
 import json
@@ -232,16 +238,43 @@ def refused(args, *needles):
     return next(line for line in p.stderr.splitlines() if needles[0] in line)
 
 
-def restart(binary, case, ranks, short, end, work):
-    sets = ["--set", f"output.checkpoint.every={short}"]
+def first_snapshot(run_dir, index):
+    """Snapshot `index`'s fluid .pvtr, or the solid's .vtu in a solid-only run."""
+    fluid = os.path.join(run_dir, "fields", f"fluid_{index:04d}.pvtr")
+    solid = os.path.join(run_dir, "fields", f"solid_{index:04d}.vtu")
+    return fluid if os.path.exists(fluid) else solid if os.path.exists(solid) else None
+
+
+def check_manifest(manifest, ranks, case_text):
+    assert manifest["ranks"] == ranks and len(manifest["files"]) == ranks, manifest
+    has_fluid = "fluid:" in case_text
+    if has_fluid:
+        assert len(manifest["decomposition"]["fluid_boxes"]) == 3, manifest
+    layout = manifest.get("solid", {}).get("layout")
+    if "solid:" in case_text:  # the solid replicated beside a fluid, else partitioned
+        assert layout == ("replicated" if has_fluid else "partitioned"), manifest
+        if layout == "replicated":
+            assert "model.solid." in manifest["solid"]["shared"]["entries"], manifest
+        else:
+            assert manifest["solid"]["partition"].startswith("fnv1a64:"), manifest
+    else:
+        assert layout is None, manifest
+    return layout
+
+
+def restart(binary, case, ranks, short, end, work, settings):
+    sets = ["--set", f"output.checkpoint.every={short}"] + \
+        [a for s in settings for a in ("--set", s)]
     ref, cut = os.path.join(work, "uninterrupted"), os.path.join(work, "restarted")
     run(mpirun(ranks) + [binary, "run", case, "--out", ref, "--overwrite", "--quiet"] + sets +
         ["--set", f"time.end={end}"])
     run(mpirun(ranks) + [binary, "run", case, "--out", cut, "--overwrite", "--quiet"] + sets +
         ["--set", f"time.end={short}"])
     manifest = json.load(open(os.path.join(cut, "checkpoint", "checkpoint_0000.json")))
-    assert manifest["ranks"] == ranks and len(manifest["files"]) == ranks, manifest
-    assert len(manifest["decomposition"]["fluid_boxes"]) == 3, manifest
+    layout = check_manifest(manifest, ranks, open(os.path.join(cut, "case.resolved.yaml")).read())
+    if layout == "replicated":  # rank 0's file alone holds the solid
+        sizes = [e["bytes"] for e in manifest["files"]]
+        assert sizes[0] > max(sizes[1:]), f"state files of {sizes} bytes"
     for r, entry in enumerate(manifest["files"]):
         assert entry["rank"] == r and os.path.exists(os.path.join(cut, "checkpoint",
                                                                   entry["file"])), entry
@@ -263,11 +296,10 @@ def restart(binary, case, ranks, short, end, work):
             ["--set", f"time.end={end}"]
         p = subprocess.Popen(args, env=environment(), stdout=subprocess.DEVNULL,
                              stderr=subprocess.PIPE, text=True)
-        ready = os.path.join(signalled, "fields", "fluid_0000.pvtr")  # before the first step
-        for _ in range(1200):
-            if os.path.exists(ready) or p.poll() is not None:
+        for _ in range(6000):  # the first snapshot: before the first step
+            if first_snapshot(signalled, 0) or p.poll() is not None:
                 break
-            time.sleep(0.05)
+            time.sleep(0.02)
         ranks_of_run = children(p.pid)  # as a scheduler signals every task (mpirun forwards late)
         for pid in ranks_of_run or [p.pid]:
             os.kill(pid, signal.SIGTERM)
@@ -281,13 +313,58 @@ def restart(binary, case, ranks, short, end, work):
                     open(os.path.join(signalled, f), "rb") as y:
                 assert x.read() == y.read(), f"{f} differs after SIGTERM and the restart"
         serial = "; stopped by SIGTERM and restarted: the same files"
+    if ranks == 2 and layout is None:
         one = os.path.join(work, "one_process")
         run([binary, "run", case, "--out", one, "--overwrite", "--quiet"] + sets +
             ["--set", f"time.end={short}"])
         serial += "; " + refused(mpirun(2) + [binary, "run", "--restart", one, "--quiet"],
                                 "written on 1 rank, this run has 2 ranks", "mpirun -n 1")
     print(f"compare_ranks: {ranks} ranks restarted at {short} equal the uninterrupted run "
-          f"({len(a)} files); {message}{serial}")
+          f"({len(a)} files, solid {layout or 'none'}); {message}{serial}")
+
+
+def manifests(run_dir):
+    folder = os.path.join(run_dir, "checkpoint")
+    found = sorted(f for f in os.listdir(folder) if f.endswith(".json"))
+    return [(os.path.join(folder, f), json.load(open(os.path.join(folder, f)))) for f in found]
+
+
+def shots(binary, case, ranks, every, work, settings):
+    sets = ["--set", f"output.checkpoint.every={every}"] + \
+        [a for s in settings for a in ("--set", s)]
+    ref, cut = os.path.join(work, "uninterrupted"), os.path.join(work, "crashed")
+    for folder in (ref, cut):
+        run(mpirun(ranks) + [binary, "run", case, "--out", folder, "--overwrite", "--quiet"] + sets,
+            timeout=900)
+    count = json.load(open(os.path.join(ref, "summary.json")))["time"]["shots"]
+    (newest, last), (_, before) = manifests(cut)[-1], manifests(cut)[-2]
+    assert count > 1 and last["shot"] == count and before["shot"] == count, (last, before)
+    check_manifest(before, ranks, open(os.path.join(cut, "case.resolved.yaml")).read())
+    # A crash after the checkpoint before the newest: that one removed, and what the run wrote
+    # after it (the last shot's later snapshots and collections, the tables, the summary).
+    os.remove(newest)
+    shot_dir = f"shot_{count:02d}"
+    for pvd in [f for f in os.listdir(os.path.join(cut, "fields", shot_dir)) if f.endswith(".pvd")]:
+        path = os.path.join(cut, "fields", shot_dir, pvd)
+        for d in ET.parse(path).getroot().iter("DataSet"):
+            if float(d.get("timestep")) > before["time"] * (1 + 1e-9):
+                for f in [d.get("file")] + [f"{d.get('file')[:-5]}_r{r}.vtr" for r in range(ranks)]:
+                    target = os.path.join(cut, "fields", shot_dir, f)
+                    if os.path.exists(target):
+                        os.remove(target)
+        os.remove(path)
+    for f in ("history.csv", "summary.json"):
+        os.remove(os.path.join(cut, f))
+    shutil.rmtree(os.path.join(cut, "probes", shot_dir), ignore_errors=True)
+    run(mpirun(ranks) + [binary, "run", "--restart", cut, "--quiet"], timeout=900)
+    a, b = result_files(ref), result_files(cut)
+    assert a == b, (a, b)
+    for f in a:
+        with open(os.path.join(ref, f), "rb") as x, open(os.path.join(cut, f), "rb") as y:
+            assert x.read() == y.read(), f"{f} differs after the restart in shot {count}"
+    assert comparable_summary(ref) == comparable_summary(cut), "summary.json differs"
+    print(f"compare_ranks: {count} shots on {ranks} ranks restarted in shot {count} at "
+          f"t = {before['time'] * 1e6:.3g} us equal the uninterrupted run ({len(a)} files)")
 
 
 def faults(binary, case, work):
@@ -300,14 +377,9 @@ def faults(binary, case, work):
     p = run(mpirun(4) + [binary, "run", case, "--out", out, "--overwrite", "--quiet",
                          "--set", "fluid.grid.h=1 mm"], timeout=60, check=False)
     assert p.returncode != 0 and "4 ranks" in p.stderr and "along x" in p.stderr, p.stderr
-    coupled = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases",
-                           "validation-coarse.yaml")
-    p = run(mpirun(2) + [binary, "run", coupled, "--out", out, "--overwrite", "--quiet",
-                         "--set", "output.checkpoint.every=1 us"], timeout=60, check=False)
-    assert p.returncode != 0 and "output.checkpoint.every" in p.stderr, p.stderr
     p = run([binary, "check", case, "--ranks", "3"])
     assert "decomposition: 3 ranks, fluid boxes 3 x 1 x 1" in p.stdout, p.stdout
-    print("compare_ranks: faults stop every rank; refusals name the count, axis and option")
+    print("compare_ranks: faults stop every rank; refusals name the count and the axis")
 
 
 if __name__ == "__main__":
@@ -316,6 +388,9 @@ if __name__ == "__main__":
     elif sys.argv[1] == "coupled":
         coupled(sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5], sys.argv[6:])
     elif sys.argv[1] == "restart":
-        restart(sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5], sys.argv[6], sys.argv[7])
+        restart(sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5], sys.argv[6], sys.argv[7],
+                sys.argv[8:])
+    elif sys.argv[1] == "shots":
+        shots(sys.argv[2], sys.argv[3], int(sys.argv[4]), sys.argv[5], sys.argv[6], sys.argv[7:])
     else:
         faults(sys.argv[2], sys.argv[3], sys.argv[4])

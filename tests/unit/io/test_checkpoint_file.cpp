@@ -1,5 +1,6 @@
 // A StateArchive survives its HDF5 file bit for bit (doubles, structs, empty entries, text), its
-// digest sees any change, and a missing or cut file is an IOError naming it (physics.md 6.6).
+// digest sees any change, entries are dropped and read by prefix, and a missing or cut file is an
+// IOError naming it (physics.md 6.6).
 #include "core/error.hpp"
 #include "io/checkpoint_file.hpp"
 #include "support/temp_dir.hpp"
@@ -70,4 +71,26 @@ TEST(CheckpointFile, MissingOrCutFileIsAnIOErrorNamingIt) {
     EXPECT_THAT(e.what(), testing::HasSubstr((dir / "a.h5").string()));
   }
   EXPECT_THROW(io::read_state_file(dir / "none.h5"), IOError);
+}
+
+// A replicated solid (run/checkpoints.hpp): ranks other than 0 drop its entries by prefix, and
+// read only those entries back from rank 0's file.
+TEST(CheckpointFile, EntriesAreDroppedAndReadByPrefix) {
+  core::StateArchive a;
+  for (const char* name : {"model.fluid.u0", "model.solid.u", "model.solid.v", "model.solidity",
+                           "run.carried.D", "run.history"})
+    a.put(name, std::vector<double>{1.0, 2.0});
+  const fs::path dir = test::scratch_dir("checkpoint_file_prefix");
+  fs::create_directories(dir);
+  io::write_state_file(dir / "a.h5", a);
+  const core::StateArchive shared =
+      io::read_state_file(dir / "a.h5", {"model.solid.", "run.carried."});
+  std::vector<std::string> names;
+  for (const auto& [name, entry] : shared.entries()) names.push_back(name);
+  EXPECT_THAT(names, testing::ElementsAre("model.solid.u", "model.solid.v", "run.carried.D"));
+  a.erase_prefix("model.solid.");
+  a.erase_prefix("run.carried.");
+  names.clear();
+  for (const auto& [name, entry] : a.entries()) names.push_back(name);
+  EXPECT_THAT(names, testing::ElementsAre("model.fluid.u0", "model.solidity", "run.history"));
 }
