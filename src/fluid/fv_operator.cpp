@@ -592,9 +592,12 @@ std::size_t FvOperator::prepare(const Fields& u) {
 }
 
 std::size_t FvOperator::finish(long bad) {
+  // design.md 6: the neighbours' layers travel while the physical sides' ghosts are filled (they
+  // neither read the cut sides' ghosts nor write the layers sent).
+  if (halo_) halo_->start(grid_, w_[cur_]);
   fill_ghosts(grid_, sides_, ambient_, eos_, w_[cur_], far_field_,
               halo_ ? halo_->shared_sides() : SharedSides{});
-  if (halo_) halo_->exchange(grid_, w_[cur_]);
+  if (halo_) halo_->finish(grid_, w_[cur_]);
   if (bad == 0) return npos_cell;
   // Report the first offending cell (serial, only on failure).
   const IndexBox box = grid_.interior();

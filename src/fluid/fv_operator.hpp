@@ -61,7 +61,8 @@ public:
   void set_active(std::span<const std::uint8_t> active);
   /// The far field's exterior state for the ghosts filled from now on (empty: the ambient).
   void set_far_field(FarFieldState exterior) { far_field_ = std::move(exterior); }
-  /// A distributed run's halo exchange, called after the boundary ghosts are filled (null: none).
+  /// A distributed run's halo exchange, started before the boundary ghosts are filled and
+  /// finished after (null: none).
   void set_halo(HaloExchange* halo) { halo_ = halo; }
 
   /// Primitives of `u` on the interior, then the ghost layers. Returns the storage index of the

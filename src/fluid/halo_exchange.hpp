@@ -1,6 +1,6 @@
 // The ghost layers that neighbouring boxes fill in a distributed run (design.md 6). The fluid
-// calls the exchange where it fills the physical boundaries (every Runge-Kutta stage); run/
-// implements it with par's messages.
+// starts the exchange where it fills the physical boundaries (every Runge-Kutta stage), fills
+// those meanwhile and then finishes it; run/ implements it with par's non-blocking messages.
 #pragma once
 
 #include "fluid/fields.hpp"
@@ -19,8 +19,15 @@ public:
   virtual SharedSides shared_sides() const = 0;
   /// Fills the ghost layers of the primitive fields `w` on the shared sides with the
   /// neighbours' interior cells (the layers next to the cut, over the interior of the other
-  /// axes).
-  virtual void exchange(const Grid& grid, Fields& w) = 0;
+  /// axes). start: the layers sent are copied and the messages posted; finish: they are waited
+  /// for and the ghosts written. Between the two, the caller may do work that neither reads the
+  /// shared sides' ghosts nor needs them final.
+  virtual void start(const Grid& grid, const Fields& w) = 0;
+  virtual void finish(const Grid& grid, Fields& w) = 0;
+  void exchange(const Grid& grid, Fields& w) {
+    start(grid, w);
+    finish(grid, w);
+  }
 };
 
 } // namespace shockfrac::fluid

@@ -1,4 +1,5 @@
-// FluidHalo: pack the layers next to each cut, post every receive and send, unpack the ghosts.
+// FluidHalo: pack the layers next to each cut, post every receive and send (start), wait and
+// unpack the ghosts (finish).
 #include "run/fluid_halo.hpp"
 
 #include <chrono>
@@ -36,7 +37,7 @@ std::size_t count(const fluid::IndexBox& b) {
 } // namespace
 
 FluidHalo::FluidHalo(par::Communicator comm, const par::CartesianPlace& place)
-    : comm_(std::move(comm)), place_(place), send_(6), receive_(6) {}
+    : comm_(std::move(comm)), place_(place), batch_(comm_), send_(6), receive_(6) {}
 
 fluid::SharedSides FluidHalo::shared_sides() const {
   fluid::SharedSides shared{};
@@ -44,30 +45,32 @@ fluid::SharedSides FluidHalo::shared_sides() const {
   return shared;
 }
 
-void FluidHalo::exchange(const fluid::Grid& grid, fluid::Fields& w) {
-  const auto start = std::chrono::steady_clock::now();
-  {
-    par::MessageBatch batch(comm_);
-    for (int s = 0; s < 6; ++s) {
-      const int peer = place_.neighbours[std::size_t(s)];
-      if (peer < 0) continue;
-      const fluid::IndexBox out = layers(grid, s, false);
-      const std::size_t n = count(out);
-      auto& buffer = send_[std::size_t(s)];
-      buffer.resize(5 * n);
-      for_cells(grid, out, [&](std::size_t c, std::size_t m) {
-        for (std::size_t q = 0; q < 5; ++q) buffer[q * n + m] = w[q][c];
-      });
-      receive_[std::size_t(s)].resize(5 * count(layers(grid, s, true)));
-      // The message through my side s arrives at the neighbour's opposite side (s ^ 1).
-      batch.receive(std::span<double>(receive_[std::size_t(s)]), peer, s ^ 1);
-      batch.send(std::span<const double>(buffer), peer, s);
-      bytes_sent_ += double(buffer.size() * sizeof(double));
-    }
-    const auto wait = std::chrono::steady_clock::now();
-    batch.wait();
-    wait_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - wait).count();
+void FluidHalo::start(const fluid::Grid& grid, const fluid::Fields& w) {
+  const auto begin = std::chrono::steady_clock::now();
+  for (int s = 0; s < 6; ++s) {
+    const int peer = place_.neighbours[std::size_t(s)];
+    if (peer < 0) continue;
+    const fluid::IndexBox out = layers(grid, s, false);
+    const std::size_t n = count(out);
+    auto& buffer = send_[std::size_t(s)];
+    buffer.resize(5 * n);
+    for_cells(grid, out, [&](std::size_t c, std::size_t m) {
+      for (std::size_t q = 0; q < 5; ++q) buffer[q * n + m] = w[q][c];
+    });
+    receive_[std::size_t(s)].resize(5 * count(layers(grid, s, true)));
+    // The message through my side s arrives at the neighbour's opposite side (s ^ 1).
+    batch_.receive(std::span<double>(receive_[std::size_t(s)]), peer, s ^ 1);
+    batch_.send(std::span<const double>(buffer), peer, s);
+    bytes_sent_ += double(buffer.size() * sizeof(double));
   }
+  seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+}
+
+void FluidHalo::finish(const fluid::Grid& grid, fluid::Fields& w) {
+  const auto begin = std::chrono::steady_clock::now();
+  batch_.wait();
+  const auto waited = std::chrono::steady_clock::now();
+  wait_seconds_ += std::chrono::duration<double>(waited - begin).count();
   for (int s = 0; s < 6; ++s) {
     if (place_.neighbours[std::size_t(s)] < 0) continue;
     const fluid::IndexBox in = layers(grid, s, true);
@@ -78,7 +81,7 @@ void FluidHalo::exchange(const fluid::Grid& grid, fluid::Fields& w) {
     });
   }
   ++exchanges_;
-  seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
 }
 
 } // namespace shockfrac::run
