@@ -135,13 +135,14 @@ if(SHOCKFRAC_MPI)
     set_tests_properties(${name} PROPERTIES LABELS regression TIMEOUT 900
                          ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
   endforeach()
-  # A coupled sequence of two shots, a checkpoint every 2 us of each: restarted in shot 2.
+  # A coupled sequence of two shots (the first erodes), a checkpoint every 3.5 us of each:
+  # restarted in shot 2.
   add_test(NAME mpi_restart_coupled_shots_ranks_2
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_ranks.py shots
-                   $<TARGET_FILE:shockfrac_cli> ${restart_coupled_axi_case} 2 "2 us"
+                   $<TARGET_FILE:shockfrac_cli> ${restart_coupled_axi_case} 2 "3.5 us"
                    ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart_coupled_shots_ranks_2
                    "solid.h=0.3 mm" "fluid.grid.h=0.3 mm" "output.every=1 us" "output.at=[]"
-                   "time.end=4 us" "shots.count=2")
+                   "time.end=7 us" "shots.count=2")
   set_tests_properties(mpi_restart_coupled_shots_ranks_2 PROPERTIES LABELS regression TIMEOUT 900
                        ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
   # Coupled runs (the solid on every rank, the fluid in boxes): the serial run's first fracture

@@ -11,9 +11,10 @@ WORKDIR/serial (per shot for a shot sequence); RANKS 0 makes that serial run.
 compare_ranks.py restart BINARY CASE RANKS SHORT END WORKDIR [SETTING...]: a run on RANKS ranks
 checkpointed at SHORT and restarted to END writes the same files, byte for byte, as the
 uninterrupted run (one checkpoint file per rank, the manifest naming the ranks, the decomposition
-and how the files hold the solid); a restart on another rank count is refused naming both
-counts; on 2 ranks, SIGTERM once the first snapshot exists and a restart give the same files,
-and (fluid-only) a one-process checkpoint is refused.
+and how the files hold the solid); a restart on another rank count, or from a checkpoint whose
+solid is laid out otherwise, is refused naming both; on 2 ranks, SIGTERM once the first
+snapshot exists and a restart give the same files, and (fluid-only) a one-process checkpoint is
+refused.
 compare_ranks.py shots BINARY CASE RANKS EVERY WORKDIR SETTING...: a shot sequence on RANKS ranks
 with a checkpoint every EVERY of each shot: its newest checkpoint is in the last shot; with that
 one removed and what the run wrote after the one before it deleted (a crash in the last shot),
@@ -288,6 +289,17 @@ def restart(binary, case, ranks, short, end, work, settings):
         with open(os.path.join(ref, f), "rb") as x, open(os.path.join(cut, f), "rb") as y:
             assert x.read() == y.read(), f"{f} differs after the restart"
     assert comparable_summary(ref) == comparable_summary(cut), "summary.json differs"
+    if layout:  # a checkpoint whose solid is laid out otherwise is refused naming both
+        path = os.path.join(cut, "checkpoint", "checkpoint_0000.json")
+        other = json.load(open(path))
+        other["solid"] = {"layout": "partitioned", "partition": "fnv1a64:0"} \
+            if layout == "replicated" else dict(other["solid"], partition="fnv1a64:0")
+        for stale in [f for f in os.listdir(os.path.dirname(path)) if f.endswith(".json")]:
+            os.remove(os.path.join(os.path.dirname(path), stale))
+        with open(path, "w") as f:
+            json.dump(other, f)
+        refused(mpirun(ranks) + [binary, "run", "--restart", cut, "--quiet"],
+                "holds the solid partitioned (partition fnv1a64:0), this run steps it")
     serial = ""
     if ranks == 2:  # SIGTERM to the ranks: every rank checkpoints at the same step and stops
         signalled = os.path.join(work, "sigterm")
@@ -336,7 +348,9 @@ def shots(binary, case, ranks, every, work, settings):
     for folder in (ref, cut):
         run(mpirun(ranks) + [binary, "run", case, "--out", folder, "--overwrite", "--quiet"] + sets,
             timeout=900)
-    count = json.load(open(os.path.join(ref, "summary.json")))["time"]["shots"]
+    summary = json.load(open(os.path.join(ref, "summary.json")))
+    count = summary["time"]["shots"]
+    assert summary["damage"]["D_avg_after_shot"][0] > 0, "the first shot must damage the body"
     (newest, last), (_, before) = manifests(cut)[-1], manifests(cut)[-2]
     assert count > 1 and last["shot"] == count and before["shot"] == count, (last, before)
     check_manifest(before, ranks, open(os.path.join(cut, "case.resolved.yaml")).read())
