@@ -112,6 +112,43 @@ if(SHOCKFRAC_MPI)
                            ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
     endforeach()
   endforeach()
+  # Checkpoints of cases with a solid (run/checkpoints.hpp): coupled with the solid partitioned
+  # (the default of one shot), axisymmetric (validation-coarse at h = 0.3 mm, stopped after its
+  # first erosion) and the 3D slice (h = 0.5 mm, stopped once the wave has reached the stone); the
+  # axisymmetric case with the solid replicated (rank 0's file holds it); the partitioned solid
+  # of a solid-only case; on 2 ranks.
+  set(restart_coupled_axi_case ${PROJECT_SOURCE_DIR}/cases/validation-coarse.yaml)
+  set(restart_coupled_axi_times "6.5 us" "7 us")
+  set(restart_coupled_axi_set "solid.h=0.3 mm" "fluid.grid.h=0.3 mm" "output.every=1 us"
+      "output.at=[6.5 us]")
+  set(restart_coupled_3d_case ${PROJECT_SOURCE_DIR}/cases/validation-3d.yaml)
+  set(restart_coupled_3d_times "3 us" "3.5 us")
+  set(restart_coupled_3d_set "solid.h=0.5 mm" "fluid.grid.h=0.5 mm" "output.every=1 us")
+  set(restart_coupled_axi_replicated_case ${restart_coupled_axi_case})
+  set(restart_coupled_axi_replicated_times ${restart_coupled_axi_times})
+  set(restart_coupled_axi_replicated_set ${restart_coupled_axi_set} "parallel.solid=replicated")
+  set(restart_solid_axi_case ${SHOCKFRAC_MPI_CASES}/solid_spall_axi.yaml)
+  set(restart_solid_axi_times "2 us" "4 us")
+  set(restart_solid_axi_set)
+  foreach(run coupled_axi coupled_axi_replicated coupled_3d solid_axi)
+    set(name mpi_restart_${run}_ranks_2)
+    add_test(NAME ${name}
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_ranks.py restart
+                     $<TARGET_FILE:shockfrac_cli> ${restart_${run}_case} 2 ${restart_${run}_times}
+                     ${CMAKE_CURRENT_BINARY_DIR}/${name} ${restart_${run}_set})
+    set_tests_properties(${name} PROPERTIES LABELS regression TIMEOUT 900
+                         ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
+  endforeach()
+  # A coupled sequence of two shots (the first erodes), a checkpoint every 3.5 us of each:
+  # restarted in shot 2.
+  add_test(NAME mpi_restart_coupled_shots_ranks_2
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_ranks.py shots
+                   $<TARGET_FILE:shockfrac_cli> ${restart_coupled_axi_case} 2 "3.5 us"
+                   ${CMAKE_CURRENT_BINARY_DIR}/mpi_restart_coupled_shots_ranks_2
+                   "solid.h=0.3 mm" "fluid.grid.h=0.3 mm" "output.every=1 us" "output.at=[]"
+                   "time.end=7 us" "shots.count=2")
+  set_tests_properties(mpi_restart_coupled_shots_ranks_2 PROPERTIES LABELS regression TIMEOUT 900
+                       ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
   # Coupled runs (the fluid in boxes; one shot: the solid partitioned, a shot sequence: the solid
   # on every rank): the serial run's first fracture, eroded count and history, axisymmetric
   # (validation-coarse at h = 0.2 mm) on 1 to 4 ranks, the 3D slice (validation-3d at h = 0.5 mm)

@@ -36,6 +36,9 @@ public:
   void summarize(nlohmann::json& summary) const override;
   void save_state(core::StateArchive& archive) const override;
   void restore_state(const core::StateArchive& archive) override;
+  /// design.md 6: on several ranks each rank steps its piece of the solid (partitioned) or the
+  /// whole solid (replicated: rank 0's file holds it); model_state.cpp.
+  SolidLayout solid_layout() const override;
   double fluid_cell_stages() const override { return cell_stages_; }
   double solid_element_steps() const override { return element_steps_; }
   TimeShares time_shares() const override;

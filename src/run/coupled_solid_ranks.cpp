@@ -34,6 +34,19 @@ void CoupledSolidRanks::rebuild_surface() {
         std::lower_bound(held.begin(), held.end(), surface_.node_of[k]) - held.begin()));
 }
 
+void CoupledSolidRanks::save_state(core::StateArchive& a, const std::string& name) const {
+  a.put(name, eroded_);
+}
+
+void CoupledSolidRanks::restore_state(const core::StateArchive& a, const std::string& name) {
+  std::vector<std::uint8_t> eroded;
+  a.get(name, eroded);
+  if (eroded.size() != eroded_.size())
+    throw InputError("checkpoint: the whole body's eroded flags do not match its mesh");
+  eroded_ = std::move(eroded);
+  rebuild_surface();
+}
+
 solid::StepReport CoupledSolidRanks::step(double dt) {
   const solid::StepReport report = solid_.step(dt);
   if (report.topology_changed) {

@@ -24,6 +24,10 @@ public:
   /// Seconds in the surface gathers and the bytes this rank sent in them.
   double gather_seconds() const { return seconds_; }
   double bytes_sent() const { return bytes_; }
+  /// Checkpoint: the whole body's eroded flags under `name`; restoring rebuilds the surface
+  /// (after the piece itself is restored).
+  void save_state(core::StateArchive& archive, const std::string& name) const;
+  void restore_state(const core::StateArchive& archive, const std::string& name);
 
 private:
   void rebuild_surface(); // from eroded_: the whole surface, the piece's faces, who sends what

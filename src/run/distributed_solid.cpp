@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fmt/format.h>
 #include <limits>
 #include <utility>
 
@@ -27,6 +28,10 @@ DistributedSolid::DistributedSolid(solid::SolidModel whole, double ghost_radius,
   solid::ElementPartition partition =
       solid::make_partition(whole_->mesh(), comm_.size(), method_, ghost_radius);
   piece_ = std::make_unique<solid::PartitionedSolid>(*whole_, partition, comm_.rank());
+  partition_digest_ =
+      fmt::format("fnv1a64:{:016x}",
+                  core::fnv1a_64({reinterpret_cast<const std::uint8_t*>(partition.owner.data()),
+                                  partition.owner.size() * sizeof(partition.owner[0])}));
   node_owner_ = std::move(partition.node_owner);
   elements_ = whole_->elements();
   reduce_step();

@@ -5,11 +5,13 @@
 // Solid-only and coupled runs on several ranks share it.
 #pragma once
 
+#include "core/state_archive.hpp"
 #include "par/communicator.hpp"
 #include "solid/partition_output.hpp"
 
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 namespace shockfrac::run {
@@ -44,6 +46,12 @@ public:
   /// The summary's solid.partition block: the method, rank 0's owned and ghost elements, and
   /// the elements and nodes each rank holds (collective).
   nlohmann::json partition_summary() const;
+  /// Digest of the element owners: a restart must partition the body the same way.
+  const std::string& partition_digest() const { return partition_digest_; }
+  /// Checkpoint (physics.md 6.6): this rank's piece (ghosts included), the reduced diagnostics and
+  /// the counters, under `prefix` (model_state.cpp).
+  void save_state(core::StateArchive& archive, const std::string& prefix) const;
+  void restore_state(const core::StateArchive& archive, const std::string& prefix);
 
 private:
   void exchange_nodes();
@@ -61,6 +69,7 @@ private:
   std::size_t events_seen_ = 0; // the piece's erosion events reduced so far
   double exchange_seconds_ = 0;
   mutable std::size_t gathered_steps_ = std::size_t(-1);
+  std::string partition_digest_;
 };
 
 } // namespace shockfrac::run
