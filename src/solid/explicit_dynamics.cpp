@@ -114,8 +114,9 @@ struct Kernel<ElementType::bar2> {
 };
 
 template <ElementType T>
-void element_loop(SolidModel::Impl& m, double dt) {
+void element_share(SolidModel::Impl& m, double dt, int t, int team) {
   using K = Kernel<T>;
+  using Sums = SolidModel::Impl::ElementSums;
   const double lam0 = m.material.lambda0(), mu0 = m.material.mu0();
   const bool damage = m.material.damage_enabled && dt > 0.0;
   const bool scattered = !m.strength.empty(); // physics.md 6.5: a threshold per element
@@ -132,27 +133,28 @@ void element_loop(SolidModel::Impl& m, double dt) {
   const std::uint32_t* conn = m.mesh.connectivity.data();
   const NonlocalAverage* nonlocal = m.nonlocal.get();
   const double pending_dt = damage ? m.pending_dt : 0.0;
-#pragma omp parallel num_threads(nt)
-  {
-    const int t = omp_get_thread_num(), team = omp_get_num_threads();
-    auto& sc = m.scratch[t];
-    double energy = 0.0, s1max = -std::numeric_limits<double>::infinity(), xi = 0.0;
-    double released = 0.0, qwork = 0.0; // physics.md 6.2: E_d, E_q
-    std::uint32_t s1e = 0;
-    std::array<double, 12> fe{};
-    // Nonlocal: sigma_1 into the window's sum, the bin maxima and the peak, in element order.
-    const auto note = [&](std::uint32_t e, double s1) {
-      if (dt > 0.0) m.sigma1_sum[e] += s1;
-      m.nonlocal->note(t, e, s1);
-      if (s1 > s1max) s1max = s1, s1e = e;
-    };
-    const auto note_sigma1 = [&] { // of the queued block (lanes past its size: earlier values)
-      max_principal(sc.block, sc.block_sigma1);
-      for (int i = 0; i < sc.block_size; ++i) note(sc.block_element[i], sc.block_sigma1[i]);
-      sc.block_size = 0;
-    };
-    for (int r = t; r < nt; r += team) // the ranges of this thread (all of them if alone)
-      for (std::size_t e = plan.range[r]; e < plan.range[r + 1]; ++e) {
+  const bool first_of_window = m.window_passes == 0; // the window's sum starts at this pass
+  auto& sc = m.scratch[t];
+  // Skips sigma_1 where it cannot beat the thread's running peak (local damage).
+  double s1max = -std::numeric_limits<double>::infinity(), xi = 0.0;
+  std::array<double, 12> fe{};
+  Sums sums; // of the current block
+  // Nonlocal: sigma_1 into the window's sum, the bin maxima and the peak, in element order.
+  const auto note = [&](std::uint32_t e, double s1) {
+    if (dt > 0.0) m.sigma1_sum[e] = first_of_window ? s1 : m.sigma1_sum[e] + s1;
+    m.nonlocal->note(t, e, s1);
+    if (s1 > sums.s1max) sums.s1max = s1, sums.s1element = e;
+  };
+  const auto note_sigma1 = [&] { // of the queued block (lanes past its size: earlier values)
+    max_principal(sc.block, sc.block_sigma1);
+    for (int i = 0; i < sc.block_size; ++i) note(sc.block_element[i], sc.block_sigma1[i]);
+    sc.block_size = 0;
+  };
+  for (int r = t; r < nt; r += team) // the ranges of this thread (all of them if alone)
+    for (std::size_t b0 = plan.range[r]; b0 < plan.range[r + 1]; b0 += ForceAssembly::block) {
+      sums = Sums{};
+      const std::size_t b1 = std::min(b0 + ForceAssembly::block, plan.range[r + 1]);
+      for (std::size_t e = b0; e < b1; ++e) {
         const std::int32_t slot = plan.slot[e];
         double* deferred = slot < 0 ? nullptr : &plan.deferred[std::size_t(slot) * K::npe * K::nc];
         if (deferred) std::fill_n(deferred, K::npe * K::nc, 0.0); // none from an element skipped
@@ -183,12 +185,13 @@ void element_loop(SolidModel::Impl& m, double dt) {
           xi = std::max(xi, m.viscous_xi_per_speed[e] * speed);
           // E_q: dt/2 v^(n-1/2) . (f_q^(n-1) + f_q^n), f_q = -q V grad(div).
           q_power = q * m.element_volume[e] * rate;
-          if (counted) qwork -= 0.5 * dt * m.element_volume[e] * (m.viscous_q[e] * rate + q * d);
+          if (counted)
+            sums.viscous_work -= 0.5 * dt * m.element_volume[e] * (m.viscous_q[e] * rate + q * d);
           m.viscous_q[e] = q;
         }
         double ee = 0.0; // J, this element's strain energy
         const Sym6 s = K::stress(m, e, n, k * lam0, k * mu0, q, ee, fe);
-        if (counted) energy += ee;
+        if (counted) sums.energy += ee;
         if (track_stiffness && k < 1.0 && k != m.stiffness_k[e]) {
           // E_d: the stiffness factor fell since the last pass (whatever drives it): -dk (1/2)
           // eps^(n-1) : C0 : eps^n, eps^(n-1) = eps^n - dt eps(v^(n-1/2)), V s : eps(v) = v . f_e +
@@ -198,8 +201,8 @@ void element_loop(SolidModel::Impl& m, double dt) {
             for (int c = 0; c < K::nc; ++c) vf += m.v[n[a] * K::nc + c] * fe[a * K::nc + c];
           // At k = 0 (D = 1) ee and f_e vanish: the undamaged energy from the strains instead.
           if (counted)
-            released += (m.stiffness_k[e] - k) *
-                        (k > 0.0 ? (ee - 0.5 * dt * vf) / k : m.undamaged_energy(e, dt));
+            sums.released += (m.stiffness_k[e] - k) *
+                             (k > 0.0 ? (ee - 0.5 * dt * vf) / k : m.undamaged_energy(e, dt));
           m.stiffness_k[e] = k;
         }
         bool fails = false;
@@ -216,7 +219,8 @@ void element_loop(SolidModel::Impl& m, double dt) {
                   m.material.advance_damage(st, m.sigma_bar[e], pending_dt, own);
         } else if (max_principal_may_exceed(s, std::min(threshold, s1max))) {
           const double s1 = K::sigma1(s);
-          if (s1 > s1max) s1max = s1, s1e = static_cast<std::uint32_t>(e);
+          if (s1 > s1max) s1max = s1;
+          if (s1 > sums.s1max) sums.s1max = s1, sums.s1element = static_cast<std::uint32_t>(e);
           fails = damage && (scattered ? m.material.advance_damage(st, s1, dt, m.strength[e])
                                        : m.material.advance_damage(st, s1, dt));
         }
@@ -234,40 +238,47 @@ void element_loop(SolidModel::Impl& m, double dt) {
                   fe[a * K::nc + c];
         }
       }
-    if (sc.block_size > 0) note_sigma1();
-    if (nt > 1) {
-#pragma omp barrier
-      add_deferred_forces(plan, K::nc, f, t, team);
+      if (sc.block_size > 0) note_sigma1(); // the block's sigma_1 before its sums
+      m.element_sums[b0 / ForceAssembly::block] = sums;
     }
-    sc.energy = energy;
-    sc.released = released;
-    sc.viscous_work = qwork;
-    sc.viscous_xi = xi;
-    sc.s1max = s1max;
-    sc.s1element = s1e;
+  sc.viscous_xi = xi;
+  if (nt > 1) {
+#pragma omp barrier
+    add_deferred_forces(plan, K::nc, f, t, team);
   }
 }
 
 } // namespace
 
-void SolidModel::Impl::element_pass(double dt) {
+void SolidModel::Impl::element_share(double dt, int t, int team) {
+  switch (mesh.type) {
+  case ElementType::tet4:
+    return solid::element_share<ElementType::tet4>(*this, dt, t, team);
+  case ElementType::tri3:
+    return solid::element_share<ElementType::tri3>(*this, dt, t, team);
+  case ElementType::bar2:
+    return solid::element_share<ElementType::bar2>(*this, dt, t, team);
+  }
+}
+
+void SolidModel::Impl::start_element_pass() {
   for (auto& sc : scratch) sc.eroded.clear();
+  element_sums.resize((states.size() + ForceAssembly::block - 1) / ForceAssembly::block);
   // physics.md 6.2: the level of the last pass becomes the budget level.
   ledger.strain = strain_energy;
   ledger.damage += std::exchange(ledger.damage_new, 0.0);
   ledger.eroded += std::exchange(ledger.eroded_new, 0.0);
   ledger.viscous += std::exchange(ledger.viscous_new, 0.0);
-  switch (mesh.type) {
-  case ElementType::tet4:
-    element_loop<ElementType::tet4>(*this, dt);
-    break;
-  case ElementType::tri3:
-    element_loop<ElementType::tri3>(*this, dt);
-    break;
-  case ElementType::bar2:
-    element_loop<ElementType::bar2>(*this, dt);
-    break;
-  }
+}
+
+void SolidModel::Impl::element_pass(double dt) {
+  start_element_pass();
+#pragma omp parallel num_threads(assembly.threads)
+  element_share(dt, omp_get_thread_num(), omp_get_num_threads());
+  finish_element_pass(dt);
+}
+
+void SolidModel::Impl::finish_element_pass(double dt) {
   if (nonlocal) finish_nonlocal_pass(dt);
   strain_energy = 0.0;
   double xi = 0.0;
@@ -278,11 +289,11 @@ void SolidModel::Impl::element_pass(double dt) {
                                      "a volumetric strain rate beyond h |d| / C_L = {}",
                                      time, steps, xi, viscous_xi, viscous_rate_allowance));
   current = PeakStress{-std::numeric_limits<double>::infinity(), {}, time, 0};
-  for (const auto& sc : scratch) {
-    strain_energy += sc.energy;
-    ledger.damage_new += sc.released;
-    ledger.viscous_new += sc.viscous_work;
-    if (sc.s1max > current.value) current.value = sc.s1max, current.element = sc.s1element;
+  for (const auto& b : element_sums) { // in element order
+    strain_energy += b.energy;
+    ledger.damage_new += b.released;
+    ledger.viscous_new += b.viscous_work;
+    if (b.s1max > current.value) current.value = b.s1max, current.element = b.s1element;
   }
   if (!std::isfinite(strain_energy))
     throw NumericalError(fmt::format("solid: the strain energy is not finite at t = {:.6g} s "
@@ -293,30 +304,46 @@ void SolidModel::Impl::element_pass(double dt) {
   if (current.value > peak.value) peak = current;
 }
 
-void SolidModel::Impl::node_pass(double dt, double dt_mid) {
-  const auto ndof = static_cast<std::ptrdiff_t>(u.size());
-  const int nt = assembly.threads; // small meshes: one
+void SolidModel::Impl::node_share(double dt, double dt_mid, int t, int team) {
+  const std::size_t ndof = u.size(), blocks = node_sums.size();
   double* pu = u.data();
   double* pv = v.data();
   double* f = fint.data();
   const double* pm = inv_mass.data();
   const double* pe = fext.data();
-  // physics.md 6.2: f_ext . v^(n-1/2), f_ext . v^(n+1/2), v M v and F . v at v^(n+1/2).
-  double ev0 = 0.0, ev1 = 0.0, mvv = 0.0, fv = 0.0;
-#pragma omp parallel for simd num_threads(nt) schedule(static) reduction(+ : ev0, ev1, mvv, fv)
-  for (std::ptrdiff_t d = 0; d < ndof; ++d) {
-    const double F = pe[d] - f[d];
-    ev0 += pe[d] * pv[d];
-    pv[d] += dt_mid * F * pm[d];
-    pu[d] += dt * pv[d];
-    f[d] = 0.0;
-    ev1 += pe[d] * pv[d];
-    fv += F * pv[d];
-    mvv += pm[d] > 0.0 ? pv[d] * pv[d] / pm[d] : 0.0;
+  for (std::size_t b = blocks * t / team; b < blocks * (t + 1) / team; ++b) {
+    const auto begin = static_cast<std::ptrdiff_t>(b * node_block);
+    const auto end = static_cast<std::ptrdiff_t>(std::min(ndof, (b + 1) * node_block));
+    double ev0 = 0.0, ev1 = 0.0, mvv = 0.0, fv = 0.0;
+#pragma omp simd reduction(+ : ev0, ev1, mvv, fv)
+    for (std::ptrdiff_t d = begin; d < end; ++d) {
+      const double F = pe[d] - f[d];
+      ev0 += pe[d] * pv[d];
+      pv[d] += dt_mid * F * pm[d];
+      pu[d] += dt * pv[d];
+      f[d] = 0.0;
+      ev1 += pe[d] * pv[d];
+      fv += F * pv[d];
+      mvv += pm[d] > 0.0 ? pv[d] * pv[d] / pm[d] : 0.0;
+    }
+    node_sums[b] = {ev0, ev1, mvv, fv};
   }
-  ledger.work += ledger.work_ahead + 0.5 * dt_prev * ev0; // dt_prev: the step before this one
-  ledger.work_ahead = 0.5 * dt * ev1;
-  ledger.kinetic = 0.5 * mvv - 0.5 * dt * fv;
+}
+
+void SolidModel::Impl::finish_node_pass(double dt, double dt_before) {
+  NodeSums total;
+  for (const auto& b : node_sums) // in dof order
+    total.ev0 += b.ev0, total.ev1 += b.ev1, total.mvv += b.mvv, total.fv += b.fv;
+  ledger.work += ledger.work_ahead + 0.5 * dt_before * total.ev0; // the step before this one
+  ledger.work_ahead = 0.5 * dt * total.ev1;
+  ledger.kinetic = 0.5 * total.mvv - 0.5 * dt * total.fv;
+}
+
+void SolidModel::Impl::node_pass(double dt, double dt_mid) {
+  node_sums.resize((u.size() + node_block - 1) / node_block);
+#pragma omp parallel num_threads(assembly.threads)
+  node_share(dt, dt_mid, omp_get_thread_num(), omp_get_num_threads());
+  finish_node_pass(dt, dt_prev);
 }
 
 void SolidModel::Impl::finish_nonlocal_pass(double dt) {
@@ -333,8 +360,7 @@ void SolidModel::Impl::finish_nonlocal_pass(double dt) {
     sigma_bar[e] = !states[e].eroded && nonlocal->may_exceed(e, threshold)
                        ? inv_n * nonlocal->average(e, sigma1_sum.data())
                        : -std::numeric_limits<double>::infinity();
-  std::fill(sigma1_sum.begin(), sigma1_sum.end(), 0.0);
-  pending_dt = window_dt;
+  pending_dt = window_dt; // the next pass starts the next window's sum (no clearing)
   window_passes = 0, window_dt = 0.0;
   nonlocal->start_pass();
 }
@@ -444,16 +470,38 @@ StepReport SolidModel::step(double dt) {
                                  m.material.C_L()));
   if (static_cast<int>(m.scratch.size()) != omp_get_max_threads())
     m.set_threads(omp_get_max_threads());
-  m.node_pass(dt, 0.5 * (m.dt_prev + dt));
-  const StepReport report = m.advance_elements(dt);
+  const StepReport report = m.advance(dt);
   m.close_ledger();
   return report;
+}
+
+StepReport SolidModel::Impl::advance(double dt) {
+  const double dt_mid = 0.5 * (dt_prev + dt), dt_before = dt_prev;
+  node_sums.resize((u.size() + node_block - 1) / node_block);
+  dt_prev = dt_last = dt;
+  time += dt;
+  start_element_pass();
+  // One region: the nodes, then (after every node moved) the elements and their shared forces.
+#pragma omp parallel num_threads(assembly.threads)
+  {
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
+    node_share(dt, dt_mid, t, team);
+#pragma omp barrier
+    element_share(dt, t, team);
+  }
+  finish_node_pass(dt, dt_before);
+  finish_element_pass(dt);
+  return finish_step();
 }
 
 StepReport SolidModel::Impl::advance_elements(double dt) {
   dt_prev = dt_last = dt;
   time += dt;
   element_pass(dt);
+  return finish_step();
+}
+
+StepReport SolidModel::Impl::finish_step() {
   ++steps;
   StepReport report;
   for (const auto& sc : scratch) report.eroded += sc.eroded.size();

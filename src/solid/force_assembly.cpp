@@ -11,7 +11,9 @@ ForceAssembly plan_force_assembly(const Mesh& mesh, int threads) {
   const std::size_t ne = mesh.elements(), nn = mesh.nodes.size();
   const int npe = nodes_per_element(mesh.type), nc = components(mesh.type);
   p.range.resize(p.threads + 1);
-  for (int t = 0; t <= p.threads; ++t) p.range[t] = ne * t / p.threads;
+  const std::size_t blocks = (ne + ForceAssembly::block - 1) / ForceAssembly::block;
+  for (int t = 0; t <= p.threads; ++t)
+    p.range[t] = std::min(ne, blocks * t / p.threads * ForceAssembly::block);
   // The range that first touched each node; shared once another one does.
   std::vector<std::int32_t> owner(nn, -1);
   p.shared.assign(nn, 0);

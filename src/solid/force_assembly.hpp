@@ -2,7 +2,8 @@
 // one contiguous range per thread; a node touched by one range only is summed by that thread in
 // place, a node touched by several (shared) gets its contributions after the element pass from
 // a per-element slot, in ascending element order. Either way each node's sum runs in element
-// order: the force is the serial one, bitwise, whatever the thread count.
+// order: the force is the serial one, bitwise, whatever the thread count. The ranges start at
+// multiples of `block` elements, the unit of the element pass's ordered sums (energies, peaks).
 #pragma once
 
 #include "solid/mesh.hpp"
@@ -13,6 +14,7 @@
 namespace shockfrac::solid {
 
 struct ForceAssembly {
+  static constexpr std::size_t block = 512; // elements per ordered partial sum
   int threads = 1;
   std::vector<std::size_t> range;        // threads + 1 element bounds
   std::vector<std::uint8_t> shared;      // per node: 1 when several ranges touch it
@@ -23,7 +25,7 @@ struct ForceAssembly {
   std::vector<double> deferred; // nc values per (slot, a)
 };
 
-/// The plan for `threads` ranges of the mesh's elements.
+/// The plan for `threads` ranges of the mesh's elements, each a whole number of blocks.
 ForceAssembly plan_force_assembly(const Mesh& mesh, int threads);
 
 /// Adds the deferred contributions into f (nc per node) for the shared nodes of this thread's

@@ -5,6 +5,7 @@
 #include "solid/nonlocal_average.hpp"
 #include "solid/solid_model.hpp"
 
+#include <limits>
 #include <optional>
 
 namespace shockfrac::solid {
@@ -73,11 +74,7 @@ struct SolidModel::Impl {
   double viscous_xi = 0.0; // bulk-viscosity damping ratio allowed for the highest mode
 
   struct alignas(64) ThreadScratch {
-    double energy = 0.0;
-    double released = 0.0, viscous_work = 0.0; // physics.md 6.2: E_d, E_q of this pass
     double viscous_xi = 0.0;
-    double s1max = 0.0;
-    std::uint32_t s1element = 0;
     std::vector<std::uint32_t> eroded;
     // Nonlocal tet4: stresses whose sigma_1 is computed a block at a time (principal_stress.hpp).
     StressBlock block{};
@@ -86,6 +83,21 @@ struct SolidModel::Impl {
     int block_size = 0;
   };
   std::vector<ThreadScratch> scratch;
+  // Ordered sums: each pass leaves one partial per block of elements (ForceAssembly::block) or of
+  // dofs (node_block), and the blocks are added in order after it: the same bits on any thread
+  // count. Elements: E_s, E_d, E_q of the pass (physics.md 6.2) and its largest sigma_1.
+  struct ElementSums {
+    double energy = 0.0, released = 0.0, viscous_work = 0.0;
+    double s1max = -std::numeric_limits<double>::infinity();
+    std::uint32_t s1element = 0;
+  };
+  // Nodes (physics.md 6.2): f_ext . v^(n-1/2), f_ext . v^(n+1/2), v M v and F . v at v^(n+1/2).
+  struct NodeSums {
+    double ev0 = 0.0, ev1 = 0.0, mvv = 0.0, fv = 0.0;
+  };
+  static constexpr std::size_t node_block = 2048;
+  std::vector<ElementSums> element_sums;
+  std::vector<NodeSums> node_sums;
   double strain_energy = 0.0; // modelled part, at `time`
   PeakStress current{}, peak{};
   std::optional<PeakStress> peak_before_fracture; // peak when the first element eroded
@@ -132,6 +144,15 @@ struct SolidModel::Impl {
   void element_pass(double dt); // internal force, energy, sigma_1, damage at u(time)
   void node_pass(double dt, double dt_mid);
   StepReport advance_elements(double dt); // after node_pass: time, element_pass, erosions
+  StepReport advance(double dt);          // node_pass and advance_elements in one parallel region
+  // The parts of the passes: serial set-up, the share of thread t of a team inside a parallel
+  // region, serial finish (the ordered sums).
+  void start_element_pass();
+  void element_share(double dt, int t, int team); // ends with a barrier when several ranges
+  void finish_element_pass(double dt);
+  void node_share(double dt, double dt_mid, int t, int team);
+  void finish_node_pass(double dt, double dt_before);
+  StepReport finish_step();
   void process_erosions();
   void remove_elements(std::vector<std::uint32_t> elements); // mass, events, lists, surface
   void detach(std::uint32_t e); // its mass off its nodes (frozen when none is left), nonlocal lists
