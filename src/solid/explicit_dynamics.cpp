@@ -17,6 +17,7 @@
 // Steps that vary leave O(d(dt) dt) per change.
 #include "core/error.hpp"
 #include "solid/solid_model_impl.hpp"
+#include "solid/tet4_block.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -145,99 +146,137 @@ void element_share(SolidModel::Impl& m, double dt, int t, int team) {
     m.nonlocal->note(t, e, s1);
     if (s1 > sums.s1max) sums.s1max = s1, sums.s1element = e;
   };
+  const auto erode = [&](std::size_t e) {
+    m.states[e].eroded = true;
+    m.states[e].eroded_time = m.time;
+    sc.eroded.push_back(static_cast<std::uint32_t>(e));
+  };
   const auto note_sigma1 = [&] { // of the queued block (lanes past its size: earlier values)
     max_principal(sc.block, sc.block_sigma1);
     for (int i = 0; i < sc.block_size; ++i) note(sc.block_element[i], sc.block_sigma1[i]);
     sc.block_size = 0;
   };
+  // Before the stress: the element's deferred slot cleared, its release advanced; false if it is
+  // (or is now) eroded.
+  const auto prepare = [&](std::size_t e) {
+    if (const std::int32_t slot = plan.slot[e]; slot >= 0)
+      std::fill_n(&plan.deferred[std::size_t(slot) * K::npe * K::nc], K::npe * K::nc, 0.0);
+    auto& st = m.states[e];
+    if (st.eroded) return false;
+    if (m.material.failed(st) && dt > 0.0) { // releasing its stress before it is removed
+      st.release =
+          m.release_rate.empty() ? 0.0 : std::max(0.0, st.release - dt * m.release_rate[e]);
+      if (st.release == 0.0) {
+        erode(e);
+        return false;
+      }
+    }
+    return true;
+  };
+  // After it (stress s, strain energy ee, nodal force at stiffness factor k, bulk-viscosity power
+  // q_power): the energies, sigma_1, damage, erosion and the force into the nodes.
+  const auto complete = [&](std::size_t e, double k, const Sym6& s, double ee,
+                            const std::array<double, 12>& force, double q_power) {
+    const std::uint32_t* n = conn + e * K::npe;
+    auto& st = m.states[e];
+    const bool counted = m.counts(e); // a partitioned run's energies: owned elements only
+    if (counted) sums.energy += ee;
+    if (track_stiffness && k < 1.0 && k != m.stiffness_k[e]) {
+      // E_d: the stiffness factor fell since the last pass (whatever drives it): -dk (1/2)
+      // eps^(n-1) : C0 : eps^n, eps^(n-1) = eps^n - dt eps(v^(n-1/2)), V s : eps(v) = v . f_e +
+      // q V div v.
+      double vf = q_power;
+      for (int a = 0; a < K::npe; ++a)
+        for (int c = 0; c < K::nc; ++c) vf += m.v[n[a] * K::nc + c] * force[a * K::nc + c];
+      // At k = 0 (D = 1) ee and f_e vanish: the undamaged energy from the strains instead.
+      if (counted)
+        sums.released += (m.stiffness_k[e] - k) *
+                         (k > 0.0 ? (ee - 0.5 * dt * vf) / k : m.undamaged_energy(e, dt));
+      m.stiffness_k[e] = k;
+    }
+    bool fails = false;
+    if (nonlocal) { // physics.md 6.1: the last window's average drives its damage
+      if constexpr (T == ElementType::tet4) { // sigma_1 later, a block at a time
+        for (int c = 0; c < 6; ++c) sc.block[c][sc.block_size] = s[c];
+        sc.block_element[sc.block_size] = static_cast<std::uint32_t>(e);
+        if (++sc.block_size == max_principal_block) note_sigma1();
+      } else {
+        note(static_cast<std::uint32_t>(e), K::sigma1(s));
+      }
+      const double own = scattered ? m.strength[e] : threshold;
+      fails = pending_dt > 0.0 && m.sigma_bar[e] > own &&
+              m.material.advance_damage(st, m.sigma_bar[e], pending_dt, own);
+    } else if (max_principal_may_exceed(s, std::min(threshold, s1max))) {
+      const double s1 = K::sigma1(s);
+      if (s1 > s1max) s1max = s1;
+      if (s1 > sums.s1max) sums.s1max = s1, sums.s1element = static_cast<std::uint32_t>(e);
+      fails = damage && (scattered ? m.material.advance_damage(st, s1, dt, m.strength[e])
+                                   : m.material.advance_damage(st, s1, dt));
+    }
+    if (fails && m.release_rate.empty()) { // the paper's erosion: removed at once
+      erode(e);
+      return;
+    }
+    if (const std::int32_t slot = plan.slot[e]; slot < 0) {
+      for (int a = 0; a < K::npe; ++a)
+        for (int c = 0; c < K::nc; ++c) f[n[a] * K::nc + c] += force[a * K::nc + c];
+    } else {
+      double* deferred = &plan.deferred[std::size_t(slot) * K::npe * K::nc];
+      for (int a = 0; a < K::npe; ++a)
+        for (int c = 0; c < K::nc; ++c)
+          (plan.shared[n[a]] ? deferred[a * K::nc + c] : f[n[a] * K::nc + c]) +=
+              force[a * K::nc + c];
+    }
+  };
+  // tet4 without bulk viscosity: the stresses of tet4_lanes elements at once (tet4_block.hpp).
+  constexpr bool blocked = T == ElementType::tet4;
+  const bool by_lanes = blocked && !viscous;
   for (int r = t; r < nt; r += team) // the ranges of this thread (all of them if alone)
     for (std::size_t b0 = plan.range[r]; b0 < plan.range[r + 1]; b0 += ForceAssembly::block) {
       sums = Sums{};
       const std::size_t b1 = std::min(b0 + ForceAssembly::block, plan.range[r + 1]);
-      for (std::size_t e = b0; e < b1; ++e) {
-        const std::int32_t slot = plan.slot[e];
-        double* deferred = slot < 0 ? nullptr : &plan.deferred[std::size_t(slot) * K::npe * K::nc];
-        if (deferred) std::fill_n(deferred, K::npe * K::nc, 0.0); // none from an element skipped
-        auto& st = m.states[e];
-        if (st.eroded) continue;
-        const auto erode = [&] {
-          st.eroded = true;
-          st.eroded_time = m.time;
-          sc.eroded.push_back(static_cast<std::uint32_t>(e));
-        };
-        if (m.material.failed(st) && dt > 0.0) { // releasing its stress before it is removed
-          st.release =
-              m.release_rate.empty() ? 0.0 : std::max(0.0, st.release - dt * m.release_rate[e]);
-          if (st.release == 0.0) {
-            erode();
-            continue;
+      if constexpr (blocked)
+        if (by_lanes) {
+          Tet4Block& kb = sc.tet4;
+          std::array<bool, tet4_lanes> live;
+          for (std::size_t c0 = b0; c0 < b1; c0 += tet4_lanes) {
+            const int count = static_cast<int>(std::min<std::size_t>(tet4_lanes, b1 - c0));
+            for (int i = 0; i < count; ++i) {
+              live[i] = prepare(c0 + i);
+              kb.k[i] = live[i] ? m.material.stiffness_factor(m.states[c0 + i]) : 0.0;
+            }
+            tet4_block(&m.tet_packed[c0], conn + 4 * c0, m.u.data(), lam0, mu0, count, kb);
+            for (int i = 0; i < count; ++i) {
+              if (!live[i]) continue;
+              for (int j = 0; j < 12; ++j) fe[j] = kb.f[j][i];
+              complete(c0 + i, kb.k[i],
+                       {kb.s[0][i], kb.s[1][i], kb.s[2][i], kb.s[3][i], kb.s[4][i], kb.s[5][i]},
+                       kb.energy[i], fe, 0.0);
+            }
           }
         }
-        const std::uint32_t* n = conn + e * K::npe;
-        const bool counted = m.counts(e); // a partitioned run's energies: owned elements only
-        const double k = m.material.stiffness_factor(st);
-        double q = 0.0, q_power = 0.0; // bulk viscosity, Pa, in a compressing element; q V div v
-        if (viscous) {
-          const double h = m.element_size[e], rate = K::volumetric_rate(m, e, n);
-          const double d = std::min(rate, 0.0);
-          const double speed = bv.linear * C - bv.quadratic * h * d;
-          q = rho * h * speed * (-d);
-          xi = std::max(xi, m.viscous_xi_per_speed[e] * speed);
-          // E_q: dt/2 v^(n-1/2) . (f_q^(n-1) + f_q^n), f_q = -q V grad(div).
-          q_power = q * m.element_volume[e] * rate;
-          if (counted)
-            sums.viscous_work -= 0.5 * dt * m.element_volume[e] * (m.viscous_q[e] * rate + q * d);
-          m.viscous_q[e] = q;
-        }
-        double ee = 0.0; // J, this element's strain energy
-        const Sym6 s = K::stress(m, e, n, k * lam0, k * mu0, q, ee, fe);
-        if (counted) sums.energy += ee;
-        if (track_stiffness && k < 1.0 && k != m.stiffness_k[e]) {
-          // E_d: the stiffness factor fell since the last pass (whatever drives it): -dk (1/2)
-          // eps^(n-1) : C0 : eps^n, eps^(n-1) = eps^n - dt eps(v^(n-1/2)), V s : eps(v) = v . f_e +
-          // q V div v.
-          double vf = q_power;
-          for (int a = 0; a < K::npe; ++a)
-            for (int c = 0; c < K::nc; ++c) vf += m.v[n[a] * K::nc + c] * fe[a * K::nc + c];
-          // At k = 0 (D = 1) ee and f_e vanish: the undamaged energy from the strains instead.
-          if (counted)
-            sums.released += (m.stiffness_k[e] - k) *
-                             (k > 0.0 ? (ee - 0.5 * dt * vf) / k : m.undamaged_energy(e, dt));
-          m.stiffness_k[e] = k;
-        }
-        bool fails = false;
-        if (nonlocal) { // physics.md 6.1: the last window's average drives its damage
-          if constexpr (T == ElementType::tet4) { // sigma_1 later, a block at a time
-            for (int c = 0; c < 6; ++c) sc.block[c][sc.block_size] = s[c];
-            sc.block_element[sc.block_size] = static_cast<std::uint32_t>(e);
-            if (++sc.block_size == max_principal_block) note_sigma1();
-          } else {
-            note(static_cast<std::uint32_t>(e), K::sigma1(s));
+      if (!by_lanes)
+        for (std::size_t e = b0; e < b1; ++e) {
+          if (!prepare(e)) continue;
+          const std::uint32_t* n = conn + e * K::npe;
+          const double k = m.material.stiffness_factor(m.states[e]);
+          double q = 0.0, q_power = 0.0; // bulk viscosity, Pa, in a compressing element; q V div v
+          if (viscous) {
+            const double h = m.element_size[e], rate = K::volumetric_rate(m, e, n);
+            const double d = std::min(rate, 0.0);
+            const double speed = bv.linear * C - bv.quadratic * h * d;
+            q = rho * h * speed * (-d);
+            xi = std::max(xi, m.viscous_xi_per_speed[e] * speed);
+            // E_q: dt/2 v^(n-1/2) . (f_q^(n-1) + f_q^n), f_q = -q V grad(div).
+            q_power = q * m.element_volume[e] * rate;
+            if (m.counts(e))
+              sums.viscous_work -= 0.5 * dt * m.element_volume[e] * (m.viscous_q[e] * rate + q * d);
+            m.viscous_q[e] = q;
           }
-          const double own = scattered ? m.strength[e] : threshold;
-          fails = pending_dt > 0.0 && m.sigma_bar[e] > own &&
-                  m.material.advance_damage(st, m.sigma_bar[e], pending_dt, own);
-        } else if (max_principal_may_exceed(s, std::min(threshold, s1max))) {
-          const double s1 = K::sigma1(s);
-          if (s1 > s1max) s1max = s1;
-          if (s1 > sums.s1max) sums.s1max = s1, sums.s1element = static_cast<std::uint32_t>(e);
-          fails = damage && (scattered ? m.material.advance_damage(st, s1, dt, m.strength[e])
-                                       : m.material.advance_damage(st, s1, dt));
+          double ee = 0.0; // J, this element's strain energy
+          const Sym6 s = K::stress(m, e, n, k * lam0, k * mu0, q, ee, fe);
+          complete(e, k, s, ee, fe, q_power);
         }
-        if (fails && m.release_rate.empty()) { // the paper's erosion: removed at once
-          erode();
-          continue;
-        }
-        if (!deferred) {
-          for (int a = 0; a < K::npe; ++a)
-            for (int c = 0; c < K::nc; ++c) f[n[a] * K::nc + c] += fe[a * K::nc + c];
-        } else {
-          for (int a = 0; a < K::npe; ++a)
-            for (int c = 0; c < K::nc; ++c)
-              (plan.shared[n[a]] ? deferred[a * K::nc + c] : f[n[a] * K::nc + c]) +=
-                  fe[a * K::nc + c];
-        }
-      }
       if (sc.block_size > 0) note_sigma1(); // the block's sigma_1 before its sums
       m.element_sums[b0 / ForceAssembly::block] = sums;
     }

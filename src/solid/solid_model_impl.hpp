@@ -4,6 +4,7 @@
 #include "solid/force_assembly.hpp"
 #include "solid/nonlocal_average.hpp"
 #include "solid/solid_model.hpp"
+#include "solid/tet4_block.hpp"
 
 #include <limits>
 #include <optional>
@@ -81,6 +82,7 @@ struct SolidModel::Impl {
     std::array<std::uint32_t, max_principal_block> block_element{};
     std::array<double, max_principal_block> block_sigma1{};
     int block_size = 0;
+    Tet4Block tet4; // tet4 stresses and forces, tet4_lanes elements at a time
   };
   std::vector<ThreadScratch> scratch;
   // Ordered sums: each pass leaves one partial per block of elements (ForceAssembly::block) or of

@@ -1,7 +1,9 @@
 // The solid gives the same bits on any thread count (explicit_dynamics.cpp): with nonlocal damage
 // (physics.md 6.1), stress release and erosion, tet4 and tri3 runs on 1, 2 and 3 threads agree in
 // u, v, D, the energy budget (physics.md 6.2: sums in block order), the peak stress and the
-// erosion events.
+// erosion events. And tet4's stresses computed in lanes (tet4_block.hpp) keep the bits of the
+// scalar kernels of elements.hpp.
+#include "solid/elements.hpp"
 #include "solid/solid_model.hpp"
 
 #include <cstring>
@@ -93,4 +95,41 @@ TEST(SolidThreadCount, Tri3NonlocalRunWithErosionKeepsItsBits) {
 
 TEST(SolidThreadCount, Tet4NonlocalRunWithErosionKeepsItsBits) {
   expect_same_bits(Geometry::three_d, 30);
+}
+
+TEST(SolidThreadCount, Tet4LanesGiveTheScalarKernelsBits) {
+  omp_set_num_threads(1);
+  SolidOptions o;
+  o.body.length = 1e-3, o.body.diameter = 1e-3, o.h = 0.08e-3;
+  SolidModel m(o, Geometry::three_d);
+  const Mesh& mesh = m.mesh();
+  std::vector<double> u(3 * m.nodes());
+  for (std::size_t d = 0; d < u.size(); ++d) u[d] = 1e-6 * std::sin(0.37 * double(d) + 1.0);
+  m.set_displacement(u);
+  // The scalar reference: elements.hpp's kernels, the forces summed in element order, the
+  // strain energy in blocks of 512 elements.
+  const double lam = m.material().lambda0(), mu = m.material().mu0();
+  std::vector<double> f(u.size(), 0.0);
+  double energy = 0.0, block_energy = 0.0;
+  for (std::size_t e = 0; e < mesh.elements(); ++e) {
+    std::array<Vec3, 4> x;
+    std::array<double, 12> ue;
+    for (int a = 0; a < 4; ++a) {
+      x[a] = mesh.nodes[mesh.node(e, a)];
+      for (int c = 0; c < 3; ++c) ue[3 * a + c] = u[3 * mesh.node(e, a) + c];
+    }
+    const Tet4Geometry geo = tet4_geometry(x);
+    const Sym6 eps = tet4_strain(geo.g, ue), s = hooke(eps, lam, mu);
+    double ee = 0.0;
+    ee += 0.5 * geo.volume *
+          (s[0] * eps[0] + s[1] * eps[1] + s[2] * eps[2] +
+           2.0 * (s[3] * eps[3] + s[4] * eps[4] + s[5] * eps[5]));
+    block_energy += ee;
+    if ((e + 1) % 512 == 0 || e + 1 == mesh.elements()) energy += block_energy, block_energy = 0.0;
+    const auto fe = tet4_force(geo.g, geo.volume, s);
+    for (int a = 0; a < 4; ++a)
+      for (int c = 0; c < 3; ++c) f[3 * mesh.node(e, a) + c] += fe[3 * a + c];
+  }
+  EXPECT_TRUE(same_bits(m.internal_force(), f));
+  EXPECT_EQ(m.strain_energy(), m.body_factor() * energy);
 }
