@@ -389,19 +389,22 @@ void SolidModel::Impl::finish_nonlocal_pass(double dt) {
   pending_dt = 0.0; // applied by this pass
   if (dt > 0.0) ++window_passes, window_dt += dt;
   if (window_passes < window_length) return;
-  nonlocal->finish_pass(); // bin maxima of the window
   const double threshold = strength.empty() ? material.damage.sigma_star : strength_min;
   const double inv_n = 1.0 / window_passes;
   const auto ne = static_cast<std::ptrdiff_t>(states.size());
-  const int nt = assembly.threads;
-#pragma omp parallel for num_threads(nt) schedule(static)
-  for (std::ptrdiff_t e = 0; e < ne; ++e)
-    sigma_bar[e] = !states[e].eroded && nonlocal->may_exceed(e, threshold)
-                       ? inv_n * nonlocal->average(e, sigma1_sum.data())
-                       : -std::numeric_limits<double>::infinity();
+#pragma omp parallel num_threads(assembly.threads)
+  {
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
+    nonlocal->finish_pass_share(t, team); // bin maxima of the window
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t e = 0; e < ne; ++e)
+      sigma_bar[e] = !states[e].eroded && nonlocal->may_exceed(e, threshold)
+                         ? inv_n * nonlocal->average(e, sigma1_sum.data())
+                         : -std::numeric_limits<double>::infinity();
+    nonlocal->start_pass_share(t, team); // after the loop's barrier
+  }
   pending_dt = window_dt; // the next pass starts the next window's sum (no clearing)
   window_passes = 0, window_dt = 0.0;
-  nonlocal->start_pass();
 }
 
 CriticalZone SolidModel::Impl::near_critical_zone() const {

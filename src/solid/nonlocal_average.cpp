@@ -211,12 +211,21 @@ void NonlocalAverage::start_pass() {
 }
 
 void NonlocalAverage::finish_pass() {
+  finish_pass_share(0, 1);
+  start_pass_share(0, 1);
+}
+
+void NonlocalAverage::finish_pass_share(int t, int team) {
   auto& bin_max = thread_max_[0];
-  for (std::size_t t = 1; t < thread_max_.size(); ++t)
-    for (std::size_t b = 0; b < bin_max.size(); ++b)
-      bin_max[b] = std::max(bin_max[b], thread_max_[t][b]);
+  const std::size_t bins = bin_max.size();
+  for (std::size_t b = bins * t / team; b < bins * (t + 1) / team; ++b)
+    for (std::size_t i = 1; i < thread_max_.size(); ++i)
+      bin_max[b] = std::max(bin_max[b], thread_max_[i][b]);
+  if (team > 1) {
+#pragma omp barrier
+  }
   const auto& n = nbins_;
-  for (int k2 = 0; k2 < n[2]; ++k2)
+  for (int k2 = n[2] * t / team; k2 < n[2] * (t + 1) / team; ++k2)
     for (int k1 = 0; k1 < n[1]; ++k1)
       for (int k0 = 0; k0 < n[0]; ++k0) {
         double m = -std::numeric_limits<double>::infinity();
@@ -226,6 +235,17 @@ void NonlocalAverage::finish_pass() {
               m = std::max(m, bin_max[(j2 * n[1] + j1) * n[0] + j0]);
         reach_max_[(k2 * n[1] + k1) * n[0] + k0] = m;
       }
+  if (team > 1) {
+#pragma omp barrier
+  }
+}
+
+void NonlocalAverage::start_pass_share(int t, int team) {
+  for (std::size_t i = 0; i < thread_max_.size(); ++i) {
+    auto& bins = thread_max_[i];
+    std::fill(bins.begin() + bins.size() * t / team, bins.begin() + bins.size() * (t + 1) / team,
+              -std::numeric_limits<double>::infinity());
+  }
 }
 
 std::vector<std::pair<std::uint32_t, double>> NonlocalAverage::list(std::size_t e) const {

@@ -54,6 +54,10 @@ public:
     m = value > m ? value : m;
   }
   void finish_pass();
+  // The same from inside a parallel region, thread t of a team: finish_pass_share (its bins; ends
+  // with a barrier), then, after every thread read the bin maxima it needs, start_pass_share.
+  void finish_pass_share(int t, int team);
+  void start_pass_share(int t, int team);
   /// True if some neighbour of e may have a value above `threshold` at the last finished pass:
   /// the largest value over the bins within one bin (l) of e's bin.
   bool may_exceed(std::size_t e, double threshold) const { return reach_max_[bin_[e]] > threshold; }
