@@ -17,6 +17,7 @@
 // Steps that vary leave O(d(dt) dt) per change.
 #include "core/error.hpp"
 #include "solid/solid_model_impl.hpp"
+#include "solid/tet4_block.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -114,8 +115,9 @@ struct Kernel<ElementType::bar2> {
 };
 
 template <ElementType T>
-void element_loop(SolidModel::Impl& m, double dt) {
+void element_share(SolidModel::Impl& m, double dt, int t, int team) {
   using K = Kernel<T>;
+  using Sums = SolidModel::Impl::ElementSums;
   const double lam0 = m.material.lambda0(), mu0 = m.material.mu0();
   const bool damage = m.material.damage_enabled && dt > 0.0;
   const bool scattered = !m.strength.empty(); // physics.md 6.5: a threshold per element
@@ -132,142 +134,190 @@ void element_loop(SolidModel::Impl& m, double dt) {
   const std::uint32_t* conn = m.mesh.connectivity.data();
   const NonlocalAverage* nonlocal = m.nonlocal.get();
   const double pending_dt = damage ? m.pending_dt : 0.0;
-#pragma omp parallel num_threads(nt)
-  {
-    const int t = omp_get_thread_num(), team = omp_get_num_threads();
-    auto& sc = m.scratch[t];
-    double energy = 0.0, s1max = -std::numeric_limits<double>::infinity(), xi = 0.0;
-    double released = 0.0, qwork = 0.0; // physics.md 6.2: E_d, E_q
-    std::uint32_t s1e = 0;
-    std::array<double, 12> fe{};
-    // Nonlocal: sigma_1 into the window's sum, the bin maxima and the peak, in element order.
-    const auto note = [&](std::uint32_t e, double s1) {
-      if (dt > 0.0) m.sigma1_sum[e] += s1;
-      m.nonlocal->note(t, e, s1);
-      if (s1 > s1max) s1max = s1, s1e = e;
-    };
-    const auto note_sigma1 = [&] { // of the queued block (lanes past its size: earlier values)
-      max_principal(sc.block, sc.block_sigma1);
-      for (int i = 0; i < sc.block_size; ++i) note(sc.block_element[i], sc.block_sigma1[i]);
-      sc.block_size = 0;
-    };
-    for (int r = t; r < nt; r += team) // the ranges of this thread (all of them if alone)
-      for (std::size_t e = plan.range[r]; e < plan.range[r + 1]; ++e) {
-        const std::int32_t slot = plan.slot[e];
-        double* deferred = slot < 0 ? nullptr : &plan.deferred[std::size_t(slot) * K::npe * K::nc];
-        if (deferred) std::fill_n(deferred, K::npe * K::nc, 0.0); // none from an element skipped
-        auto& st = m.states[e];
-        if (st.eroded) continue;
-        const auto erode = [&] {
-          st.eroded = true;
-          st.eroded_time = m.time;
-          sc.eroded.push_back(static_cast<std::uint32_t>(e));
-        };
-        if (m.material.failed(st) && dt > 0.0) { // releasing its stress before it is removed
-          st.release =
-              m.release_rate.empty() ? 0.0 : std::max(0.0, st.release - dt * m.release_rate[e]);
-          if (st.release == 0.0) {
-            erode();
-            continue;
-          }
-        }
-        const std::uint32_t* n = conn + e * K::npe;
-        const bool counted = m.counts(e); // a partitioned run's energies: owned elements only
-        const double k = m.material.stiffness_factor(st);
-        double q = 0.0, q_power = 0.0; // bulk viscosity, Pa, in a compressing element; q V div v
-        if (viscous) {
-          const double h = m.element_size[e], rate = K::volumetric_rate(m, e, n);
-          const double d = std::min(rate, 0.0);
-          const double speed = bv.linear * C - bv.quadratic * h * d;
-          q = rho * h * speed * (-d);
-          xi = std::max(xi, m.viscous_xi_per_speed[e] * speed);
-          // E_q: dt/2 v^(n-1/2) . (f_q^(n-1) + f_q^n), f_q = -q V grad(div).
-          q_power = q * m.element_volume[e] * rate;
-          if (counted) qwork -= 0.5 * dt * m.element_volume[e] * (m.viscous_q[e] * rate + q * d);
-          m.viscous_q[e] = q;
-        }
-        double ee = 0.0; // J, this element's strain energy
-        const Sym6 s = K::stress(m, e, n, k * lam0, k * mu0, q, ee, fe);
-        if (counted) energy += ee;
-        if (track_stiffness && k < 1.0 && k != m.stiffness_k[e]) {
-          // E_d: the stiffness factor fell since the last pass (whatever drives it): -dk (1/2)
-          // eps^(n-1) : C0 : eps^n, eps^(n-1) = eps^n - dt eps(v^(n-1/2)), V s : eps(v) = v . f_e +
-          // q V div v.
-          double vf = q_power;
-          for (int a = 0; a < K::npe; ++a)
-            for (int c = 0; c < K::nc; ++c) vf += m.v[n[a] * K::nc + c] * fe[a * K::nc + c];
-          // At k = 0 (D = 1) ee and f_e vanish: the undamaged energy from the strains instead.
-          if (counted)
-            released += (m.stiffness_k[e] - k) *
-                        (k > 0.0 ? (ee - 0.5 * dt * vf) / k : m.undamaged_energy(e, dt));
-          m.stiffness_k[e] = k;
-        }
-        bool fails = false;
-        if (nonlocal) { // physics.md 6.1: the last window's average drives its damage
-          if constexpr (T == ElementType::tet4) { // sigma_1 later, a block at a time
-            for (int c = 0; c < 6; ++c) sc.block[c][sc.block_size] = s[c];
-            sc.block_element[sc.block_size] = static_cast<std::uint32_t>(e);
-            if (++sc.block_size == max_principal_block) note_sigma1();
-          } else {
-            note(static_cast<std::uint32_t>(e), K::sigma1(s));
-          }
-          const double own = scattered ? m.strength[e] : threshold;
-          fails = pending_dt > 0.0 && m.sigma_bar[e] > own &&
-                  m.material.advance_damage(st, m.sigma_bar[e], pending_dt, own);
-        } else if (max_principal_may_exceed(s, std::min(threshold, s1max))) {
-          const double s1 = K::sigma1(s);
-          if (s1 > s1max) s1max = s1, s1e = static_cast<std::uint32_t>(e);
-          fails = damage && (scattered ? m.material.advance_damage(st, s1, dt, m.strength[e])
-                                       : m.material.advance_damage(st, s1, dt));
-        }
-        if (fails && m.release_rate.empty()) { // the paper's erosion: removed at once
-          erode();
-          continue;
-        }
-        if (!deferred) {
-          for (int a = 0; a < K::npe; ++a)
-            for (int c = 0; c < K::nc; ++c) f[n[a] * K::nc + c] += fe[a * K::nc + c];
-        } else {
-          for (int a = 0; a < K::npe; ++a)
-            for (int c = 0; c < K::nc; ++c)
-              (plan.shared[n[a]] ? deferred[a * K::nc + c] : f[n[a] * K::nc + c]) +=
-                  fe[a * K::nc + c];
-        }
+  const bool first_of_window = m.window_passes == 0; // the window's sum starts at this pass
+  auto& sc = m.scratch[t];
+  // Skips sigma_1 where it cannot beat the thread's running peak (local damage).
+  double s1max = -std::numeric_limits<double>::infinity(), xi = 0.0;
+  std::array<double, 12> fe{};
+  Sums sums; // of the current block
+  // Nonlocal: sigma_1 into the window's sum, the bin maxima and the peak, in element order.
+  const auto note = [&](std::uint32_t e, double s1) {
+    if (dt > 0.0) m.sigma1_sum[e] = first_of_window ? s1 : m.sigma1_sum[e] + s1;
+    m.nonlocal->note(t, e, s1);
+    if (s1 > sums.s1max) sums.s1max = s1, sums.s1element = e;
+  };
+  const auto erode = [&](std::size_t e) {
+    m.states[e].eroded = true;
+    m.states[e].eroded_time = m.time;
+    sc.eroded.push_back(static_cast<std::uint32_t>(e));
+  };
+  const auto note_sigma1 = [&] { // of the queued block (lanes past its size: earlier values)
+    max_principal(sc.block, sc.block_sigma1);
+    for (int i = 0; i < sc.block_size; ++i) note(sc.block_element[i], sc.block_sigma1[i]);
+    sc.block_size = 0;
+  };
+  // Before the stress: the element's deferred slot cleared, its release advanced; false if it is
+  // (or is now) eroded.
+  const auto prepare = [&](std::size_t e) {
+    if (const std::int32_t slot = plan.slot[e]; slot >= 0)
+      std::fill_n(&plan.deferred[std::size_t(slot) * K::npe * K::nc], K::npe * K::nc, 0.0);
+    auto& st = m.states[e];
+    if (st.eroded) return false;
+    if (m.material.failed(st) && dt > 0.0) { // releasing its stress before it is removed
+      st.release =
+          m.release_rate.empty() ? 0.0 : std::max(0.0, st.release - dt * m.release_rate[e]);
+      if (st.release == 0.0) {
+        erode(e);
+        return false;
       }
-    if (sc.block_size > 0) note_sigma1();
-    if (nt > 1) {
-#pragma omp barrier
-      add_deferred_forces(plan, K::nc, f, t, team);
     }
-    sc.energy = energy;
-    sc.released = released;
-    sc.viscous_work = qwork;
-    sc.viscous_xi = xi;
-    sc.s1max = s1max;
-    sc.s1element = s1e;
+    return true;
+  };
+  // After it (stress s, strain energy ee, nodal force at stiffness factor k, bulk-viscosity power
+  // q_power): the energies, sigma_1, damage, erosion and the force into the nodes.
+  const auto complete = [&](std::size_t e, double k, const Sym6& s, double ee,
+                            const std::array<double, 12>& force, double q_power) {
+    const std::uint32_t* n = conn + e * K::npe;
+    auto& st = m.states[e];
+    const bool counted = m.counts(e); // a partitioned run's energies: owned elements only
+    if (counted) sums.energy += ee;
+    if (track_stiffness && k < 1.0 && k != m.stiffness_k[e]) {
+      // E_d: the stiffness factor fell since the last pass (whatever drives it): -dk (1/2)
+      // eps^(n-1) : C0 : eps^n, eps^(n-1) = eps^n - dt eps(v^(n-1/2)), V s : eps(v) = v . f_e +
+      // q V div v.
+      double vf = q_power;
+      for (int a = 0; a < K::npe; ++a)
+        for (int c = 0; c < K::nc; ++c) vf += m.v[n[a] * K::nc + c] * force[a * K::nc + c];
+      // At k = 0 (D = 1) ee and f_e vanish: the undamaged energy from the strains instead.
+      if (counted)
+        sums.released += (m.stiffness_k[e] - k) *
+                         (k > 0.0 ? (ee - 0.5 * dt * vf) / k : m.undamaged_energy(e, dt));
+      m.stiffness_k[e] = k;
+    }
+    bool fails = false;
+    if (nonlocal) { // physics.md 6.1: the last window's average drives its damage
+      if constexpr (T == ElementType::tet4) { // sigma_1 later, a block at a time
+        for (int c = 0; c < 6; ++c) sc.block[c][sc.block_size] = s[c];
+        sc.block_element[sc.block_size] = static_cast<std::uint32_t>(e);
+        if (++sc.block_size == max_principal_block) note_sigma1();
+      } else {
+        note(static_cast<std::uint32_t>(e), K::sigma1(s));
+      }
+      const double own = scattered ? m.strength[e] : threshold;
+      fails = pending_dt > 0.0 && m.sigma_bar[e] > own &&
+              m.material.advance_damage(st, m.sigma_bar[e], pending_dt, own);
+    } else if (max_principal_may_exceed(s, std::min(threshold, s1max))) {
+      const double s1 = K::sigma1(s);
+      if (s1 > s1max) s1max = s1;
+      if (s1 > sums.s1max) sums.s1max = s1, sums.s1element = static_cast<std::uint32_t>(e);
+      fails = damage && (scattered ? m.material.advance_damage(st, s1, dt, m.strength[e])
+                                   : m.material.advance_damage(st, s1, dt));
+    }
+    if (fails && m.release_rate.empty()) { // the paper's erosion: removed at once
+      erode(e);
+      return;
+    }
+    if (const std::int32_t slot = plan.slot[e]; slot < 0) {
+      for (int a = 0; a < K::npe; ++a)
+        for (int c = 0; c < K::nc; ++c) f[n[a] * K::nc + c] += force[a * K::nc + c];
+    } else {
+      double* deferred = &plan.deferred[std::size_t(slot) * K::npe * K::nc];
+      for (int a = 0; a < K::npe; ++a)
+        for (int c = 0; c < K::nc; ++c)
+          (plan.shared[n[a]] ? deferred[a * K::nc + c] : f[n[a] * K::nc + c]) +=
+              force[a * K::nc + c];
+    }
+  };
+  // tet4 without bulk viscosity: the stresses of tet4_lanes elements at once (tet4_block.hpp).
+  constexpr bool blocked = T == ElementType::tet4;
+  const bool by_lanes = blocked && !viscous;
+  for (int r = t; r < nt; r += team) // the ranges of this thread (all of them if alone)
+    for (std::size_t b0 = plan.range[r]; b0 < plan.range[r + 1]; b0 += ForceAssembly::block) {
+      sums = Sums{};
+      const std::size_t b1 = std::min(b0 + ForceAssembly::block, plan.range[r + 1]);
+      if constexpr (blocked)
+        if (by_lanes) {
+          Tet4Block& kb = sc.tet4;
+          std::array<bool, tet4_lanes> live;
+          for (std::size_t c0 = b0; c0 < b1; c0 += tet4_lanes) {
+            const int count = static_cast<int>(std::min<std::size_t>(tet4_lanes, b1 - c0));
+            for (int i = 0; i < count; ++i) {
+              live[i] = prepare(c0 + i);
+              kb.k[i] = live[i] ? m.material.stiffness_factor(m.states[c0 + i]) : 0.0;
+            }
+            tet4_block(&m.tet_packed[c0], conn + 4 * c0, m.u.data(), lam0, mu0, count, kb);
+            for (int i = 0; i < count; ++i) {
+              if (!live[i]) continue;
+              for (int j = 0; j < 12; ++j) fe[j] = kb.f[j][i];
+              complete(c0 + i, kb.k[i],
+                       {kb.s[0][i], kb.s[1][i], kb.s[2][i], kb.s[3][i], kb.s[4][i], kb.s[5][i]},
+                       kb.energy[i], fe, 0.0);
+            }
+          }
+        }
+      if (!by_lanes)
+        for (std::size_t e = b0; e < b1; ++e) {
+          if (!prepare(e)) continue;
+          const std::uint32_t* n = conn + e * K::npe;
+          const double k = m.material.stiffness_factor(m.states[e]);
+          double q = 0.0, q_power = 0.0; // bulk viscosity, Pa, in a compressing element; q V div v
+          if (viscous) {
+            const double h = m.element_size[e], rate = K::volumetric_rate(m, e, n);
+            const double d = std::min(rate, 0.0);
+            const double speed = bv.linear * C - bv.quadratic * h * d;
+            q = rho * h * speed * (-d);
+            xi = std::max(xi, m.viscous_xi_per_speed[e] * speed);
+            // E_q: dt/2 v^(n-1/2) . (f_q^(n-1) + f_q^n), f_q = -q V grad(div).
+            q_power = q * m.element_volume[e] * rate;
+            if (m.counts(e))
+              sums.viscous_work -= 0.5 * dt * m.element_volume[e] * (m.viscous_q[e] * rate + q * d);
+            m.viscous_q[e] = q;
+          }
+          double ee = 0.0; // J, this element's strain energy
+          const Sym6 s = K::stress(m, e, n, k * lam0, k * mu0, q, ee, fe);
+          complete(e, k, s, ee, fe, q_power);
+        }
+      if (sc.block_size > 0) note_sigma1(); // the block's sigma_1 before its sums
+      m.element_sums[b0 / ForceAssembly::block] = sums;
+    }
+  sc.viscous_xi = xi;
+  if (nt > 1) {
+#pragma omp barrier
+    add_deferred_forces(plan, K::nc, f, t, team);
   }
 }
 
 } // namespace
 
-void SolidModel::Impl::element_pass(double dt) {
+void SolidModel::Impl::element_share(double dt, int t, int team) {
+  switch (mesh.type) {
+  case ElementType::tet4:
+    return solid::element_share<ElementType::tet4>(*this, dt, t, team);
+  case ElementType::tri3:
+    return solid::element_share<ElementType::tri3>(*this, dt, t, team);
+  case ElementType::bar2:
+    return solid::element_share<ElementType::bar2>(*this, dt, t, team);
+  }
+}
+
+void SolidModel::Impl::start_element_pass() {
   for (auto& sc : scratch) sc.eroded.clear();
+  element_sums.resize((states.size() + ForceAssembly::block - 1) / ForceAssembly::block);
   // physics.md 6.2: the level of the last pass becomes the budget level.
   ledger.strain = strain_energy;
   ledger.damage += std::exchange(ledger.damage_new, 0.0);
   ledger.eroded += std::exchange(ledger.eroded_new, 0.0);
   ledger.viscous += std::exchange(ledger.viscous_new, 0.0);
-  switch (mesh.type) {
-  case ElementType::tet4:
-    element_loop<ElementType::tet4>(*this, dt);
-    break;
-  case ElementType::tri3:
-    element_loop<ElementType::tri3>(*this, dt);
-    break;
-  case ElementType::bar2:
-    element_loop<ElementType::bar2>(*this, dt);
-    break;
-  }
+}
+
+void SolidModel::Impl::element_pass(double dt) {
+  start_element_pass();
+#pragma omp parallel num_threads(assembly.threads)
+  element_share(dt, omp_get_thread_num(), omp_get_num_threads());
+  finish_element_pass(dt);
+}
+
+void SolidModel::Impl::finish_element_pass(double dt) {
   if (nonlocal) finish_nonlocal_pass(dt);
   strain_energy = 0.0;
   double xi = 0.0;
@@ -278,11 +328,11 @@ void SolidModel::Impl::element_pass(double dt) {
                                      "a volumetric strain rate beyond h |d| / C_L = {}",
                                      time, steps, xi, viscous_xi, viscous_rate_allowance));
   current = PeakStress{-std::numeric_limits<double>::infinity(), {}, time, 0};
-  for (const auto& sc : scratch) {
-    strain_energy += sc.energy;
-    ledger.damage_new += sc.released;
-    ledger.viscous_new += sc.viscous_work;
-    if (sc.s1max > current.value) current.value = sc.s1max, current.element = sc.s1element;
+  for (const auto& b : element_sums) { // in element order
+    strain_energy += b.energy;
+    ledger.damage_new += b.released;
+    ledger.viscous_new += b.viscous_work;
+    if (b.s1max > current.value) current.value = b.s1max, current.element = b.s1element;
   }
   if (!std::isfinite(strain_energy))
     throw NumericalError(fmt::format("solid: the strain energy is not finite at t = {:.6g} s "
@@ -293,50 +343,68 @@ void SolidModel::Impl::element_pass(double dt) {
   if (current.value > peak.value) peak = current;
 }
 
-void SolidModel::Impl::node_pass(double dt, double dt_mid) {
-  const auto ndof = static_cast<std::ptrdiff_t>(u.size());
-  const int nt = assembly.threads; // small meshes: one
+void SolidModel::Impl::node_share(double dt, double dt_mid, int t, int team) {
+  const std::size_t ndof = u.size(), blocks = node_sums.size();
   double* pu = u.data();
   double* pv = v.data();
   double* f = fint.data();
   const double* pm = inv_mass.data();
   const double* pe = fext.data();
-  // physics.md 6.2: f_ext . v^(n-1/2), f_ext . v^(n+1/2), v M v and F . v at v^(n+1/2).
-  double ev0 = 0.0, ev1 = 0.0, mvv = 0.0, fv = 0.0;
-#pragma omp parallel for simd num_threads(nt) schedule(static) reduction(+ : ev0, ev1, mvv, fv)
-  for (std::ptrdiff_t d = 0; d < ndof; ++d) {
-    const double F = pe[d] - f[d];
-    ev0 += pe[d] * pv[d];
-    pv[d] += dt_mid * F * pm[d];
-    pu[d] += dt * pv[d];
-    f[d] = 0.0;
-    ev1 += pe[d] * pv[d];
-    fv += F * pv[d];
-    mvv += pm[d] > 0.0 ? pv[d] * pv[d] / pm[d] : 0.0;
+  for (std::size_t b = blocks * t / team; b < blocks * (t + 1) / team; ++b) {
+    const auto begin = static_cast<std::ptrdiff_t>(b * node_block);
+    const auto end = static_cast<std::ptrdiff_t>(std::min(ndof, (b + 1) * node_block));
+    double ev0 = 0.0, ev1 = 0.0, mvv = 0.0, fv = 0.0;
+#pragma omp simd reduction(+ : ev0, ev1, mvv, fv)
+    for (std::ptrdiff_t d = begin; d < end; ++d) {
+      const double F = pe[d] - f[d];
+      ev0 += pe[d] * pv[d];
+      pv[d] += dt_mid * F * pm[d];
+      pu[d] += dt * pv[d];
+      f[d] = 0.0;
+      ev1 += pe[d] * pv[d];
+      fv += F * pv[d];
+      mvv += pm[d] > 0.0 ? pv[d] * pv[d] / pm[d] : 0.0;
+    }
+    node_sums[b] = {ev0, ev1, mvv, fv};
   }
-  ledger.work += ledger.work_ahead + 0.5 * dt_prev * ev0; // dt_prev: the step before this one
-  ledger.work_ahead = 0.5 * dt * ev1;
-  ledger.kinetic = 0.5 * mvv - 0.5 * dt * fv;
+}
+
+void SolidModel::Impl::finish_node_pass(double dt, double dt_before) {
+  NodeSums total;
+  for (const auto& b : node_sums) // in dof order
+    total.ev0 += b.ev0, total.ev1 += b.ev1, total.mvv += b.mvv, total.fv += b.fv;
+  ledger.work += ledger.work_ahead + 0.5 * dt_before * total.ev0; // the step before this one
+  ledger.work_ahead = 0.5 * dt * total.ev1;
+  ledger.kinetic = 0.5 * total.mvv - 0.5 * dt * total.fv;
+}
+
+void SolidModel::Impl::node_pass(double dt, double dt_mid) {
+  node_sums.resize((u.size() + node_block - 1) / node_block);
+#pragma omp parallel num_threads(assembly.threads)
+  node_share(dt, dt_mid, omp_get_thread_num(), omp_get_num_threads());
+  finish_node_pass(dt, dt_prev);
 }
 
 void SolidModel::Impl::finish_nonlocal_pass(double dt) {
   pending_dt = 0.0; // applied by this pass
   if (dt > 0.0) ++window_passes, window_dt += dt;
   if (window_passes < window_length) return;
-  nonlocal->finish_pass(); // bin maxima of the window
   const double threshold = strength.empty() ? material.damage.sigma_star : strength_min;
   const double inv_n = 1.0 / window_passes;
   const auto ne = static_cast<std::ptrdiff_t>(states.size());
-  const int nt = assembly.threads;
-#pragma omp parallel for num_threads(nt) schedule(static)
-  for (std::ptrdiff_t e = 0; e < ne; ++e)
-    sigma_bar[e] = !states[e].eroded && nonlocal->may_exceed(e, threshold)
-                       ? inv_n * nonlocal->average(e, sigma1_sum.data())
-                       : -std::numeric_limits<double>::infinity();
-  std::fill(sigma1_sum.begin(), sigma1_sum.end(), 0.0);
-  pending_dt = window_dt;
+#pragma omp parallel num_threads(assembly.threads)
+  {
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
+    nonlocal->finish_pass_share(t, team); // bin maxima of the window
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t e = 0; e < ne; ++e)
+      sigma_bar[e] = !states[e].eroded && nonlocal->may_exceed(e, threshold)
+                         ? inv_n * nonlocal->average(e, sigma1_sum.data())
+                         : -std::numeric_limits<double>::infinity();
+    nonlocal->start_pass_share(t, team); // after the loop's barrier
+  }
+  pending_dt = window_dt; // the next pass starts the next window's sum (no clearing)
   window_passes = 0, window_dt = 0.0;
-  nonlocal->start_pass();
 }
 
 CriticalZone SolidModel::Impl::near_critical_zone() const {
@@ -444,16 +512,38 @@ StepReport SolidModel::step(double dt) {
                                  m.material.C_L()));
   if (static_cast<int>(m.scratch.size()) != omp_get_max_threads())
     m.set_threads(omp_get_max_threads());
-  m.node_pass(dt, 0.5 * (m.dt_prev + dt));
-  const StepReport report = m.advance_elements(dt);
+  const StepReport report = m.advance(dt);
   m.close_ledger();
   return report;
+}
+
+StepReport SolidModel::Impl::advance(double dt) {
+  const double dt_mid = 0.5 * (dt_prev + dt), dt_before = dt_prev;
+  node_sums.resize((u.size() + node_block - 1) / node_block);
+  dt_prev = dt_last = dt;
+  time += dt;
+  start_element_pass();
+  // One region: the nodes, then (after every node moved) the elements and their shared forces.
+#pragma omp parallel num_threads(assembly.threads)
+  {
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
+    node_share(dt, dt_mid, t, team);
+#pragma omp barrier
+    element_share(dt, t, team);
+  }
+  finish_node_pass(dt, dt_before);
+  finish_element_pass(dt);
+  return finish_step();
 }
 
 StepReport SolidModel::Impl::advance_elements(double dt) {
   dt_prev = dt_last = dt;
   time += dt;
   element_pass(dt);
+  return finish_step();
+}
+
+StepReport SolidModel::Impl::finish_step() {
   ++steps;
   StepReport report;
   for (const auto& sc : scratch) report.eroded += sc.eroded.size();
