@@ -262,8 +262,9 @@ def check_manifest(manifest, ranks, case_text):
     if has_fluid:
         assert len(manifest["decomposition"]["fluid_boxes"]) == 3, manifest
     layout = manifest.get("solid", {}).get("layout")
-    if "solid:" in case_text:  # the solid replicated beside a fluid, else partitioned
-        assert layout == ("replicated" if has_fluid else "partitioned"), manifest
+    if "solid:" in case_text:  # parallel.solid beside a fluid, else partitioned
+        replicated = has_fluid and "\n  solid: replicated" in case_text
+        assert layout == ("replicated" if replicated else "partitioned"), manifest
         if layout == "replicated":
             assert "model.solid." in manifest["solid"]["shared"]["entries"], manifest
         else:
