@@ -9,6 +9,7 @@
 #include "run/fluid_model.hpp"
 #include "run/incident_waveform.hpp"
 #include "run/solid_run.hpp"
+#include "run/stop_every_rank.hpp"
 #include "solid/body_placement.hpp"
 #include "waveform/features.hpp"
 
@@ -68,11 +69,7 @@ void CoupledModel::watch_cavitation(bool hit_before) {
 }
 
 void CoupledModel::stop_every_rank() const {
-  // design.md 6: a failure on one rank stops every rank, with this rank's message.
-  const par::Communicator& comm = halo()->comm();
-  const core::ErrorReport r = core::describe_error(std::current_exception());
-  comm.abort(r.code, fmt::format("shockfrac: rank {} of {}: {}: {} (every rank stopped)",
-                                 comm.rank(), comm.size(), r.kind, r.message));
+  run::stop_every_rank(halo()->comm());
 }
 
 double CoupledModel::stable_dt() const {

@@ -7,6 +7,7 @@
 #include "run/field_selection.hpp"
 #include "run/fluid_partition.hpp"
 #include "run/incident_waveform.hpp"
+#include "run/stop_every_rank.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -235,12 +236,7 @@ FluidModel::FluidModel(const io::CaseOptions& options)
       vtk_fields_(options.output.fields) {}
 
 void FluidModel::stop_every_rank() const {
-  // design.md 6: a failure on one rank stops every rank (the others would wait for it in the
-  // next collective step), with this rank's message.
-  const par::Communicator& comm = ranks_.halo->comm();
-  const core::ErrorReport r = core::describe_error(std::current_exception());
-  comm.abort(r.code, fmt::format("shockfrac: rank {} of {}: {}: {} (every rank stopped)",
-                                 comm.rank(), comm.size(), r.kind, r.message));
+  run::stop_every_rank(ranks_.halo->comm());
 }
 
 double FluidModel::stable_dt() const {

@@ -4,6 +4,7 @@
 #include "run/distributed_solid.hpp"
 #include "run/memory_estimate.hpp"
 #include "run/solid_run.hpp"
+#include "run/stop_every_rank.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -64,7 +65,11 @@ void PartitionedSolidRun::advance(double dt) {
   const auto start = std::chrono::steady_clock::now();
   solid::SolidModel& piece = solid_->piece().model();
   piece.set_uniform_pressure(faces_, load_.pressure(piece.time()));
-  solid_->step(dt);
+  try {
+    solid_->step(dt);
+  } catch (...) { // a rank-local failure (a non-finite energy, a ghost's erosion): every rank
+    stop_every_rank(solid_->comm());
+  }
   solid_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   element_steps_ += static_cast<double>(solid_->elements() - solid_->eroded());
 }
