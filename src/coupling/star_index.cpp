@@ -1,34 +1,47 @@
-// StarCells: CSR cells behind an open-addressing table; StarIndex: the bin and coarse-cell keys.
+// StarRows: stars sorted by cell, (k, j, i) order, behind dense rows; StarIndex: bins and coarse
+// cells of the stars.
 #include "coupling/star_index.hpp"
 
 #include <cmath>
 
 namespace shockfrac::coupling {
 
-StarCells::StarCells(const std::vector<Key>& keys) {
-  std::size_t capacity = 2;
-  while (capacity < 2 * keys.size()) capacity *= 2; // at most half full
-  mask_ = capacity - 1;
-  shift_ = 64 - int(std::log2(double(capacity)));
-  slot_key_.assign(capacity, empty);
-  slot_cell_.assign(capacity, 0);
-  std::vector<std::uint32_t> cell_of(keys.size()), count;
-  for (std::size_t s = 0; s < keys.size(); ++s) {
-    std::size_t slot = hash(keys[s]);
-    while (slot_key_[slot] != empty && slot_key_[slot] != keys[s]) slot = (slot + 1) & mask_;
-    if (slot_key_[slot] == empty) {
-      slot_key_[slot] = keys[s];
-      slot_cell_[slot] = std::uint32_t(count.size());
-      count.push_back(0);
-    }
-    cell_of[s] = slot_cell_[slot];
-    ++count[cell_of[s]];
+StarRows::StarRows(const std::vector<Triple>& cells) {
+  if (cells.empty()) {
+    row_first_.assign(1, 0);
+    cell_start_.assign(1, 0);
+    return;
   }
-  start_.assign(count.size() + 1, 0);
-  for (std::size_t c = 0; c < count.size(); ++c) start_[c + 1] = start_[c] + count[c];
-  items_.resize(keys.size());
-  std::vector<std::uint32_t> next(start_.begin(), start_.end() - 1);
-  for (std::size_t s = 0; s < keys.size(); ++s) items_[next[cell_of[s]]++] = std::uint32_t(s);
+  std::array<std::int64_t, 3> hi = cells[0];
+  lo_ = cells[0];
+  for (const Triple& c : cells)
+    for (int a = 1; a < 3; ++a) lo_[a] = std::min(lo_[a], c[a]), hi[a] = std::max(hi[a], c[a]);
+  for (int a = 1; a < 3; ++a) extent_[a] = hi[a] - lo_[a] + 1;
+  const std::size_t rows = std::size_t(extent_[1] * extent_[2]);
+  auto row_of = [&](const Triple& c) {
+    return std::size_t((c[2] - lo_[2]) * extent_[1] + (c[1] - lo_[1]));
+  };
+  // Stars by row (a counting sort, index order kept), then by i within each row (stable).
+  std::vector<std::uint32_t> start(rows + 1, 0);
+  for (const Triple& c : cells) ++start[row_of(c) + 1];
+  for (std::size_t r = 0; r < rows; ++r) start[r + 1] += start[r];
+  items_.resize(cells.size());
+  std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+  for (std::size_t s = 0; s < cells.size(); ++s)
+    items_[next[row_of(cells[s])]++] = std::uint32_t(s);
+  row_first_.assign(rows + 1, 0);
+  for (std::size_t r = 0; r < rows; ++r) {
+    const auto first = items_.begin() + start[r], last = items_.begin() + start[r + 1];
+    std::stable_sort(first, last,
+                     [&](std::uint32_t a, std::uint32_t b) { return cells[a][0] < cells[b][0]; });
+    for (auto it = first; it != last; ++it)
+      if (it == first || cells[*it][0] != cells[*(it - 1)][0]) {
+        cell_i_.push_back(cells[*it][0]);
+        cell_start_.push_back(std::uint32_t(it - items_.begin()));
+      }
+    row_first_[r + 1] = std::uint32_t(cell_i_.size());
+  }
+  cell_start_.push_back(std::uint32_t(items_.size()));
 }
 
 namespace {
@@ -39,25 +52,21 @@ bool all_planar(std::span<const InterfaceStar> stars) {
 } // namespace
 
 StarIndex::StarIndex(std::span<const InterfaceStar> stars, double bin)
-    : bin_(bin), planar_(all_planar(stars)), bin_keys_(keys(stars, false)), bins_(bin_keys_),
-      coarse_(keys(stars, true)) {}
+    : bin_(bin), planar_(all_planar(stars)), star_bin_(cells_of(stars, false)), bins_(star_bin_),
+      coarse_(cells_of(stars, true)) {}
 
 bool StarIndex::indexes(std::span<const InterfaceStar> stars, double bin) const {
-  if (bin != bin_ || stars.size() != bin_keys_.size() || all_planar(stars) != planar_) return false;
-  for (std::size_t s = 0; s < stars.size(); ++s) { // the coarse cells follow from the bins
-    const auto b = bin_of(stars[s].point);
-    if (pack(b[0], b[1], b[2]) != bin_keys_[s]) return false;
-  }
+  if (bin != bin_ || stars.size() != star_bin_.size() || all_planar(stars) != planar_) return false;
+  for (std::size_t s = 0; s < stars.size(); ++s) // the coarse cells follow from the bins
+    if (bin_of(stars[s].point) != star_bin_[s]) return false;
   return true;
 }
 
-std::vector<StarIndex::Key> StarIndex::keys(std::span<const InterfaceStar> stars,
-                                            bool coarse) const {
-  std::vector<Key> out(stars.size());
-  for (std::size_t s = 0; s < stars.size(); ++s) {
-    const auto c = coarse ? coarse_cell_of(stars[s].point) : bin_of(stars[s].point);
-    out[s] = pack(c[0], c[1], c[2]);
-  }
+std::vector<StarIndex::Triple> StarIndex::cells_of(std::span<const InterfaceStar> stars,
+                                                   bool coarse) const {
+  std::vector<Triple> out(stars.size());
+  for (std::size_t s = 0; s < stars.size(); ++s)
+    out[s] = coarse ? coarse_cell_of(stars[s].point) : bin_of(stars[s].point);
   return out;
 }
 

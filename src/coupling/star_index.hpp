@@ -1,7 +1,8 @@
 // A spatial index of the interface stars for load transfer (physics.md 3.3): uniform bins about
 // a fluid cell wide, and coarse cells of StarIndex::max_ring bins that tell at once whether any
 // star lies within the largest search ring of a point. Each holds its stars in index order
-// (CSR, as solid/point_locator), found by its packed index triple in an open-addressing table.
+// (CSR, as solid/point_locator), the cells of a row along x next to each other, so that a ring's
+// row of cells is one contiguous run.
 #pragma once
 
 #include "coupling/load_transfer.hpp"
@@ -14,30 +15,34 @@
 
 namespace shockfrac::coupling {
 
-/// Stars grouped by a 64-bit cell key (any value but ~0): cell -> its stars in index order.
-class StarCells {
+/// Stars grouped by cell (an index triple): the stars of a run of cells along x, (i0 .. i1, j, k),
+/// lie contiguously, cell by cell, each cell's in index order. Rows (j, k) are dense over the
+/// stars' bounding box in y and z; a row lists its occupied cells by ascending i.
+class StarRows {
 public:
-  using Key = std::uint64_t;
-  /// keys[s]: the cell of star s.
-  explicit StarCells(const std::vector<Key>& keys);
-  /// The stars of the cell `key` (empty when it has none).
-  std::span<const std::uint32_t> find(Key key) const {
-    for (std::size_t slot = hash(key);; slot = (slot + 1) & mask_) {
-      if (slot_key_[slot] == key)
-        return {items_.data() + start_[slot_cell_[slot]],
-                start_[slot_cell_[slot] + 1] - start_[slot_cell_[slot]]};
-      if (slot_key_[slot] == empty) return {};
-    }
+  using Triple = std::array<std::int64_t, 3>;
+  /// cells[s]: the cell of star s.
+  explicit StarRows(const std::vector<Triple>& cells);
+  /// The stars of cells (i0 .. i1, j, k), i0 <= i1 (empty when they have none).
+  std::span<const std::uint32_t> run(std::int64_t i0, std::int64_t i1, std::int64_t j,
+                                     std::int64_t k) const {
+    const std::int64_t jr = j - lo_[1], kr = k - lo_[2];
+    if (jr < 0 || jr >= extent_[1] || kr < 0 || kr >= extent_[2]) return {};
+    const std::size_t row = std::size_t(kr * extent_[1] + jr);
+    const auto first = cell_i_.begin() + row_first_[row];
+    const auto last = cell_i_.begin() + row_first_[row + 1];
+    const auto a = std::lower_bound(first, last, i0), b = std::upper_bound(a, last, i1);
+    const std::uint32_t begin = cell_start_[std::size_t(a - cell_i_.begin())];
+    const std::uint32_t end = cell_start_[std::size_t(b - cell_i_.begin())];
+    return {items_.data() + begin, end - begin};
   }
 
 private:
-  static constexpr Key empty = ~Key(0);
-  std::size_t hash(Key key) const { return std::size_t((key * 0x9E3779B97F4A7C15ull) >> shift_); }
-  int shift_ = 63;
-  std::size_t mask_ = 1;
-  std::vector<Key> slot_key_;                // open addressing, linear probing; `empty` where free
-  std::vector<std::uint32_t> slot_cell_;     // the cell of a slot
-  std::vector<std::uint32_t> start_, items_; // CSR: cell -> stars
+  std::array<std::int64_t, 3> lo_{}, extent_{}; // the rows' box (lo_[0], extent_[0] unused)
+  std::vector<std::uint32_t> row_first_;        // row -> its first occupied cell (rows + 1)
+  std::vector<std::int64_t> cell_i_;            // occupied cells in (k, j, i) order: their i
+  std::vector<std::uint32_t> cell_start_;       // occupied cell -> its first item (cells + 1)
+  std::vector<std::uint32_t> items_;            // star indices, cell by cell
 };
 
 class StarIndex {
@@ -63,8 +68,8 @@ public:
     const auto b = bin_of(x);
     for (int dz = -zring; dz <= zring; ++dz)
       for (int dy = -ring; dy <= ring; ++dy)
-        for (int dx = -ring; dx <= ring; ++dx)
-          for (const std::uint32_t s : bins_.find(pack(b[0] + dx, b[1] + dy, b[2] + dz))) visit(s);
+        for (const std::uint32_t s : bins_.run(b[0] - ring, b[0] + ring, b[1] + dy, b[2] + dz))
+          visit(s);
   }
   /// Calls visit(star index) for the stars of the coarse cells around x (every star within
   /// max_ring bins, and more).
@@ -77,41 +82,30 @@ public:
   }
 
 private:
-  using Key = StarCells::Key;
-  using Triple = std::array<std::int64_t, 3>;
+  using Triple = StarRows::Triple;
   Triple bin_of(const Vec3& x) const;
   Triple coarse_cell_of(const Vec3& x) const;
-  // The index triple in one key, 21 bits per axis: distinct cells never share a key (a lossy
-  // hash would sum a cell's stars twice when two cells of a ring collide).
-  static Key pack(std::int64_t i, std::int64_t j, std::int64_t k) {
-    constexpr std::int64_t half = std::int64_t(1) << 20;
-    auto field = [](std::int64_t v) {
-      return Key(std::clamp(v + half, std::int64_t(0), 2 * half - 1));
-    };
-    return (field(i) << 42) | (field(j) << 21) | field(k);
-  }
 
-  // Calls visit(stars of a cell) for the 3 x 3 (x 3 unless planar) coarse cells around x until
-  // it returns true; whether one did.
+  // Calls visit(stars of a run of cells along x) for the 3 x 3 (x 3 unless planar) coarse cells
+  // around x, a run per (dy, dz), until it returns true; whether one did.
   template <class Visit>
   bool visit_coarse_cells(const Vec3& x, Visit&& visit) const {
     const int zr = planar_ ? 0 : 1;
     const auto c = coarse_cell_of(x);
     for (int dz = -zr; dz <= zr; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
-        for (int dx = -1; dx <= 1; ++dx)
-          if (const auto cell = coarse_.find(pack(c[0] + dx, c[1] + dy, c[2] + dz)); !cell.empty())
-            if (visit(cell)) return true;
+        if (const auto run = coarse_.run(c[0] - 1, c[0] + 1, c[1] + dy, c[2] + dz); !run.empty())
+          if (visit(run)) return true;
     return false;
   }
 
-  // The bin (or coarse-cell) key of every star.
-  std::vector<Key> keys(std::span<const InterfaceStar> stars, bool coarse) const;
+  // The bin (or coarse cell) of every star.
+  std::vector<Triple> cells_of(std::span<const InterfaceStar> stars, bool coarse) const;
 
   double bin_;
-  bool planar_ = true;        // (x, r) or (x, y) problems: every star at z = 0
-  std::vector<Key> bin_keys_; // the bin of every star
-  StarCells bins_, coarse_;
+  bool planar_ = true;           // (x, r) or (x, y) problems: every star at z = 0
+  std::vector<Triple> star_bin_; // the bin of every star
+  StarRows bins_, coarse_;
 };
 
 } // namespace shockfrac::coupling
