@@ -51,9 +51,23 @@ Primitive characteristic_ghost(const Primitive& in, const Primitive& ext, const 
 
 void fill_ghosts(const Grid& grid, const SideConditions& sides, const Primitive& ambient,
                  const StiffenedGas& eos, Fields& w, const FarFieldState& exterior,
-                 const SharedSides& shared) {
+                 const SharedSides& shared, FarFieldStates* kept) {
   const auto n = grid.cells_per_axis();
   const auto g = grid.ghosts();
+  auto far_side = [&](int a, int side) {
+    return !shared[std::size_t(2 * a + side)] &&
+           sides[std::size_t(2 * a + side)] == SideCondition::non_reflecting;
+  };
+  // The kept exterior states: the far-field sides' boundary cells, side by side, row by row.
+  const bool keep = kept && exterior, reuse = keep && kept->filled;
+  if (keep && !reuse) {
+    std::size_t cells = 0;
+    for (int a = 0; a < grid.dimensions(); ++a)
+      for (int side = 0; side < 2; ++side)
+        if (far_side(a, side)) cells += std::size_t(n[(a + 1) % 3]) * std::size_t(n[(a + 2) % 3]);
+    kept->states.resize(cells);
+  }
+  std::size_t side_first = 0; // the side's first kept state
   for (int a = 0; a < grid.dimensions(); ++a) {
     const int b = (a + 1) % 3, c = (a + 2) % 3; // the two other axes
     for (int side = 0; side < 2; ++side) {
@@ -61,7 +75,9 @@ void fill_ghosts(const Grid& grid, const SideConditions& sides, const Primitive&
       const SideCondition cond = sides[std::size_t(2 * a + side)];
       const double sign = side == 0 ? -1.0 : 1.0;
       const int first = side == 0 ? g[a] : g[a] + n[a] - 1; // interior cell at the boundary
-#pragma omp parallel for if (grid.parallel()) schedule(static)
+      Primitive* states = keep && far_side(a, side) ? kept->states.data() + side_first : nullptr;
+      // Dynamic: the incident wave's exterior costs far more where the pulse is than ahead of it.
+#pragma omp parallel for if (grid.parallel()) schedule(dynamic, 1)
       for (int sc = g[c]; sc < g[c] + n[c]; ++sc) {
         for (int sb = g[b]; sb < g[b] + n[b]; ++sb) {
           std::array<int, 3> ijk{};
@@ -71,9 +87,17 @@ void fill_ghosts(const Grid& grid, const SideConditions& sides, const Primitive&
           const std::size_t inner = grid.index(ijk[0], ijk[1], ijk[2]);
           const Primitive in{w[0][inner], w[1][inner], w[2][inner], w[3][inner], w[4][inner]};
           Primitive far = in;
-          if (cond == SideCondition::non_reflecting)
-            far = characteristic_ghost(in, exterior ? exterior(grid.centre(inner)) : ambient, eos,
-                                       a, sign);
+          if (cond == SideCondition::non_reflecting) {
+            Primitive ext = ambient;
+            if (states) {
+              Primitive& s = states[std::size_t(sc - g[c]) * std::size_t(n[b]) + (sb - g[b])];
+              if (!reuse) s = exterior(grid.centre(inner));
+              ext = s;
+            } else if (exterior) {
+              ext = exterior(grid.centre(inner));
+            }
+            far = characteristic_ghost(in, ext, eos, a, sign);
+          }
           for (int m = 1; m <= Grid::ghost_layers; ++m) {
             ijk[a] = side == 0 ? first - m : first + m;
             const std::size_t ghost = grid.index(ijk[0], ijk[1], ijk[2]);
@@ -92,8 +116,10 @@ void fill_ghosts(const Grid& grid, const SideConditions& sides, const Primitive&
           }
         }
       }
+      if (states) side_first += std::size_t(n[b]) * std::size_t(n[c]);
     }
   }
+  if (keep) kept->filled = true;
 }
 
 } // namespace shockfrac::fluid

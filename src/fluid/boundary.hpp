@@ -12,6 +12,7 @@
 
 #include <array>
 #include <functional>
+#include <vector>
 
 namespace shockfrac::fluid {
 
@@ -25,11 +26,19 @@ SideConditions resolve_sides(Geometry geometry, const BoundaryOptions& options,
 /// The exterior state of the non-reflecting far field at a boundary position (m).
 using FarFieldState = std::function<Primitive(const std::array<double, 3>&)>;
 
+/// The exterior states of the far field's boundary cells, kept from the fill that evaluated them
+/// while `filled` (the same exterior: e.g. RK4's two stages at each stage time).
+struct FarFieldStates {
+  std::vector<Primitive> states;
+  bool filled = false;
+};
+
 /// Fills the ghost layers of the primitive fields `w` (rho, u, v, w, p) from the interior. The
-/// far field's exterior is `exterior` at the boundary cell's centre if given, else the ambient.
+/// far field's exterior is `exterior` at the boundary cell's centre if given, else the ambient;
+/// with `kept`, evaluated only when it is not yet filled, and kept there.
 /// Sides `shared` with a neighbouring box are left to the halo exchange.
 void fill_ghosts(const Grid& grid, const SideConditions& sides, const Primitive& ambient,
                  const StiffenedGas& eos, Fields& w, const FarFieldState& exterior = {},
-                 const SharedSides& shared = {});
+                 const SharedSides& shared = {}, FarFieldStates* kept = nullptr);
 
 } // namespace shockfrac::fluid

@@ -25,9 +25,9 @@ std::size_t bytes(const Fields& f) {
 } // namespace
 
 double estimated_bytes_per_cell(const Grid& grid) {
-  // U0, RK4 accumulator (or SSP stage), two primitive sets, residual (coupled runs): 5 doubles
-  // each; active mask and flags.
-  const double per_storage = 5 * 5 * sizeof(double) + sizeof(double) + 1;
+  // U0, RK4 accumulator (or SSP stage), two primitive sets: 5 doubles each; active mask and
+  // flags.
+  const double per_storage = 4 * 5 * sizeof(double) + sizeof(double) + 1;
   return per_storage * double(grid.storage_cells()) / double(grid.interior_cells());
 }
 
@@ -179,16 +179,15 @@ void FluidSolver::advance(double dt, InterfaceFluxes* hooks) {
     far_field_at(t_next); // the ghosts of the new stage state
     const StageUpdate up{st.kind, st.a, st.b, st.d, st.e, &u0_, &stage_, &acc_};
     std::size_t bad = npos_cell;
-    if (hooks) {
-      if (residual_[0].size() != grid_.storage_cells())
-        residual_ = make_fields(grid_.storage_cells());
-      op_.residual(residual_);
+    if (hooks) { // the interface's terms, by cell, into the fused update
       const Fields& w = op_.primitive();
       const FluidState state{
           grid_, eos_, {w[0], w[1], w[2], w[3], w[4]}, active_, star_pressure_floor()};
-      Residual r{{residual_[0], residual_[1], residual_[2], residual_[3], residual_[4]}};
-      hooks->add_fluxes(state, st.t, r);
-      bad = op_.update(up, residual_);
+      interface_.terms.clear();
+      hooks->add_fluxes(state, st.t, interface_);
+      std::stable_sort(interface_.terms.begin(), interface_.terms.end(),
+                       [](const CellTerm& a, const CellTerm& b) { return a.cell < b.cell; });
+      bad = op_.residual_and_update(up, interface_.terms);
     } else {
       bad = op_.residual_and_update(up);
     }
@@ -216,7 +215,8 @@ void FluidSolver::tally_clips(double weight, double t_stage) {
 }
 
 void FluidSolver::far_field_at(double t) {
-  if (!incident_) return;
+  if (!incident_ || t == far_field_time_) return; // the same exterior (kept by the operator)
+  far_field_time_ = t;
   // A planar pulse reaching the lateral sides runs along them: with the ambient at rest outside,
   // the far field would answer it with a rarefaction of about half its pressure.
   op_.set_far_field([wave = *incident_, g = grid_.geometry(), t](const std::array<double, 3>& x) {
@@ -234,8 +234,9 @@ std::size_t FluidSolver::active_cells() const {
 }
 
 std::size_t FluidSolver::memory_bytes() const {
-  return bytes(u0_) + bytes(stage_) + bytes(acc_) + bytes(residual_) + 2 * bytes(op_.primitive()) +
-         active_.capacity() + grid_.storage_cells() * sizeof(double);
+  return bytes(u0_) + bytes(stage_) + bytes(acc_) + 2 * bytes(op_.primitive()) +
+         interface_.terms.capacity() * sizeof(CellTerm) + active_.capacity() +
+         grid_.storage_cells() * sizeof(double);
 }
 
 Primitive sample_value(const SampleSum& sum) {

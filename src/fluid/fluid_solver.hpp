@@ -15,6 +15,7 @@
 #include "waveform/incident_shock.hpp"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -128,14 +129,16 @@ private:
   StiffenedGas eos_;
   Primitive ambient_;
   FvOperator op_;
-  Fields u0_, stage_, acc_, residual_;
+  Fields u0_, stage_, acc_;
+  Residual interface_; // the interface's terms of a stage (coupled runs)
   std::vector<std::uint8_t> active_;
   std::optional<waveform::IncidentShock> incident_; // the far field's exterior, if any
   HaloExchange* halo_ = nullptr;                    // a distributed run's, or null
   bool share_conserved_ = false; // exchange u0_'s ghosts on cut sides (after set_active)
   CavitationTally cavitation_;
   double time_ = 0.0;
-  bool prepared_ = false; // the operator's primitives match u0_
+  double far_field_time_ = std::nan(""); // the time of the far field's exterior last set
+  bool prepared_ = false;                // the operator's primitives match u0_
 };
 
 } // namespace shockfrac::fluid

@@ -31,11 +31,8 @@ void FluidSolver::visit_state(Io& io, Self& self) {
   io.field("cavitation", self.cavitation_);
   io.field("time", self.time_);
   io.field("prepared", self.prepared_);
-  std::uint8_t has_residual = !self.residual_[0].empty(); // counted by memory_mb
+  std::uint8_t has_residual = 0; // a field of older versions: no residual array any more
   io.field("has_residual", has_residual);
-  if constexpr (Io::loading)
-    if (has_residual && self.residual_[0].size() != cells)
-      self.residual_ = make_fields(cells); // overwritten by every stage before it is read
   auto op = io.nested("operator");
   FvOperator::visit_state(op, self.op_);
 }

@@ -448,8 +448,8 @@ inline double stage_value(double& u0, double* st, double* acc, double rr, double
 // primitives, and the total energy of a stored state (U0 after the last stage, the SSP stage);
 // vx: the x volume factors of the row's cells.
 template <StageKind K, bool Clip, class A>
-long update_row_t(const StageUpdate& up, Index c, int nx, std::array<const double*, 5> r, A act,
-                  Fields& w, double g, double pinf, RowClip* clip, const double* vx) {
+long update_row_t(const StageUpdate& up, Index c, int nx, const FieldRows& r, A act, Fields& w,
+                  double g, double pinf, RowClip* clip, const double* vx) {
   const double a = up.a, b = up.b, d = up.d, e = up.e;
   const bool has_st = !up.stage->at(0).empty(), has_acc = !up.acc->at(0).empty();
   constexpr int chunk = 256;
@@ -493,9 +493,8 @@ long update_row_t(const StageUpdate& up, Index c, int nx, std::array<const doubl
 }
 
 template <bool Clip, class A>
-long update_row(const StageUpdate& up, Index c, int nx, std::array<const double*, 5> r, A act,
-                Fields& w, double g, double pinf, RowClip* clip = nullptr,
-                const double* vx = nullptr) {
+long update_row(const StageUpdate& up, Index c, int nx, const FieldRows& r, A act, Fields& w,
+                double g, double pinf, RowClip* clip = nullptr, const double* vx = nullptr) {
   switch (up.kind) {
   case StageKind::rk4_first:
     return update_row_t<StageKind::rk4_first, Clip, A>(up, c, nx, r, act, w, g, pinf, clip, vx);
@@ -593,7 +592,7 @@ std::size_t FvOperator::prepare(const Fields& u) {
 
 std::size_t FvOperator::finish(long bad) {
   fill_ghosts(grid_, sides_, ambient_, eos_, w_[cur_], far_field_,
-              halo_ ? halo_->shared_sides() : SharedSides{});
+              halo_ ? halo_->shared_sides() : SharedSides{}, &far_field_states_);
   if (halo_) halo_->exchange(grid_, w_[cur_]);
   if (bad == 0) return npos_cell;
   // Report the first offending cell (serial, only on failure).
@@ -731,7 +730,7 @@ void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace&
 #pragma omp simd
         for (int i = 0; i < nx; ++i) out[i] += wsrc * p[i];
       }
-      sink(c, nx, {rs[0], rs[1], rs[2], rs[3], rs[4]}, masked);
+      sink(c, nx, rs, masked);
     }
     if (outer_ >= 0) {
       std::swap(ws.outer_flux_lo, ws.outer_flux_hi);
@@ -766,7 +765,7 @@ void FvOperator::sweep(Sink&& sink) {
 
 void FvOperator::residual(Fields& r) {
   const double* act = act_.data();
-  auto store = [&](Index c, int nx, std::array<const double*, 5> rr, bool) {
+  auto store = [&](Index c, int nx, const FieldRows& rr, bool) {
     for (int q = 0; q < 5; ++q)
       for (int i = 0; i < nx; ++i) r[q][std::size_t(c + i)] = act[c + i] * rr[q][i];
   };
@@ -798,14 +797,32 @@ void FvOperator::add_row_clip(std::size_t c, long cells, double lift_vx, std::si
   t.first_cell = std::min(t.first_cell, first);
 }
 
-std::size_t FvOperator::residual_and_update(const StageUpdate& up) {
+namespace {
+// Adds the terms of the cells c .. c + nx - 1 (terms sorted by cell) to the row's residual rr.
+void add_row_terms(std::span<const CellTerm> terms, Index c, int nx, const FieldRows& rr) {
+  auto t = std::lower_bound(terms.begin(), terms.end(), std::size_t(c),
+                            [](const CellTerm& a, std::size_t cell) { return a.cell < cell; });
+  for (; t != terms.end() && t->cell < std::size_t(c + nx); ++t) {
+    const std::size_t i = t->cell - std::size_t(c);
+    rr[0][i] += t->dudt.rho;
+    rr[1][i] += t->dudt.mx;
+    rr[2][i] += t->dudt.my;
+    rr[3][i] += t->dudt.mz;
+    rr[4][i] += t->dudt.E;
+  }
+}
+} // namespace
+
+std::size_t FvOperator::residual_and_update(const StageUpdate& up,
+                                            std::span<const CellTerm> terms) {
   const double* act = act_.data();
   Fields& next = w_[1 - cur_];
   std::atomic<long> bad{0};
   if (cutoff_) {
     reset_clips();
     const double* vx = grid_.volume_factors(0).data() + grid_.ghosts()[0];
-    auto apply = [&](Index c, int nx, std::array<const double*, 5> rr, bool masked) {
+    auto apply = [&](Index c, int nx, const FieldRows& rr, bool masked) {
+      if (!terms.empty()) add_row_terms(terms, c, nx, rr);
       RowClip rc{p_min_, find_first_};
       const double g = eos_.gamma, pinf = eos_.p_inf;
       const long b = masked ? update_row<true>(up, c, nx, rr, act, next, g, pinf, &rc, vx)
@@ -816,7 +833,8 @@ std::size_t FvOperator::residual_and_update(const StageUpdate& up) {
     sweep(apply);
     reduce_clips();
   } else {
-    auto apply = [&](Index c, int nx, std::array<const double*, 5> rr, bool masked) {
+    auto apply = [&](Index c, int nx, const FieldRows& rr, bool masked) {
+      if (!terms.empty()) add_row_terms(terms, c, nx, rr);
       const double g = eos_.gamma, pinf = eos_.p_inf;
       const long b = masked ? update_row<false>(up, c, nx, rr, act, next, g, pinf)
                             : update_row<false>(up, c, nx, rr, AllActive{}, next, g, pinf);
@@ -824,33 +842,6 @@ std::size_t FvOperator::residual_and_update(const StageUpdate& up) {
     };
     sweep(apply);
   }
-  cur_ = 1 - cur_;
-  return finish(bad);
-}
-
-std::size_t FvOperator::update(const StageUpdate& up, const Fields& r) {
-  const IndexBox box = grid_.interior();
-  const Index sy = grid_.strides()[1], sz = grid_.strides()[2];
-  const int nx = box.hi[0] - box.lo[0];
-  Fields& next = w_[1 - cur_];
-  if (cutoff_) reset_clips();
-  const double* vx = grid_.volume_factors(0).data() + box.lo[0];
-  long bad = 0;
-#pragma omp parallel for if (grid_.parallel()) collapse(2) schedule(static) reduction(+ : bad)
-  for (int k = box.lo[2]; k < box.hi[2]; ++k)
-    for (int j = box.lo[1]; j < box.hi[1]; ++j) {
-      const Index c = box.lo[0] + sy * j + sz * k;
-      const std::array<const double*, 5> rr{r[0].data() + c, r[1].data() + c, r[2].data() + c,
-                                            r[3].data() + c, r[4].data() + c};
-      if (cutoff_) {
-        RowClip rc{p_min_, find_first_};
-        bad += update_row<true>(up, c, nx, rr, act_.data(), next, eos_.gamma, eos_.p_inf, &rc, vx);
-        if (rc.cells) add_row_clip(std::size_t(c), rc.cells, rc.lift_vx, rc.first);
-      } else {
-        bad += update_row<false>(up, c, nx, rr, act_.data(), next, eos_.gamma, eos_.p_inf);
-      }
-    }
-  if (cutoff_) reduce_clips();
   cur_ = 1 - cur_;
   return finish(bad);
 }

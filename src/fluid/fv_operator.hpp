@@ -12,6 +12,7 @@
 #include "fluid/fields.hpp"
 #include "fluid/fluid_options.hpp"
 #include "fluid/grid.hpp"
+#include "fluid/interface_fluxes.hpp"
 #include "fluid/stiffened_gas.hpp"
 
 #include <cstdint>
@@ -59,8 +60,12 @@ public:
 
   /// Active flags per storage cell (1 fluid, 0 inactive); ghosts count as active.
   void set_active(std::span<const std::uint8_t> active);
-  /// The far field's exterior state for the ghosts filled from now on (empty: the ambient).
-  void set_far_field(FarFieldState exterior) { far_field_ = std::move(exterior); }
+  /// The far field's exterior state for the ghosts filled from now on (empty: the ambient),
+  /// evaluated once per boundary cell and kept until the next call.
+  void set_far_field(FarFieldState exterior) {
+    far_field_ = std::move(exterior);
+    far_field_states_.filled = false;
+  }
   /// A distributed run's halo exchange, called after the boundary ghosts are filled (null: none).
   void set_halo(HaloExchange* halo) { halo_ = halo; }
 
@@ -74,10 +79,10 @@ public:
   void residual(Fields& r);
   /// Residual and the stage update in one pass (no residual array); the primitives of the new
   /// stage state are computed on the way (double-buffered) and checked like prepare().
-  std::size_t residual_and_update(const StageUpdate& update);
-  /// The stage update from a stored residual, with the new primitives, checked like prepare().
-  std::size_t update(const StageUpdate& update, const Fields& r);
-  /// The cut-off's work in the last residual_and_update() or update() (zero with model none).
+  /// `terms` (sorted by cell; the embedded boundary's) add to their cells' residuals, each
+  /// cell's in order, after the regular fluxes.
+  std::size_t residual_and_update(const StageUpdate& update, std::span<const CellTerm> terms = {});
+  /// The cut-off's work in the last residual_and_update() (zero with model none).
   const StageClip& last_clip() const { return clip_; }
   /// Whether stage updates look for a clipped cell to report in StageClip::first_cell.
   void find_first_clip(bool on) { find_first_ = on; }
@@ -116,6 +121,7 @@ private:
   SideConditions sides_;
   Primitive ambient_;
   FarFieldState far_field_;
+  FarFieldStates far_field_states_; // far_field_ at the far-field sides' boundary cells
   HaloExchange* halo_ = nullptr;
   std::array<Fields, 2> w_; // primitives of the current and the next stage state
   int cur_ = 0;

@@ -1,6 +1,6 @@
-// Embedded-boundary hooks (physics.md 3.2): the views of the stage state and residual that the
-// coupling sees, the faces between active and inactive cells, and the InterfaceFluxes interface
-// the stepper calls once per Runge-Kutta stage after the regular residual.
+// Embedded-boundary hooks (physics.md 3.2): the view of the stage state and the residual terms
+// that the coupling sees, the faces between active and inactive cells, and the InterfaceFluxes
+// interface the stepper calls once per Runge-Kutta stage before the regular residual's sweep.
 #pragma once
 
 #include "fluid/grid.hpp"
@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <vector>
 
 namespace shockfrac::fluid {
 
@@ -31,23 +32,29 @@ struct FluidState {
   }
 };
 
-/// dU/dt (conserved per volume and time) at every storage index; inactive cells are ignored.
-struct Residual {
-  std::array<std::span<double>, 5> r;
+/// A term of dU/dt (conserved per volume and time) of one cell (storage index).
+struct CellTerm {
+  std::size_t cell = 0;
+  Conserved dudt{};
+};
 
-  void add(std::size_t cell, const Conserved& dudt) {
-    r[0][cell] += dudt.rho;
-    r[1][cell] += dudt.mx;
-    r[2][cell] += dudt.my;
-    r[3][cell] += dudt.mz;
-    r[4][cell] += dudt.E;
-  }
+/// The interface's terms of dU/dt, in the order added; the stage update adds each cell's terms,
+/// in that order, to the cell's regular residual (inactive cells are ignored).
+struct Residual {
+  std::vector<CellTerm> terms;
+
+  void add(std::size_t cell, const Conserved& dudt) { terms.push_back({cell, dudt}); }
   /// Adds the contribution of `flux` (global frame, per area and time, along +axis) through the
   /// lower (side -1) or upper (side +1) face of `cell`: dU/dt -= side * flux * A / V.
   void add_face_flux(const Grid& grid, std::size_t cell, int axis, int side,
                      const Conserved& flux) {
+    terms.push_back(face_term(grid, cell, axis, side, flux));
+  }
+  /// The term that add_face_flux adds.
+  static CellTerm face_term(const Grid& grid, std::size_t cell, int axis, int side,
+                            const Conserved& flux) {
     const double w = -double(side) * grid.face_weight(axis, grid.coordinates(cell)[axis], side);
-    add(cell, {w * flux.rho, w * flux.mx, w * flux.my, w * flux.mz, w * flux.E});
+    return {cell, {w * flux.rho, w * flux.mx, w * flux.my, w * flux.mz, w * flux.E}};
   }
 };
 
@@ -71,7 +78,7 @@ inline Conserved from_face_frame(const Conserved& f, int axis) {
 }
 
 /// Implemented by the coupling: adds the fluxes through the faces between active and inactive
-/// cells (no regular flux crosses them) to the stage residual.
+/// cells (no regular flux crosses them) to the stage residual, as terms of their fluid cells.
 class InterfaceFluxes {
 public:
   virtual ~InterfaceFluxes() = default;
