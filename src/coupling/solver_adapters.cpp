@@ -1,7 +1,9 @@
 // Solver adapters of the coupling (physics.md 3.2).
 #include "coupling/solver_adapters.hpp"
 
-#include <exception>
+#include "coupling/parallel_faces.hpp"
+
+#include <atomic>
 #include <unordered_map>
 
 namespace shockfrac::coupling {
@@ -98,41 +100,32 @@ void move_surface(const solid::SolidModel& solid, std::span<const double> u,
 
 void FiverFluxes::add_fluxes(const fluid::FluidState& state, double, fluid::Residual& residual) {
   const auto faces = x_.interface_faces();
-  const std::ptrdiff_t n = std::ptrdiff_t(faces.size());
   const std::size_t first = residual.terms.size();
   residual.terms.resize(first + faces.size());
-  std::size_t clips = 0;
-  std::ptrdiff_t failed = n; // the first face whose flux threw, and its error
-  std::exception_ptr error;
-#pragma omp parallel for if (state.grid.parallel() && n > 1024) schedule(static) reduction(+ : clips)
-  for (std::ptrdiff_t k = 0; k < n; ++k) {
+  std::atomic<std::size_t> clips{0};
+  const bool parallel = state.grid.parallel() && faces.size() > 1024;
+  for_each_face(std::ptrdiff_t(faces.size()), parallel, [&](std::ptrdiff_t k) {
     const InterfaceCrossing& f = faces[std::size_t(k)];
-    try {
-      const fluid::Primitive q = state.at(f.fluid_cell);
-      CrossedFace cf;
-      cf.n_wall = f.hit.normal;
-      cf.u_wall = f.hit.velocity[0] * f.hit.normal[0] + f.hit.velocity[1] * f.hit.normal[1] +
-                  f.hit.velocity[2] * f.hit.normal[2];
-      cf.theta = f.theta;
-      cf.e_face = {};
-      cf.e_face[f.axis] = double(f.side);
-      if (order_ == InterfaceOrder::second)
-        add_cells_behind(
-            state.grid, state.active, f, [&](std::size_t c) { return state.at(c); }, cf);
-      fluid::WallStar star;
-      const fluid::Conserved F = interface_flux(q, cf, order_, state.eos, state.p_star_min, &star);
-      if (star.floored) ++clips;
-      // F is along e_face = side e_axis; the residual wants the flux along +axis.
-      const double s = double(f.side);
-      residual.terms[first + std::size_t(k)] =
-          fluid::Residual::face_term(state.grid, f.fluid_cell, f.axis, f.side,
-                                     {s * F.rho, s * F.mx, s * F.my, s * F.mz, s * F.E});
-    } catch (...) {
-#pragma omp critical(fiver_error)
-      if (k < failed) failed = k, error = std::current_exception();
-    }
-  }
-  if (error) std::rethrow_exception(error);
+    const fluid::Primitive q = state.at(f.fluid_cell);
+    CrossedFace cf;
+    cf.n_wall = f.hit.normal;
+    cf.u_wall = f.hit.velocity[0] * f.hit.normal[0] + f.hit.velocity[1] * f.hit.normal[1] +
+                f.hit.velocity[2] * f.hit.normal[2];
+    cf.theta = f.theta;
+    cf.e_face = {};
+    cf.e_face[f.axis] = double(f.side);
+    if (order_ == InterfaceOrder::second)
+      add_cells_behind(
+          state.grid, state.active, f, [&](std::size_t c) { return state.at(c); }, cf);
+    fluid::WallStar star;
+    const fluid::Conserved F = interface_flux(q, cf, order_, state.eos, state.p_star_min, &star);
+    if (star.floored) ++clips;
+    // F is along e_face = side e_axis; the residual wants the flux along +axis.
+    const double s = double(f.side);
+    residual.terms[first + std::size_t(k)] =
+        fluid::Residual::face_term(state.grid, f.fluid_cell, f.axis, f.side,
+                                   {s * F.rho, s * F.mx, s * F.my, s * F.mz, s * F.E});
+  });
   star_clips_ += clips;
   faces_done_ += faces.size();
 }

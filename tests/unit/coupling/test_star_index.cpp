@@ -1,5 +1,6 @@
 // StarIndex: a ring query visits exactly the stars whose bins lie within the ring of the point's
-// bin, each once; the coarse cells hold every star within max_ring bins; planar sets skip z.
+// bin, each once, bin by bin in index order; the coarse cells hold every star within max_ring bins;
+// planar sets skip z.
 #include "coupling/star_index.hpp"
 
 #include <algorithm>
@@ -36,11 +37,25 @@ TEST(StarIndex, RingsVisitTheStarsOfTheirBinsOnce) {
       for (int ring : {1, 2}) {
         std::vector<std::uint32_t> visited;
         index.for_each_in_ring(x, ring, [&](std::uint32_t s) { visited.push_back(s); });
+        // Bin by bin, x fastest, z slowest; each bin's stars in index order (the order of the
+        // load's sums).
         std::vector<std::uint32_t> expected;
-        for (std::uint32_t s = 0; s < stars.size(); ++s)
-          if (in_ring(stars[s].point, x, ring, bin, planar)) expected.push_back(s);
-        std::sort(visited.begin(), visited.end());
+        const int zring = planar ? 0 : ring;
+        auto bin_of = [&](const Vec3& p, int k) { return std::int64_t(std::floor(p[k] / bin)); };
+        for (int dz = -zring; dz <= zring; ++dz)
+          for (int dy = -ring; dy <= ring; ++dy)
+            for (int dx = -ring; dx <= ring; ++dx)
+              for (std::uint32_t s = 0; s < stars.size(); ++s)
+                if (bin_of(stars[s].point, 0) == bin_of(x, 0) + dx &&
+                    bin_of(stars[s].point, 1) == bin_of(x, 1) + dy &&
+                    bin_of(stars[s].point, 2) == bin_of(x, 2) + dz)
+                  expected.push_back(s);
         EXPECT_EQ(visited, expected) << "planar " << planar << ", ring " << ring;
+        std::sort(expected.begin(), expected.end());
+        std::vector<std::uint32_t> in_rings;
+        for (std::uint32_t s = 0; s < stars.size(); ++s)
+          if (in_ring(stars[s].point, x, ring, bin, planar)) in_rings.push_back(s);
+        EXPECT_EQ(expected, in_rings);
       }
       std::vector<std::uint32_t> coarse;
       index.for_each_in_coarse_cells(x, [&](std::uint32_t s) { coarse.push_back(s); });
