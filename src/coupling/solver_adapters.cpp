@@ -1,6 +1,9 @@
 // Solver adapters of the coupling (physics.md 3.2).
 #include "coupling/solver_adapters.hpp"
 
+#include "coupling/parallel_faces.hpp"
+
+#include <atomic>
 #include <unordered_map>
 
 namespace shockfrac::coupling {
@@ -93,7 +96,13 @@ void move_surface(const solid::SolidModel& solid, std::span<const double> u,
 }
 
 void FiverFluxes::add_fluxes(const fluid::FluidState& state, double, fluid::Residual& residual) {
-  for (const InterfaceCrossing& f : x_.interface_faces()) {
+  const auto faces = x_.interface_faces();
+  const std::size_t first = residual.terms.size();
+  residual.terms.resize(first + faces.size());
+  std::atomic<std::size_t> clips{0};
+  const bool parallel = state.grid.parallel() && faces.size() > 1024;
+  for_each_face(std::ptrdiff_t(faces.size()), parallel, [&](std::ptrdiff_t k) {
+    const InterfaceCrossing& f = faces[std::size_t(k)];
     const fluid::Primitive q = state.at(f.fluid_cell);
     CrossedFace cf;
     cf.n_wall = f.hit.normal;
@@ -107,13 +116,15 @@ void FiverFluxes::add_fluxes(const fluid::FluidState& state, double, fluid::Resi
           state.grid, state.active, f, [&](std::size_t c) { return state.at(c); }, cf);
     fluid::WallStar star;
     const fluid::Conserved F = interface_flux(q, cf, order_, state.eos, state.p_star_min, &star);
-    if (star.floored) ++star_clips_;
+    if (star.floored) ++clips;
     // F is along e_face = side e_axis; the residual wants the flux along +axis.
     const double s = double(f.side);
-    residual.add_face_flux(state.grid, f.fluid_cell, f.axis, f.side,
-                           {s * F.rho, s * F.mx, s * F.my, s * F.mz, s * F.E});
-  }
-  faces_done_ += x_.interface_faces().size();
+    residual.terms[first + std::size_t(k)] =
+        fluid::Residual::face_term(state.grid, f.fluid_cell, f.axis, f.side,
+                                   {s * F.rho, s * F.mx, s * F.my, s * F.mz, s * F.E});
+  });
+  star_clips_ += clips;
+  faces_done_ += faces.size();
 }
 
 } // namespace shockfrac::coupling
