@@ -76,8 +76,7 @@ void fill_ghosts(const Grid& grid, const SideConditions& sides, const Primitive&
       const double sign = side == 0 ? -1.0 : 1.0;
       const int first = side == 0 ? g[a] : g[a] + n[a] - 1; // interior cell at the boundary
       Primitive* states = keep && far_side(a, side) ? kept->states.data() + side_first : nullptr;
-      // Dynamic: the incident wave's exterior costs far more where the pulse is than ahead of it.
-#pragma omp parallel for if (grid.parallel()) schedule(dynamic, 1)
+#pragma omp parallel for if (grid.parallel()) schedule(static)
       for (int sc = g[c]; sc < g[c] + n[c]; ++sc) {
         for (int sb = g[b]; sb < g[b] + n[b]; ++sb) {
           std::array<int, 3> ijk{};
