@@ -12,7 +12,7 @@ import math
 
 # Measured on the project's 2-core machine (docs/user-guide.md section 8, docs/scaling.md).
 FLUID_NS = 85.0          # core-ns per cell and RK stage, MP5 + HLLC, 3D, FIVER fluxes included
-SOLID_NS = 90.0          # core-ns per tet4 and solid step, nonlocal damage (bench_solid_step)
+SOLID_NS = 90.0          # core-ns per tet4 and solid step, nonlocal damage (coupled validation-3d, 2 threads)
 COUPLING_SHARE = 0.18    # intersector + load transfer over fluid + solid (3D slice, h = 0.1 mm)
 BYTES_PER_CELL = 232.0   # fluid memory per cell (shockfrac check)
 BYTES_PER_TET = 910.0    # solid memory per tet (3D slice run: peak RSS minus the fluid)
