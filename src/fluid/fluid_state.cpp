@@ -13,7 +13,7 @@ void FvOperator::visit_state(Io& io, Self& self) {
   // Between steps only the current primitives are alive (the other buffer is the next stage's
   // output); checkpoints of before 2026-12-18 hold both and load the same way.
   io.field("current", self.cur_);
-  io.field("w" + std::to_string(self.cur_), self.w_[std::size_t(self.cur_)]);
+  io.field(self.cur_ ? "w1" : "w0", self.w_[std::size_t(self.cur_)]);
   io.field("find_first", self.find_first_);
 }
 

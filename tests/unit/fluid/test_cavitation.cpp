@@ -6,6 +6,7 @@
 #include "fluid/fluid_solver.hpp"
 #include "fluid/fv_operator.hpp"
 #include "fluid/wall_riemann.hpp"
+#include "support/same_bits.hpp"
 #include "verification/fluid/fluid_test_util.hpp"
 
 #include <cmath>
@@ -18,14 +19,12 @@ using namespace shockfrac;
 using namespace shockfrac::fluid;
 using shockfrac::fluid::testing::options;
 
+using shockfrac::test::same_bits;
+
 namespace {
 
 const StiffenedGas water{6.12, 343e6};
 constexpr double p_min = -27e6;
-
-bool same_bits(double a, double b) {
-  return std::memcmp(&a, &b, sizeof a) == 0;
-}
 
 Conserved state(double rho, double u, double v, double p) {
   return to_conserved({rho, u, v, 0.0, p}, water);

@@ -5,6 +5,7 @@
 #include "fluid/boundary.hpp"
 #include "fluid/cavitation.hpp"
 #include "fluid/fv_operator.hpp"
+#include "support/same_bits.hpp"
 #include "verification/fluid/fluid_test_util.hpp"
 
 #include <cmath>
@@ -15,13 +16,11 @@ using namespace shockfrac;
 using namespace shockfrac::fluid;
 using shockfrac::fluid::testing::options;
 
+using shockfrac::test::same_bits;
+
 namespace {
 
 const StiffenedGas water{6.12, 343e6};
-
-bool same_bits(double a, double b) {
-  return std::memcmp(&a, &b, sizeof a) == 0;
-}
 
 Primitive varied(const std::array<double, 3>& x) {
   const double r2 = (x[0] - 0.5e-3) * (x[0] - 0.5e-3) + x[1] * x[1] + x[2] * x[2];

@@ -4,6 +4,7 @@
 #include "solid/force_assembly.hpp"
 #include "solid/mesh_generation.hpp"
 #include "solid/solid_model.hpp"
+#include "support/solid_prestress.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -53,14 +54,7 @@ RunState tension_run(Geometry g, int threads, int steps) {
   o.damage.alpha = 1e-5;
   SolidModel m(o, g);
   EXPECT_GE(m.elements(), 16384u); // above the parallel threshold
-  const int nc = m.components();
-  const double eps = 40e6 / (m.material().lambda0() + 2 * m.material().mu0());
-  std::vector<double> u(nc * m.nodes(), 0.0);
-  for (std::size_t i = 0; i < m.nodes(); ++i) { // sigma_xx from 0 to 80 MPa along x
-    const double x = m.mesh().nodes[i][0];
-    u[nc * i] = eps * x * x / o.body.length;
-  }
-  m.set_displacement(u);
+  test::prestress_along_x(m, o.body.length);
   RunState r;
   for (int n = 0; n < steps; ++n) {
     m.set_uniform_pressure("proximal", 30e6 * std::sin(0.2 * n));

@@ -5,6 +5,8 @@
 // scalar kernels of elements.hpp.
 #include "solid/elements.hpp"
 #include "solid/solid_model.hpp"
+#include "support/same_bits.hpp"
+#include "support/solid_prestress.hpp"
 
 #include <cstring>
 #include <gtest/gtest.h>
@@ -12,6 +14,7 @@
 
 using namespace shockfrac;
 using namespace shockfrac::solid;
+using shockfrac::test::same_bits;
 
 namespace {
 
@@ -46,14 +49,7 @@ Outcome nonlocal_run(Geometry g, int threads, int steps) {
   o.damage.release_time = 2e-8;
   SolidModel m(o, g);
   EXPECT_GE(m.elements(), 16384u); // above the parallel threshold
-  const int nc = m.components();
-  const double eps = 40e6 / (m.material().lambda0() + 2 * m.material().mu0());
-  std::vector<double> u(nc * m.nodes(), 0.0);
-  for (std::size_t i = 0; i < m.nodes(); ++i) { // sigma_xx from 0 to 80 MPa along x
-    const double x = m.mesh().nodes[i][0];
-    u[nc * i] = eps * x * x / o.body.length;
-  }
-  m.set_displacement(u);
+  test::prestress_along_x(m, o.body.length);
   Outcome r;
   for (int n = 0; n < steps; ++n) {
     m.set_uniform_pressure("proximal", 30e6 * std::sin(0.2 * n));
@@ -68,10 +64,6 @@ Outcome nonlocal_run(Geometry g, int threads, int steps) {
   r.D = m.damage_history().D;
   for (const auto& ev : m.erosion_events()) append(r.events, ev);
   return r;
-}
-
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
 void expect_same_bits(Geometry g, int steps) {
