@@ -23,15 +23,21 @@ std::string Progress::format_duration(double s) {
   return fmt::format("{:.0f} h {:02.0f} min", std::floor(s / 3600), std::fmod(s, 3600) / 60);
 }
 
+std::string Progress::format_rate(long steps, double wall) {
+  const double per_second = wall > 0 ? steps / wall : 0.0;
+  if (per_second >= 10 || per_second == 0) return fmt::format("{:.0f} steps/s", per_second);
+  if (per_second >= 1) return fmt::format("{:.1f} steps/s", per_second);
+  return fmt::format("{:.3g} s/step", 1 / per_second); // big runs: seconds per step
+}
+
 std::string Progress::line(double t, long steps) const {
   const double wall = elapsed();
   const double fraction = end_ > 0 ? t / end_ : 1.0;
   std::string eta = fraction > 1e-6 ? format_duration(wall * (1 - fraction) / fraction) : "?";
   return label_ +
-         fmt::format(
-             "t = {:.4g} us / {:.4g} us ({:3.0f} %), step {}, {:.0f} steps/s, elapsed {}, ETA {}",
-             t * 1e6, end_ * 1e6, 100 * fraction, steps, wall > 0 ? steps / wall : 0.0,
-             format_duration(wall), eta);
+         fmt::format("t = {:.4g} us / {:.4g} us ({:3.0f} %), step {}, {}, elapsed {}, ETA {}",
+                     t * 1e6, end_ * 1e6, 100 * fraction, steps, format_rate(steps, wall),
+                     format_duration(wall), eta);
 }
 
 void Progress::update(double t, long steps) {

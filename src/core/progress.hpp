@@ -22,6 +22,8 @@ public:
 
   /// "12 s", "3 min 20 s", "1 h 05 min".
   static std::string format_duration(double seconds);
+  /// "250 steps/s", "2.5 steps/s", "3.12 s/step" (big runs).
+  static std::string format_rate(long steps, double wall_seconds);
 
 private:
   std::string line(double t, long steps) const;

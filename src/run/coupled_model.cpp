@@ -116,10 +116,7 @@ std::vector<std::string> CoupledModel::history_columns() const {
 
 std::vector<double> CoupledModel::history_values() const {
   auto values = fluid_history_values(fluid_, halo());
-  const solid::SolidModel* solid = solid_.current(); // partitioned: rank 0's gathered body
-  for (double v : solid ? solid_history_values(*solid)
-                        : std::vector<double>(solid_history_columns().size(), 0.0))
-    values.push_back(v);
+  for (double v : solid_history_values(solid_.history_row())) values.push_back(v);
   values.push_back(
       rank_sum(static_cast<double>(integrator_.intersector().interface_faces().size())));
   return values;

@@ -94,6 +94,10 @@ const solid::SolidModel* CoupledSolid::current() const {
   return whole ? whole.get() : distributed->gathered();
 }
 
+SolidHistoryRow CoupledSolid::history_row() const {
+  return whole ? solid_history_row(*whole) : distributed->history_row();
+}
+
 const solid::Mesh& CoupledSolid::whole_mesh() const {
   return whole ? whole->mesh() : ranks->whole_mesh();
 }

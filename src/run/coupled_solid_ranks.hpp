@@ -54,6 +54,8 @@ struct CoupledSolid {
   /// The whole body at the current state: this rank's, or (partitioned) rank 0's gathered copy
   /// and null elsewhere; collective when partitioned.
   const solid::SolidModel* current() const;
+  /// The whole body's history row on every rank (partitioned: reduced, without a gather).
+  SolidHistoryRow history_row() const;
   const solid::Mesh& whole_mesh() const;
 };
 

@@ -140,6 +140,32 @@ solid::StepReport DistributedSolid::step(double dt) {
   return report;
 }
 
+SolidHistoryRow DistributedSolid::history_row() const {
+  std::array<double, 3> shares = piece_->history_shares();
+  comm_.sum(std::span<double>(shares));
+  const solid::SolidModel& piece = piece_->model();
+  const double f = piece.body_factor();
+  const auto& s = reduced_.sums; // the ledger as assign_gathered_state lays it out
+  SolidHistoryRow row{
+      f * shares[0],          f * s[11],       shares[2] > 0.0 ? shares[1] / shares[2] : 0.0,
+      reduced_.current.value, double(eroded_), piece.energy_balance()};
+  solid::EnergyBalance& e = row.balance; // SolidModel::energy_balance of the whole body
+  if (piece.steps() == 0)
+    e = {e.time, 0.0, row.kinetic, row.strain, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  else
+    e = {e.time,
+         f * s[0],
+         f * s[2],
+         f * s[3],
+         f * s[4],
+         f * s[5],
+         f * s[6],
+         f * s[10],
+         f * reduced_.work_max,
+         f * reduced_.residual_max};
+  return row;
+}
+
 const solid::SolidModel* DistributedSolid::gathered() const {
   if (gathered_steps_ != piece_->model().steps()) {
     const std::vector<double> pieces = comm_.gather(solid::pack_owned_state(*piece_));

@@ -7,6 +7,7 @@
 
 #include "core/state_archive.hpp"
 #include "par/communicator.hpp"
+#include "run/solid_history.hpp"
 #include "solid/partition_output.hpp"
 
 #include <memory>
@@ -40,6 +41,9 @@ public:
   std::size_t eroded() const { return eroded_; }     // the whole body's, so far
   double exchange_seconds() const { return exchange_seconds_; }
 
+  /// The whole body's history row from the step's reductions and one sum of the kinetic energy
+  /// and damage shares (collective; on every rank, without the gather).
+  SolidHistoryRow history_row() const;
   /// Rank 0's whole body with the ranks' current state (gathered at most once per step:
   /// collective); null on the other ranks.
   const solid::SolidModel* gathered() const;

@@ -48,11 +48,11 @@ std::optional<AvailableMemory> cgroup_room() {
         if (c == "memory") v1_path = line.substr(b + 1);
     }
   }
-  for (const std::string dir : {"/sys/fs/cgroup" + v2_path, std::string("/sys/fs/cgroup")}) {
+  for (const std::string& dir : {"/sys/fs/cgroup" + v2_path, std::string("/sys/fs/cgroup")}) {
     const auto limit = number_in(dir + "/memory.max"), used = number_in(dir + "/memory.current");
     if (limit && used) return AvailableMemory{*limit - *used, "cgroup v2 limit minus usage"};
   }
-  for (const std::string dir :
+  for (const std::string& dir :
        {"/sys/fs/cgroup/memory" + v1_path, std::string("/sys/fs/cgroup/memory")}) {
     const auto limit = number_in(dir + "/memory.limit_in_bytes");
     const auto used = number_in(dir + "/memory.usage_in_bytes");

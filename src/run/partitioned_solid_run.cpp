@@ -79,8 +79,7 @@ std::vector<std::string> PartitionedSolidRun::history_columns() const {
 }
 
 std::vector<double> PartitionedSolidRun::history_values() const {
-  if (const auto* whole = solid_->gathered()) return solid_history_values(*whole);
-  return std::vector<double>(solid_history_columns().size(), 0.0);
+  return solid_history_values(solid_->history_row()); // no gather: the reductions
 }
 
 double PartitionedSolidRun::probe(std::string_view field, const std::array<double, 3>& x) const {

@@ -92,19 +92,19 @@ std::vector<std::string> solid_history_columns() {
           "E_q"};
 }
 
-std::vector<double> solid_history_values(const solid::SolidModel& model) {
-  const solid::EnergyBalance e = model.energy_balance(); // physics.md 6.2, one solid step behind
+SolidHistoryRow solid_history_row(const solid::SolidModel& model) {
   return {model.kinetic_energy(),
           model.strain_energy(),
           diagnostics::damage_average(model),
           model.max_sigma1().value,
           static_cast<double>(model.eroded_count()),
-          e.W_in,
-          e.E_k,
-          e.E_s,
-          e.E_d,
-          e.E_er,
-          e.E_q};
+          model.energy_balance()}; // physics.md 6.2, one solid step behind
+}
+
+std::vector<double> solid_history_values(const SolidHistoryRow& row) {
+  const solid::EnergyBalance& e = row.balance;
+  return {row.kinetic, row.strain, row.D_avg, row.sigma1_max, row.eroded, e.W_in,
+          e.E_k,       e.E_s,      e.E_d,     e.E_er,         e.E_q};
 }
 
 diagnostics::SolidSummary summarize_solid(const solid::SolidModel& model, nlohmann::json& s) {

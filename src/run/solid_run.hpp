@@ -5,6 +5,7 @@
 #include "diagnostics/solid_diagnostics.hpp"
 #include "io/case_options.hpp"
 #include "run/physics_model.hpp"
+#include "run/solid_history.hpp"
 #include "solid/solid_model.hpp"
 #include "waveform/waveform.hpp"
 
@@ -18,10 +19,6 @@ double solid_probe(const solid::SolidModel& model, std::string_view field,
 /// only those in `only` unless it is empty: output.fields).
 WrittenField write_solid_fields(const solid::SolidModel& model, const std::filesystem::path& dir,
                                 int index, const std::vector<std::string>& only = {});
-
-/// History: kinetic and strain energy, D_avg, max sigma_1 now, eroded count.
-std::vector<std::string> solid_history_columns();
-std::vector<double> solid_history_values(const solid::SolidModel& model);
 
 /// The solid of a case, with the damage of the previous shot when one is carried.
 solid::SolidModel make_solid(const io::CaseOptions& options, const solid::DamageHistory* carried);

@@ -168,4 +168,16 @@ CriticalZone PartitionedSolid::critical_zone_share() const {
   return z;
 }
 
+std::array<double, 3> PartitionedSolid::history_shares() const {
+  const auto& m = PartitionAccess::of(model_);
+  double ke = 0.0, dv = 0.0, v = 0.0;
+  for (const auto d : owned_dofs_) ke += m.dof_kinetic_energy(d);
+  for (std::size_t e = 0; e < m.states.size(); ++e) { // diagnostics::damage_average's sums
+    if (!part_.owned_element[e]) continue;
+    dv += m.states[e].D * model_.element_volume(e);
+    v += model_.element_volume(e);
+  }
+  return {ke, dv, v};
+}
+
 } // namespace shockfrac::solid

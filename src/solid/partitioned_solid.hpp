@@ -59,6 +59,9 @@ public:
   PartitionShares shares() const;
   /// The owned elements' share of the first crack's critical zone (near_critical_zone).
   CriticalZone critical_zone_share() const;
+  /// The owned share of the history's sums: the kinetic energy at time() (kinetic_energy()
+  /// without the body factor), the volume times D and the volume of the owned elements.
+  std::array<double, 3> history_shares() const;
 
 private:
   LocalPart part_;

@@ -93,6 +93,11 @@ double SolidModel::Impl::internal_force(std::size_t d) const {
   return fint[d];
 }
 
+double SolidModel::Impl::dof_kinetic_energy(std::size_t d) const {
+  const double vn = v[d] + 0.5 * dt_last * (fext[d] - internal_force(d)) * inv_mass[d];
+  return 0.5 * mass[d / nc] * vn * vn;
+}
+
 Vec3 SolidModel::Impl::centroid(std::size_t e) const {
   const int npe = nodes_per_element(mesh.type);
   Vec3 c{0, 0, 0};
@@ -375,10 +380,7 @@ std::vector<double> SolidModel::positions() const {
 double SolidModel::kinetic_energy() const {
   const auto& m = *impl_;
   double ke = 0.0;
-  for (std::size_t d = 0; d < m.u.size(); ++d) {
-    const double vn = m.v[d] + 0.5 * m.dt_last * (m.fext[d] - m.internal_force(d)) * m.inv_mass[d];
-    ke += 0.5 * m.mass[d / m.nc] * vn * vn;
-  }
+  for (std::size_t d = 0; d < m.u.size(); ++d) ke += m.dof_kinetic_energy(d);
   return body_factor() * ke;
 }
 

@@ -133,6 +133,8 @@ struct SolidModel::Impl {
 
   void set_threads(int n);
   double internal_force(std::size_t dof) const;
+  /// J, without the body factor: (1/2) m v^2 of one dof, v estimated at time (kinetic_energy()).
+  double dof_kinetic_energy(std::size_t dof) const;
   Sym6 element_strain(std::size_t e, std::span<const double> x) const; // of a nodal field
   Sym6 element_stress(std::size_t e) const;
   /// J: (1/2) eps : C0 : (eps - dt eps(v)) times the volume (dt = 0: the strain energy at D = 0).

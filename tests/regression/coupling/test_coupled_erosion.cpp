@@ -81,7 +81,9 @@ ErosionStats eroding_run(const std::string& case_file, const std::vector<std::st
               case_file.c_str(), min_gap, st.eroded, st.erosion_steps, st.rebuilt, st.swept,
               st.closed_max);
   EXPECT_GT(st.eroded, 20u);
-  if (crack_reaches_the_water) EXPECT_GT(st.rebuilt, 0u);
+  if (crack_reaches_the_water) {
+    EXPECT_GT(st.rebuilt, 0u);
+  }
   return st;
 }
 
