@@ -7,6 +7,7 @@ import os
 import shutil
 import sys
 
+import big_run_report  # scripts/: the big 3D run (issue 16)
 import convergence_table  # scripts/: the mesh-convergence table
 import domains_report  # scripts/: the 3D domains and placed stones (issue 18)
 from report_values import get, num
@@ -369,6 +370,7 @@ def main(out, docs):
     md += ensemble_section(out, figs)
     md += two_target_section(out, figs)
     md += domains_report.section(out, figs)
+    md += big_run_report.section(out)
 
     md += ["## Calibration (model.md 6.6)", ""]
     cal_txt = os.path.join(out, "calibration.txt")

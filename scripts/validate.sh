@@ -2,7 +2,7 @@
 # make validate: the long validation runs (not CI). Runs the validation case, the calibration and
 # the published studies, then writes docs/validation.md with figures from the actual results.
 # Everything is resumable: runs whose summary exists and whose case is unchanged are skipped.
-# FINEST=1 adds the validation case at fluid h = 0.0125 mm.
+# FINEST=1 adds the validation case at fluid h = 0.0125 mm; BIG=1 the big 3D run (issue 16).
 # RESOLUTION=coarse (default: the studies and calibration at solid h = 0.06 mm, fluid h = 0.1 mm)
 # or full (the paper's h, much longer).
 set -euo pipefail
@@ -38,6 +38,12 @@ if [ "${FINEST:-0}" = 1 ]; then  # about 40 min on 2 cores
 fi
 [ "${SKIP_3D:-0}" = 1 ] || run_once validation-3d cases/validation-3d.yaml
 run_once validation-coarse cases/validation-coarse.yaml  # axisymmetric at the 3D slice's h
+# The big 3D run (issue 16): the slice at the paper's fluid h and solid h 0.06 mm, and the
+# axisymmetric case at the same h; about 1.5 h on the 2 quiet cores and 11 GB of memory.
+if [ "${BIG:-0}" = 1 ]; then
+  run_once validation-3d-big cases/validation-3d.yaml --set "fluid.grid.h=0.05 mm" --set "solid.h=0.06 mm"
+  run_once validation-axi-h006 cases/validation.yaml --set "solid.h=0.06 mm"
+fi
 # Issue 18: the slice, the off-axis and tilted S3 (half domain) and the irregular stone (full
 # domain) at one h (DOMAINS_H; about 15 min each at 0.25 mm on 1 loaded core), for the report's
 # 3D section and pictures (scripts/domains_report.py).

@@ -122,6 +122,41 @@ public:
     return h;
   }
 
+  /// The archive as one byte string (a message between ranks: the same build reads it back), and
+  /// back; InputError for a truncated string.
+  std::vector<std::uint8_t> to_bytes() const {
+    std::vector<std::uint8_t> out;
+    const auto append = [&](const void* data, std::size_t n) {
+      const auto* b = static_cast<const std::uint8_t*>(data);
+      out.insert(out.end(), b, b + n);
+    };
+    for (const auto& [name, e] : entries_) {
+      const std::uint64_t sizes[] = {name.size(), e.bytes.size(), e.real ? 1u : 0u};
+      append(sizes, sizeof sizes);
+      append(name.data(), name.size());
+      append(e.bytes.data(), e.bytes.size());
+    }
+    return out;
+  }
+  static StateArchive from_bytes(std::span<const std::uint8_t> bytes) {
+    StateArchive a;
+    std::size_t at = 0;
+    const auto take = [&](std::size_t n) {
+      if (n > bytes.size() - at) throw InputError("state archive: the byte string is truncated");
+      const std::uint8_t* b = bytes.data() + at;
+      at += n;
+      return b;
+    };
+    while (at < bytes.size()) {
+      std::uint64_t sizes[3];
+      std::memcpy(sizes, take(sizeof sizes), sizeof sizes);
+      const auto* name = reinterpret_cast<const char*>(take(sizes[0]));
+      const std::uint8_t* data = take(sizes[1]);
+      a.put_entry(std::string(name, sizes[0]), {{data, data + sizes[1]}, sizes[2] != 0});
+    }
+    return a;
+  }
+
 private:
   std::map<std::string, Entry> entries_;
 };

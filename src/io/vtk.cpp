@@ -135,13 +135,11 @@ void write_vtu(const std::filesystem::path& path, const VtuMesh& mesh,
   write_vtk_file(path, xml, data);
 }
 
-void write_pvtr(const std::filesystem::path& path, const std::array<int, 3>& whole_cells,
-                std::span<const VtkField> fields, std::span<const PvtrPieceFile> pieces) {
-  std::string xml =
-      fmt::format("<?xml version=\"1.0\"?>\n<VTKFile type=\"PRectilinearGrid\" version=\"1.0\" "
-                  "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n  <PRectilinearGrid "
-                  "WholeExtent=\"0 {} 0 {} 0 {}\" GhostLevel=\"0\">\n    <PCellData>\n",
-                  whole_cells[0], whole_cells[1], whole_cells[2]);
+namespace {
+
+// The declarations of a parallel file's data arrays (values live in the pieces).
+std::string parallel_arrays(const char* block, std::span<const VtkField> fields) {
+  std::string xml = fmt::format("    <{}>\n", block);
   for (const auto& f : fields) {
     std::string names;
     for (std::size_t c = 0; c < f.component_names.size(); ++c)
@@ -150,7 +148,18 @@ void write_pvtr(const std::filesystem::path& path, const std::array<int, 3>& who
         "      <PDataArray type=\"Float32\" Name=\"{}\" NumberOfComponents=\"{}\"{}/>\n", f.name,
         f.components, names);
   }
-  xml += "    </PCellData>\n    <PCoordinates>\n";
+  return xml + fmt::format("    </{}>\n", block);
+}
+
+} // namespace
+
+void write_pvtr(const std::filesystem::path& path, const std::array<int, 3>& whole_cells,
+                std::span<const VtkField> fields, std::span<const PvtrPieceFile> pieces) {
+  std::string xml = fmt::format(vtk_header, "PRectilinearGrid") +
+                    fmt::format("  <PRectilinearGrid WholeExtent=\"0 {} 0 {} 0 {}\" "
+                                "GhostLevel=\"0\">\n",
+                                whole_cells[0], whole_cells[1], whole_cells[2]);
+  xml += parallel_arrays("PCellData", fields) + "    <PCoordinates>\n";
   for (const char* axis : {"x", "y", "z"})
     xml += fmt::format("      <PDataArray type=\"Float64\" Name=\"{}\"/>\n", axis);
   xml += "    </PCoordinates>\n";
@@ -158,6 +167,18 @@ void write_pvtr(const std::filesystem::path& path, const std::array<int, 3>& who
     xml += fmt::format("    <Piece Extent=\"{} {} {} {} {} {}\" Source=\"{}\"/>\n", p.first[0],
                        p.last[0], p.first[1], p.last[1], p.first[2], p.last[2], p.file);
   xml += "  </PRectilinearGrid>\n</VTKFile>\n";
+  write_text_atomically(path, xml);
+}
+
+void write_pvtu(const std::filesystem::path& path, std::span<const VtkField> point_fields,
+                std::span<const VtkField> cell_fields, std::span<const std::string> pieces) {
+  std::string xml =
+      fmt::format(vtk_header, "PUnstructuredGrid") + "  <PUnstructuredGrid GhostLevel=\"0\">\n" +
+      parallel_arrays("PPointData", point_fields) + parallel_arrays("PCellData", cell_fields) +
+      "    <PPoints>\n      <PDataArray type=\"Float64\" Name=\"Points\" "
+      "NumberOfComponents=\"3\"/>\n    </PPoints>\n";
+  for (const auto& file : pieces) xml += fmt::format("    <Piece Source=\"{}\"/>\n", file);
+  xml += "  </PUnstructuredGrid>\n</VTKFile>\n";
   write_text_atomically(path, xml);
 }
 

@@ -61,6 +61,11 @@ void write_vtu(const std::filesystem::path& path, const VtuMesh& mesh,
                std::span<const VtkField> point_fields, std::span<const VtkField> cell_fields,
                double time = no_time);
 
+/// A .pvtu file: an unstructured grid as the union of .vtu pieces (`pieces`: their files,
+/// relative), whose point and cell fields `point_fields` and `cell_fields` name.
+void write_pvtu(const std::filesystem::path& path, std::span<const VtkField> point_fields,
+                std::span<const VtkField> cell_fields, std::span<const std::string> pieces);
+
 /// A .pvd collection rewritten (atomically) every time a dataset is added.
 class PvdCollection {
 public:

@@ -84,6 +84,8 @@ public:
   /// Every rank receives every rank's values, concatenated in rank order (one collective);
   /// sizes may differ between ranks.
   std::vector<double> all_gather(std::span<const double> values) const;
+  /// Rank 0's bytes on every rank (resized there; one collective, any size).
+  void broadcast(std::vector<std::uint8_t>& bytes) const;
   void barrier() const;
   /// Stops every rank of the run with exit `code`, after printing `message` on stderr.
   [[noreturn]] void abort(int code, std::string_view message) const;

@@ -2,7 +2,9 @@
 #if SHOCKFRAC_MPI
 #include "par/communicator.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <mpi.h>
 #include <stdexcept>
 #include <string>
@@ -38,6 +40,14 @@ bool mpi_running() {
 
 void check(int status, const char* what) {
   if (status != MPI_SUCCESS) throw std::runtime_error(std::string("MPI: ") + what + " failed");
+}
+
+// MPI counts and displacements are int: a larger message is refused rather than truncated.
+int mpi_count(std::size_t n, const char* what) {
+  if (n > std::size_t(std::numeric_limits<int>::max()))
+    throw std::runtime_error(std::string("MPI: ") + what + ": " + std::to_string(n) +
+                             " values exceed MPI's int count (2^31 - 1); use more ranks");
+  return int(n);
 }
 
 } // namespace
@@ -125,31 +135,32 @@ double Communicator::sum(double x) const {
 
 void Communicator::sum(std::span<double> values) const {
   if (handle_ && !values.empty())
-    MPI_Allreduce(MPI_IN_PLACE, values.data(), int(values.size()), MPI_DOUBLE, MPI_SUM,
-                  handle_->comm);
+    MPI_Allreduce(MPI_IN_PLACE, values.data(), mpi_count(values.size(), "MPI_Allreduce"),
+                  MPI_DOUBLE, MPI_SUM, handle_->comm);
 }
 
 void Communicator::sum(std::span<std::int64_t> values) const {
   if (handle_ && !values.empty())
-    MPI_Allreduce(MPI_IN_PLACE, values.data(), int(values.size()), MPI_INT64_T, MPI_SUM,
-                  handle_->comm);
+    MPI_Allreduce(MPI_IN_PLACE, values.data(), mpi_count(values.size(), "MPI_Allreduce"),
+                  MPI_INT64_T, MPI_SUM, handle_->comm);
 }
 
 void Communicator::min(std::span<double> values) const {
   if (handle_ && !values.empty())
-    MPI_Allreduce(MPI_IN_PLACE, values.data(), int(values.size()), MPI_DOUBLE, MPI_MIN,
-                  handle_->comm);
+    MPI_Allreduce(MPI_IN_PLACE, values.data(), mpi_count(values.size(), "MPI_Allreduce"),
+                  MPI_DOUBLE, MPI_MIN, handle_->comm);
 }
 
 std::vector<double> Communicator::all_gather(std::span<const double> values) const {
   if (!handle_) return {values.begin(), values.end()};
-  const int count = int(values.size());
+  const int count = mpi_count(values.size(), "MPI_Allgatherv");
   const auto ranks = static_cast<std::size_t>(size_);
   std::vector<int> counts(ranks, 0), offsets(ranks, 0);
   MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, handle_->comm);
-  int total = 0;
-  for (int r = 0; r < size_; ++r) offsets[std::size_t(r)] = total, total += counts[std::size_t(r)];
-  std::vector<double> all(static_cast<std::size_t>(total));
+  std::size_t total = 0;
+  for (int r = 0; r < size_; ++r)
+    offsets[std::size_t(r)] = mpi_count(total, "MPI_Allgatherv"), total += counts[std::size_t(r)];
+  std::vector<double> all(total);
   MPI_Allgatherv(values.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
                  MPI_DOUBLE, handle_->comm);
   return all;
@@ -157,20 +168,32 @@ std::vector<double> Communicator::all_gather(std::span<const double> values) con
 
 std::vector<double> Communicator::gather(std::span<const double> values) const {
   if (!handle_) return {values.begin(), values.end()};
-  const int count = int(values.size());
+  const int count = mpi_count(values.size(), "MPI_Gatherv");
   std::vector<int> counts(root() ? std::size_t(size_) : 0), offsets;
   MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, handle_->comm);
   std::vector<double> all;
   if (root()) {
     offsets.assign(std::size_t(size_), 0);
-    int total = 0;
+    std::size_t total = 0;
     for (int r = 0; r < size_; ++r)
-      offsets[std::size_t(r)] = total, total += counts[std::size_t(r)];
-    all.resize(std::size_t(total));
+      offsets[std::size_t(r)] = mpi_count(total, "MPI_Gatherv"), total += counts[std::size_t(r)];
+    all.resize(total);
   }
   MPI_Gatherv(values.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
               MPI_DOUBLE, 0, handle_->comm);
   return all;
+}
+
+void Communicator::broadcast(std::vector<std::uint8_t>& bytes) const {
+  if (!handle_) return;
+  std::uint64_t size = bytes.size();
+  MPI_Bcast(&size, 1, MPI_UINT64_T, 0, handle_->comm);
+  bytes.resize(size);
+  constexpr std::size_t chunk = std::size_t(1) << 30; // under MPI's int count
+  for (std::size_t at = 0; at < size; at += chunk)
+    check(MPI_Bcast(bytes.data() + at, int(std::min(chunk, size - at)), MPI_UINT8_T, 0,
+                    handle_->comm),
+          "MPI_Bcast");
 }
 
 void Communicator::barrier() const {
@@ -201,7 +224,8 @@ template <class T>
 void MessageBatch::send(std::span<const T> data, int destination, int tag) {
   if (impl_->comm == MPI_COMM_NULL) throw std::logic_error("par: send on a one-rank run");
   MPI_Request r;
-  check(MPI_Isend(data.data(), int(data.size()), datatype<T>(), destination, tag, impl_->comm, &r),
+  check(MPI_Isend(data.data(), mpi_count(data.size(), "MPI_Isend"), datatype<T>(), destination, tag,
+                  impl_->comm, &r),
         "MPI_Isend");
   impl_->requests.push_back(r);
 }
@@ -210,7 +234,8 @@ template <class T>
 void MessageBatch::receive(std::span<T> data, int source, int tag) {
   if (impl_->comm == MPI_COMM_NULL) throw std::logic_error("par: receive on a one-rank run");
   MPI_Request r;
-  check(MPI_Irecv(data.data(), int(data.size()), datatype<T>(), source, tag, impl_->comm, &r),
+  check(MPI_Irecv(data.data(), mpi_count(data.size(), "MPI_Irecv"), datatype<T>(), source, tag,
+                  impl_->comm, &r),
         "MPI_Irecv");
   impl_->requests.push_back(r);
 }

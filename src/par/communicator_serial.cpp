@@ -53,6 +53,7 @@ std::vector<double> Communicator::all_gather(std::span<const double> values) con
   return {values.begin(), values.end()};
 }
 void Communicator::barrier() const {}
+void Communicator::broadcast(std::vector<std::uint8_t>&) const {}
 
 void Communicator::abort(int code, std::string_view message) const {
   std::fprintf(stderr, "%.*s\n", int(message.size()), message.data());

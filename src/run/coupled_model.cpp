@@ -8,6 +8,7 @@
 #include "fluid/initial_conditions.hpp"
 #include "run/fluid_model.hpp"
 #include "run/incident_waveform.hpp"
+#include "run/solid_pieces.hpp"
 #include "run/solid_run.hpp"
 #include "run/stop_every_rank.hpp"
 #include "solid/body_placement.hpp"
@@ -137,10 +138,11 @@ double CoupledModel::probe(std::string_view field, const std::array<double, 3>& 
 std::vector<WrittenField> CoupledModel::write_fields(const std::filesystem::path& dir,
                                                      int index) const {
   WrittenField fluid = write_fluid_fields(fluid_, dir, index, options_.output.fields, halo());
-  const solid::SolidModel* solid = solid_.current(); // partitioned: gathered on rank 0
-  if (halo() && !halo()->comm().root())              // rank 0 writes the whole solid
+  if (partitioned()) // a piece per rank (design.md 6)
+    return {fluid, write_solid_pieces(*solid_.distributed, dir, index, options_.output.fields)};
+  if (halo() && !halo()->comm().root()) // replicated: rank 0 writes the whole solid
     return {fluid, {"solid", fmt::format("solid_{:04d}.vtu", index)}};
-  return {fluid, write_solid_fields(*solid, dir, index, options_.output.fields)};
+  return {fluid, write_solid_fields(*solid_.current(), dir, index, options_.output.fields)};
 }
 
 void CoupledModel::summarize(nlohmann::json& s) const {

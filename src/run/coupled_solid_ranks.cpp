@@ -4,6 +4,7 @@
 #include "core/error.hpp"
 #include "run/partitioned_solid_run.hpp"
 #include "run/solid_run.hpp"
+#include "solid/piece_bytes.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -112,10 +113,16 @@ CoupledSolid make_coupled_solid(const io::CaseOptions& options, const solid::Dam
   if (carried)
     throw InputError("parallel.solid: partitioned: a shot sequence's carried damage is not yet "
                      "distributed; expected parallel.solid: replicated");
-  solid::SolidModel whole = make_solid(options, nullptr);
-  solid::Mesh mesh = whole.mesh();
-  s.distributed = std::make_unique<DistributedSolid>(std::move(whole), ghost_radius(*options.solid),
-                                                     par::Communicator::world());
+  // Rank 0 builds the body; every rank keeps its mesh (the wetted surface, CoupledSolidRanks).
+  const par::Communicator& comm = par::Communicator::world();
+  std::unique_ptr<solid::SolidModel> whole = whole_solid_on_root(options, comm);
+  std::vector<std::uint8_t> bytes =
+      whole ? solid::to_bytes(whole->mesh()) : std::vector<std::uint8_t>{};
+  comm.broadcast(bytes);
+  solid::Mesh mesh = whole ? whole->mesh() : solid::mesh_from_bytes(bytes);
+  bytes = {};
+  s.distributed = std::make_unique<DistributedSolid>(std::move(whole), *options.solid,
+                                                     ghost_radius(*options.solid), comm);
   s.ranks = std::make_unique<CoupledSolidRanks>(*s.distributed, std::move(mesh));
   return s;
 }

@@ -1,17 +1,20 @@
 // DistributedSolid (distributed_solid.hpp).
 #include "run/distributed_solid.hpp"
 
+#include "solid/piece_bytes.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <stdexcept>
 #include <utility>
 
 namespace shockfrac::run {
 namespace {
 
-constexpr int node_tag = 701, element_tag = 702;
+constexpr int node_tag = 701, element_tag = 702, piece_size_tag = 703, piece_tag = 704;
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -20,23 +23,64 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 } // namespace
 
-DistributedSolid::DistributedSolid(solid::SolidModel whole, double ghost_radius,
+DistributedSolid::DistributedSolid(std::unique_ptr<solid::SolidModel> whole,
+                                   const solid::SolidOptions& options, double ghost_radius,
                                    const par::Communicator& comm)
-    : comm_(comm), whole_(std::make_unique<solid::SolidModel>(std::move(whole))),
-      method_(solid::default_partition_method()) {
-  // Every rank holds the whole body here (the mesh is deterministic) and makes the same partition.
-  solid::ElementPartition partition =
-      solid::make_partition(whole_->mesh(), comm_.size(), method_, ghost_radius);
-  piece_ = std::make_unique<solid::PartitionedSolid>(*whole_, partition, comm_.rank());
-  partition_digest_ =
-      fmt::format("fnv1a64:{:016x}",
-                  core::fnv1a_64({reinterpret_cast<const std::uint8_t*>(partition.owner.data()),
-                                  partition.owner.size() * sizeof(partition.owner[0])}));
-  node_owner_ = std::move(partition.node_owner);
-  elements_ = whole_->elements();
+    : comm_(comm), whole_(std::move(whole)), method_(solid::default_partition_method()) {
+  if (comm_.root() != bool(whole_))
+    throw std::logic_error("DistributedSolid: the whole body belongs to rank 0 alone");
+  // Rank 0 partitions the body and sends each rank its piece's inputs, one rank at a time (its
+  // memory holds one piece's message beyond the body).
+  std::vector<std::uint8_t> shared;
+  if (whole_) {
+    solid::ElementPartition partition =
+        solid::make_partition(whole_->mesh(), comm_.size(), method_, ghost_radius);
+    for (int r = 1; r < comm_.size(); ++r) {
+      const std::vector<std::uint8_t> bytes =
+          solid::to_bytes(solid::piece_inputs(*whole_, partition, r));
+      const std::int64_t size = std::int64_t(bytes.size());
+      par::MessageBatch batch(comm_);
+      batch.send(std::span<const std::int64_t>(&size, 1), r, piece_size_tag);
+      batch.send(std::span<const std::uint8_t>(bytes), r, piece_tag);
+      batch.wait();
+    }
+    piece_ = std::make_unique<solid::PartitionedSolid>(*whole_, partition, 0);
+    core::StateArchive a; // what every rank keeps of the whole body
+    a.put("node_owner", partition.node_owner);
+    a.put_value<std::uint64_t>("elements", whole_->elements());
+    a.put_text(
+        "digest",
+        fmt::format("fnv1a64:{:016x}",
+                    core::fnv1a_64({reinterpret_cast<const std::uint8_t*>(partition.owner.data()),
+                                    partition.owner.size() * sizeof(partition.owner[0])})));
+    shared = a.to_bytes();
+  } else {
+    receive_piece(options);
+  }
+  comm_.broadcast(shared);
+  const core::StateArchive a = core::StateArchive::from_bytes(shared);
+  a.get("node_owner", node_owner_);
+  elements_ = std::size_t(a.value<std::uint64_t>("elements"));
+  partition_digest_ = a.text("digest");
   reduce_step();
   reduced_.peak = reduced_.current;
-  if (!comm_.root()) whole_.reset();
+}
+
+void DistributedSolid::receive_piece(const solid::SolidOptions& options) {
+  std::int64_t size = 0;
+  {
+    par::MessageBatch batch(comm_);
+    batch.receive(std::span<std::int64_t>(&size, 1), 0, piece_size_tag);
+    batch.wait();
+  }
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+  {
+    par::MessageBatch batch(comm_);
+    batch.receive(std::span<std::uint8_t>(bytes), 0, piece_tag);
+    batch.wait();
+  }
+  piece_ =
+      std::make_unique<solid::PartitionedSolid>(solid::piece_inputs_from_bytes(bytes), options);
 }
 
 DistributedSolid::~DistributedSolid() = default;

@@ -19,9 +19,12 @@ namespace shockfrac::run {
 
 class DistributedSolid {
 public:
-  /// `whole`: the whole body built from the case (every rank builds the same one); rank 0 keeps
-  /// it for the outputs. `ghost_radius`: partitioned_solid_run.hpp's ghost_radius().
-  DistributedSolid(solid::SolidModel whole, double ghost_radius, const par::Communicator& comm);
+  /// `whole`: the whole body built from the case on rank 0, null on the other ranks. Rank 0
+  /// partitions it, sends every rank its piece's inputs (solid/piece_bytes.hpp) and keeps it for
+  /// the outputs; the others never hold the whole body. `options`: the case's solid.
+  /// `ghost_radius`: partitioned_solid_run.hpp's ghost_radius().
+  DistributedSolid(std::unique_ptr<solid::SolidModel> whole, const solid::SolidOptions& options,
+                   double ghost_radius, const par::Communicator& comm);
   ~DistributedSolid();
 
   const par::Communicator& comm() const { return comm_; }
@@ -58,6 +61,7 @@ public:
   void restore_state(const core::StateArchive& archive, const std::string& prefix);
 
 private:
+  void receive_piece(const solid::SolidOptions& options);
   void exchange_nodes();
   void exchange_elements();
   void reduce_step();

@@ -3,6 +3,7 @@
 
 #include "run/distributed_solid.hpp"
 #include "run/memory_estimate.hpp"
+#include "run/solid_pieces.hpp"
 #include "run/solid_run.hpp"
 #include "run/stop_every_rank.hpp"
 
@@ -33,21 +34,32 @@ std::string solid_partition_report(const io::CaseOptions& options, int ranks) {
     least_ghosts = std::min(least_ghosts, g), most_ghosts = std::max(most_ghosts, g);
     most_held = std::max(most_held, owned[q] + g);
   }
-  // The solid's arrays scale with the elements a rank holds; before taking its piece every rank
-  // builds the whole body (distributed_solid.hpp).
+  // The solid's arrays scale with the elements a rank holds; rank 0 builds the whole body and
+  // keeps it for the outputs (distributed_solid.hpp).
   const double whole_mb = estimate_memory(options).solid / 1048576.0;
   return fmt::format("solid partition: {} ranks by {}, {} elements: {} to {} owned and {} to {} "
                      "ghosts per rank; solid memory per rank about {:.0f} MB for its piece "
-                     "(the whole body's {:.0f} MB while it is built)\n",
+                     "(rank 0 also holds the whole body's {:.0f} MB)\n",
                      ranks, method == solid::PartitionMethod::metis ? "METIS" : "bisection",
                      whole.elements(), *std::min_element(owned.begin(), owned.end()),
                      *std::max_element(owned.begin(), owned.end()), least_ghosts, most_ghosts,
                      whole_mb * double(most_held) / double(whole.elements()), whole_mb);
 }
 
+std::unique_ptr<solid::SolidModel> whole_solid_on_root(const io::CaseOptions& options,
+                                                       const par::Communicator& comm) {
+  if (!comm.root()) return nullptr;
+  try {
+    return std::make_unique<solid::SolidModel>(make_solid(options, nullptr));
+  } catch (...) { // the other ranks wait for their pieces
+    stop_every_rank(comm);
+  }
+}
+
 PartitionedSolidRun::PartitionedSolidRun(const io::CaseOptions& options)
     : solid_(std::make_unique<DistributedSolid>(
-          make_solid(options, nullptr), ghost_radius(*options.solid), par::Communicator::world())),
+          whole_solid_on_root(options, par::Communicator::world()), *options.solid,
+          ghost_radius(*options.solid), par::Communicator::world())),
       load_(waveform::make_waveform(options.load.waveform)), faces_(options.load.faces),
       vtk_fields_(options.output.fields) {}
 
@@ -89,9 +101,7 @@ double PartitionedSolidRun::probe(std::string_view field, const std::array<doubl
 
 std::vector<WrittenField> PartitionedSolidRun::write_fields(const std::filesystem::path& dir,
                                                             int index) const {
-  if (const auto* whole = solid_->gathered())
-    return {write_solid_fields(*whole, dir, index, vtk_fields_)};
-  return {{"solid", fmt::format("solid_{:04d}.vtu", index)}};
+  return {write_solid_pieces(*solid_, dir, index, vtk_fields_)};
 }
 
 void PartitionedSolidRun::summarize(nlohmann::json& summary) const {

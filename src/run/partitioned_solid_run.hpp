@@ -1,10 +1,12 @@
 // Solid-only runs on several ranks (design.md 6): the partitioned solid (distributed_solid.hpp)
-// loaded by the case's prescribed pressure, and rank 0 writing the outputs from the gathered
-// state.
+// loaded by the case's prescribed pressure: a snapshot piece per rank, history from the
+// reductions, probes and summary from the state gathered on rank 0.
 #pragma once
 
 #include "io/case_options.hpp"
+#include "par/communicator.hpp"
 #include "run/physics_model.hpp"
+#include "solid/solid_model.hpp"
 #include "solid/solid_options.hpp"
 #include "waveform/waveform.hpp"
 
@@ -15,6 +17,11 @@ namespace shockfrac::run {
 /// The partition radius of a case's solid: the nonlocal length when nonlocal damage is on, else
 /// 0 (physics.md 6.1).
 double ghost_radius(const solid::SolidOptions& options);
+
+/// The whole body of a case on rank 0 of `comm` (null elsewhere: the ranks receive their pieces,
+/// distributed_solid.hpp); a failure to build it stops every rank with its message.
+std::unique_ptr<solid::SolidModel> whole_solid_on_root(const io::CaseOptions& options,
+                                                       const par::Communicator& comm);
 
 /// `check --ranks`: the solid's partition over `ranks` (method, owned elements and ghosts per
 /// rank).

@@ -55,11 +55,10 @@ double solid_probe(const solid::SolidModel& model, std::string_view field,
   return model.sample(field, {x[0], x[1], x[2]});
 }
 
-WrittenField write_solid_fields(const solid::SolidModel& model, const std::filesystem::path& dir,
-                                int index, const std::vector<std::string>& only) {
-  const solid::SolidFields f = model.fields();
+SolidVtkFields solid_vtk_fields(const solid::SolidFields& f, Geometry geometry,
+                                const std::vector<std::string>& only) {
   // Axisymmetric meshes live in the (x, r) plane: the stress is (xx, rr, tt, xr).
-  const bool axi = model.geometry() == Geometry::axisymmetric;
+  const bool axi = geometry == Geometry::axisymmetric;
   const std::vector<std::string> xyz =
       axi ? std::vector<std::string>{"x", "r", "unused"} : std::vector<std::string>{"x", "y", "z"};
   const std::vector<std::string> stress =
@@ -72,9 +71,19 @@ WrittenField write_solid_fields(const solid::SolidModel& model, const std::files
                                   {"D", 1, f.damage},
                                   {"eroded", 1, f.eroded}};
   if (!f.strength.empty()) cells.push_back({"sigma_star", 1, f.strength}); // physics.md 6.5
+  return {selected_fields(points, only), selected_fields(cells, only)};
+}
+
+void write_solid_vtu(const solid::SolidFields& f, Geometry geometry, double time,
+                     const std::filesystem::path& path, const std::vector<std::string>& only) {
+  const SolidVtkFields v = solid_vtk_fields(f, geometry, only);
+  io::write_vtu(path, {f.points, f.connectivity, f.offsets, f.types}, v.points, v.cells, time);
+}
+
+WrittenField write_solid_fields(const solid::SolidModel& model, const std::filesystem::path& dir,
+                                int index, const std::vector<std::string>& only) {
   const std::string name = fmt::format("solid_{:04d}.vtu", index);
-  io::write_vtu(dir / name, {f.points, f.connectivity, f.offsets, f.types},
-                selected_fields(points, only), selected_fields(cells, only), model.time());
+  write_solid_vtu(model.fields(), model.geometry(), model.time(), dir / name, only);
   return {"solid", name};
 }
 

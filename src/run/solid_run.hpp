@@ -4,6 +4,7 @@
 
 #include "diagnostics/solid_diagnostics.hpp"
 #include "io/case_options.hpp"
+#include "io/vtk.hpp"
 #include "run/physics_model.hpp"
 #include "run/solid_history.hpp"
 #include "solid/solid_model.hpp"
@@ -14,6 +15,16 @@ namespace shockfrac::run {
 /// A solid probe field at x (NaN outside the body or for a fluid field).
 double solid_probe(const solid::SolidModel& model, std::string_view field,
                    const std::array<double, 3>& x);
+
+/// A snapshot's point and cell fields (views of `f`; only those in `only` unless it is empty).
+struct SolidVtkFields {
+  std::vector<io::VtkField> points, cells;
+};
+SolidVtkFields solid_vtk_fields(const solid::SolidFields& f, Geometry geometry,
+                                const std::vector<std::string>& only);
+/// Writes one .vtu of `f` at simulated time `time`.
+void write_solid_vtu(const solid::SolidFields& f, Geometry geometry, double time,
+                     const std::filesystem::path& path, const std::vector<std::string>& only);
 
 /// Writes fields/solid_NNNN.vtu (displacement, velocity, stress, sigma1, D, eroded, sigma_star;
 /// only those in `only` unless it is empty: output.fields).

@@ -11,19 +11,37 @@
 
 namespace shockfrac::solid {
 
-PartitionedSolid::PartitionedSolid(const SolidModel& global, const ElementPartition& p, int rank)
-    : part_(make_local_part(global.mesh(), p, rank)), model_(part_.mesh, global.options()) {
-  auto& m = PartitionAccess::of(model_);
+PieceInputs piece_inputs(const SolidModel& global, const ElementPartition& p, int rank) {
   const auto& g = PartitionAccess::of(global);
+  PieceInputs in{make_local_part(global.mesh(), p, rank),
+                 g.critical_dt,
+                 g.h_min,
+                 g.viscous_xi,
+                 g.strength_min,
+                 g.window_length,
+                 {}};
+  if (!g.strength.empty())
+    for (const auto e : in.part.element_global) in.strength.push_back(g.strength[e]);
+  return in;
+}
+
+PartitionedSolid::PartitionedSolid(const SolidModel& global, const ElementPartition& p, int rank)
+    : PartitionedSolid(piece_inputs(global, p, rank), global.options()) {}
+
+PartitionedSolid::PartitionedSolid(PieceInputs in, const SolidOptions& options)
+    : part_(std::move(in.part)), model_(part_.mesh, options) {
+  auto& m = PartitionAccess::of(model_);
   // The whole body's stable step, bulk-viscosity bound, nonlocal window and strengths.
-  m.critical_dt = g.critical_dt;
-  m.h_min = g.h_min;
-  m.viscous_xi = g.viscous_xi;
-  m.window_length = g.window_length;
-  if (!g.strength.empty()) {
-    for (std::size_t e = 0; e < part_.element_global.size(); ++e)
-      m.strength[e] = g.strength[part_.element_global[e]];
-    m.strength_min = g.strength_min;
+  m.critical_dt = in.critical_dt;
+  m.h_min = in.h_min;
+  m.viscous_xi = in.viscous_xi;
+  m.window_length = in.window_length;
+  if (!in.strength.empty()) {
+    if (in.strength.size() != m.strength.size())
+      throw Error(fmt::format("solid piece: {} strengths for {} elements", in.strength.size(),
+                              m.strength.size()));
+    m.strength = std::move(in.strength);
+    m.strength_min = in.strength_min;
   }
   m.counted = part_.owned_element;
   m.element_pass(0.0); // the initial level again, its energies over the owned elements

@@ -27,11 +27,26 @@ struct PartitionShares {
   std::uint32_t sigma1_element = 0;
 };
 
+/// What a rank needs to build its piece without the whole body (rank 0 sends it,
+/// piece_bytes.hpp): its part, the whole body's stable step, bulk-viscosity bound and nonlocal
+/// window, and its elements' strengths (empty without a statistical specimen).
+struct PieceInputs {
+  LocalPart part;
+  double critical_dt = 0.0, h_min = 0.0, viscous_xi = 0.0, strength_min = 0.0;
+  int window_length = 1;
+  std::vector<double> strength;
+};
+
+/// Rank `rank`'s inputs from the whole body's model, freshly built from the options.
+PieceInputs piece_inputs(const SolidModel& global, const ElementPartition& p, int rank);
+
 class PartitionedSolid {
 public:
   /// `global`: the whole body's model, freshly built from the options (the mesh, the stable step,
   /// the strengths and the nonlocal window are taken from it).
   PartitionedSolid(const SolidModel& global, const ElementPartition& p, int rank);
+  /// From the inputs rank 0 made (piece_inputs) and the case's options.
+  PartitionedSolid(PieceInputs inputs, const SolidOptions& options);
 
   const LocalPart& part() const { return part_; }
   const SolidModel& model() const { return model_; }

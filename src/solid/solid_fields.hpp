@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace shockfrac::solid {
@@ -19,5 +20,9 @@ struct SolidFields {
   std::vector<double> eroded;   // per cell, 0 or 1
   std::vector<double> strength; // per cell, sigma_star (Pa) of a statistical specimen; else empty
 };
+
+/// The cells with keep[e] != 0 and the nodes they use (in their order): a rank's piece of a
+/// partitioned solid (design.md 6).
+SolidFields restrict_to_cells(const SolidFields& all, std::span<const std::uint8_t> keep);
 
 } // namespace shockfrac::solid

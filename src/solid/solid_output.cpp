@@ -121,4 +121,36 @@ SolidFields SolidModel::fields() const {
   return out;
 }
 
+SolidFields restrict_to_cells(const SolidFields& all, std::span<const std::uint8_t> keep) {
+  const std::size_t nn = all.points.size() / 3, ne = all.types.size();
+  if (keep.size() != ne)
+    throw Error(fmt::format("solid fields: {} cell flags for {} cells", keep.size(), ne));
+  std::vector<std::int64_t> index(nn, -1); // the new number of each node a kept cell uses
+  std::vector<std::size_t> kept_nodes;     // and its old one
+  SolidFields out;
+  out.strength.reserve(all.strength.empty() ? 0 : ne);
+  for (std::size_t e = 0; e < ne; ++e) {
+    if (!keep[e]) continue;
+    for (auto k = e ? all.offsets[e - 1] : 0; k < all.offsets[e]; ++k) {
+      const auto old = std::size_t(all.connectivity[std::size_t(k)]);
+      if (index[old] < 0) index[old] = std::int64_t(kept_nodes.size()), kept_nodes.push_back(old);
+      out.connectivity.push_back(index[old]);
+    }
+    out.offsets.push_back(std::int64_t(out.connectivity.size()));
+    out.types.push_back(all.types[e]);
+    out.stress.insert(out.stress.end(), all.stress.begin() + 6 * e, all.stress.begin() + 6 * e + 6);
+    out.sigma1.push_back(all.sigma1[e]);
+    out.damage.push_back(all.damage[e]);
+    out.eroded.push_back(all.eroded[e]);
+    if (!all.strength.empty()) out.strength.push_back(all.strength[e]);
+  }
+  for (const auto n : kept_nodes)
+    for (int k = 0; k < 3; ++k) {
+      out.points.push_back(all.points[3 * n + k]);
+      out.displacement.push_back(all.displacement[3 * n + k]);
+      out.velocity.push_back(all.velocity[3 * n + k]);
+    }
+  return out;
+}
+
 } // namespace shockfrac::solid

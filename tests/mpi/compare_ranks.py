@@ -250,10 +250,11 @@ def refused(args, *needles):
 
 
 def first_snapshot(run_dir, index):
-    """Snapshot `index`'s fluid .pvtr, or the solid's .vtu in a solid-only run."""
-    fluid = os.path.join(run_dir, "fields", f"fluid_{index:04d}.pvtr")
-    solid = os.path.join(run_dir, "fields", f"solid_{index:04d}.vtu")
-    return fluid if os.path.exists(fluid) else solid if os.path.exists(solid) else None
+    """Snapshot `index`'s fluid .pvtr, or the solid's .pvtu (or .vtu) in a solid-only run."""
+    for name in (f"fluid_{index:04d}.pvtr", f"solid_{index:04d}.pvtu", f"solid_{index:04d}.vtu"):
+        if os.path.exists(os.path.join(run_dir, "fields", name)):
+            return os.path.join(run_dir, "fields", name)
+    return None
 
 
 def check_manifest(manifest, ranks, case_text):
@@ -373,7 +374,8 @@ def shots(binary, case, ranks, every, work, settings):
         path = os.path.join(cut, "fields", shot_dir, pvd)
         for d in ET.parse(path).getroot().iter("DataSet"):
             if float(d.get("timestep")) > before["time"] * (1 + 1e-9):
-                for f in [d.get("file")] + [f"{d.get('file')[:-5]}_r{r}.vtr" for r in range(ranks)]:
+                stem, kind = d.get("file").rsplit(".", 1)  # a .pvtr or .pvtu and its pieces
+                for f in [d.get("file")] + [f"{stem}_r{r}.{kind[1:]}" for r in range(ranks)]:
                     target = os.path.join(cut, "fields", shot_dir, f)
                     if os.path.exists(target):
                         os.remove(target)

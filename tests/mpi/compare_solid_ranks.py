@@ -2,8 +2,8 @@
 """Solid-only runs on several ranks (design.md 6, the partitioned solid) against the serial run.
 
 compare_solid_ranks.py BINARY CASE RANKS WORKDIR [--erodes]: `shockfrac run` on one process and
-under `mpirun -n RANKS`. Every snapshot's point and cell fields (.vtu, VTK's reader) and the
-probes are equal to the bit; the history and the summary's energies agree to 1e-12 relative of
+under `mpirun -n RANKS`. Every snapshot's point and cell fields (.vtu, VTK's reader; on several
+ranks the .pvtu of the ranks' pieces, VTK's parallel reader) and the probes are equal to the bit; the history and the summary's energies agree to 1e-12 relative of
 each column's largest value (the ranks' energy shares are summed in another order); the eroded
 count, first fracture and peak stress are equal. --erodes: the run must erode elements.
 """
@@ -34,16 +34,28 @@ def read_csv(path):
 
 
 def read_vtu(path):
-    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+    """A .vtu, or the .pvtu of a partitioned solid's pieces (VTK's parallel reader joins them),
+    as its fields per cell: cell fields as they are, point fields and the points per cell corner
+    (the pieces repeat the nodes they share), with the cells in the order of their corners'
+    coordinates (the pieces hold them in another order)."""
+    from vtkmodules.vtkIOXML import vtkXMLPUnstructuredGridReader, vtkXMLUnstructuredGridReader
     from vtkmodules.util.numpy_support import vtk_to_numpy
-    reader = vtkXMLUnstructuredGridReader()
+    reader = vtkXMLPUnstructuredGridReader() if path.endswith(".pvtu") else \
+        vtkXMLUnstructuredGridReader()
     reader.SetFileName(path)
     reader.Update()
     grid = reader.GetOutput()
-    out = {"points": vtk_to_numpy(grid.GetPoints().GetData()).astype(float)}
+    cells = grid.GetNumberOfCells()
+    corners = vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(cells, -1)
+    points = vtk_to_numpy(grid.GetPoints().GetData()).astype(float)
+    key = points[corners].reshape(cells, -1)
+    order = np.lexsort(key.T[::-1])
+    out = {"points": key[order]}
     for kind, data in (("point", grid.GetPointData()), ("cell", grid.GetCellData())):
         for i in range(data.GetNumberOfArrays()):
-            out[f"{kind}:{data.GetArrayName(i)}"] = vtk_to_numpy(data.GetArray(i)).astype(float)
+            values = vtk_to_numpy(data.GetArray(i)).astype(float)
+            values = values[corners].reshape(cells, -1) if kind == "point" else values
+            out[f"{kind}:{data.GetArrayName(i)}"] = values[order]
     return out
 
 
@@ -60,9 +72,13 @@ def main(binary, case, ranks, work, erodes):
     snapshots = [d.get("file") for d in
                  ET.parse(os.path.join(serial, "fields", "solid.pvd")).getroot().iter("DataSet")]
     assert len(snapshots) >= 2, snapshots
-    for name in snapshots:
+    pieces = [d.get("file") for d in
+              ET.parse(os.path.join(parallel, "fields", "solid.pvd")).getroot().iter("DataSet")]
+    expected = [n.replace(".vtu", ".pvtu") for n in snapshots] if ranks > 1 else snapshots
+    assert pieces == expected, (pieces, expected)  # several ranks: a .pvtu of pieces
+    for name, joined in zip(snapshots, pieces):
         a = read_vtu(os.path.join(serial, "fields", name))
-        b = read_vtu(os.path.join(parallel, "fields", name))
+        b = read_vtu(os.path.join(parallel, "fields", joined))
         assert sorted(a) == sorted(b), (sorted(a), sorted(b))
         for key in a:
             if not np.array_equal(a[key], b[key], equal_nan=True):

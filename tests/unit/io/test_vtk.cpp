@@ -113,3 +113,29 @@ TEST(Vtk, ComponentNamesAndTimeValueAreWritten) {
   io::write_vtr(grid, x, y, z, fields);
   EXPECT_EQ(read_all(grid).find("FieldData"), std::string::npos);
 }
+
+TEST(Vtk, ParallelUnstructuredGridNamesItsArraysAndPieces) {
+  const fs::path path = shockfrac::test::scratch_dir("vtk") / "solid.pvtu";
+  std::vector<double> u{0, 0, 0}, d{0.5};
+  std::vector<io::VtkField> points{{"displacement", 3, u, {"x", "r", "unused"}}};
+  std::vector<io::VtkField> cells{{"D", 1, d}};
+  const std::vector<std::string> pieces{"solid_0002_r0.vtu", "solid_0002_r1.vtu"};
+  io::write_pvtu(path, points, cells, pieces);
+  const std::string file = read_all(path);
+  EXPECT_NE(file.find(R"(<VTKFile type="PUnstructuredGrid")"), std::string::npos);
+  const auto point_data = file.find("<PPointData>"), cell_data = file.find("<PCellData>");
+  const auto displacement = file.find(R"(Name="displacement" NumberOfComponents="3")");
+  const auto damage = file.find(R"(Name="D" NumberOfComponents="1")");
+  ASSERT_NE(displacement, std::string::npos);
+  ASSERT_NE(damage, std::string::npos);
+  EXPECT_LT(point_data, displacement); // each array in its block
+  EXPECT_LT(displacement, cell_data);
+  EXPECT_LT(cell_data, damage);
+  EXPECT_NE(file.find(R"(ComponentName1="r")"), std::string::npos);
+  EXPECT_NE(file.find(R"(<PDataArray type="Float64" Name="Points" NumberOfComponents="3"/>)"),
+            std::string::npos);
+  const auto first = file.find(R"(<Piece Source="solid_0002_r0.vtu"/>)");
+  const auto second = file.find(R"(<Piece Source="solid_0002_r1.vtu"/>)");
+  ASSERT_NE(first, std::string::npos);
+  EXPECT_LT(first, second);
+}

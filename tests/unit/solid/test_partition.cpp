@@ -2,11 +2,14 @@
 // (partitioned_solid.hpp) emulated on one process: every element owned once, node owners and
 // ghost sets as defined, the links' two sides matching, and pieces stepped with their exchanges
 // keeping the serial run's bits (tri3 with nonlocal damage and erosion, tet4 with local damage;
-// tri3 loaded on its wetted faces, those opened by erosion included, as coupled runs load it).
+// tri3 loaded on its wetted faces, those opened by erosion included, as coupled runs load it);
+// odd pieces built from the bytes rank 0 sends (piece_bytes.hpp), and those bytes round-trip.
+#include "core/error.hpp"
 #include "solid/mesh_generation.hpp"
 #include "solid/partition.hpp"
 #include "solid/partition_bisection.hpp"
 #include "solid/partitioned_solid.hpp"
+#include "solid/piece_bytes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -188,8 +191,11 @@ void expect_partitioned_bits(Geometry g, const SolidOptions& o, int parts, int s
                             : 0.0;
   const ElementPartition p = make_partition(whole.mesh(), parts, PartitionMethod::metis, radius);
   Emulation run;
-  for (int q = 0; q < parts; ++q)
-    run.pieces.push_back(std::make_unique<PartitionedSolid>(whole, p, q));
+  for (int q = 0; q < parts; ++q) // odd pieces as a rank builds them from rank 0's bytes
+    run.pieces.push_back(q % 2
+                             ? std::make_unique<PartitionedSolid>(
+                                   piece_inputs_from_bytes(to_bytes(piece_inputs(whole, p, q))), o)
+                             : std::make_unique<PartitionedSolid>(whole, p, q));
   const int nc = serial.components();
   const double eps = 40e6 / (serial.material().lambda0() + 2 * serial.material().mu0());
   std::vector<double> u(nc * serial.nodes(), 0.0);
@@ -335,4 +341,45 @@ TEST(PartitionedSolid, Tet4NonlocalRunKeepsTheSerialBits) {
   o.damage.alpha = 1e-5;
   o.damage.regularization.length = 0.3e-3;
   expect_partitioned_bits(Geometry::three_d, o, 3, 40, false);
+}
+
+TEST(PartitionedSolid, PieceInputsAndMeshRoundTripThroughBytes) {
+  SolidOptions o;
+  o.body.length = 2e-3, o.body.diameter = 2e-3;
+  o.h = 0.2e-3;
+  o.damage.scatter.distribution = StrengthDistribution::weibull; // strengths per element
+  const SolidModel whole(o, Geometry::three_d);
+  const ElementPartition p = make_partition(whole.mesh(), 3, PartitionMethod::metis, 0.3e-3);
+  const PieceInputs a = piece_inputs(whole, p, 2);
+  const std::vector<std::uint8_t> bytes = to_bytes(a);
+  const PieceInputs b = piece_inputs_from_bytes(bytes);
+  EXPECT_EQ(b.part.rank, 2);
+  EXPECT_EQ(b.part.element_global, a.part.element_global);
+  EXPECT_EQ(b.part.node_global, a.part.node_global);
+  EXPECT_EQ(b.part.owned_element, a.part.owned_element);
+  EXPECT_EQ(b.part.owned_node, a.part.owned_node);
+  ASSERT_EQ(b.part.links.size(), a.part.links.size());
+  for (std::size_t i = 0; i < a.part.links.size(); ++i) {
+    EXPECT_EQ(b.part.links[i].rank, a.part.links[i].rank);
+    EXPECT_EQ(b.part.links[i].send_nodes, a.part.links[i].send_nodes);
+    EXPECT_EQ(b.part.links[i].receive_elements, a.part.links[i].receive_elements);
+  }
+  ASSERT_FALSE(a.strength.empty());
+  EXPECT_EQ(b.strength, a.strength);
+  EXPECT_EQ(b.critical_dt, a.critical_dt);
+  EXPECT_EQ(b.window_length, a.window_length);
+  EXPECT_EQ(b.part.mesh.connectivity, a.part.mesh.connectivity);
+  EXPECT_EQ(b.part.mesh.adjacency, a.part.mesh.adjacency);
+  EXPECT_EQ(b.part.mesh.nodes, a.part.mesh.nodes);
+  ASSERT_EQ(b.part.mesh.faces.size(), a.part.mesh.faces.size());
+  for (std::size_t f = 0; f < a.part.mesh.faces.size(); ++f)
+    EXPECT_EQ(b.part.mesh.faces[f].tag, a.part.mesh.faces[f].tag);
+  // The whole mesh (coupled runs send it to every rank).
+  const Mesh m = mesh_from_bytes(to_bytes(whole.mesh()));
+  EXPECT_EQ(m.connectivity, whole.mesh().connectivity);
+  EXPECT_EQ(m.nodes, whole.mesh().nodes);
+  EXPECT_EQ(m.symmetry, whole.mesh().symmetry);
+  EXPECT_EQ(m.type, whole.mesh().type);
+  // A truncated message is refused.
+  EXPECT_THROW(piece_inputs_from_bytes(std::span(bytes).first(bytes.size() - 3)), InputError);
 }

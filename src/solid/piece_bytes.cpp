@@ -1,0 +1,83 @@
+// The byte strings of piece_bytes.hpp: each part listed once for both directions.
+#include "solid/piece_bytes.hpp"
+
+#include "core/state_archive.hpp"
+
+namespace shockfrac::solid {
+namespace {
+
+template <class Io, class M>
+void visit_mesh(Io& io, M& m) {
+  io.field("geometry", m.geometry);
+  io.field("type", m.type);
+  io.field("nodes", m.nodes);
+  io.field("connectivity", m.connectivity);
+  io.field("faces", m.faces);
+  io.field("adjacency", m.adjacency);
+  io.field("reoriented", m.reoriented);
+  io.field("symmetry", m.symmetry);
+}
+
+template <class Io, class P>
+void visit_piece(Io& io, P& in) {
+  auto& part = in.part;
+  auto mesh = io.nested("mesh");
+  visit_mesh(mesh, part.mesh);
+  io.field("rank", part.rank);
+  io.field("element_global", part.element_global);
+  io.field("node_global", part.node_global);
+  io.field("owned_element", part.owned_element);
+  io.field("owned_node", part.owned_node);
+  std::uint64_t links = part.links.size();
+  io.field("links", links);
+  if constexpr (Io::loading) part.links.resize(links);
+  for (std::size_t i = 0; i < part.links.size(); ++i) {
+    auto& l = part.links[i];
+    auto link = io.nested("link." + std::to_string(i));
+    link.field("rank", l.rank);
+    link.field("send_nodes", l.send_nodes);
+    link.field("receive_nodes", l.receive_nodes);
+    link.field("send_elements", l.send_elements);
+    link.field("receive_elements", l.receive_elements);
+  }
+  io.field("critical_dt", in.critical_dt);
+  io.field("h_min", in.h_min);
+  io.field("viscous_xi", in.viscous_xi);
+  io.field("strength_min", in.strength_min);
+  io.field("window_length", in.window_length);
+  io.field("strength", in.strength);
+}
+
+} // namespace
+
+std::vector<std::uint8_t> to_bytes(const PieceInputs& inputs) {
+  core::StateArchive a;
+  core::StateSaver io(a, "piece");
+  visit_piece(io, inputs);
+  return a.to_bytes();
+}
+
+PieceInputs piece_inputs_from_bytes(std::span<const std::uint8_t> bytes) {
+  const core::StateArchive a = core::StateArchive::from_bytes(bytes);
+  PieceInputs inputs;
+  core::StateLoader io(a, "piece");
+  visit_piece(io, inputs);
+  return inputs;
+}
+
+std::vector<std::uint8_t> to_bytes(const Mesh& mesh) {
+  core::StateArchive a;
+  core::StateSaver io(a, "mesh");
+  visit_mesh(io, mesh);
+  return a.to_bytes();
+}
+
+Mesh mesh_from_bytes(std::span<const std::uint8_t> bytes) {
+  const core::StateArchive a = core::StateArchive::from_bytes(bytes);
+  Mesh mesh;
+  core::StateLoader io(a, "mesh");
+  visit_mesh(io, mesh);
+  return mesh;
+}
+
+} // namespace shockfrac::solid
