@@ -154,14 +154,18 @@ if(SHOCKFRAC_MPI)
   # (validation-coarse at h = 0.2 mm) on 1 to 4 ranks, the 3D slice (validation-3d at h = 0.5 mm)
   # on 2 and 3, a sequence of two shots on 2. The serial run of each is a fixture the rank counts
   # share.
+  # One probe line through the water and the stone (p and sigma_1: the fluid's and the solid's
+  # answers in one batch).
   set(axi_set "solid.h=0.2 mm" "fluid.grid.h=0.2 mm" "time.end=7 us" "output.every=7 us"
-      "output.at=[]" "output.probes=[]")
+      "output.at=[]"
+      "output.probes=[{name: axis, from: [-3 mm, 0.5 mm], to: [12 mm, 0.5 mm], n: 31, fields: [p, sigma1], every: 0.5 us}]")
   set(mpi_coupled_axi_case ${PROJECT_SOURCE_DIR}/cases/validation-coarse.yaml)
   set(mpi_coupled_axi_set ${axi_set})
   set(mpi_coupled_axi_ranks 1 2 3 4)
   set(mpi_coupled_3d_case ${PROJECT_SOURCE_DIR}/cases/validation-3d.yaml)
   set(mpi_coupled_3d_set "solid.h=0.5 mm" "fluid.grid.h=0.5 mm" "time.end=7.2 us"
-      "output.every=8 us" "output.probes=[]")
+      "output.every=8 us"
+      "output.probes=[{name: axis, from: [-3 mm, 0.5 mm, 0.5 mm], to: [12 mm, 0.5 mm, 0.5 mm], n: 31, fields: [p, sigma1], every: 0.5 us}]")
   set(mpi_coupled_3d_ranks 2 3)
   set(mpi_coupled_shots_case ${mpi_coupled_axi_case})
   set(mpi_coupled_shots_set ${axi_set} "shots.count=2")

@@ -124,15 +124,39 @@ std::vector<double> CoupledModel::history_values() const {
 }
 
 double CoupledModel::probe(std::string_view field, const std::array<double, 3>& x) const {
+  const ProbeSample sample{field, x};
+  return probes(std::span(&sample, 1))[0];
+}
+
+// The solid answers first (partitioned: rank 0's gathered body, its answers shared in one sum);
+// the samples it has no value for go to the fluid in one collective.
+std::vector<double> CoupledModel::probes(std::span<const ProbeSample> samples) const {
+  const std::size_t n = samples.size();
   const solid::SolidModel* solid = solid_.current();
-  double s = solid ? solid_probe(*solid, field, x) : 0.0; // replicated: the same on every rank
-  if (partitioned()) { // rank 0's answer on every rank: the fluid probe is collective
-    std::array<double, 2> answer{solid && std::isnan(s) ? 1.0 : 0.0,
-                                 solid && !std::isnan(s) ? s : 0.0};
-    halo()->comm().sum(std::span<double>(answer));
-    s = answer[0] != 0.0 ? std::numeric_limits<double>::quiet_NaN() : answer[1];
+  std::vector<double> values(n, std::numeric_limits<double>::quiet_NaN());
+  if (solid) // replicated: the same on every rank
+    for (std::size_t i = 0; i < n; ++i)
+      values[i] = solid_probe(*solid, samples[i].field, samples[i].x);
+  if (partitioned()) { // per sample: whether rank 0 has no value, and its value
+    std::vector<double> answers(2 * n, 0.0);
+    for (std::size_t i = 0; solid && i < n; ++i) {
+      if (std::isnan(values[i]))
+        answers[2 * i] = 1.0;
+      else
+        answers[2 * i + 1] = values[i];
+    }
+    halo()->comm().sum(std::span<double>(answers));
+    for (std::size_t i = 0; i < n; ++i)
+      values[i] =
+          answers[2 * i] != 0.0 ? std::numeric_limits<double>::quiet_NaN() : answers[2 * i + 1];
   }
-  return std::isnan(s) ? fluid_probe(fluid_, field, x, halo()) : s;
+  std::vector<ProbeSample> fluid_samples;
+  for (std::size_t i = 0; i < n; ++i)
+    if (std::isnan(values[i])) fluid_samples.push_back(samples[i]);
+  const std::vector<double> fluid = fluid_probes(fluid_, fluid_samples, halo());
+  for (std::size_t i = 0, k = 0; i < n; ++i)
+    if (std::isnan(values[i])) values[i] = fluid[k++];
+  return values;
 }
 
 std::vector<WrittenField> CoupledModel::write_fields(const std::filesystem::path& dir,

@@ -31,6 +31,7 @@ public:
   std::vector<std::string> history_columns() const override;
   std::vector<double> history_values() const override;
   double probe(std::string_view field, const std::array<double, 3>& x) const override;
+  std::vector<double> probes(std::span<const ProbeSample> samples) const override;
   std::vector<WrittenField> write_fields(const std::filesystem::path& dir,
                                          int index) const override;
   void summarize(nlohmann::json& summary) const override;

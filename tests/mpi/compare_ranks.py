@@ -136,7 +136,8 @@ def equal(binary, case, ranks, work):
 def coupled(binary, case, ranks, work, settings):
     """A coupled case under mpirun -n RANKS against the serial run in WORK/serial (RANKS 0: make
     that run): the same first fracture time (within one solid step), place (within one solid
-    element size, solid.h) and eroded count (within 1 %); the history's columns agree."""
+    element size, solid.h) and eroded count (within 1 %); the history's columns and the probes
+    agree."""
     sets = [a for s in settings for a in ("--set", s)]
     serial = os.path.join(work, "serial")
     if ranks == 0:
@@ -182,6 +183,17 @@ def coupled(binary, case, ranks, work, settings):
                 for c in range(ha.shape[1]))
     for key in ("cells", "active_cells"):
         assert ss["fluid"][key] == sp["fluid"][key], (key, ss["fluid"][key], sp["fluid"][key])
+    probes = sorted(os.listdir(os.path.join(serial, "probes"))) \
+        if os.path.isdir(os.path.join(serial, "probes")) else []
+    for name in probes:  # the solid's and the fluid's answers, batched (one collective each)
+        ps, pa = read_csv(os.path.join(serial, "probes", name))
+        pp, pb = read_csv(os.path.join(out, "probes", name))
+        assert ps == pp and pa.shape == pb.shape, (name, ps, pp, pa.shape, pb.shape)
+        assert np.array_equal(np.isnan(pa), np.isnan(pb)), f"probe {name}: other NaN samples"
+        for c in range(pa.shape[1]):
+            d = np.nanmax(np.abs(pb[:, c] - pa[:, c]), initial=0.0) / \
+                max(np.nanmax(np.abs(pa[:, c]), initial=0.0), 1e-300)
+            assert d <= 1e-9, f"probe {name} column {ps[c]}: {d:.3g} relative"
     # One shot: the solid partitioned (parallel.solid's default), every history value the
     # serial one (energies are sums of the ranks' shares: round-off allowed).
     assert worst <= 1e-12, f"{ranks} ranks: history differs by {worst:.3g} relative"
@@ -200,7 +212,7 @@ def coupled(binary, case, ranks, work, settings):
     fs, fp = ss["fracture"], sp["fracture"]
     print(f"compare_ranks: {ranks} ranks: first fracture {fp['first_time'] * 1e6:.4f} us "
           f"(serial {fs['first_time'] * 1e6:.4f}), eroded {fp['eroded']} ({fs['eroded']}), "
-          f"history within {worst:.3g} relative{exchange}")
+          f"history within {worst:.3g} relative, {len(probes)} probe files{exchange}")
 
 
 def settings_value(settings, key):
