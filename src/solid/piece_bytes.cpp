@@ -48,36 +48,40 @@ void visit_piece(Io& io, P& in) {
   io.field("strength", in.strength);
 }
 
+// A value's parts as an archive's byte string, and back (visit lists the parts).
+template <class T, class Visit>
+std::vector<std::uint8_t> bytes_of(const T& value, const char* name, Visit visit) {
+  core::StateArchive a;
+  core::StateSaver io(a, name);
+  visit(io, value);
+  return a.to_bytes();
+}
+
+template <class T, class Visit>
+T value_of(std::span<const std::uint8_t> bytes, const char* name, Visit visit) {
+  const core::StateArchive a = core::StateArchive::from_bytes(bytes);
+  T value;
+  core::StateLoader io(a, name);
+  visit(io, value);
+  return value;
+}
+
 } // namespace
 
 std::vector<std::uint8_t> to_bytes(const PieceInputs& inputs) {
-  core::StateArchive a;
-  core::StateSaver io(a, "piece");
-  visit_piece(io, inputs);
-  return a.to_bytes();
+  return bytes_of(inputs, "piece", [](auto& io, auto& v) { visit_piece(io, v); });
 }
 
 PieceInputs piece_inputs_from_bytes(std::span<const std::uint8_t> bytes) {
-  const core::StateArchive a = core::StateArchive::from_bytes(bytes);
-  PieceInputs inputs;
-  core::StateLoader io(a, "piece");
-  visit_piece(io, inputs);
-  return inputs;
+  return value_of<PieceInputs>(bytes, "piece", [](auto& io, auto& v) { visit_piece(io, v); });
 }
 
 std::vector<std::uint8_t> to_bytes(const Mesh& mesh) {
-  core::StateArchive a;
-  core::StateSaver io(a, "mesh");
-  visit_mesh(io, mesh);
-  return a.to_bytes();
+  return bytes_of(mesh, "mesh", [](auto& io, auto& v) { visit_mesh(io, v); });
 }
 
 Mesh mesh_from_bytes(std::span<const std::uint8_t> bytes) {
-  const core::StateArchive a = core::StateArchive::from_bytes(bytes);
-  Mesh mesh;
-  core::StateLoader io(a, "mesh");
-  visit_mesh(io, mesh);
-  return mesh;
+  return value_of<Mesh>(bytes, "mesh", [](auto& io, auto& v) { visit_mesh(io, v); });
 }
 
 } // namespace shockfrac::solid
