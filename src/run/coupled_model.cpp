@@ -171,7 +171,7 @@ std::vector<WrittenField> CoupledModel::write_fields(const std::filesystem::path
 
 void CoupledModel::summarize(nlohmann::json& s) const {
   s["fluid"] = fluid_summary(fluid_, halo());
-  s["time"]["dt_fluid"] = stable_dt();
+  s["time"]["dt_fluid"] = summary_dt([&] { return stable_dt(); });
   if (options_.fluid.cavitation.model == fluid::CavitationModel::cutoff)
     s["fluid"]["cavitation"]["wall_star_clips"] =
         std::size_t(rank_sum(double(integrator_.fluxes().star_clips())));

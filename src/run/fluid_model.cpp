@@ -273,7 +273,7 @@ void FluidModel::advance(double dt) {
 
 void FluidModel::summarize(nlohmann::json& summary) const {
   summary["fluid"] = fluid_summary(solver_, ranks_.halo.get());
-  summary["time"]["dt_fluid"] = stable_dt();
+  summary["time"]["dt_fluid"] = summary_dt([&] { return stable_dt(); });
   if (ranks_.halo) { // the driver adds these to its performance block
     const FluidHalo& h = *ranks_.halo;
     const double steps = std::max(1.0, double(h.exchanges()) / solver_.stages_per_step());

@@ -2,6 +2,7 @@
 // output helpers (probes, VTK snapshots, summary block) that coupled runs reuse.
 #pragma once
 
+#include "core/error.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "io/case_options.hpp"
 #include "run/fluid_halo.hpp"
@@ -14,6 +15,17 @@ namespace shockfrac::run {
 
 // The helpers below take a distributed run's `ranks` (null: one rank); they are then collective
 // (every rank calls them in the same order) and return the whole grid's values on every rank.
+
+/// The summary's time.dt_fluid: the stable step of the state reached, or null when a numerical
+/// stop in a step's last stage left that state inadmissible (the summary is still written).
+template <class StableDt>
+nlohmann::json summary_dt(StableDt&& stable_dt) {
+  try {
+    return stable_dt();
+  } catch (const NumericalError&) {
+    return nullptr;
+  }
+}
 
 /// A fluid probe field (rho, u, v, w, p) at x; NaN for a solid field or a point inside the body.
 double fluid_probe(const fluid::FluidSolver& solver, std::string_view field,
