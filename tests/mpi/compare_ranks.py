@@ -183,8 +183,9 @@ def coupled(binary, case, ranks, work, settings):
                 for c in range(ha.shape[1]))
     for key in ("cells", "active_cells"):
         assert ss["fluid"][key] == sp["fluid"][key], (key, ss["fluid"][key], sp["fluid"][key])
-    probes = sorted(os.listdir(os.path.join(serial, "probes"))) \
-        if os.path.isdir(os.path.join(serial, "probes")) else []
+    probes = sorted(os.path.relpath(os.path.join(d, f), os.path.join(serial, "probes"))
+                    for d, _, files in os.walk(os.path.join(serial, "probes")) for f in files
+                    if f.endswith(".csv"))  # a shot sequence: per shot
     for name in probes:  # the solid's and the fluid's answers, batched (one collective each)
         ps, pa = read_csv(os.path.join(serial, "probes", name))
         pp, pb = read_csv(os.path.join(out, "probes", name))
