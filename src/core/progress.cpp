@@ -33,10 +33,11 @@ std::string Progress::format_rate(long steps, double wall) {
 std::string Progress::line(double t, long steps) const {
   const double wall = elapsed();
   const double fraction = end_ > 0 ? t / end_ : 1.0;
-  std::string eta = fraction > 1e-6 ? format_duration(wall * (1 - fraction) / fraction) : "?";
+  const double done = end_ > t0_ ? (t - t0_) / (end_ - t0_) : 1.0; // of this process's share
+  std::string eta = done > 1e-6 ? format_duration(wall * (1 - done) / done) : "?";
   return label_ +
          fmt::format("t = {:.4g} us / {:.4g} us ({:3.0f} %), step {}, {}, elapsed {}, ETA {}",
-                     t * 1e6, end_ * 1e6, 100 * fraction, steps, format_rate(steps, wall),
+                     t * 1e6, end_ * 1e6, 100 * fraction, steps, format_rate(steps - steps0_, wall),
                      format_duration(wall), eta);
 }
 

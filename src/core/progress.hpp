@@ -15,6 +15,9 @@ public:
   Progress(double end, Mode mode = Mode::automatic, std::FILE* out = stderr,
            std::string label = "");
 
+  /// A restarted run: its rate and ETA count from simulated time t and step `steps` (the
+  /// checkpoint's), not from 0.
+  void resume_from(double t, long steps) { t0_ = t, steps0_ = steps; }
   /// Reports simulated time t after `steps` steps (rate-limited internally).
   void update(double t, long steps);
   /// Final line.
@@ -35,6 +38,8 @@ private:
   std::FILE* out_;
   std::chrono::steady_clock::time_point start_;
   double last_report_ = -1e30;
+  double t0_ = 0.0; // where this process started (resume_from)
+  long steps0_ = 0;
 };
 
 } // namespace shockfrac::core

@@ -280,6 +280,7 @@ ShotOutcome run_shot(const io::CaseOptions& options, PhysicsModel& model, const 
 
   core::Progress progress(end, writes_tables() ? control.progress : core::Progress::Mode::quiet,
                           stderr, label);
+  progress.resume_from(model.time(), shot.steps); // a restart: rate and ETA from here
   try {
     if (!resume) do_outputs();
     while (model.time() < end * (1 - schedule_tolerance)) {
