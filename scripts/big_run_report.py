@@ -49,10 +49,25 @@ def projection(big):
             "elements": get(big, "solid.elements") * r ** 3}
 
 
+def whole_run(s):
+    """A run restarted from a checkpoint carries the model's seconds of the whole run, but the wall
+    time of its last process only (its shares then add up to more than 1): the wall time of the
+    whole run's stepping is taken as the sum of the parts, and the shares over it."""
+    p = s["performance"]
+    parts = sum(p.get("share", {}).values())
+    if parts > 1:
+        wall = p["wall_s"] * parts
+        p["share"] = {k: v / parts for k, v in p["share"].items()}
+        p["wall_s"] = wall
+        p["restarted"] = True
+    return s
+
+
 def section(out):
     big = summary(os.path.join(out, "validation-3d-big"))
     if not big:
         return []
+    big = whole_run(big)
     axi = summary(os.path.join(out, "validation-axi-h006"))
     p = big["performance"]
     md = ["## The big 3D run (issue 16)", "",
@@ -74,7 +89,9 @@ def section(out):
           f"| eroded elements at the end | {get(big, 'fracture.eroded')} | {get(axi, 'fracture.eroded')} |",
           f"| D_avg, sigma_max (MPa) | {num(get(big, 'damage.D_avg'))}, {num(get(big, 'stress.sigma_max.value'), 1e-6)} | "
           f"{num(get(axi, 'damage.D_avg'))}, {num(get(axi, 'stress.sigma_max.value'), 1e-6)} |",
-          f"| wall time (s) | {num(p['wall_s'], 1, 4)} | {num(get(axi, 'performance.wall_s'), 1, 3)} |",
+          f"| wall time (s) | {num(p['wall_s'], 1, 4)}"
+          + (" (restarted once: the sum of its parts, without set-up and checkpoints)" if p.get("restarted") else "")
+          + f" | {num(get(axi, 'performance.wall_s'), 1, 3)} |",
           f"| peak resident memory (MB; preflight estimate) | {num(p.get('peak_rss_mb'), 1, 4)} "
           f"({num(p.get('memory_estimate_mb'), 1, 4)}; {num(p.get('memory_estimate_checkpoint_mb'), 1, 4)} "
           "while a checkpoint is written) | "
@@ -85,6 +102,10 @@ def section(out):
           f"{num(get(axi, 'performance.ns_per_element_step'), 1, 3)} |",
           "| shares of the wall time | " + ", ".join(f"{k} {v:.3f}" for k, v in p.get("share", {}).items())
           + " | " + ", ".join(f"{k} {v:.3f}" for k, v in (get(axi, "performance.share") or {}).items()) + " |", ""]
+    if big.get("status") != "completed":
+        md += [f"The run stopped at t = {num(get(big, 'time.reached'), 1e6)} us: {big.get('error', '')} "
+               "(docs/notes/session-11.md: the water of a crack near the first fracture plane blew up "
+               "from 8.9 us on; the figures above are those of the run up to the stop).", ""]
     pr = projection(big)
     md += ["Projection of the paper-resolution slice (solid h 0.03 mm, fluid h 0.05 mm) from this run. "
            "Model: the fluid costs what it cost here (same h); the solid's elements grow as h^-3 and its "
