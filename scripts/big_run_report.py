@@ -72,8 +72,8 @@ def section(out):
     p = big["performance"]
     md = ["## The big 3D run (issue 16)", "",
           "cases/validation-3d.yaml with `fluid.grid.h = 0.05 mm` (the paper's fluid h) and "
-          "`solid.h = 0.06 mm`, 10 us, end to end on the 2-core workstation "
-          f"({p['threads']} threads, status {big.get('status')}).", "",
+          "`solid.h = 0.06 mm`, 10 us asked, on the 2-core workstation "
+          f"({p['threads']} threads; status {big.get('status')}).", "",
           "| | 3D slice | axisymmetric (cases/validation.yaml, solid h 0.06 mm) |", "|---|---|---|",
           f"| fluid cells (active) | {get(big, 'fluid.cells'):,} ({get(big, 'fluid.active_cells'):,}) | "
           f"{get(axi, 'fluid.cells') or '-'} |",
