@@ -104,7 +104,7 @@ def section(out):
           + " | " + ", ".join(f"{k} {v:.3f}" for k, v in (get(axi, "performance.share") or {}).items()) + " |", ""]
     if big.get("status") != "completed":
         md += [f"The run stopped at t = {num(get(big, 'time.reached'), 1e6)} us: {big.get('error', '')} "
-               "(docs/notes/session-11.md: the water of a crack near the first fracture plane blew up "
+               "(docs/notes/session-11.md: the water of a crack in the stone blew up "
                "from 8.9 us on; the figures above are those of the run up to the stop).", ""]
     pr = projection(big)
     md += ["Projection of the paper-resolution slice (solid h 0.03 mm, fluid h 0.05 mm) from this run. "
