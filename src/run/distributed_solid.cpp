@@ -129,8 +129,10 @@ void DistributedSolid::reduce_step() {
   comm_.sum(std::span<double>(sums));
   auto& r = reduced_;
   r.sums = sums;
-  const double work = sums[0], kinetic = sums[2], strain = sums[3], damage = sums[4];
-  const double eroded = sums[5], viscous = sums[6], initial = sums[10];
+  using S = solid::PartitionShares;
+  const double work = sums[S::work], kinetic = sums[S::kinetic], strain = sums[S::strain];
+  const double damage = sums[S::damage], eroded = sums[S::eroded], viscous = sums[S::viscous];
+  const double initial = sums[S::initial];
   if (piece_->model().steps() > 0) {
     r.work_max = std::max(r.work_max, work);
     r.residual_max = std::max(
@@ -141,7 +143,7 @@ void DistributedSolid::reduce_step() {
   r.current = {value, {}, piece_->model().time(), std::uint32_t(lowest)};
   if (whole_) r.current.position = whole_->centroid(r.current.element);
   if (r.current.value > r.peak.value) r.peak = r.current;
-  const auto eroded_step = std::size_t(sums[12]);
+  const auto eroded_step = std::size_t(sums[S::eroded_step]);
   if (eroded_ == 0 && eroded_step > 0) {
     r.peak_before_fracture = r.peak;
     const solid::CriticalZone z = piece_->critical_zone_share();
@@ -189,22 +191,23 @@ SolidHistoryRow DistributedSolid::history_row() const {
   comm_.sum(std::span<double>(shares));
   const solid::SolidModel& piece = piece_->model();
   const double f = piece.body_factor();
-  const auto& s = reduced_.sums; // the ledger as assign_gathered_state lays it out
+  using S = solid::PartitionShares;
+  const auto& s = reduced_.sums;
   SolidHistoryRow row{
-      f * shares[0],          f * s[11],       shares[2] > 0.0 ? shares[1] / shares[2] : 0.0,
-      reduced_.current.value, double(eroded_), piece.energy_balance()};
+      f * shares[0],          f * s[S::strain_now], shares[2] > 0.0 ? shares[1] / shares[2] : 0.0,
+      reduced_.current.value, double(eroded_),      piece.energy_balance()};
   solid::EnergyBalance& e = row.balance; // SolidModel::energy_balance of the whole body
   if (piece.steps() == 0)
     e = {e.time, 0.0, row.kinetic, row.strain, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   else
     e = {e.time,
-         f * s[0],
-         f * s[2],
-         f * s[3],
-         f * s[4],
-         f * s[5],
-         f * s[6],
-         f * s[10],
+         f * s[S::work],
+         f * s[S::kinetic],
+         f * s[S::strain],
+         f * s[S::damage],
+         f * s[S::eroded],
+         f * s[S::viscous],
+         f * s[S::initial],
          f * reduced_.work_max,
          f * reduced_.residual_max};
   return row;

@@ -20,7 +20,22 @@ namespace shockfrac::solid {
 struct PartitionShares {
   // Summed over ranks: the energy ledger (physics.md 6.2, modelled part) at the budget level,
   // the strain energy at time(), and the owned elements eroded by the step.
-  static constexpr std::size_t count = 13;
+  enum Sum : std::size_t { // sums[]: the ledger's parts, then the strain now and the erosions
+    work,
+    work_ahead,
+    kinetic,
+    strain,
+    damage,
+    eroded,
+    viscous,
+    damage_new,
+    eroded_new,
+    viscous_new,
+    initial,
+    strain_now,
+    eroded_step,
+    count
+  };
   std::array<double, count> sums{};
   // The largest sigma_1 of the local elements now and the lowest global element holding it.
   double sigma1_max = 0.0;

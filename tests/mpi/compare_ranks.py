@@ -222,6 +222,13 @@ def settings_value(settings, key):
     return float(number) * {"mm": 1e-3, "m": 1.0, "um": 1e-6}[unit]
 
 
+def assert_same_bytes(files, ref, other, what):
+    """Each of `files` (relative) in `other` holds the bytes it holds in `ref`."""
+    for f in files:
+        with open(os.path.join(ref, f), "rb") as x, open(os.path.join(other, f), "rb") as y:
+            assert x.read() == y.read(), f"{f} differs {what}"
+
+
 def result_files(run_dir):
     """What a run writes as results (not its log, checkpoints or summary), relative paths."""
     found = []
@@ -310,9 +317,7 @@ def restart(binary, case, ranks, short, end, work, settings):
     run(mpirun(ranks) + [binary, "run", "--restart", cut, "--quiet", "--set", f"time.end={end}"])
     a, b = result_files(ref), result_files(cut)
     assert a == b, (a, b)
-    for f in a:
-        with open(os.path.join(ref, f), "rb") as x, open(os.path.join(cut, f), "rb") as y:
-            assert x.read() == y.read(), f"{f} differs after the restart"
+    assert_same_bytes(a, ref, cut, "after the restart")
     assert comparable_summary(ref) == comparable_summary(cut), "summary.json differs"
     if layout:  # a checkpoint whose solid is laid out otherwise is refused naming both
         path = os.path.join(cut, "checkpoint", "checkpoint_0000.json")
@@ -345,10 +350,7 @@ def restart(binary, case, ranks, short, end, work, settings):
         assert status == "interrupted", f"the run ended before the signal ({status}): {err}"
         assert "MPI_ABORT" not in err, err
         run(mpirun(ranks) + [binary, "run", "--restart", signalled, "--quiet"])
-        for f in a:
-            with open(os.path.join(ref, f), "rb") as x, \
-                    open(os.path.join(signalled, f), "rb") as y:
-                assert x.read() == y.read(), f"{f} differs after SIGTERM and the restart"
+        assert_same_bytes(a, ref, signalled, "after SIGTERM and the restart")
         serial = "; stopped by SIGTERM and restarted: the same files"
     if ranks == 2 and layout is None:
         one = os.path.join(work, "one_process")
@@ -399,9 +401,7 @@ def shots(binary, case, ranks, every, work, settings):
     run(mpirun(ranks) + [binary, "run", "--restart", cut, "--quiet"], timeout=900)
     a, b = result_files(ref), result_files(cut)
     assert a == b, (a, b)
-    for f in a:
-        with open(os.path.join(ref, f), "rb") as x, open(os.path.join(cut, f), "rb") as y:
-            assert x.read() == y.read(), f"{f} differs after the restart in shot {count}"
+    assert_same_bytes(a, ref, cut, f"after the restart in shot {count}")
     assert comparable_summary(ref) == comparable_summary(cut), "summary.json differs"
     print(f"compare_ranks: {count} shots on {ranks} ranks restarted in shot {count} at "
           f"t = {before['time'] * 1e6:.3g} us equal the uninterrupted run ({len(a)} files)")

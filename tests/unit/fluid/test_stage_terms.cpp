@@ -14,6 +14,7 @@
 
 using namespace shockfrac;
 using namespace shockfrac::fluid;
+using shockfrac::fluid::testing::conserved_fields;
 using shockfrac::fluid::testing::options;
 
 using shockfrac::test::same_bits;
@@ -60,11 +61,7 @@ TEST(StageTerms, TermsAddToTheirCellsResidualsOnly) {
           }
         }
     op.set_active(active);
-    Fields u = make_fields(grid.storage_cells());
-    for (std::size_t c = 0; c < grid.storage_cells(); ++c) {
-      const Conserved q = to_conserved(varied(grid.centre(c)), water);
-      u[0][c] = q.rho, u[1][c] = q.mx, u[2][c] = q.my, u[3][c] = q.mz, u[4][c] = q.E;
-    }
+    Fields u = conserved_fields(grid, water, varied);
     ASSERT_EQ(op.prepare(u), npos_cell);
     Fields r = make_fields(grid.storage_cells());
     op.residual(r);

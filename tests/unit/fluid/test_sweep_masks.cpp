@@ -14,6 +14,7 @@
 
 using namespace shockfrac;
 using namespace shockfrac::fluid;
+using shockfrac::fluid::testing::conserved_fields;
 using shockfrac::fluid::testing::options;
 
 using shockfrac::test::same_bits;
@@ -41,11 +42,7 @@ TEST(SweepMasks, SlabsWithoutInactiveCellsGiveTheMaskedKernelsBits) {
     const auto sides = resolve_sides(o.geometry, o.boundary);
     const Primitive ambient{1000, 0, 0, 0, 1e5};
     const CavitationOptions cut{CavitationModel::cutoff, -27e6};
-    Fields u = make_fields(grid.storage_cells());
-    for (std::size_t c = 0; c < grid.storage_cells(); ++c) {
-      const Conserved q = to_conserved(varied(grid.centre(c)), water);
-      u[0][c] = q.rho, u[1][c] = q.mx, u[2][c] = q.my, u[3][c] = q.mz, u[4][c] = q.E;
-    }
+    Fields u = conserved_fields(grid, water, varied);
     // Two RK4 stages with the fast path (all active) and with the masked kernels everywhere.
     auto run = [&](bool masked, Fields& acc) {
       FvOperator op(grid, water, o.scheme, sides, ambient, cut);
