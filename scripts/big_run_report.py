@@ -105,12 +105,15 @@ def section(out):
           + " | " + ", ".join(f"{k} {v:.3f}" for k, v in (get(axi, "performance.share") or {}).items()) + " |", ""]
     if big.get("status") != "completed":
         md += [f"The run stopped at t = {num(get(big, 'time.reached'), 1e6)} us: {big.get('error', '')} "
-               "(docs/notes/session-11.md: the water of a crack in the stone blew up "
-               "from 8.9 us on; the figures above are those of the run up to the stop). The cause "
-               "found in session 12: a wall mode of the embedded-boundary flux's crossing state, "
-               "growing in the water beside the stone from 5 us on (docs/model.md 7.2.2; removed in rigid 2D "
-               "and 3D cavities, not yet shown in the coupled run: it has not been repeated with the "
-               "change).", ""]
+               "(the figures above are those of the run up to the stop). Session 13 repeated the run "
+               "with session 12's crossing state (docs/model.md 7.2.2): the wall mode that grew the "
+               "water's speed beside the stone from 5 us on is gone (the largest speed falls to 12 m/s "
+               "until the first erosion, against an e-fold every 0.9 us before), the first erosion is "
+               "unchanged, and the run stops as before, at 9.03 us in the same cell: water in a crack "
+               "inside the stone (x = 5.1 mm, r = 1.1 mm), in a cell walled by solid on three sides, "
+               "held at the cut-off pressure while it drains (750 kg/m3 and 485 m/s at 9.0 us) beside "
+               "a cell whose pressure doubles every few steps from 8.87 us on (docs/notes/session-13.md). "
+               "Not fixed.", ""]
     pr = projection(big)
     md += ["Projection of the paper-resolution slice (solid h 0.03 mm, fluid h 0.05 mm) from this run. "
            "Model: the fluid costs what it cost here (same h); the solid's elements grow as h^-3 and its "

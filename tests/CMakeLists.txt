@@ -95,6 +95,17 @@ if(SHOCKFRAC_MPI)
                            ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
     endforeach()
   endforeach()
+  # A sequence of two shots of the partitioned solid: the first erodes, the second inherits its
+  # damage (physics.md 6.4) piece by piece.
+  foreach(ranks 2 3)
+    set(name mpi_solid_spall_axi_shots_ranks_${ranks})
+    add_test(NAME ${name}
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_solid_ranks.py
+                     $<TARGET_FILE:shockfrac_cli> ${SHOCKFRAC_MPI_CASES}/solid_spall_axi.yaml
+                     ${ranks} ${CMAKE_CURRENT_BINARY_DIR}/${name} --erodes shots.count=2)
+    set_tests_properties(${name} PROPERTIES LABELS regression TIMEOUT 240
+                         ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
+  endforeach()
   # Checkpoints per rank (design.md 6): stopped and restarted equals the uninterrupted run.
   set(SHOCKFRAC_MPI_SHORT_axi "1 us")
   set(SHOCKFRAC_MPI_END_axi "2 us")
@@ -149,11 +160,11 @@ if(SHOCKFRAC_MPI)
                    "time.end=7 us" "shots.count=2")
   set_tests_properties(mpi_restart_coupled_shots_ranks_2 PROPERTIES LABELS regression TIMEOUT 900
                        ENVIRONMENT "${SHOCKFRAC_MPI_TEST_ENV}")
-  # Coupled runs (the fluid in boxes; one shot: the solid partitioned, a shot sequence: the solid
-  # on every rank): the serial run's first fracture, eroded count and history, axisymmetric
-  # (validation-coarse at h = 0.2 mm) on 1 to 4 ranks, the 3D slice (validation-3d at h = 0.5 mm)
-  # on 2 and 3, a sequence of two shots on 2. The serial run of each is a fixture the rank counts
-  # share.
+  # Coupled runs (the fluid in boxes, the solid partitioned): the serial run's first fracture,
+  # eroded count and history, axisymmetric (validation-coarse at h = 0.2 mm) on 1 to 4 ranks, the
+  # 3D slice (validation-3d at h = 0.5 mm) on 2 and 3, a sequence of two shots on 2 and 3 (the
+  # second shot inherits the first's damage piece by piece) and on 2 with the solid replicated.
+  # The serial run of each is a fixture the rank counts share.
   # One probe line through the water and the stone (p and sigma_1: the fluid's and the solid's
   # answers in one batch).
   set(axi_set "solid.h=0.2 mm" "fluid.grid.h=0.2 mm" "time.end=7 us" "output.every=7 us"
@@ -169,8 +180,11 @@ if(SHOCKFRAC_MPI)
   set(mpi_coupled_3d_ranks 2 3)
   set(mpi_coupled_shots_case ${mpi_coupled_axi_case})
   set(mpi_coupled_shots_set ${axi_set} "shots.count=2")
-  set(mpi_coupled_shots_ranks 2)
-  foreach(run axi 3d shots)
+  set(mpi_coupled_shots_ranks 2 3)
+  set(mpi_coupled_shots_replicated_case ${mpi_coupled_axi_case})
+  set(mpi_coupled_shots_replicated_set ${mpi_coupled_shots_set} "parallel.solid=replicated")
+  set(mpi_coupled_shots_replicated_ranks 2)
+  foreach(run axi 3d shots shots_replicated)
     set(work ${CMAKE_CURRENT_BINARY_DIR}/mpi_coupled_${run})
     set(compare /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mpi/compare_ranks.py coupled
                 $<TARGET_FILE:shockfrac_cli> ${mpi_coupled_${run}_case})

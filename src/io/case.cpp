@@ -529,11 +529,6 @@ CaseOptions read_case(MapReader top, const std::filesystem::path& base_dir) {
   if (parallel.has("solid"))
     c.parallel.solid =
         parallel.choice("solid", NameTable<SolidRanks>(solid_ranks_names), SolidRanks::partitioned);
-  if (c.parallel.solid == SolidRanks::partitioned && c.shots.count > 1)
-    parallel.fail("solid", fmt::format("partitioned with shots.count = {}: the carried damage of "
-                                       "a shot sequence is not yet distributed; expected "
-                                       "replicated",
-                                       c.shots.count));
   parallel.refuse_unknown_keys();
   c.output = read_output(top.map("output"), c.name, dimensions(c.geometry));
   top.refuse_unknown_keys();

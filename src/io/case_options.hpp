@@ -71,11 +71,10 @@ struct ShotOptions {
 };
 
 /// How a coupled run on several ranks holds its solid (design.md 6): each rank a METIS piece
-/// (partitioned) or the whole body on every rank (replicated: shot sequences, checkpoints).
+/// (partitioned) or the whole body on every rank (replicated).
 enum class SolidRanks : std::uint8_t { partitioned, replicated };
 
-/// parallel: the distribution of a run on several ranks. solid: unset, partitioned for one shot
-/// and replicated for a shot sequence.
+/// parallel: the distribution of a run on several ranks. solid: unset, partitioned.
 struct ParallelOptions {
   std::optional<SolidRanks> solid;
 };
@@ -94,10 +93,7 @@ struct CaseOptions {
   OutputOptions output{};
   ParallelOptions parallel{};
   /// parallel.solid with its default resolved.
-  SolidRanks solid_ranks() const {
-    return parallel.solid.value_or(shots.count > 1 ? SolidRanks::replicated
-                                                   : SolidRanks::partitioned);
-  }
+  SolidRanks solid_ranks() const { return parallel.solid.value_or(SolidRanks::partitioned); }
 };
 
 } // namespace shockfrac::io

@@ -11,8 +11,12 @@
 
 namespace shockfrac::run {
 
-CoupledSolidRanks::CoupledSolidRanks(DistributedSolid& solid, solid::Mesh whole_mesh)
-    : solid_(solid), mesh_(std::move(whole_mesh)), eroded_(mesh_.elements(), 0) {
+CoupledSolidRanks::CoupledSolidRanks(DistributedSolid& solid, solid::Mesh whole_mesh,
+                                     std::vector<std::uint8_t> removed)
+    : solid_(solid), mesh_(std::move(whole_mesh)), eroded_(std::move(removed)) {
+  if (eroded_.empty()) eroded_.assign(mesh_.elements(), 0);
+  if (eroded_.size() != mesh_.elements())
+    throw std::logic_error("CoupledSolidRanks: the removed flags do not match the mesh");
   rebuild_surface();
 }
 
@@ -110,20 +114,21 @@ CoupledSolid make_coupled_solid(const io::CaseOptions& options, const solid::Dam
     s.whole = std::make_unique<solid::SolidModel>(make_solid(options, carried));
     return s;
   }
-  if (carried)
-    throw InputError("parallel.solid: partitioned: a shot sequence's carried damage is not yet "
-                     "distributed; expected parallel.solid: replicated");
-  // Rank 0 builds the body; every rank keeps its mesh (the wetted surface, CoupledSolidRanks).
+  // Rank 0 builds the body; every rank keeps its mesh and which elements a previous shot
+  // removed (the wetted surface, CoupledSolidRanks).
   const par::Communicator& comm = par::Communicator::world();
-  std::unique_ptr<solid::SolidModel> whole = whole_solid_on_root(options, comm);
+  std::unique_ptr<solid::SolidModel> whole = whole_solid_on_root(options, carried, comm);
   std::vector<std::uint8_t> bytes =
       whole ? solid::to_bytes(whole->mesh()) : std::vector<std::uint8_t>{};
   comm.broadcast(bytes);
   solid::Mesh mesh = whole ? whole->mesh() : solid::mesh_from_bytes(bytes);
   bytes = {};
+  std::vector<std::uint8_t> removed = carried ? carried->removed : std::vector<std::uint8_t>{};
+  comm.broadcast(removed);
   s.distributed = std::make_unique<DistributedSolid>(std::move(whole), *options.solid,
                                                      ghost_radius(*options.solid), comm);
-  s.ranks = std::make_unique<CoupledSolidRanks>(*s.distributed, std::move(mesh));
+  s.ranks =
+      std::make_unique<CoupledSolidRanks>(*s.distributed, std::move(mesh), std::move(removed));
   return s;
 }
 

@@ -13,8 +13,10 @@ namespace shockfrac::run {
 
 class CoupledSolidRanks final : public coupling::SolidRanks {
 public:
-  /// `whole_mesh`: the mesh of the body `solid` was made from.
-  CoupledSolidRanks(DistributedSolid& solid, solid::Mesh whole_mesh);
+  /// `whole_mesh`: the mesh of the body `solid` was made from; `removed`: per element of it, those
+  /// a previous shot removed (physics.md 6.4; empty: none).
+  CoupledSolidRanks(DistributedSolid& solid, solid::Mesh whole_mesh,
+                    std::vector<std::uint8_t> removed = {});
 
   solid::StepReport step(double dt) override;
   const coupling::Surface& surface_at(std::span<const double> u,
@@ -59,8 +61,9 @@ struct CoupledSolid {
   const solid::Mesh& whole_mesh() const;
 };
 
-/// `partitioned`: on the world communicator's ranks (several); else the whole body here, with
-/// the damage carried from the previous shot (physics.md 6.4) when given.
+/// `partitioned`: on the world communicator's ranks (several); else the whole body here. Either
+/// with the damage `carried` from the previous shot (physics.md 6.4) when given (partitioned:
+/// rank 0's, null on the other ranks).
 CoupledSolid make_coupled_solid(const io::CaseOptions& options, const solid::DamageHistory* carried,
                                 bool partitioned);
 

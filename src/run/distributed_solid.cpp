@@ -35,19 +35,22 @@ DistributedSolid::DistributedSolid(std::unique_ptr<solid::SolidModel> whole,
   if (whole_) {
     solid::ElementPartition partition =
         solid::make_partition(whole_->mesh(), comm_.size(), method_, ghost_radius);
+    const solid::PartIndex index = solid::index_parts(whole_->mesh(), partition);
     for (int r = 1; r < comm_.size(); ++r) {
       const std::vector<std::uint8_t> bytes =
-          solid::to_bytes(solid::piece_inputs(*whole_, partition, r));
+          solid::to_bytes(solid::piece_inputs(*whole_, partition, r, index));
       const std::int64_t size = std::int64_t(bytes.size());
       par::MessageBatch batch(comm_);
       batch.send(std::span<const std::int64_t>(&size, 1), r, piece_size_tag);
       batch.send(std::span<const std::uint8_t>(bytes), r, piece_tag);
       batch.wait();
     }
-    piece_ = std::make_unique<solid::PartitionedSolid>(*whole_, partition, 0);
+    piece_ = std::make_unique<solid::PartitionedSolid>(
+        solid::piece_inputs(*whole_, partition, 0, index), whole_->options());
     core::StateArchive a; // what every rank keeps of the whole body
     a.put("node_owner", partition.node_owner);
     a.put_value<std::uint64_t>("elements", whole_->elements());
+    a.put_value<std::uint64_t>("inherited", whole_->eroded_count());
     a.put_text(
         "digest",
         fmt::format("fnv1a64:{:016x}",
@@ -61,6 +64,7 @@ DistributedSolid::DistributedSolid(std::unique_ptr<solid::SolidModel> whole,
   const core::StateArchive a = core::StateArchive::from_bytes(shared);
   a.get("node_owner", node_owner_);
   elements_ = std::size_t(a.value<std::uint64_t>("elements"));
+  inherited_ = eroded_ = std::size_t(a.value<std::uint64_t>("inherited"));
   partition_digest_ = a.text("digest");
   reduce_step();
   reduced_.peak = reduced_.current;
@@ -144,7 +148,7 @@ void DistributedSolid::reduce_step() {
   if (whole_) r.current.position = whole_->centroid(r.current.element);
   if (r.current.value > r.peak.value) r.peak = r.current;
   const auto eroded_step = std::size_t(sums[S::eroded_step]);
-  if (eroded_ == 0 && eroded_step > 0) {
+  if (eroded_ == inherited_ && eroded_step > 0) { // this shot's first erosion
     r.peak_before_fracture = r.peak;
     const solid::CriticalZone z = piece_->critical_zone_share();
     solid::CriticalZone all;

@@ -42,6 +42,8 @@ public:
 
   std::size_t elements() const { return elements_; } // the whole body's
   std::size_t eroded() const { return eroded_; }     // the whole body's, so far
+  /// The whole body's elements removed before the first step (a previous shot's, physics.md 6.4).
+  std::size_t inherited() const { return inherited_; }
   double exchange_seconds() const { return exchange_seconds_; }
 
   /// The whole body's history row from the step's reductions and one sum of the kinetic energy
@@ -72,7 +74,7 @@ private:
   solid::PartitionMethod method_{};
   std::vector<std::int32_t> node_owner_;
   solid::ReducedDiagnostics reduced_;
-  std::size_t elements_ = 0, eroded_ = 0;
+  std::size_t elements_ = 0, eroded_ = 0, inherited_ = 0;
   std::vector<std::uint32_t> eroded_last_;
   std::size_t events_seen_ = 0; // the piece's erosion events reduced so far
   double exchange_seconds_ = 0;

@@ -49,6 +49,16 @@ int ranks() {
   return par::Communicator::world().size();
 }
 
+/// Rank 0's `value` on every rank (collective; nothing to do on one rank).
+void share_from_root(nlohmann::json& value) {
+  const par::Communicator& comm = par::Communicator::world();
+  if (comm.size() == 1) return;
+  std::vector<std::uint8_t> bytes =
+      comm.root() ? nlohmann::json::to_cbor(value) : std::vector<std::uint8_t>{};
+  comm.broadcast(bytes);
+  if (!comm.root()) value = nlohmann::json::from_cbor(bytes);
+}
+
 /// How a run on several ranks is split (a checkpoint's manifest records it); null on one rank.
 nlohmann::json run_decomposition(const io::CaseOptions& options) {
   if (ranks() == 1 || !options.has_fluid) return nullptr;
@@ -427,6 +437,7 @@ void finish_summary(const io::CaseOptions& options, const RunControl& control,
   if (!result.completed) s["error"] = result.message;
   s["time"] = {{"end", options.time.end}, {"reached", model.time()}, {"steps", steps}};
   model.summarize(s);
+  share_from_root(s); // a partitioned solid's blocks are rank 0's
   if (add) add(s);
 
   // The whole run's wall time, as the model's counters (restored from a checkpoint) span it.
@@ -546,8 +557,8 @@ RunResult run_shots(const io::CaseOptions& options, const RunControl& control,
   for (int k = first; k <= count; ++k) {
     const bool resumed = restart && k == first;
     if (k > first) {
-      model.reset(); // one shot's memory at a time
-      model = make_model(options, &*carried);
+      model.reset();                                              // one shot's memory at a time
+      model = make_model(options, carried ? &*carried : nullptr); // partitioned: rank 0's
     }
     if (resumed) {
       check_solid_layout(*restart, model->solid_layout());
@@ -567,6 +578,7 @@ RunResult run_shots(const io::CaseOptions& options, const RunControl& control,
     cell_stages += model->fluid_cell_stages(), element_steps += model->solid_element_steps();
     nlohmann::json s;
     model->summarize(s);
+    share_from_root(s); // a partitioned solid's summary is rank 0's; the loop decides on it
     shots.push_back(shot_entry(k, shot, s));
     d_avg.push_back(s["damage"]["D_avg"].get<double>());
     eroded.push_back(s["fracture"]["eroded"].get<double>());

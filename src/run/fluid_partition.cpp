@@ -43,10 +43,6 @@ void refuse_on_several_ranks(const io::CaseOptions& options, int ranks) {
   if (!options.has_fluid && !options.solid) refuse("a case without a fluid");
   if (options.solid && !options.has_fluid && options.load.faces == "wetted")
     refuse("solid.load.faces = wetted (faces opened by erosion are not yet found across ranks)");
-  if (options.solid && !options.has_fluid && options.shots.count > 1)
-    refuse(fmt::format("shots.count = {} in a solid-only case (a shot sequence of the "
-                       "partitioned solid)",
-                       options.shots.count));
 }
 
 std::string partition_report(const io::CaseOptions& options, int ranks) {

@@ -24,7 +24,7 @@ fluid::GridBox box_of(const FluidPartition& partition, const std::array<int, 3>&
 std::array<int, 3> coords_of(const FluidPartition& partition, int rank);
 
 /// What several ranks cannot run yet (InputError naming the option and the rank count): a case
-/// without a fluid or a solid, solid-only loads on wetted faces and shot sequences. Checkpoints
+/// without a fluid or a solid and solid-only loads on wetted faces. Checkpoints
 /// and restarts run (one file per rank; run/checkpoints.hpp).
 void refuse_on_several_ranks(const io::CaseOptions& options, int ranks);
 

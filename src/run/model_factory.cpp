@@ -15,7 +15,7 @@ std::unique_ptr<PhysicsModel> make_model(const io::CaseOptions& options,
   if (options.has_fluid && !options.solid) return std::make_unique<FluidModel>(options);
   if (!options.has_fluid && options.solid) {
     if (par::Communicator::world().size() > 1) // design.md 6: the partitioned solid
-      return std::make_unique<PartitionedSolidRun>(options);
+      return std::make_unique<PartitionedSolidRun>(options, carried);
     return std::make_unique<SolidRun>(options, carried);
   }
   if (options.has_fluid && options.solid) return std::make_unique<CoupledModel>(options, carried);

@@ -47,23 +47,31 @@ std::string solid_partition_report(const io::CaseOptions& options, int ranks) {
 }
 
 std::unique_ptr<solid::SolidModel> whole_solid_on_root(const io::CaseOptions& options,
+                                                       const solid::DamageHistory* carried,
                                                        const par::Communicator& comm) {
   if (!comm.root()) return nullptr;
   try {
-    return std::make_unique<solid::SolidModel>(make_solid(options, nullptr));
+    return std::make_unique<solid::SolidModel>(make_solid(options, carried));
   } catch (...) { // the other ranks wait for their pieces
     stop_every_rank(comm);
   }
 }
 
-PartitionedSolidRun::PartitionedSolidRun(const io::CaseOptions& options)
+PartitionedSolidRun::PartitionedSolidRun(const io::CaseOptions& options,
+                                         const solid::DamageHistory* carried)
     : solid_(std::make_unique<DistributedSolid>(
-          whole_solid_on_root(options, par::Communicator::world()), *options.solid,
+          whole_solid_on_root(options, carried, par::Communicator::world()), *options.solid,
           ghost_radius(*options.solid), par::Communicator::world())),
       load_(waveform::make_waveform(options.load.waveform)), faces_(options.load.faces),
       vtk_fields_(options.output.fields) {}
 
 PartitionedSolidRun::~PartitionedSolidRun() = default;
+
+std::optional<solid::DamageHistory> PartitionedSolidRun::damage_history() const {
+  const solid::SolidModel* whole = solid_->gathered();
+  if (!whole) return std::nullopt;
+  return whole->damage_history();
+}
 
 double PartitionedSolidRun::time() const {
   return solid_->piece().model().time();

@@ -19,8 +19,10 @@ namespace shockfrac::run {
 double ghost_radius(const solid::SolidOptions& options);
 
 /// The whole body of a case on rank 0 of `comm` (null elsewhere: the ranks receive their pieces,
-/// distributed_solid.hpp); a failure to build it stops every rank with its message.
+/// distributed_solid.hpp), with the damage `carried` from the previous shot when given (rank 0's:
+/// the other ranks pass null); a failure to build it stops every rank with its message.
 std::unique_ptr<solid::SolidModel> whole_solid_on_root(const io::CaseOptions& options,
+                                                       const solid::DamageHistory* carried,
                                                        const par::Communicator& comm);
 
 /// `check --ranks`: the solid's partition over `ranks` (method, owned elements and ghosts per
@@ -31,7 +33,10 @@ class DistributedSolid;
 
 class PartitionedSolidRun : public PhysicsModel {
 public:
-  explicit PartitionedSolidRun(const io::CaseOptions& options);
+  /// `carried`: the previous shot's damage (physics.md 6.4) on rank 0, null elsewhere and in a
+  /// first shot.
+  explicit PartitionedSolidRun(const io::CaseOptions& options,
+                               const solid::DamageHistory* carried = nullptr);
   ~PartitionedSolidRun() override;
 
   double time() const override;
@@ -47,6 +52,8 @@ public:
   void save_state(core::StateArchive& archive) const override;
   void restore_state(const core::StateArchive& archive) override;
   SolidLayout solid_layout() const override;
+  /// Rank 0's gathered body's (collective; null elsewhere).
+  std::optional<solid::DamageHistory> damage_history() const override;
   double solid_element_steps() const override { return element_steps_; }
   TimeShares time_shares() const override { return {0, solid_seconds_, 0, 0}; }
 

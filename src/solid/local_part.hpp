@@ -6,6 +6,7 @@
 #include "solid/partition.hpp"
 
 #include <cstdint>
+#include <map>
 #include <vector>
 
 namespace shockfrac::solid {
@@ -26,7 +27,21 @@ struct LocalPart {
   std::vector<Link> links; // ascending rank
 };
 
-/// Rank `rank`'s piece of `global` under `p`. Every rank computes every link from p alone.
+/// Every part's elements (owned and ghosts) and nodes, ascending, and what each part's owners
+/// send it (global ids, ascending): found in one pass over the parts, O(N log N) in all, so that
+/// rank 0 makes every piece without an O(P N) search per piece.
+struct PartIndex {
+  struct Sent {
+    std::vector<std::uint32_t> elements, nodes;
+  };
+  std::vector<std::vector<std::uint32_t>> elements, nodes; // per part
+  std::vector<std::map<int, Sent>> sends;                  // per owning part: per receiving part
+};
+PartIndex index_parts(const Mesh& global, const ElementPartition& p);
+
+/// Rank `rank`'s piece of `global` under `p` (from the index of every part, or a fresh one).
+LocalPart make_local_part(const Mesh& global, const ElementPartition& p, int rank,
+                          const PartIndex& index);
 LocalPart make_local_part(const Mesh& global, const ElementPartition& p, int rank);
 
 } // namespace shockfrac::solid

@@ -12,16 +12,32 @@
 namespace shockfrac::solid {
 
 PieceInputs piece_inputs(const SolidModel& global, const ElementPartition& p, int rank) {
+  return piece_inputs(global, p, rank, index_parts(global.mesh(), p));
+}
+
+PieceInputs piece_inputs(const SolidModel& global, const ElementPartition& p, int rank,
+                         const PartIndex& index) {
   const auto& g = PartitionAccess::of(global);
-  PieceInputs in{make_local_part(global.mesh(), p, rank),
+  PieceInputs in{make_local_part(global.mesh(), p, rank, index),
                  g.critical_dt,
                  g.h_min,
                  g.viscous_xi,
                  g.strength_min,
                  g.window_length,
+                 {},
                  {}};
   if (!g.strength.empty())
     for (const auto e : in.part.element_global) in.strength.push_back(g.strength[e]);
+  const bool damaged =
+      g.inherited_removed > 0 ||
+      std::any_of(g.states.begin(), g.states.end(), [](const auto& s) { return s.D > 0; });
+  if (damaged) { // a later shot of a sequence (physics.md 6.4)
+    const DamageHistory whole = global.damage_history();
+    for (const auto e : in.part.element_global) {
+      in.inherited.D.push_back(whole.D[e]);
+      in.inherited.removed.push_back(whole.removed[e]);
+    }
+  }
   return in;
 }
 
@@ -43,6 +59,7 @@ PartitionedSolid::PartitionedSolid(PieceInputs in, const SolidOptions& options)
     m.strength = std::move(in.strength);
     m.strength_min = in.strength_min;
   }
+  if (!in.inherited.D.empty()) model_.inherit_damage(in.inherited);
   m.counted = part_.owned_element;
   m.element_pass(0.0); // the initial level again, its energies over the owned elements
   m.peak = m.current;

@@ -44,15 +44,21 @@ struct PartitionShares {
 
 /// What a rank needs to build its piece without the whole body (rank 0 sends it,
 /// piece_bytes.hpp): its part, the whole body's stable step, bulk-viscosity bound and nonlocal
-/// window, and its elements' strengths (empty without a statistical specimen).
+/// window, its elements' strengths (empty without a statistical specimen) and the damage they
+/// inherit from the previous shot of a sequence (physics.md 6.4; empty in a first shot).
 struct PieceInputs {
   LocalPart part;
   double critical_dt = 0.0, h_min = 0.0, viscous_xi = 0.0, strength_min = 0.0;
   int window_length = 1;
   std::vector<double> strength;
+  DamageHistory inherited;
 };
 
-/// Rank `rank`'s inputs from the whole body's model, freshly built from the options.
+/// Rank `rank`'s inputs from the whole body's model, freshly built from the options (and given
+/// the previous shot's damage, if any: SolidModel::inherit_damage).
+/// `index`: index_parts of the global mesh under p (rank 0 makes every piece from one).
+PieceInputs piece_inputs(const SolidModel& global, const ElementPartition& p, int rank,
+                         const PartIndex& index);
 PieceInputs piece_inputs(const SolidModel& global, const ElementPartition& p, int rank);
 
 class PartitionedSolid {

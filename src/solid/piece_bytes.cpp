@@ -46,6 +46,8 @@ void visit_piece(Io& io, P& in) {
   io.field("strength_min", in.strength_min);
   io.field("window_length", in.window_length);
   io.field("strength", in.strength);
+  io.field("inherited_D", in.inherited.D);
+  io.field("inherited_removed", in.inherited.removed);
 }
 
 // A value's parts as an archive's byte string, and back (visit lists the parts).

@@ -195,8 +195,8 @@ def coupled(binary, case, ranks, work, settings):
             d = np.nanmax(np.abs(pb[:, c] - pa[:, c]), initial=0.0) / \
                 max(np.nanmax(np.abs(pa[:, c]), initial=0.0), 1e-300)
             assert d <= 1e-9, f"probe {name} column {ps[c]}: {d:.3g} relative"
-    # One shot: the solid partitioned (parallel.solid's default), every history value the
-    # serial one (energies are sums of the ranks' shares: round-off allowed).
+    # Every history value the serial one (partitioned: energies are sums of the ranks' shares,
+    # round-off allowed).
     assert worst <= 1e-12, f"{ranks} ranks: history differs by {worst:.3g} relative"
     exchange = ""
     if ranks > 1:
@@ -204,9 +204,12 @@ def coupled(binary, case, ranks, work, settings):
         assert sp["performance"]["ranks"] == ranks
         exchange = f"; halo {share['halo']:.1%}, load exchange {share['load_exchange']:.1%} of " \
             "the wall time"
-        if "shots" not in ss:
-            part = sp["solid"]["partition"]
-            assert part["ranks"] == ranks, part
+        part = sp["solid"].get("partition")
+        if "parallel.solid=replicated" in settings:
+            assert part is None, part
+            exchange += "; solid replicated"
+        else:
+            assert part and part["ranks"] == ranks, part
             exchange += f"; solid partitioned ({part['rank0_elements']} + {part['rank0_ghosts']} " \
                 f"elements on rank 0), surface gather " \
                 f"{sp['performance']['surface_gather_bytes_per_rank_step']:.0f} B per rank and step"

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Solid-only runs on several ranks (design.md 6, the partitioned solid) against the serial run.
 
-compare_solid_ranks.py BINARY CASE RANKS WORKDIR [--erodes]: `shockfrac run` on one process and
-under `mpirun -n RANKS`. Every snapshot's point and cell fields (.vtu, VTK's reader; on several
+compare_solid_ranks.py BINARY CASE RANKS WORKDIR [--erodes] [SETTING...]: `shockfrac run` on one
+process and under `mpirun -n RANKS`, with each SETTING given as --set (shots.count=2: a shot
+sequence, each shot's snapshots and probes compared). Every snapshot's point and cell fields (.vtu, VTK's reader; on several
 ranks the .pvtu of the ranks' pieces, VTK's parallel reader) and the probes are equal to the bit; the history and the summary's energies agree to 1e-12 relative of
 each column's largest value (the ranks' energy shares are summed in another order); the eroded
 count, first fracture and peak stress are equal. --erodes: the run must erode elements.
@@ -64,19 +65,37 @@ def relative(a, b):
     return (np.nanmax(np.abs(a - b)) if a.size else 0.0) / scale
 
 
-def main(binary, case, ranks, work, erodes):
+def collections(fields):
+    """The solid.pvd files under fields/ (a shot sequence: one per shot), relative to it."""
+    return sorted(os.path.relpath(os.path.join(d, "solid.pvd"), fields)
+                  for d, _, files in os.walk(fields) if "solid.pvd" in files)
+
+
+def probe_files(probes):
+    return sorted(os.path.relpath(os.path.join(d, f), probes)
+                  for d, _, files in os.walk(probes) for f in files if f.endswith(".csv"))
+
+
+def main(binary, case, ranks, work, erodes, settings):
     serial, parallel = os.path.join(work, "serial"), os.path.join(work, f"ranks{ranks}")
-    run([binary, "run", case, "--out", serial, "--overwrite", "--quiet"])
+    sets = [a for s in settings for a in ("--set", s)]
+    run([binary, "run", case, "--out", serial, "--overwrite", "--quiet"] + sets)
     run(["mpirun", "-n", str(ranks), "--oversubscribe", binary, "run", case, "--out", parallel,
-         "--overwrite", "--quiet"])
-    snapshots = [d.get("file") for d in
-                 ET.parse(os.path.join(serial, "fields", "solid.pvd")).getroot().iter("DataSet")]
-    assert len(snapshots) >= 2, snapshots
-    pieces = [d.get("file") for d in
-              ET.parse(os.path.join(parallel, "fields", "solid.pvd")).getroot().iter("DataSet")]
-    expected = [n.replace(".vtu", ".pvtu") for n in snapshots] if ranks > 1 else snapshots
-    assert pieces == expected, (pieces, expected)  # several ranks: a .pvtu of pieces
-    for name, joined in zip(snapshots, pieces):
+         "--overwrite", "--quiet"] + sets)
+    pvds = collections(os.path.join(serial, "fields"))
+    assert pvds and pvds == collections(os.path.join(parallel, "fields")), pvds
+    snapshots = []
+    for pvd in pvds:
+        here = os.path.dirname(pvd)
+        names = [os.path.join(here, d.get("file")) for d in
+                 ET.parse(os.path.join(serial, "fields", pvd)).getroot().iter("DataSet")]
+        assert len(names) >= 2, names
+        pieces = [os.path.join(here, d.get("file")) for d in
+                  ET.parse(os.path.join(parallel, "fields", pvd)).getroot().iter("DataSet")]
+        expected = [n.replace(".vtu", ".pvtu") for n in names] if ranks > 1 else names
+        assert pieces == expected, (pieces, expected)  # several ranks: a .pvtu of pieces
+        snapshots += list(zip(names, pieces))
+    for name, joined in snapshots:
         a = read_vtu(os.path.join(serial, "fields", name))
         b = read_vtu(os.path.join(parallel, "fields", joined))
         assert sorted(a) == sorted(b), (sorted(a), sorted(b))
@@ -84,7 +103,9 @@ def main(binary, case, ranks, work, erodes):
             if not np.array_equal(a[key], b[key], equal_nan=True):
                 sys.exit(f"FAILED: {name} {key}: largest relative difference "
                          f"{relative(b[key], a[key]):.3g} (expected the same bits)")
-    for name in sorted(os.listdir(os.path.join(serial, "probes"))):
+    probes = probe_files(os.path.join(serial, "probes"))
+    assert probes == probe_files(os.path.join(parallel, "probes")), probes
+    for name in probes:
         ha, a = read_csv(os.path.join(serial, "probes", name))
         hb, b = read_csv(os.path.join(parallel, "probes", name))
         assert ha == hb and np.array_equal(a, b, equal_nan=True), f"probe {name} differs"
@@ -114,11 +135,17 @@ def main(binary, case, ranks, work, erodes):
         worst = max(worst, abs(x - y) / scale)
     if erodes:
         assert ss["fracture"]["eroded"] > 0, "the case did not erode"
+    if "shots" in ss:  # each shot's outcome, and the damage carried from one to the next
+        assert len(ss["shots"]) == len(sp["shots"]) >= 2, (ss["shots"], sp["shots"])
+        for key in ("D_avg_after_shot",):
+            assert ss["damage"][key] == sp["damage"][key], (key, ss["damage"], sp["damage"])
+        assert ss["fracture"]["eroded_after_shot"] == sp["fracture"]["eroded_after_shot"]
+        assert ss["fracture"]["first_shot"] == sp["fracture"]["first_shot"]
     if ranks > 1:
         assert sp["solid"]["partition"]["ranks"] == ranks, sp["solid"]
         p = run(["mpirun", "-n", str(ranks), "--oversubscribe", binary, "run", case, "--out",
                  os.path.join(work, "wetted"), "--overwrite", "--quiet", "--set",
-                 "solid.load.faces=wetted"], timeout=60, check=False)
+                 "solid.load.faces=wetted"] + sets, timeout=60, check=False)
         assert p.returncode != 0 and "solid.load.faces = wetted" in p.stderr, p.stderr
         p = run([binary, "check", case, "--ranks", str(ranks)])
         assert f"solid partition: {ranks} ranks by" in p.stdout, p.stdout
@@ -128,4 +155,5 @@ def main(binary, case, ranks, work, erodes):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4], "--erodes" in sys.argv[5:])
+    main(sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4], "--erodes" in sys.argv[5:],
+         [a for a in sys.argv[5:] if a and a != "--erodes"])

@@ -1,6 +1,5 @@
-// The case file's parallel.solid (design.md 6): partitioned for one shot and replicated for a
-// shot sequence when unset, read, refused with the key and the value where it cannot run, and
-// written back by case.resolved.yaml.
+// The case file's parallel.solid (design.md 6): partitioned when unset (one shot or a sequence),
+// read, refused with the key and the value when unknown, and written back by case.resolved.yaml.
 #include "io/case.hpp"
 #include "support/case_error.hpp"
 
@@ -12,10 +11,10 @@ namespace {
 const std::string coupled = "geometry: axisymmetric\nshock: {}\nsolid: {}\n";
 }
 
-TEST(CaseParallel, TheSolidIsPartitionedForOneShotAndReplicatedForASequence) {
+TEST(CaseParallel, TheSolidIsPartitionedUnlessReplicatedIsAsked) {
   EXPECT_EQ(io::parse_case(coupled, "c").solid_ranks(), io::SolidRanks::partitioned);
   EXPECT_EQ(io::parse_case(coupled + "shots: {count: 2}\n", "c").solid_ranks(),
-            io::SolidRanks::replicated);
+            io::SolidRanks::partitioned);
   const io::CaseOptions c = io::parse_case(coupled + "parallel: {solid: replicated}\n", "c");
   EXPECT_EQ(c.solid_ranks(), io::SolidRanks::replicated);
   const std::string text = io::resolved_case_yaml(c);
@@ -23,13 +22,11 @@ TEST(CaseParallel, TheSolidIsPartitionedForOneShotAndReplicatedForASequence) {
   EXPECT_EQ(io::parse_case(text, "case.resolved.yaml").solid_ranks(), io::SolidRanks::replicated);
 }
 
-TEST(CaseParallel, UnknownLayoutsAndPartitionedSequencesAreRefused) {
+TEST(CaseParallel, UnknownLayoutsAreRefused) {
   const std::string unknown = test::case_error(coupled + "parallel: {solid: scattered}\n");
   EXPECT_TRUE(test::contains(unknown, "parallel.solid")) << unknown;
   EXPECT_TRUE(test::contains(unknown, "scattered")) << unknown;
-  const std::string sequence =
-      test::case_error(coupled + "shots: {count: 3}\nparallel: {solid: partitioned}\n");
-  EXPECT_TRUE(test::contains(sequence, "parallel.solid")) << sequence;
-  EXPECT_TRUE(test::contains(sequence, "shots.count = 3")) << sequence;
-  EXPECT_TRUE(test::contains(sequence, "replicated")) << sequence;
+  const io::CaseOptions sequence =
+      io::parse_case(coupled + "shots: {count: 3}\nparallel: {solid: partitioned}\n", "c");
+  EXPECT_EQ(sequence.solid_ranks(), io::SolidRanks::partitioned);
 }

@@ -383,3 +383,40 @@ TEST(PartitionedSolid, PieceInputsAndMeshRoundTripThroughBytes) {
   // A truncated message is refused.
   EXPECT_THROW(piece_inputs_from_bytes(std::span(bytes).first(bytes.size() - 3)), InputError);
 }
+
+// A shot sequence on several ranks (physics.md 6.4): rank 0's body inherits the previous shot's
+// damage; each piece built from its bytes carries it: D and the removed elements as the whole
+// body's, and the owned nodes' masses after the removal to the bit.
+TEST(PartitionedSolid, PiecesInheritThePreviousShotsDamage) {
+  SolidOptions o;
+  o.body.length = 2e-3, o.body.diameter = 2e-3;
+  o.h = 0.1e-3;
+  SolidModel whole(o, Geometry::axisymmetric);
+  const ElementPartition p = make_partition(whole.mesh(), 3, PartitionMethod::metis, 0.0);
+  EXPECT_TRUE(piece_inputs(whole, p, 1).inherited.D.empty()); // a first shot carries nothing
+  DamageHistory previous;
+  for (std::size_t e = 0; e < whole.elements(); ++e) {
+    const Vec3 c = whole.centroid(e);
+    previous.D.push_back(0.5 * c[0] / o.body.length);
+    previous.removed.push_back(std::abs(c[0] - 1e-3) < 0.1e-3 && c[1] > 0.6e-3); // a crack
+  }
+  whole.inherit_damage(previous);
+  ASSERT_GT(whole.eroded_count(), 10u);
+  for (int q = 0; q < 3; ++q) {
+    const PartitionedSolid piece(piece_inputs_from_bytes(to_bytes(piece_inputs(whole, p, q))), o);
+    const auto& part = piece.part();
+    const auto states = piece.model().states();
+    std::size_t removed = 0;
+    for (std::size_t le = 0; le < part.element_global.size(); ++le) {
+      const auto e = part.element_global[le];
+      EXPECT_EQ(states[le].D, whole.states()[e].D);
+      EXPECT_EQ(states[le].eroded, bool(previous.removed[e]));
+      removed += previous.removed[e];
+    }
+    EXPECT_EQ(piece.model().eroded_count(), removed);
+    for (std::size_t n = 0; n < part.node_global.size(); ++n) {
+      if (!part.owned_node[n]) continue;
+      EXPECT_EQ(piece.model().nodal_masses()[n], whole.nodal_masses()[part.node_global[n]]);
+    }
+  }
+}
