@@ -598,7 +598,7 @@ DamageHistory SolidModel::damage_history() const {
   h.removed.resize(m.states.size());
   for (std::size_t e = 0; e < m.states.size(); ++e) {
     h.D[e] = m.states[e].D;
-    h.removed[e] = m.states[e].eroded || m.material.failed(m.states[e]);
+    h.removed[e] = m.removed(e);
   }
   return h;
 }

@@ -28,16 +28,15 @@ PieceInputs piece_inputs(const SolidModel& global, const ElementPartition& p, in
                  {}};
   if (!g.strength.empty())
     for (const auto e : in.part.element_global) in.strength.push_back(g.strength[e]);
-  const bool damaged =
-      g.inherited_removed > 0 ||
-      std::any_of(g.states.begin(), g.states.end(), [](const auto& s) { return s.D > 0; });
-  if (damaged) { // a later shot of a sequence (physics.md 6.4)
-    const DamageHistory whole = global.damage_history();
-    for (const auto e : in.part.element_global) {
-      in.inherited.D.push_back(whole.D[e]);
-      in.inherited.removed.push_back(whole.removed[e]);
+  // A later shot of a sequence (physics.md 6.4): the piece's share of the body's damage_history(),
+  // from its own elements only (a piece without damage inherits nothing, as from zeros).
+  const auto& held = in.part.element_global;
+  if (std::any_of(held.begin(), held.end(),
+                  [&](std::uint32_t e) { return g.states[e].D > 0 || g.removed(e); }))
+    for (const auto e : held) {
+      in.inherited.D.push_back(g.states[e].D);
+      in.inherited.removed.push_back(g.removed(e));
     }
-  }
   return in;
 }
 

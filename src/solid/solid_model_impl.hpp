@@ -162,6 +162,8 @@ struct SolidModel::Impl {
   void remove_elements(std::vector<std::uint32_t> elements); // mass, events, lists, surface
   void detach(std::uint32_t e); // its mass off its nodes (frozen when none is left), nonlocal lists
   void close_ledger();          // after a step: initial energy, running maxima
+  // Gone for the next shot (physics.md 6.4: DamageHistory): eroded, or failed and still releasing.
+  bool removed(std::size_t e) const { return states[e].eroded || material.failed(states[e]); }
   // Dangling elements (docs/model.md 5.3): left by erosion with no intact face neighbour (held
   // by edges or corners only), or with one and a corner no other intact element holds; they fail.
   bool erode_dangling = false;

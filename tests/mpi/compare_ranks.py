@@ -36,6 +36,8 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
+from compare_solid_ranks import probe_files
+
 
 def environment():
     return dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1",
@@ -183,9 +185,7 @@ def coupled(binary, case, ranks, work, settings):
                 for c in range(ha.shape[1]))
     for key in ("cells", "active_cells"):
         assert ss["fluid"][key] == sp["fluid"][key], (key, ss["fluid"][key], sp["fluid"][key])
-    probes = sorted(os.path.relpath(os.path.join(d, f), os.path.join(serial, "probes"))
-                    for d, _, files in os.walk(os.path.join(serial, "probes")) for f in files
-                    if f.endswith(".csv"))  # a shot sequence: per shot
+    probes = probe_files(os.path.join(serial, "probes"))  # a shot sequence: per shot
     for name in probes:  # the solid's and the fluid's answers, batched (one collective each)
         ps, pa = read_csv(os.path.join(serial, "probes", name))
         pp, pb = read_csv(os.path.join(out, "probes", name))

@@ -3,8 +3,9 @@
 
 compare_solid_ranks.py BINARY CASE RANKS WORKDIR [--erodes] [SETTING...]: `shockfrac run` on one
 process and under `mpirun -n RANKS`, with each SETTING given as --set (shots.count=2: a shot
-sequence, each shot's snapshots and probes compared). Every snapshot's point and cell fields (.vtu, VTK's reader; on several
-ranks the .pvtu of the ranks' pieces, VTK's parallel reader) and the probes are equal to the bit; the history and the summary's energies agree to 1e-12 relative of
+sequence, each shot's snapshots and probes compared). Every snapshot's point and cell fields
+(.vtu, VTK's reader; on several ranks the .pvtu of the ranks' pieces, VTK's parallel reader) and
+the probes are equal to the bit; the history and the summary's energies agree to 1e-12 relative of
 each column's largest value (the ranks' energy shares are summed in another order); the eroded
 count, first fracture and peak stress are equal. --erodes: the run must erode elements.
 """
@@ -72,6 +73,7 @@ def collections(fields):
 
 
 def probe_files(probes):
+    """The probe tables under probes/ (a shot sequence: per shot), relative to it."""
     return sorted(os.path.relpath(os.path.join(d, f), probes)
                   for d, _, files in os.walk(probes) for f in files if f.endswith(".csv"))
 
@@ -137,8 +139,7 @@ def main(binary, case, ranks, work, erodes, settings):
         assert ss["fracture"]["eroded"] > 0, "the case did not erode"
     if "shots" in ss:  # each shot's outcome, and the damage carried from one to the next
         assert len(ss["shots"]) == len(sp["shots"]) >= 2, (ss["shots"], sp["shots"])
-        for key in ("D_avg_after_shot",):
-            assert ss["damage"][key] == sp["damage"][key], (key, ss["damage"], sp["damage"])
+        assert ss["damage"]["D_avg_after_shot"] == sp["damage"]["D_avg_after_shot"]
         assert ss["fracture"]["eroded_after_shot"] == sp["fracture"]["eroded_after_shot"]
         assert ss["fracture"]["first_shot"] == sp["fracture"]["first_shot"]
     if ranks > 1:

@@ -159,8 +159,7 @@ Growth growth(double h, InterfaceOrder order, double crossings, bool sphere = fa
 // 20 crossings at 20 and 40 cells per radius (the growth per crossing rises as h falls). Measured:
 // first-order flux E'/E'(0) at most 0.74 and 0.96, second-order flux 0.82 and 1.00 (the first
 // crossing's, the pulse spread over the disc; over 30 crossings 1.08 at R/40), no speed above the
-// first crossing's. Bounds
-// 2 and 3. Broken on purpose: the crossing state with all of its normal velocity increment
+// first crossing's. Bounds 2 and 3. Broken on purpose: the crossing state with all of its normal velocity increment
 // (session 11's scheme, likely what stopped the big 3D run at 9 us) grows 4e5-fold in 15
 // crossings at R/20 and 3e9-fold at R/40; with (n . e)^4 of it, 34-fold in 15 at R/40.
 TEST(EmbeddedWallStability, RigidDiscCavityDoesNotGrow) {
