@@ -13,13 +13,26 @@ fluid::Conserved euler_flux(const fluid::Primitive& q, const Vec3& e, const Stif
           q.rho * q.w * un + q.p * e[2], (energy + q.p) * un};
 }
 
+double riemann_normal_velocity(const fluid::Primitive& q, const CrossedFace& face) {
+  // n points from the fluid into the solid: minus the surface's outward normal.
+  const Vec3& n = face.n_wall;
+  const Vec3& e = face.e_face;
+  const double u_l = -(q.u * n[0] + q.v * n[1] + q.w * n[2]);
+  const double u_w = -face.u_wall;
+  const double u_e = q.u * e[0] + q.v * e[1] + q.w * e[2];
+  const double n_e = -(n[0] * e[0] + n[1] * e[1] + n[2] * e[2]);
+  // docs/model.md 7.2.2, "Corners": the face's damping Z (u_L - u_w)(u_e - u_w n . e) >= 0.
+  return (u_l - u_w) * (u_e - u_w * n_e) > 0.0 ? u_l : u_w;
+}
+
 fluid::Primitive wall_star(const fluid::Primitive& q, const CrossedFace& face,
                            const StiffenedGas& eos, double p_min, fluid::WallStar* star_out) {
   // n points from the fluid into the solid: minus the surface's outward normal.
   const Vec3 n{-face.n_wall[0], -face.n_wall[1], -face.n_wall[2]};
   const double u_l = q.u * n[0] + q.v * n[1] + q.w * n[2];
   const double u_w = -face.u_wall;
-  const fluid::WallStar s = fluid::wall_riemann({q.rho, u_l, q.p}, u_w, eos, p_min);
+  const fluid::WallStar s =
+      fluid::wall_riemann({q.rho, riemann_normal_velocity(q, face), q.p}, u_w, eos, p_min);
   if (star_out) *star_out = s;
   return {s.rho, q.u - u_l * n[0] + u_w * n[0], q.v - u_l * n[1] + u_w * n[1],
           q.w - u_l * n[2] + u_w * n[2], s.p};

@@ -33,9 +33,16 @@ struct CrossedFace {
   std::optional<fluid::Primitive> behind, two_behind;
 };
 
-/// The FIVER star state W* = (rho*, tangential part of V_i + u_w n, p*) of fluid cell state `q`.
-/// p_min: the cavitation cut-off's floor of star pressures (Pa; -infinity: none, vacuum
-/// throws NumericalError).
+/// The left state's normal velocity of the half Riemann problem (m/s, along n into the solid):
+/// u_L = V . n, except where the fluid's motion relative to the wall has opposite signs along n
+/// and along the face direction e_face; there u_w, the wall at rest relative to the fluid (p* = p).
+/// A face then never pulls the fluid in (docs/model.md 7.2.2, "Corners"); on walls along the
+/// grid's axes (n . e = 1) u_L always.
+double riemann_normal_velocity(const fluid::Primitive& q, const CrossedFace& face);
+
+/// The FIVER star state W* = (rho*, tangential part of V_i + u_w n, p*) of fluid cell state `q`,
+/// p* from the half Riemann problem with riemann_normal_velocity. p_min: the cavitation cut-off's
+/// floor of star pressures (Pa; -infinity: none, vacuum throws NumericalError).
 fluid::Primitive wall_star(const fluid::Primitive& q, const CrossedFace& face,
                            const StiffenedGas& eos, double p_min,
                            fluid::WallStar* star_out = nullptr);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <gtest/gtest.h>
 #include <limits>
+#include <numbers>
 
 namespace shockfrac::coupling {
 namespace {
@@ -121,6 +122,48 @@ TEST(InterfaceFlux, StarKeepsTangentialVelocityAndWallNormalVelocity) {
   EXPECT_GT(s.p, w.p); // fluid at 3 m/s catches a wall receding at 2 m/s: compression
   const fluid::Conserved F = interface_flux(w, f, InterfaceOrder::first, water, no_floor);
   EXPECT_NEAR(F.rho, s.rho * 2.0, 1e-9);
+}
+
+// docs/model.md 7.2.2, "Corners": a face oblique to the wall (n . e = 0.5) whose fluid moves into
+// it along e but away from the wall along n gets p* = p (u_L = u_w); where the two agree, the
+// usual star; over every direction of the fluid's velocity, and a moving wall, the face's
+// pressure never does negative work on the fluid relative to the wall: (p* - p)(u_e - u_w n.e) >=
+// 0.
+TEST(InterfaceFlux, ObliqueFaceNeverPullsTheFluidIn) {
+  const double a = std::acos(0.5); // n = (cos a, sin a, 0), e = +x
+  CrossedFace f;
+  f.n_wall = {-std::cos(a), -std::sin(a), 0.0};
+  f.e_face = {1.0, 0.0, 0.0};
+  const fluid::Primitive away{1000.0, 10.0, -30.0, 0.0, 1e6}; // V . e = 10, V . n = -21
+  const fluid::Primitive s = wall_star(away, f, water, no_floor);
+  EXPECT_EQ(riemann_normal_velocity(away, f), 0.0);
+  EXPECT_EQ(s.p, away.p);
+  EXPECT_NEAR(s.u * std::cos(a) + s.v * std::sin(a), 0.0, 1e-12); // the wall's normal velocity
+  const fluid::Primitive into{1000.0, 10.0, 10.0, 0.0, 1e6};      // V . e = 10, V . n = 13.66
+  const double u_n = 10.0 * std::cos(a) + 10.0 * std::sin(a);
+  EXPECT_EQ(riemann_normal_velocity(into, f), u_n);
+  EXPECT_EQ(wall_star(into, f, water, no_floor).p,
+            fluid::wall_riemann({1000.0, u_n, 1e6}, 0.0, water, no_floor).p);
+  for (double u_wall : {0.0, 3.0, -7.0}) {
+    f.u_wall = u_wall;
+    const double u_w = -u_wall, n_e = std::cos(a);
+    int pushed = 0;
+    for (int k = 0; k < 360; ++k) {
+      const double phi = 2 * std::numbers::pi * (k + 0.5) / 360;
+      const fluid::Primitive q{1000.0, 25.0 * std::cos(phi), 25.0 * std::sin(phi), 4.0, 1e6};
+      const double work = (wall_star(q, f, water, no_floor).p - q.p) * (q.u - u_w * n_e);
+      EXPECT_GE(work, 0.0) << phi << " " << u_wall;
+      pushed += work > 0.0;
+    }
+    EXPECT_GT(pushed, 90); // the usual star where n and e agree (about a third of the circle)
+  }
+  // Along the grid's axes (n = e) the star of u_L = V . n always.
+  CrossedFace aligned;
+  aligned.n_wall = {-1.0, 0.0, 0.0};
+  aligned.e_face = {1.0, 0.0, 0.0};
+  aligned.u_wall = -2.0;
+  for (double u : {-5.0, 1.0, 2.0, 3.0})
+    EXPECT_EQ(riemann_normal_velocity({1000.0, u, 7.0, 0.0, 1e6}, aligned), u);
 }
 
 } // namespace

@@ -5,6 +5,8 @@
 //   E' = sum (p - <p>)^2 / (2 rho0 c0^2) + rho0 |v|^2 / 2
 // (about the mean pressure, which the non-conservative wall flux lets drift); the scheme's
 // dissipation lowers it. A growing wall mode raises it by orders of magnitude in tens of crossings.
+// A rotated cube adds concave corners, where three oblique walls meet (docs/model.md 7.2.2,
+// "Corners").
 #include "coupling/solver_adapters.hpp"
 #include "fluid/fluid_solver.hpp"
 
@@ -75,6 +77,42 @@ Surface sphere_cavity(int rings) {
     const bool outward = n[0] * a[0] + n[1] * a[1] + n[2] * a[2] > 0;
     if (outward != (t[0] < first)) s.faces.back() = {t[0], t[2], t[1]};
   }
+  return s;
+}
+
+// A box far larger than the grid with a cube of half-width 0.8 R cut out, rotated by 0.35, 0.5
+// and 0.2 rad about x, y and z so that no face, edge or corner lies along the grid: twelve
+// triangles, each oriented with its normal out of the solid.
+Surface cube_cavity() {
+  Surface s;
+  s.geometry = Geometry::three_d;
+  const double big = 100 * R, half = 0.8 * R;
+  const double a = 0.35, b = 0.5, c = 0.2;
+  auto rotate = [&](const Vec3& v) { // Rz(c) Ry(b) Rx(a) v
+    const Vec3 x{v[0], std::cos(a) * v[1] - std::sin(a) * v[2],
+                 std::sin(a) * v[1] + std::cos(a) * v[2]};
+    const Vec3 y{std::cos(b) * x[0] + std::sin(b) * x[2], x[1],
+                 -std::sin(b) * x[0] + std::cos(b) * x[2]};
+    return Vec3{std::cos(c) * y[0] - std::sin(c) * y[1], std::sin(c) * y[0] + std::cos(c) * y[1],
+                y[2]};
+  };
+  for (int k = 0; k < 8; ++k)
+    s.x.push_back({k & 1 ? big : -big, k & 2 ? big : -big, k & 4 ? big : -big});
+  for (int k = 0; k < 8; ++k)
+    s.x.push_back(rotate({k & 1 ? half : -half, k & 2 ? half : -half, k & 4 ? half : -half}));
+  const std::vector<std::array<std::uint32_t, 4>> sides{{0, 1, 3, 2}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                                        {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 3, 7, 5}};
+  s.v.assign(s.x.size(), Vec3{});
+  for (std::uint32_t first : {0u, 8u})
+    for (const auto& q : sides)
+      for (const std::array<std::uint32_t, 3> t :
+           {std::array{q[0], q[1], q[2]}, std::array{q[0], q[2], q[3]}}) {
+        s.faces.push_back({first + t[0], first + t[1], first + t[2]});
+        const Vec3 n = face_normal(s, s.faces.size() - 1);
+        const Vec3& p = s.x[first + t[0]];
+        const bool outward = n[0] * p[0] + n[1] * p[1] + n[2] * p[2] > 0;
+        if (outward != (first == 0)) s.faces.back() = {first + t[0], first + t[2], first + t[1]};
+      }
   return s;
 }
 
@@ -157,11 +195,12 @@ Growth growth(double h, InterfaceOrder order, double crossings, bool sphere = fa
 }
 
 // 20 crossings at 20 and 40 cells per radius (the growth per crossing rises as h falls). Measured:
-// first-order flux E'/E'(0) at most 0.74 and 0.96, second-order flux 0.82 and 1.00 (the first
-// crossing's, the pulse spread over the disc; over 30 crossings 1.08 at R/40), no speed above the
-// first crossing's. Bounds 2 and 3. Broken on purpose: the crossing state with all of its normal velocity increment
-// (session 11's scheme, likely what stopped the big 3D run at 9 us) grows 4e5-fold in 15
-// crossings at R/20 and 3e9-fold at R/40; with (n . e)^4 of it, 34-fold in 15 at R/40.
+// first-order flux E'/E'(0) at most 0.70 and 0.92, second-order flux 0.79 and 0.96 (the first
+// crossing's, the pulse spread over the disc; before session 14's corner rule 0.74, 0.96, 0.82 and
+// 1.00, over 30 crossings 1.08 at R/40), no speed above the first crossing's. Bounds 2 and 3.
+// Broken on purpose: the crossing state with all of its normal velocity increment (session 11's
+// scheme, likely what stopped the big 3D run at 9 us) grows 4e5-fold in 15 crossings at R/20 and
+// 3e9-fold at R/40; with (n . e)^4 of it, 34-fold in 15 at R/40.
 TEST(EmbeddedWallStability, RigidDiscCavityDoesNotGrow) {
   for (double h : {R / 20, R / 40})
     for (auto order : {InterfaceOrder::first, InterfaceOrder::second}) {
@@ -172,13 +211,62 @@ TEST(EmbeddedWallStability, RigidDiscCavityDoesNotGrow) {
 }
 
 // The same in 3D: a sphere (48 rings) in a box of water 2.4 R wide, 10 cells per radius, 20
-// crossings, the second-order flux. Measured 0.30 (16 cells per radius: 0.67; the first-order
-// flux 0.26 and 0.58). Broken on purpose, session 11's crossing state: 149-fold at 10 cells per
-// radius, 9.3e3-fold at 16 (the speeds 155- and 1086-fold).
+// crossings, the second-order flux. Measured 0.29 (0.30 before session 14; 16 cells per radius:
+// 0.67; the first-order flux 0.26 and 0.58). Broken on purpose, session 11's crossing state:
+// 149-fold at 10 cells per radius, 9.3e3-fold at 16 (the speeds 155- and 1086-fold).
 TEST(EmbeddedWallStability, RigidSphereCavityDoesNotGrow) {
   const Growth g = growth(R / 10, InterfaceOrder::second, 20, true);
   EXPECT_LT(g.energy, 2.0);
   EXPECT_LT(g.speed, 3.0);
+}
+
+// Water in the rotated cube (14 cells per R, the cube 1.6 R wide), at first moving at 20 m/s
+// toward one of its corners, sloshing for 12 crossings (1.6 R / c0 each) with the second-order
+// flux and without the cavitation cut-off (the flow falls to about -30 MPa behind it, which the
+// model's water carries): E'(0) is the initial kinetic energy. Measured: the largest E'/E'(0)
+// 0.86, the largest speed 1.03 of the first crossing's. Broken on purpose, the star of
+// u_L = V . n on every face (before session 14): the speeds reach about 180 m/s by the sixth
+// crossing and the run stops at 8.97 us (the ninth) on p + p_inf < 0 in a corner cell.
+TEST(EmbeddedWallStability, RigidCubeCavityCornersDoNotGrow) {
+  const double h = R / 14;
+  fluid::FluidOptions fo;
+  fo.geometry = Geometry::three_d;
+  fo.grid.h = h;
+  const std::array<double, 3> offset{0.31, 0.17, 0.23};
+  fo.grid.symmetry = {false, false};
+  fo.grid.min.assign(3, 0.0), fo.grid.max.assign(3, 0.0);
+  for (int d = 0; d < 3; ++d) {
+    fo.grid.min[d] = -1.5 * R + offset[d] * h;
+    fo.grid.max[d] = fo.grid.min[d] + std::ceil(3.0 * R / h) * h;
+  }
+  fo.initial.type = fluid::InitialType::ambient;
+  fo.scheme.limiter = fluid::Limiter::mp5;
+  fo.cavitation.model = fluid::CavitationModel::none;
+  fluid::FluidSolver fluid(fo, std::nullopt);
+  const double u = 20.0 / std::sqrt(3.0);
+  fluid.set_state([&](const std::array<double, 3>&) {
+    return fluid::Primitive{rho0, u, u, u, p0};
+  });
+  Intersector walls(make_lattice(fluid.grid()), 0.25, 1);
+  walls.search(cube_cavity());
+  fluid.set_active(walls.active());
+  FiverFluxes fluxes(walls, InterfaceOrder::second);
+  const double crossing = 1.6 * R / c0;
+  const Energy e0 = perturbation_energy(fluid);
+  double energy = 0, speed = 0, speed_1 = 0;
+  for (int n = 1; n <= 12; ++n) {
+    while (fluid.time() < n * crossing * (1 - 1e-12))
+      fluid.advance(std::min(fluid.stable_dt(), n * crossing - fluid.time()), &fluxes);
+    const Energy e = perturbation_energy(fluid);
+    if (n == 1) speed_1 = e.speed_max;
+    energy = std::max(energy, e.acoustic / e0.acoustic);
+    speed = std::max(speed, e.speed_max / speed_1);
+  }
+  std::printf("cube, h = R/14, second-order flux, 12 crossings: largest E'/E'(0) %.3f, largest "
+              "speed %.3f of the first crossing's\n",
+              energy, speed);
+  EXPECT_LT(energy, 1.5);
+  EXPECT_LT(speed, 3.0);
 }
 
 } // namespace
