@@ -106,22 +106,8 @@ def section(out):
     if big.get("status") != "completed":
         md += [f"The run stopped at t = {num(get(big, 'time.reached'), 1e6)} us: {big.get('error', '')} "
                "(the figures above are those of the run up to the stop).", ""]
-    md += ["History: sessions 11 and 13 stopped at 9.03 us in the same cell, water in a crack inside "
-           "the stone (x = 5.1 mm, r = 1.1 mm) walled by solid on three sides, whose speed grew into "
-           "its walls until a neighbour's pressure ran away (23 GPa). The cause is the wall star at "
-           "concave corners, where a face oblique to the wall can pull the fluid into itself "
-           "(docs/model.md 7.2.2, \"Corners\"; a rigid rotated cube stops the same way). Session 14 ran "
-           "to 8.8 us with the former star and restarted from that checkpoint with the corner rule: "
-           "the run passes 9.03 us (at 9.0 us the largest overpressure is 18 MPa, where the former "
-           "star had 591 MPa), but from 9.1 us the largest overpressure grows again, slower (an e-fold "
-           "in about 0.1 us: 50 MPa at 9.24 us, 1.4 GPa at 9.61 us, speeds to 2 km/s), and the run stops "
-           "at 9.72 us in another crack cell, (472, 57, 14) at x = 4.78 mm, r = 2.97 mm (solid on its +x "
-           "and +z sides, water running along the crack in -y at 14-32 m/s at 9.0 us). The growth sits "
-           "two cells away, in (472, 59, 14), again a corner with solid on three sides: its pressure "
-           "rises (19 to 43 MPa from 9.05 to 9.2 us) while it sends two jets out of the corner (to 90 "
-           "m/s), so mass enters it through its walls, the star's transport of the tangential velocity "
-           "through oblique faces, which the corner rule does not bound. Not yet fixed; a run from "
-           "t = 0 with the rule is still to be made (docs/notes/session-14.md).", ""]
+    md += ["What stopped the earlier runs and what was changed: docs/model.md 7.2.2 (\"Corners\") and "
+           "docs/notes/session-13.md, session-14.md.", ""]
     pr = projection(big)
     md += ["Projection of the paper-resolution slice (solid h 0.03 mm, fluid h 0.05 mm) from this run. "
            "Model: the fluid costs what it cost here (same h); the solid's elements grow as h^-3 and its "

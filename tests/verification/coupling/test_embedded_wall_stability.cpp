@@ -148,21 +148,28 @@ struct Growth {
   double energy = 0, speed = 0;
 };
 
-Growth growth(double h, InterfaceOrder order, double crossings, bool sphere = false) {
+// The water of a cavity test: a box from -half_width to about +half_width on each axis of cell
+// size h, offset against the cavity by a fraction of a cell, MP5, at rest at ambient.
+fluid::FluidOptions cavity_water(Geometry geometry, double h, double half_width) {
   fluid::FluidOptions fo;
-  fo.geometry = sphere ? Geometry::three_d : Geometry::two_d;
+  fo.geometry = geometry;
   fo.grid.h = h;
   const std::array<double, 3> offset{0.31, 0.17, 0.23};
-  const int dims = sphere ? 3 : 2;
+  const int dims = geometry == Geometry::three_d ? 3 : 2;
   fo.grid.symmetry = {false, false}; // the whole cavity (3D; 2D has no planes)
   fo.grid.min.assign(dims, 0.0), fo.grid.max.assign(dims, 0.0);
   for (int d = 0; d < dims; ++d) {
-    fo.grid.min[d] = -1.2 * R + offset[d] * h;
-    fo.grid.max[d] = fo.grid.min[d] + std::ceil(2.4 * R / h) * h;
+    fo.grid.min[d] = -half_width + offset[d] * h;
+    fo.grid.max[d] = fo.grid.min[d] + std::ceil(2 * half_width / h) * h;
   }
   fo.initial.type = fluid::InitialType::ambient;
   fo.scheme.limiter = fluid::Limiter::mp5;
-  fluid::FluidSolver fluid(fo, std::nullopt);
+  return fo;
+}
+
+Growth growth(double h, InterfaceOrder order, double crossings, bool sphere = false) {
+  fluid::FluidSolver fluid(cavity_water(sphere ? Geometry::three_d : Geometry::two_d, h, 1.2 * R),
+                           std::nullopt);
   const double a = 1e5, w = 0.15 * R; // a Gaussian pulse off the centre
   fluid.set_state([&](const std::array<double, 3>& x) {
     const double dx = x[0] - 0.3 * R, dy = x[1] - 0.1 * R, dz = sphere ? x[2] - 0.2 * R : 0.0;
@@ -225,22 +232,11 @@ TEST(EmbeddedWallStability, RigidSphereCavityDoesNotGrow) {
 // flux and without the cavitation cut-off (the flow falls to about -30 MPa behind it, which the
 // model's water carries): E'(0) is the initial kinetic energy. Measured: the largest E'/E'(0)
 // 0.86, the largest speed 1.03 of the first crossing's. Broken on purpose, the star of
-// u_L = V . n on every face (before session 14): the speeds reach about 180 m/s by the sixth
-// crossing and the run stops at 8.97 us (the ninth) on p + p_inf < 0 in a corner cell.
+// u_L = V . n on every face (before session 14): the run stops at 8.97 us (the ninth crossing)
+// on p + p_inf < 0 in a corner cell (at a mean of -24 MPa the speeds reached 176 m/s by the
+// sixth crossing).
 TEST(EmbeddedWallStability, RigidCubeCavityCornersDoNotGrow) {
-  const double h = R / 14;
-  fluid::FluidOptions fo;
-  fo.geometry = Geometry::three_d;
-  fo.grid.h = h;
-  const std::array<double, 3> offset{0.31, 0.17, 0.23};
-  fo.grid.symmetry = {false, false};
-  fo.grid.min.assign(3, 0.0), fo.grid.max.assign(3, 0.0);
-  for (int d = 0; d < 3; ++d) {
-    fo.grid.min[d] = -1.5 * R + offset[d] * h;
-    fo.grid.max[d] = fo.grid.min[d] + std::ceil(3.0 * R / h) * h;
-  }
-  fo.initial.type = fluid::InitialType::ambient;
-  fo.scheme.limiter = fluid::Limiter::mp5;
+  fluid::FluidOptions fo = cavity_water(Geometry::three_d, R / 14, 1.5 * R);
   fo.cavitation.model = fluid::CavitationModel::none;
   fluid::FluidSolver fluid(fo, std::nullopt);
   const double u = 20.0 / std::sqrt(3.0);
