@@ -5,6 +5,8 @@
 #include "coupling/solver_adapters.hpp"
 #include "coupling/staggered.hpp"
 
+#include <type_traits>
+
 namespace shockfrac::coupling {
 
 template <class Io, class Self>
@@ -23,6 +25,7 @@ void Intersector::visit_state(Io& io, Self& self) {
   io.field("unmatched", self.unmatched_);
   io.field("borrowed", self.borrowed_);
   io.field("searches", self.searches_);
+  if constexpr (std::is_same_v<Io, core::StateLoader>) self.mark_corners();
 }
 
 template <class Io, class Self>

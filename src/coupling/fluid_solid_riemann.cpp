@@ -34,8 +34,20 @@ fluid::Primitive wall_star(const fluid::Primitive& q, const CrossedFace& face,
   const fluid::WallStar s =
       fluid::wall_riemann({q.rho, riemann_normal_velocity(q, face), q.p}, u_w, eos, p_min);
   if (star_out) *star_out = s;
-  return {s.rho, q.u - u_l * n[0] + u_w * n[0], q.v - u_l * n[1] + u_w * n[1],
-          q.w - u_l * n[2] + u_w * n[2], s.p};
+  Vec3 tangential{q.u - u_l * n[0], q.v - u_l * n[1], q.w - u_l * n[2]};
+  if (face.corner) { // docs/model.md 7.2.2, "Corners": no slip through the face
+    // m: e's part along the wall; removing the slip along m leaves W* . e = u_w n . e.
+    const Vec3& e = face.e_face;
+    const double n_e = n[0] * e[0] + n[1] * e[1] + n[2] * e[2];
+    const Vec3 m{e[0] - n_e * n[0], e[1] - n_e * n[1], e[2] - n_e * n[2]};
+    const double m2 = m[0] * m[0] + m[1] * m[1] + m[2] * m[2];
+    if (m2 > 1e-24) {
+      const double k = (tangential[0] * m[0] + tangential[1] * m[1] + tangential[2] * m[2]) / m2;
+      for (int d = 0; d < 3; ++d) tangential[d] -= k * m[d];
+    }
+  }
+  return {s.rho, tangential[0] + u_w * n[0], tangential[1] + u_w * n[1], tangential[2] + u_w * n[2],
+          s.p};
 }
 
 namespace {
@@ -93,6 +105,7 @@ fluid::Conserved interface_flux(const fluid::Primitive& q, const CrossedFace& fa
   }
   const fluid::Primitive star = wall_star(crossing_state(q, face, eos), face, eos, p_min, &s);
   if (star_out) *star_out = s;
+  if (face.corner) return euler_flux(star, face.e_face, eos);
   const fluid::Primitive mid = face_state(q, star, face);
   if (!eos.admissible(mid.rho, mid.p)) return euler_flux(star, face.e_face, eos);
   if (!(mid.p >= p_min)) { // physics.md 6.3: below the floor, W* instead

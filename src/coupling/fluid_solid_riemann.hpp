@@ -27,6 +27,8 @@ struct CrossedFace {
   double u_wall = 0.0; // solid velocity at the crossing . n_wall (m/s)
   double theta = 0.5;  // |x_G - x_i| / |x_j - x_i|, in (0, 1]
   Vec3 e_face{};       // unit direction of the face normal n_ij (from cell i to cell j)
+  bool corner = false; // cell i is a corner (wall_corners.hpp): nothing but the wall's motion
+                       // crosses the face
   // The states of cells k = i - e_face and k2 = i - 2 e_face (behind i on its edge line) when they
   // are fluid (k2 only with k): the second-order form reconstructs the state at the crossing and
   // interpolates to the face from them.
@@ -41,8 +43,10 @@ struct CrossedFace {
 double riemann_normal_velocity(const fluid::Primitive& q, const CrossedFace& face);
 
 /// The FIVER star state W* = (rho*, tangential part of V_i + u_w n, p*) of fluid cell state `q`,
-/// p* from the half Riemann problem with riemann_normal_velocity. p_min: the cavitation cut-off's
-/// floor of star pressures (Pa; -infinity: none, vacuum throws NumericalError).
+/// p* from the half Riemann problem with riemann_normal_velocity. At a corner face the tangential
+/// part's component along e_face is dropped, so that W* . e_face = u_w n . e_face (docs/model.md
+/// 7.2.2, "Corners"). p_min: the cavitation cut-off's floor of star pressures (Pa; -infinity:
+/// none, vacuum throws NumericalError).
 fluid::Primitive wall_star(const fluid::Primitive& q, const CrossedFace& face,
                            const StiffenedGas& eos, double p_min,
                            fluid::WallStar* star_out = nullptr);
@@ -63,8 +67,8 @@ fluid::Primitive face_state(const fluid::Primitive& q, const fluid::Primitive& s
                             const CrossedFace& face);
 
 /// Flux F(W) . e_face through the crossed face, first order (W = W* of W_i) or second order
-/// (W* of the crossing state, then the face state; W* when that is inadmissible or below
-/// p_min). At rest against a resting wall this is exactly (0, p e_face, 0).
+/// (W* of the crossing state, then the face state; W* at a corner face or when the face state is
+/// inadmissible or below p_min). At rest against a resting wall this is exactly (0, p e_face, 0).
 fluid::Conserved interface_flux(const fluid::Primitive& q, const CrossedFace& face,
                                 InterfaceOrder order, const StiffenedGas& eos, double p_min,
                                 fluid::WallStar* star_out = nullptr);

@@ -3,6 +3,7 @@
 #include "coupling/intersector.hpp"
 
 #include "coupling/fluid_reach.hpp"
+#include "coupling/wall_corners.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -274,6 +275,11 @@ void Intersector::build_interface() {
     f.theta = std::clamp(std::abs(f.hit.point[f.axis] - xi) / (x_hi - x_lo), 0.0, 1.0);
   }
   if (ranks_) keep_own_faces(edge_faces);
+  mark_corners();
+}
+
+void Intersector::mark_corners() {
+  mark_corner_faces(faces_, corner_order_, corner_);
 }
 
 void Intersector::refresh(const Surface& s) {
@@ -283,6 +289,7 @@ void Intersector::refresh(const Surface& s) {
     f.hit.normal = face_normal(s, f.hit.face);
     f.hit.velocity = face_velocity(s, f.hit.face, f.hit.bary);
   }
+  mark_corners();
 }
 
 bool Intersector::update(const Surface& s, bool topology_changed) {

@@ -94,6 +94,8 @@ public:
   /// 1 fluid, 0 inside the body; storage-indexed (ghosts: 1).
   std::span<const std::uint8_t> active() const { return active_; }
   std::span<const InterfaceCrossing> interface_faces() const { return faces_; }
+  /// Parallel to interface_faces(): 1 where the face's fluid cell is a corner (wall_corners.hpp).
+  std::span<const std::uint8_t> corner_faces() const { return corner_; }
   /// A distributed run: each interface face's place in the one-rank order of interface_faces()
   /// (a sort key, unique over the ranks), parallel to interface_faces().
   std::span<const double> global_order() const { return order_; }
@@ -133,6 +135,7 @@ private:
   /// A distributed run: keeps the faces whose fluid cell the rank owns, with their global order.
   void keep_own_faces(std::size_t edge_faces);
   void refresh(const Surface& s);
+  void mark_corners(); // corner_ from faces_
 
   Lattice lattice_;
   double research_fraction_ = 0.25;
@@ -141,6 +144,8 @@ private:
   std::vector<std::uint8_t> active_;
   std::vector<EdgeHits> edges_;
   std::vector<InterfaceCrossing> faces_;
+  std::vector<std::uint8_t> corner_; // corner_faces(), from faces_ (not checkpointed)
+  std::vector<std::uint32_t> corner_order_;
   std::vector<double> order_; // distributed runs: global_order()
   const RankExchange* ranks_ = nullptr;
   std::vector<std::size_t> swept_;

@@ -97,6 +97,7 @@ void move_surface(const solid::SolidModel& solid, std::span<const double> u,
 
 void FiverFluxes::add_fluxes(const fluid::FluidState& state, double, fluid::Residual& residual) {
   const auto faces = x_.interface_faces();
+  const auto corners = x_.corner_faces();
   const std::size_t first = residual.terms.size();
   residual.terms.resize(first + faces.size());
   std::atomic<std::size_t> clips{0};
@@ -105,6 +106,7 @@ void FiverFluxes::add_fluxes(const fluid::FluidState& state, double, fluid::Resi
     const InterfaceCrossing& f = faces[std::size_t(k)];
     const fluid::Primitive q = state.at(f.fluid_cell);
     CrossedFace cf = crossed_face(f, f.hit.velocity);
+    cf.corner = corners[std::size_t(k)] != 0;
     if (order_ == InterfaceOrder::second)
       add_cells_behind(
           state.grid, state.active, f, [&](std::size_t c) { return state.at(c); }, cf);

@@ -166,5 +166,49 @@ TEST(InterfaceFlux, ObliqueFaceNeverPullsTheFluidIn) {
     EXPECT_EQ(riemann_normal_velocity({1000.0, u, 7.0, 0.0, 1e6}, aligned), u);
 }
 
+// docs/model.md 7.2.2, "Corners": a corner face carries the wall's motion and nothing else,
+// W* . e = u_w n . e, for both orders, with the same p* as the face of a plain cell; the wall's
+// normal velocity and the velocity's part along neither n nor e are kept.
+TEST(InterfaceFlux, CornerFaceCarriesOnlyTheWallsMotion) {
+  CrossedFace f;
+  const double a = 0.4;
+  f.n_wall = {-std::cos(a), -std::sin(a), 0.0};
+  f.e_face = {1.0, 0.0, 0.0};
+  f.theta = 0.6;
+  const fluid::Primitive q{1000.0, 12.0, -30.0, 5.0, 2e6};
+  for (double u_wall : {0.0, 3.0, -7.0}) {
+    f.u_wall = u_wall;
+    const double u_w = -u_wall, n_e = std::cos(a);
+    f.corner = false;
+    const fluid::Primitive plain = wall_star(q, f, water, no_floor);
+    f.corner = true;
+    const fluid::Primitive s = wall_star(q, f, water, no_floor);
+    EXPECT_EQ(s.p, plain.p);
+    EXPECT_EQ(s.rho, plain.rho);
+    EXPECT_NEAR(s.u, u_w * n_e, 1e-12);
+    EXPECT_NEAR(s.u * std::cos(a) + s.v * std::sin(a), u_w, 1e-12);
+    EXPECT_EQ(s.w, q.w);
+    EXPECT_GT(std::abs(plain.u - u_w * n_e), 1.0); // the plain cell's star slips through
+    for (auto order : {InterfaceOrder::first, InterfaceOrder::second}) {
+      f.behind = fluid::Primitive{1001.0, 10.0, -25.0, 4.0, 2.5e6};
+      f.two_behind = fluid::Primitive{1002.0, 8.0, -20.0, 3.0, 3e6};
+      const fluid::Conserved F = interface_flux(q, f, order, water, no_floor);
+      const double energy =
+          water.internal_energy(s.p) + 0.5 * s.rho * (s.u * s.u + s.v * s.v + s.w * s.w) + s.p;
+      const fluid::Primitive w = order == InterfaceOrder::first ? q : crossing_state(q, f, water);
+      const fluid::Primitive sw = wall_star(w, f, water, no_floor);
+      EXPECT_NEAR(F.rho, sw.rho * u_w * n_e, 1e-9);
+      EXPECT_NEAR(F.mx, sw.rho * sw.u * u_w * n_e + sw.p, 1e-6);
+      EXPECT_NEAR(F.my, sw.rho * sw.v * u_w * n_e, 1e-6);
+      if (order == InterfaceOrder::first) {
+        EXPECT_NEAR(F.E, energy * u_w * n_e, 1e-3);
+      }
+      if (u_wall == 0.0) {
+        EXPECT_NEAR(F.rho, 0.0, 1e-10); // round-off of rho* 30 m/s
+      }
+    }
+  }
+}
+
 } // namespace
 } // namespace shockfrac::coupling

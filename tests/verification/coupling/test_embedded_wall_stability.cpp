@@ -118,6 +118,7 @@ Surface cube_cavity() {
 
 struct Energy {
   double acoustic = 0, speed_max = 0; // E' (J per m of depth in 2D, J in 3D), largest |v| (m/s)
+  double mass = 0;                    // sum of rho over the active cells (kg per cell volume)
 };
 
 // E' about the mean pressure of the active cells, and their largest speed.
@@ -136,6 +137,7 @@ Energy perturbation_energy(const fluid::FluidSolver& fluid) {
   for (const auto& q : cells) {
     const double dp = q.p - p_mean, v2 = q.u * q.u + q.v * q.v + q.w * q.w;
     e.acoustic += dp * dp / (2 * rho0 * c0 * c0) + 0.5 * rho0 * v2;
+    e.mass += q.rho;
     e.speed_max = std::max(e.speed_max, std::sqrt(v2));
   }
   return e;
@@ -249,7 +251,7 @@ TEST(EmbeddedWallStability, RigidCubeCavityCornersDoNotGrow) {
   FiverFluxes fluxes(walls, InterfaceOrder::second);
   const double crossing = 1.6 * R / c0;
   const Energy e0 = perturbation_energy(fluid);
-  double energy = 0, speed = 0, speed_1 = 0;
+  double energy = 0, speed = 0, speed_1 = 0, mass = 0;
   for (int n = 1; n <= 12; ++n) {
     while (fluid.time() < n * crossing * (1 - 1e-12))
       fluid.advance(std::min(fluid.stable_dt(), n * crossing - fluid.time()), &fluxes);
@@ -257,10 +259,11 @@ TEST(EmbeddedWallStability, RigidCubeCavityCornersDoNotGrow) {
     if (n == 1) speed_1 = e.speed_max;
     energy = std::max(energy, e.acoustic / e0.acoustic);
     speed = std::max(speed, e.speed_max / speed_1);
+    mass = std::max(mass, std::abs(e.mass / e0.mass - 1));
   }
   std::printf("cube, h = R/14, second-order flux, 12 crossings: largest E'/E'(0) %.3f, largest "
-              "speed %.3f of the first crossing's\n",
-              energy, speed);
+              "speed %.3f of the first crossing's, largest mass change %.2e\n",
+              energy, speed, mass);
   EXPECT_LT(energy, 1.5);
   EXPECT_LT(speed, 3.0);
 }
