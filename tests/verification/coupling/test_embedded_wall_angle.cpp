@@ -218,18 +218,17 @@ TEST(EmbeddedWallAngle, ObliqueSideWallsAtFortyFiveDegrees) {
   for (double s : o.shift_cells) EXPECT_LT(std::abs(s), 0.3);
 }
 
-// At 25 degrees. First-order flux: first order (0.93, 1.09), the reflected pulse lagging by a
-// constant fraction of a cell (0.47, 0.50, 0.42 cells nearer the wall): the wall on the faces.
-// Second-order flux: the pulse is near its place (-0.10, -0.10, -0.22 cells since the normal
-// velocity's reconstruction is damped on oblique edges for stability, docs/model.md 7.2.2; before
-// 0.04, 0.03, -0.04; with the W_i-based star 0.45, 0.42, 0.30) and the error about half the
-// first-order flux's (3.8e-2, 1.7e-2, 9.1e-3), but its order is still about 1 (1.19, 0.87; more
-// than w/2 from the walls 1.40, 0.92): an error
+// At 25 degrees (measured in session 15). First-order flux: first order (0.87, 1.20), the
+// reflected pulse lagging by a constant fraction of a cell (0.45, 0.55, 0.43 cells nearer the
+// wall): the wall on the faces. Second-order flux: the pulse in place (0.05, 0.02, -0.05 cells;
+// -0.10 to -0.22 before session 14's corner rule, docs/model.md 7.2.2; with the W_i-based star
+// 0.45, 0.42, 0.30) and the error about half the first-order flux's (4.2e-2, 1.6e-2, 7.6e-3), but
+// its order still about 1 (1.42, 1.05; more than w/2 from the walls 1.59, 1.23): an error
 // that is not a position error of the wall and is carried by the whole reflected wave (docs/
 // model.md 7.2.2). Bound for a first-order pair: with e(h) = C1 h + C2 h^2 the pair's order is
 // 1 + log2((1 + r) / (1 + r / 2)), r = C2 h / C1 at the coarser h; [0.7, 1.3] holds while |r| <=
 // 0.4 at h = w/4, i.e. while the O(h) error is at least 2.5 times the O(h^2) one; the second-order
-// flux's coarse pair gets 1.5 (its O(h) constant is half as large). A recovered second order
+// flux's coarse pair gets 1.4 (its O(h) constant is half as large). A recovered second order
 // fails the test (the finest pair leaves the band), and so does a displaced pulse (broken on
 // purpose: the W_i-based star's 0.45, 0.42 cells fail the 0.25 bound).
 TEST(EmbeddedWallAngle, TwentyFiveDegreesPulseInPlaceOrderStillOne) {

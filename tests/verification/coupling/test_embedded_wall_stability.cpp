@@ -233,7 +233,9 @@ TEST(EmbeddedWallStability, RigidSphereCavityDoesNotGrow) {
 // toward one of its corners, sloshing for 12 crossings (1.6 R / c0 each) with the second-order
 // flux and without the cavitation cut-off (the flow falls to about -30 MPa behind it, which the
 // model's water carries): E'(0) is the initial kinetic energy. Measured: the largest E'/E'(0)
-// 0.86, the largest speed 1.03 of the first crossing's. Broken on purpose, the star of
+// 0.86, the largest speed 1.00 of the first crossing's (1.03 before session 15's corner cells),
+// the water's mass within 2.1e-4 of its initial value (the wall fluxes do not conserve it; the
+// corner cells change it little here). Broken on purpose, the star of
 // u_L = V . n on every face (before session 14): the run stops at 8.97 us (the ninth crossing)
 // on p + p_inf < 0 in a corner cell (at a mean of -24 MPa the speeds reached 176 m/s by the
 // sixth crossing).
@@ -266,6 +268,7 @@ TEST(EmbeddedWallStability, RigidCubeCavityCornersDoNotGrow) {
               energy, speed, mass);
   EXPECT_LT(energy, 1.5);
   EXPECT_LT(speed, 3.0);
+  EXPECT_LT(mass, 1e-3);
 }
 
 } // namespace
