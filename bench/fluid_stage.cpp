@@ -32,7 +32,7 @@ FluidOptions box(Geometry g, std::vector<double> max, double h) {
   return o;
 }
 
-void run(benchmark::State& state, FluidOptions o) {
+void run(benchmark::State& state, FluidOptions o, bool masked = false) {
   const int threads = int(state.range(0));
   o.scheme.limiter = state.range(1) ? Limiter::mp5 : Limiter::van_leer;
   o.cavitation.model = state.range(2) ? CavitationModel::cutoff : CavitationModel::none;
@@ -44,6 +44,15 @@ void run(benchmark::State& state, FluidOptions o) {
     const double p = 1e5 + 2e7 * std::exp(-r2 / 1e-6) + (x[0] < 1e-3 ? 5e6 : 0.0);
     return Primitive{1000.0 * std::pow((p + 343e6) / (1e5 + 343e6), 1 / 6.12), 0, 0, 0, p};
   });
+  if (masked) {
+    // One inactive cell per z-plane (a rigid rod along z in the box's corner): every slab's
+    // stencils meet an inactive cell and take the masked kernels, as next to an embedded body.
+    std::vector<std::uint8_t> active(s.active().begin(), s.active().end());
+    const Grid& g = s.grid();
+    const auto gh = g.ghosts();
+    for (int k = 0; k < g.cells_per_axis()[2]; ++k) active[g.index(gh[0], gh[1], gh[2] + k)] = 0;
+    s.set_active(active);
+  }
   const double dt = 0.5 * s.stable_dt();
   s.advance(dt); // warm-up: first touch, workspaces
   double ns = 0;
@@ -66,6 +75,9 @@ void run(benchmark::State& state, FluidOptions o) {
 void BM_Stage3D(benchmark::State& state) {
   run(state, box(Geometry::three_d, {6.4e-3, 6.4e-3, 6.4e-3}, 0.05e-3));
 }
+void BM_Stage3DMasked(benchmark::State& state) {
+  run(state, box(Geometry::three_d, {6.4e-3, 6.4e-3, 6.4e-3}, 0.05e-3), true);
+}
 void BM_Stage3DSmall(benchmark::State& state) {
   run(state, box(Geometry::three_d, {1.6e-3, 1.6e-3, 1.6e-3}, 0.05e-3));
 }
@@ -84,4 +96,10 @@ void configure(benchmark::internal::Benchmark* b) {
 }
 BENCHMARK(BM_Stage3D)->Apply(configure);
 BENCHMARK(BM_StageAxisymmetric)->Apply(configure);
+BENCHMARK(BM_Stage3DMasked)
+    ->ArgNames({"threads", "mp5", "cutoff"})
+    ->ArgsProduct({{1, 2}, {0, 1}, {1}})
+    ->Iterations(4)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Stage3DSmall)->Apply(configure);

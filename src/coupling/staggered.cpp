@@ -101,6 +101,7 @@ void StaggeredIntegrator::step(double dt) {
   substeps_ = std::max(1, int(std::ceil(dt / solid_.stable_dt() * (1.0 - 1e-12))));
   const double ds = dt / substeps_;
   bool topology = false;
+  double coupling_seconds = 0.0; // re-intersection and loads after erosion, inside the sub-steps
   bool extrapolate =
       options_.extrapolate_load && have_prev_ && q_prev_.size() == q_now_.size() && dt_prev_ > 0.0;
   std::vector<double> p(p_now_.size());
@@ -130,16 +131,21 @@ void StaggeredIntegrator::step(double dt) {
     if (r.topology_changed) {
       topology = true;
       // New wetted faces: re-intersect before the loads, whose crossings index the surface.
+      // Timed as the intersector's and the load transfer's, not the solid's.
+      const double tx = now();
       const Surface& now_surface = surface_at(solid_.displacements(), solid_.velocities());
       if (x_->update(now_surface, true)) fluid_.set_active(x_->active());
+      const double tl = now();
+      times_.intersector += tl - tx;
       transfer_loads(now_surface, solid_.velocities());
+      coupling_seconds += now() - tx;
       q_prev_.clear();
       extrapolate = false; // the wetted faces changed: no previous load to extrapolate from
       p.assign(p_now_.size(), 0.0);
       solid_.set_face_pressure(p_now_);
     }
   }
-  times_.solid += now() - t0;
+  times_.solid += now() - t0 - coupling_seconds;
 
   // 2. The interface at t^(n+1/2).
   t0 = now();
