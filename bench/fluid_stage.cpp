@@ -1,7 +1,8 @@
 // Residual + Runge-Kutta stage cost of the fluid solver (HLLC, RK4; MUSCL van Leer or MP5) on a
 // 3D box of 128^3 cells, an axisymmetric box of 1000 x 500 and a cache-resident 32^3 box (the
 // cost without main-memory traffic), with 1 and 2 threads, with the cavitation cut-off
-// (physics.md 6.3, the default; nothing clips here) and without. Counter
+// (physics.md 6.3, the default; nothing clips here) and without; BM_Stage3DMasked: the 3D box
+// with the active flags read in every slab (the sweep next to an embedded body). Counter
 // core_ns_per_cell_stage = wall time x threads / (cells x stages).
 #include "fluid/fluid_solver.hpp"
 
