@@ -2,7 +2,7 @@
 // 3D box of 128^3 cells, an axisymmetric box of 1000 x 500 and a cache-resident 32^3 box (the
 // cost without main-memory traffic), with 1 and 2 threads, with the cavitation cut-off
 // (physics.md 6.3, the default; nothing clips here) and without; BM_Stage3DMasked: the 3D box
-// with the active flags read in every slab (the sweep next to an embedded body). Counter
+// with the active flags read in every block (the sweep next to an embedded body). Counter
 // core_ns_per_cell_stage = wall time x threads / (cells x stages).
 #include "fluid/fluid_solver.hpp"
 
@@ -46,12 +46,14 @@ void run(benchmark::State& state, FluidOptions o, bool masked = false) {
     return Primitive{1000.0 * std::pow((p + 343e6) / (1e5 + 343e6), 1 / 6.12), 0, 0, 0, p};
   });
   if (masked) {
-    // One inactive cell per z-plane (a rigid rod along z in the box's corner): every slab's
-    // stencils meet an inactive cell and take the masked kernels, as next to an embedded body.
+    // The first interior plane x = 0 inactive (a body's face): every block's stencils meet an
+    // inactive cell, and the sweep takes the masked kernels everywhere, as next to a body.
     std::vector<std::uint8_t> active(s.active().begin(), s.active().end());
     const Grid& g = s.grid();
     const auto gh = g.ghosts();
-    for (int k = 0; k < g.cells_per_axis()[2]; ++k) active[g.index(gh[0], gh[1], gh[2] + k)] = 0;
+    const auto n = g.cells_per_axis();
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j) active[g.index(gh[0], gh[1] + j, gh[2] + k)] = 0;
     s.set_active(active);
   }
   const double dt = 0.5 * s.stable_dt();

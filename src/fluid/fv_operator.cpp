@@ -538,9 +538,11 @@ FvOperator::FvOperator(const Grid& grid, const StiffenedGas& eos, const SchemeOp
   const int dims = grid.dimensions();
   outer_ = dims == 1 ? -1 : dims - 1;
   slabs_ = dims == 1 ? 1 : n[dims - 1];
-  slab_all_active_.assign(std::size_t(slabs_), 1);
-  if (dims == 3)
+  if (dims == 3) {
     block_rows_ = column_rows(n[1], int(grid.strides()[1]), grid.parallel(), scheme.limiter);
+    columns_ = (n[1] + block_rows_ - 1) / block_rows_;
+  }
+  block_all_active_.assign(std::size_t(columns_) * std::size_t(slabs_), 1);
   for (Fields& w : w_) {
     std::fill(w[0].begin(), w[0].end(), ambient.rho);
     std::fill(w[4].begin(), w[4].end(), ambient.p);
@@ -560,19 +562,39 @@ void FvOperator::ensure_workspaces() {
 
 void FvOperator::set_active(std::span<const std::uint8_t> active) {
   for (std::size_t c = 0; c < act_.size(); ++c) act_[c] = active[c] ? 1.0 : 0.0;
-  // Storage planes along the outer axis (the slowest) with no inactive cell; a slab's stencils
-  // reach at most 3 planes either way (MP5).
-  const int axis = std::max(outer_, 0);
-  const int planes = outer_ >= 0 ? grid_.storage_extent()[std::size_t(axis)] : 1;
-  const std::size_t per_plane = act_.size() / std::size_t(planes);
-  std::vector<std::uint8_t> plane_full(std::size_t(planes), 1);
+  // Storage rows along x (in 3D per (y, z), in 2D per y; one in 1D) with no inactive cell. A
+  // slab's stencils reach at most 3 rows either way along y and z (MP5).
+  const auto ext = grid_.storage_extent();
+  const int dims = grid_.dimensions();
+  const int ey = dims >= 2 ? ext[1] : 1, ez = dims == 3 ? ext[2] : 1;
+  const std::size_t row_cells = std::size_t(ext[0]);
+  std::vector<std::uint8_t> row_full(std::size_t(ey) * std::size_t(ez), 1);
   for (std::size_t c = 0; c < act_.size(); ++c)
-    if (!active[c]) plane_full[c / per_plane] = 0;
-  const int g = outer_ >= 0 ? grid_.ghosts()[std::size_t(axis)] : 0;
-  slab_all_active_.assign(std::size_t(slabs_), 1);
-  for (int s = 0; s < slabs_; ++s)
-    for (int k = std::max(0, g + s - 3); k <= std::min(planes - 1, g + s + 3); ++k)
-      if (!plane_full[std::size_t(k)]) slab_all_active_[std::size_t(s)] = 0;
+    if (!active[c]) row_full[c / row_cells] = 0;
+  const auto g = grid_.ghosts();
+  auto rows_full = [&](int j_lo, int j_hi, int k_lo, int k_hi) { // storage rows, inclusive
+    for (int k = std::max(0, k_lo); k <= std::min(ez - 1, k_hi); ++k)
+      for (int j = std::max(0, j_lo); j <= std::min(ey - 1, j_hi); ++j)
+        if (!row_full[std::size_t(k) * std::size_t(ey) + std::size_t(j)]) return false;
+    return true;
+  };
+  for (int col = 0; col < columns_; ++col)
+    for (int s = 0; s < slabs_; ++s) {
+      bool full = true;
+      if (dims == 3) { // rows j0 - 3 .. j0 + rows + 2 (the y faces), planes s - 3 .. s + 3
+        const int j0 = g[1] + col * block_rows_, k0 = g[2] + s;
+        full = rows_full(j0 - 3, j0 + block_rows_ + 2, k0 - 3, k0 + 3);
+      } else if (dims == 2) {
+        full = rows_full(g[1] + s - 3, g[1] + s + 3, 0, 0);
+      } else {
+        full = rows_full(0, 0, 0, 0);
+      }
+      block_all_active_[std::size_t(col) * std::size_t(slabs_) + std::size_t(s)] = full;
+    }
+}
+
+std::size_t FvOperator::fast_blocks() const {
+  return std::size_t(std::count(block_all_active_.begin(), block_all_active_.end(), 1));
 }
 
 std::size_t FvOperator::prepare(const Fields& u) {
@@ -677,7 +699,9 @@ void FvOperator::slab_range(int s_begin, int s_end, int j0, int rows, Workspace&
   // The faces between slabs s - 1 and s, from the outer slopes of their cells.
   // Whether the stencils of slab s (its faces and the outer faces on either side) meet an
   // inactive cell.
-  auto masked_at = [&](int s) { return !slab_all_active_[std::size_t(s)]; };
+  const std::uint8_t* all_active =
+      block_all_active_.data() + std::size_t(j0 / block_rows_) * std::size_t(slabs_);
+  auto masked_at = [&](int s) { return !fast_path_ || !all_active[s]; };
   auto outer_faces = [&](int s, const FieldRows& f, const FieldRows& below, const FieldRows& above,
                          bool masked) {
     const SlopeRows sl = slope_rows(below, above);

@@ -60,6 +60,11 @@ public:
 
   /// Active flags per storage cell (1 fluid, 0 inactive); ghosts count as active.
   void set_active(std::span<const std::uint8_t> active);
+  /// Whether the blocks (3D: a column of y-rows of one slab) whose stencils meet no inactive cell
+  /// skip the active flags (the default; the same bits either way, tests compare the two), and
+  /// how many blocks do at the last set_active().
+  void set_fast_path(bool on) { fast_path_ = on; }
+  std::size_t fast_blocks() const;
   /// The far field's exterior state for the ghosts filled from now on (empty: the ambient),
   /// evaluated once per boundary cell and kept until the next call.
   void set_far_field(FarFieldState exterior) {
@@ -127,9 +132,12 @@ private:
   std::array<Fields, 2> w_; // primitives of the current and the next stage state
   int cur_ = 0;
   CellArray act_;
-  std::vector<std::uint8_t> slab_all_active_; // per slab: its stencils meet no inactive cell
+  // Per 3D column of block_rows_ y-rows (one column in 1D and 2D) and slab, column-major: whether
+  // the slab's stencils there meet no inactive cell (the sweep then skips the active flags).
+  std::vector<std::uint8_t> block_all_active_;
   std::vector<Workspace> workspaces_;
-  int slabs_ = 1, block_rows_ = 1, outer_ = -1;
+  int slabs_ = 1, block_rows_ = 1, columns_ = 1, outer_ = -1;
+  bool fast_path_ = true;
   bool cutoff_ = false;    // the cut-off clips stage states
   double p_min_ = 0.0;     // Pa, the cut-off's floor
   double p_face_lo_ = 0.0; // Pa, the lowest admissible reconstructed face pressure

@@ -1,7 +1,7 @@
-// The sweep's fast path (fv_operator.cpp, AllActive): slabs whose stencils meet no inactive cell
-// skip the active flags, and give the same bits as the masked kernels. The masked run marks
-// inactive one corner ghost per z-plane, a cell no stencil reads, so that every slab takes the
-// masked path with the same physics.
+// The sweep's fast path (fv_operator.cpp, AllActive): blocks (3D: a column of y-rows of one
+// slab) whose stencils meet no inactive cell skip the active flags, and give the same bits as the
+// masked kernels everywhere (set_fast_path(false)), in a box without a body and in one with an
+// inactive ball, where the blocks near the ball take the masked kernels and the others do not.
 #include "fluid/boundary.hpp"
 #include "fluid/cavitation.hpp"
 #include "fluid/fv_operator.hpp"
@@ -32,29 +32,43 @@ Primitive varied(const std::array<double, 3>& x) {
   return {rho, x[0] > 0.6e-3 ? 300.0 : -300.0, x[2] > 0.4e-3 ? 3.0 : -1.0, 0.5, p};
 }
 
-} // namespace
+// Blocks of the sweep over `grid`: all of them are fast without a body.
+std::size_t fast_blocks_of_empty_box(const Grid& grid, const SchemeOptions& scheme,
+                                     const SideConditions& sides, const Primitive& ambient,
+                                     const CavitationOptions& cut) {
+  FvOperator op(grid, water, scheme, sides, ambient, cut);
+  op.set_active(std::vector<std::uint8_t>(grid.storage_cells(), 1));
+  return op.fast_blocks();
+}
 
-TEST(SweepMasks, SlabsWithoutInactiveCellsGiveTheMaskedKernelsBits) {
+// Two RK4 stages of the fast path against the masked kernels everywhere, for MUSCL and MP5;
+// `inactive(x)`: the cells inside a body. Returns the fast blocks and the blocks in all.
+void expect_fast_path_bits(bool (*inactive)(const std::array<double, 3>&), std::size_t& fast,
+                           std::size_t& blocks) {
   for (const Limiter limiter : {Limiter::van_leer, Limiter::mp5}) {
-    FluidOptions o = options(Geometry::three_d, {0, 0, 0}, {1.2e-3, 1.0e-3, 0.9e-3}, 0.1e-3);
+    // Rows long enough that the 3D sweep splits y into several columns (fv_operator.cpp).
+    FluidOptions o = options(Geometry::three_d, {0, 0, 0}, {10e-3, 2.0e-3, 0.9e-3}, 0.05e-3);
     o.scheme.limiter = limiter;
     const Grid grid(o.geometry, o.grid);
     const auto sides = resolve_sides(o.geometry, o.boundary);
     const Primitive ambient{1000, 0, 0, 0, 1e5};
     const CavitationOptions cut{CavitationModel::cutoff, -27e6};
     Fields u = conserved_fields(grid, water, varied);
-    // Two RK4 stages with the fast path (all active) and with the masked kernels everywhere.
-    auto run = [&](bool masked, Fields& acc) {
+    std::vector<std::uint8_t> active(grid.storage_cells(), 1);
+    const IndexBox b = grid.interior();
+    for (int k = b.lo[2]; k < b.hi[2]; ++k)
+      for (int j = b.lo[1]; j < b.hi[1]; ++j)
+        for (int i = b.lo[0]; i < b.hi[0]; ++i)
+          if (inactive(grid.centre(grid.index(i, j, k)))) active[grid.index(i, j, k)] = 0;
+    auto run = [&](bool fast_path, Fields& acc) {
       FvOperator op(grid, water, o.scheme, sides, ambient, cut);
-      std::vector<std::uint8_t> active(grid.storage_cells(), 1);
-      const int planes = grid.storage_extent()[2];
-      if (masked)
-        for (int k = 0; k < planes; ++k) active[grid.index(0, 0, k)] = 0;
+      op.set_fast_path(fast_path);
       op.set_active(active);
+      fast = op.fast_blocks();
       Fields u0 = u, stage;
       acc = make_fields(grid.storage_cells());
       EXPECT_EQ(op.prepare(u0), npos_cell);
-      const double dt = 2e-8;
+      const double dt = 1e-8;
       EXPECT_EQ(
           op.residual_and_update({StageKind::rk4_first, 0, 0, dt / 2, dt / 6, &u0, &stage, &acc}),
           npos_cell);
@@ -64,17 +78,40 @@ TEST(SweepMasks, SlabsWithoutInactiveCellsGiveTheMaskedKernelsBits) {
       return op.primitive();
     };
     Fields acc_fast, acc_masked;
-    const Fields fast = run(false, acc_fast), masked = run(true, acc_masked);
-    const IndexBox b = grid.interior();
+    const Fields masked = run(false, acc_masked), fast_w = run(true, acc_fast);
+    blocks = fast_blocks_of_empty_box(grid, o.scheme, sides, ambient, cut);
     long differing = 0;
     for (int k = b.lo[2]; k < b.hi[2]; ++k)
       for (int j = b.lo[1]; j < b.hi[1]; ++j)
         for (int i = b.lo[0]; i < b.hi[0]; ++i) {
           const std::size_t c = grid.index(i, j, k);
           for (int f = 0; f < 5; ++f)
-            differing += !same_bits(fast[f][c], masked[f][c]) ||
+            differing += !same_bits(fast_w[f][c], masked[f][c]) ||
                          !same_bits(acc_fast[f][c], acc_masked[f][c]);
         }
     EXPECT_EQ(differing, 0) << int(limiter);
   }
+}
+
+} // namespace
+
+TEST(SweepMasks, TheFastPathGivesTheMaskedKernelsBits) {
+  std::size_t fast = 0, blocks = 0;
+  expect_fast_path_bits([](const std::array<double, 3>&) { return false; }, fast, blocks);
+  EXPECT_EQ(fast, blocks);            // no body: every block is fast
+  EXPECT_GT(blocks, std::size_t(18)); // several columns per slab
+}
+
+TEST(SweepMasks, OnlyTheBlocksNearABodyTakeTheMaskedKernels) {
+  // A ball of radius 0.2 mm (4 cells) at (0.6, 0.2, 0.2) mm: its slabs hold fast blocks too.
+  std::size_t fast = 0, blocks = 0;
+  expect_fast_path_bits(
+      [](const std::array<double, 3>& x) {
+        return std::hypot(x[0] - 0.6e-3, x[1] - 0.2e-3, x[2] - 0.2e-3) < 0.2e-3;
+      },
+      fast, blocks);
+  // The stencils of slabs 0 .. 10 (z < 0.55 mm) meet the ball: with whole slabs masked, only
+  // the 7 others would be fast; the columns away from the ball (y > 0.55 mm) are fast as well.
+  EXPECT_GT(fast, std::size_t(18 - 11));
+  EXPECT_LT(fast, blocks);
 }
