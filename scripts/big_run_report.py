@@ -107,7 +107,7 @@ def section(out):
         md += [f"The run stopped at t = {num(get(big, 'time.reached'), 1e6)} us: {big.get('error', '')} "
                "(the figures above are those of the run up to the stop).", ""]
     md += ["What stopped the earlier runs and what was changed: docs/model.md 7.2.2 (\"Corners\") and "
-           "docs/notes/session-13.md, session-14.md.", ""]
+           "docs/notes/session-13.md to session-15.md.", ""]
     pr = projection(big)
     md += ["Projection of the paper-resolution slice (solid h 0.03 mm, fluid h 0.05 mm) from this run. "
            "Model: the fluid costs what it cost here (same h); the solid's elements grow as h^-3 and its "
