@@ -2,7 +2,8 @@
 // central-difference update) for tet4 (3D slice) and the axisymmetric tri3, 1 and 2 threads; and
 // the cost of nonlocal damage (physics.md 6.1, l = 0.1 mm) against local damage in the validation
 // body (h = 0.03 mm): with every element in tension above sigma_star (the worst case: every
-// element averages its neighbours) and loaded on its proximal face (most elements skip it).
+// element averages its neighbours) and loaded on its proximal face (most elements skip it); and
+// the 3D slice of it (h = 0.08 mm) in tension with nonlocal damage, what a loaded stone costs.
 #include "solid/solid_model.hpp"
 
 #include <benchmark/benchmark.h>
@@ -52,23 +53,30 @@ void step(benchmark::State& state, Geometry g, Regularization r = Regularization
   state.counters["wall_core_ns"] = 1e9 * wall * threads / work;
 }
 
-/// The validation body (S3, axisymmetric, h = 0.03 mm) in uniform uniaxial tension of 30 MPa,
-/// with a rate coefficient so small that nothing erodes while the benchmark runs.
-SolidModel& tension_model(Regularization r) {
-  static auto make = [](Regularization reg) {
+/// The validation body (S3, axisymmetric, h = 0.03 mm; the 3D slice at h = 0.08 mm) in uniform
+/// uniaxial tension of 30 MPa, with a rate coefficient so small that nothing erodes while the
+/// benchmark runs: every element past sigma_star, its damage advanced every step, as in a
+/// loaded stone (the kernel benchmarks above skip the damage).
+SolidModel& tension_model(Regularization r, Geometry g = Geometry::axisymmetric) {
+  static auto make = [](Regularization reg, Geometry geo) {
     SolidOptions o;
-    o.h = 0.03e-3;
+    o.h = geo == Geometry::three_d ? 0.08e-3 : 0.03e-3;
     o.damage.alpha = 1e-12;
     o.damage.regularization = {reg, 0.1e-3};
-    SolidModel m(o, Geometry::axisymmetric);
+    SolidModel m(o, geo);
     const double eps = 30e6 / (m.material().lambda0() + 2 * m.material().mu0());
-    std::vector<double> u(2 * m.nodes(), 0.0);
-    for (std::size_t i = 0; i < m.nodes(); ++i) u[2 * i] = eps * m.mesh().nodes[i][0];
+    const std::size_t nc = geo == Geometry::three_d ? 3 : 2;
+    std::vector<double> u(nc * m.nodes(), 0.0);
+    for (std::size_t i = 0; i < m.nodes(); ++i) u[nc * i] = eps * m.mesh().nodes[i][0];
     m.set_displacement(u);
     return m;
   };
-  static SolidModel local = make(Regularization::local);
-  static SolidModel nonlocal = make(Regularization::nonlocal);
+  if (g == Geometry::three_d) {
+    static SolidModel tet = make(Regularization::nonlocal, Geometry::three_d);
+    return tet;
+  }
+  static SolidModel local = make(Regularization::local, g);
+  static SolidModel nonlocal = make(Regularization::nonlocal, g);
   return r == Regularization::local ? local : nonlocal;
 }
 
@@ -106,6 +114,9 @@ void BM_SolidStepAxiTensionLocal(benchmark::State& s) {
 void BM_SolidStepAxiTensionNonlocal(benchmark::State& s) {
   validation_body_step(s, tension_model(Regularization::nonlocal));
 }
+void BM_SolidStepTet4TensionNonlocal(benchmark::State& s) {
+  validation_body_step(s, tension_model(Regularization::nonlocal, Geometry::three_d));
+}
 void BM_SolidStepAxiLoadedLocal(benchmark::State& s) {
   validation_body_step(s, loaded_model(Regularization::local));
 }
@@ -142,6 +153,11 @@ BENCHMARK(BM_SolidStepAxiTensionLocal)
     ->MeasureProcessCPUTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SolidStepAxiTensionNonlocal)
+    ->Arg(1)
+    ->Arg(2)
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SolidStepTet4TensionNonlocal)
     ->Arg(1)
     ->Arg(2)
     ->MeasureProcessCPUTime()

@@ -135,8 +135,7 @@ void StaggeredIntegrator::step(double dt) {
       const double tx = now();
       const Surface& now_surface = surface_at(solid_.displacements(), solid_.velocities());
       if (x_->update(now_surface, true)) fluid_.set_active(x_->active());
-      const double tl = now();
-      times_.intersector += tl - tx;
+      times_.intersector += now() - tx;
       transfer_loads(now_surface, solid_.velocities());
       coupling_seconds += now() - tx;
       q_prev_.clear();
