@@ -25,8 +25,8 @@ std::vector<InterfaceStar> interface_stars(const Intersector& x, const fluid::Fl
     const fluid::Primitive q = fluid.cell_state(f.fluid_cell);
     const Vec3 v = face_velocity(motion, f.hit.face, f.hit.bary);
     const Vec3& n = f.hit.normal;
-    CrossedFace cf = crossed_face(f, v); // e_face too: the crossing state needs it
-    cf.corner = x.corner_faces()[std::size_t(k)] != 0;
+    // e_face too: the crossing state needs it
+    CrossedFace cf = crossed_face(f, v, x.corner_faces()[std::size_t(k)] != 0);
     fluid::WallStar s;
     if (order == InterfaceOrder::second) { // the flux's star state (fluid_solid_riemann.hpp)
       add_cells_behind(

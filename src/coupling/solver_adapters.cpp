@@ -105,8 +105,7 @@ void FiverFluxes::add_fluxes(const fluid::FluidState& state, double, fluid::Resi
   for_each_face(std::ptrdiff_t(faces.size()), parallel, [&](std::ptrdiff_t k) {
     const InterfaceCrossing& f = faces[std::size_t(k)];
     const fluid::Primitive q = state.at(f.fluid_cell);
-    CrossedFace cf = crossed_face(f, f.hit.velocity);
-    cf.corner = corners[std::size_t(k)] != 0;
+    CrossedFace cf = crossed_face(f, f.hit.velocity, corners[std::size_t(k)] != 0);
     if (order_ == InterfaceOrder::second)
       add_cells_behind(
           state.grid, state.active, f, [&](std::size_t c) { return state.at(c); }, cf);

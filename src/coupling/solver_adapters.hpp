@@ -36,9 +36,11 @@ void move_surface(const solid::SolidModel& solid, std::span<const double> u,
                   std::span<const double> v, SolidSurface& s);
 
 /// The crossed face of an interface face seen from its fluid cell: the wall's normal and normal
-/// velocity (of the solid velocity `v` at the crossing), theta and the face direction.
-inline CrossedFace crossed_face(const InterfaceCrossing& f, const Vec3& v) {
+/// velocity (of the solid velocity `v` at the crossing), theta, the face direction and whether
+/// the cell is a corner (the intersector's corner_faces(); wall_corners.hpp).
+inline CrossedFace crossed_face(const InterfaceCrossing& f, const Vec3& v, bool corner) {
   CrossedFace cf;
+  cf.corner = corner;
   cf.n_wall = f.hit.normal;
   cf.u_wall = v[0] * f.hit.normal[0] + v[1] * f.hit.normal[1] + v[2] * f.hit.normal[2];
   cf.theta = f.theta;

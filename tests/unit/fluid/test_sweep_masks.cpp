@@ -41,10 +41,16 @@ std::size_t fast_blocks_of_empty_box(const Grid& grid, const SchemeOptions& sche
   return op.fast_blocks();
 }
 
+// The sweep's blocks: the fast ones, all of them, and the fast ones there would be if whole
+// slabs were masked (a slab whose stencil planes, 3 either way, hold no inactive cell).
+struct Blocks {
+  std::size_t fast = 0, all = 0, fast_by_slab = 0, slabs = 0;
+};
+
 // Two RK4 stages of the fast path against the masked kernels everywhere, for MUSCL and MP5;
-// `inactive(x)`: the cells inside a body. Returns the fast blocks and the blocks in all.
-void expect_fast_path_bits(bool (*inactive)(const std::array<double, 3>&), std::size_t& fast,
-                           std::size_t& blocks) {
+// `inactive(x)`: the cells inside a body. Returns the blocks of the MP5 sweep.
+Blocks expect_fast_path_bits(bool (*inactive)(const std::array<double, 3>&)) {
+  Blocks blocks;
   for (const Limiter limiter : {Limiter::van_leer, Limiter::mp5}) {
     // Rows long enough that the 3D sweep splits y into several columns (fv_operator.cpp).
     FluidOptions o = options(Geometry::three_d, {0, 0, 0}, {10e-3, 2.0e-3, 0.9e-3}, 0.05e-3);
@@ -60,11 +66,24 @@ void expect_fast_path_bits(bool (*inactive)(const std::array<double, 3>&), std::
       for (int j = b.lo[1]; j < b.hi[1]; ++j)
         for (int i = b.lo[0]; i < b.hi[0]; ++i)
           if (inactive(grid.centre(grid.index(i, j, k)))) active[grid.index(i, j, k)] = 0;
+    const int slabs = grid.cells_per_axis()[2];
+    std::vector<bool> plane_has_inactive(std::size_t(slabs), false);
+    for (int k = 0; k < slabs; ++k)
+      for (int j = b.lo[1]; j < b.hi[1]; ++j)
+        for (int i = b.lo[0]; i < b.hi[0]; ++i)
+          if (!active[grid.index(i, j, b.lo[2] + k)]) plane_has_inactive[std::size_t(k)] = true;
+    std::size_t whole_slabs_fast = 0;
+    for (int s = 0; s < slabs; ++s) {
+      bool fast_slab = true;
+      for (int k = std::max(0, s - 3); k <= std::min(slabs - 1, s + 3); ++k)
+        fast_slab = fast_slab && !plane_has_inactive[std::size_t(k)];
+      whole_slabs_fast += fast_slab;
+    }
     auto run = [&](bool fast_path, Fields& acc) {
       FvOperator op(grid, water, o.scheme, sides, ambient, cut);
       op.set_fast_path(fast_path);
       op.set_active(active);
-      fast = op.fast_blocks();
+      blocks.fast = op.fast_blocks();
       Fields u0 = u, stage;
       acc = make_fields(grid.storage_cells());
       EXPECT_EQ(op.prepare(u0), npos_cell);
@@ -79,7 +98,9 @@ void expect_fast_path_bits(bool (*inactive)(const std::array<double, 3>&), std::
     };
     Fields acc_fast, acc_masked;
     const Fields masked = run(false, acc_masked), fast_w = run(true, acc_fast);
-    blocks = fast_blocks_of_empty_box(grid, o.scheme, sides, ambient, cut);
+    blocks.all = fast_blocks_of_empty_box(grid, o.scheme, sides, ambient, cut);
+    blocks.slabs = std::size_t(slabs);
+    blocks.fast_by_slab = whole_slabs_fast * (blocks.all / blocks.slabs);
     long differing = 0;
     for (int k = b.lo[2]; k < b.hi[2]; ++k)
       for (int j = b.lo[1]; j < b.hi[1]; ++j)
@@ -91,27 +112,24 @@ void expect_fast_path_bits(bool (*inactive)(const std::array<double, 3>&), std::
         }
     EXPECT_EQ(differing, 0) << int(limiter);
   }
+  return blocks;
 }
 
 } // namespace
 
 TEST(SweepMasks, TheFastPathGivesTheMaskedKernelsBits) {
-  std::size_t fast = 0, blocks = 0;
-  expect_fast_path_bits([](const std::array<double, 3>&) { return false; }, fast, blocks);
-  EXPECT_EQ(fast, blocks);            // no body: every block is fast
-  EXPECT_GT(blocks, std::size_t(18)); // several columns per slab
+  const Blocks blocks = expect_fast_path_bits([](const std::array<double, 3>&) { return false; });
+  EXPECT_EQ(blocks.fast, blocks.all);  // no body: every block is fast
+  EXPECT_GT(blocks.all, blocks.slabs); // several columns per slab
 }
 
 TEST(SweepMasks, OnlyTheBlocksNearABodyTakeTheMaskedKernels) {
   // A ball of radius 0.2 mm (4 cells) at (0.6, 0.2, 0.2) mm: its slabs hold fast blocks too.
-  std::size_t fast = 0, blocks = 0;
-  expect_fast_path_bits(
-      [](const std::array<double, 3>& x) {
-        return std::hypot(x[0] - 0.6e-3, x[1] - 0.2e-3, x[2] - 0.2e-3) < 0.2e-3;
-      },
-      fast, blocks);
-  // The stencils of slabs 0 .. 10 (z < 0.55 mm) meet the ball: with whole slabs masked, only
-  // the 7 others would be fast; the columns away from the ball (y > 0.55 mm) are fast as well.
-  EXPECT_GT(fast, std::size_t(18 - 11));
-  EXPECT_LT(fast, blocks);
+  const Blocks blocks = expect_fast_path_bits([](const std::array<double, 3>& x) {
+    return std::hypot(x[0] - 0.6e-3, x[1] - 0.2e-3, x[2] - 0.2e-3) < 0.2e-3;
+  });
+  // The slabs whose stencils meet the ball hold fast blocks away from it (y > 0.55 mm): more
+  // than with whole slabs masked, fewer than without the ball.
+  EXPECT_GT(blocks.fast, blocks.fast_by_slab);
+  EXPECT_LT(blocks.fast, blocks.all);
 }
